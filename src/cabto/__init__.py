@@ -1,0 +1,3 @@
+"""cabto: Context-Aware Behavior Tree grOunding for robot manipulation."""
+
+__version__ = "0.1.0"

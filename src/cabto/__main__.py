@@ -1,0 +1,3 @@
+from cabto.cli import main
+
+main()

@@ -1,0 +1,53 @@
+"""The ``cabto`` command line.
+
+Exit codes: 0 success, 1 invalid input (one clear line on stderr, no traceback
+unless ``--debug`` or ``CABTO_DEBUG=1``), 2 usage error, 130 interrupted.
+Status and progress go to stderr; results go to stdout or files.
+
+Heavy libraries (unified-planning, Fast Downward, PyBullet, litellm) are
+imported inside the commands that need them, so ``cabto --help`` is fast.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import traceback
+
+
+def _debug_requested(argv: list[str]) -> bool:
+    return "--debug" in argv or os.environ.get("CABTO_DEBUG", "") not in ("", "0")
+
+
+def main(argv: list[str] | None = None) -> None:
+    import click
+
+    from cabto.cli.app import app
+    from cabto.errors import CabtoError
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = _debug_requested(argv)
+    try:
+        rc = app(args=argv, prog_name="cabto", standalone_mode=False)
+    except CabtoError as e:
+        if debug:
+            traceback.print_exc()
+        print(f"error: {e.format()}", file=sys.stderr)
+        sys.exit(1)
+    except click.exceptions.Exit as e:
+        sys.exit(e.exit_code)
+    except click.exceptions.Abort:
+        print("interrupted", file=sys.stderr)
+        sys.exit(130)
+    except click.ClickException as e:
+        e.show()
+        sys.exit(e.exit_code)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        sys.exit(130)
+    except RecursionError:
+        if debug:
+            traceback.print_exc()
+        print("error: input is nested too deeply to process", file=sys.stderr)
+        sys.exit(1)
+    sys.exit(0)

@@ -1,0 +1,262 @@
+"""The task-set file format (YAML, validated by pydantic).
+
+A task-set file describes a task set P for grounding: the robot platform, the
+objects (typed, each with a short description that LM prompts use), the
+predicate vocabulary (argument types and a one-line meaning each), the initial
+state, the named goals, and optional scene hints for simulators. It holds no
+action models: finding those is cabto's job. ``cabto schema taskset`` prints
+the JSON Schema; ``docs/taskset-format.md`` explains it with an example.
+
+Atoms are written as in the paper: ``On(a, table)``, ``IsHandEmpty()``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterable
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from cabto.core import (
+    ROOT_TYPE,
+    Atom,
+    Object,
+    Parameter,
+    Platform,
+    Predicate,
+    TaskSet,
+    TypeHierarchy,
+    Vocabulary,
+    format_atoms,
+    parse_atom,
+)
+from cabto.core.types import default_param_names
+from cabto.errors import CabtoError, InputError
+from cabto.io.files import read_text, write_atomic
+from cabto.io.yamlfile import dotted, line_of, load_yaml
+
+FORMAT_VERSION = 1
+
+
+class ObjectSpec(BaseModel):
+    """An object of the scene."""
+
+    model_config = ConfigDict(extra="forbid")
+    type: str = Field(description="The object's type (declared under `types`, or `object`).")
+    description: str = Field("", description="A short natural-language description, for LM prompts.")
+
+
+class PredicateSpec(BaseModel):
+    """A predicate of the vocabulary."""
+
+    model_config = ConfigDict(extra="forbid")
+    args: list[str] = Field(default_factory=list, description="The argument types, in order.")
+    meaning: str = Field("", description="What the predicate means, in one line.")
+
+
+class TaskSetFile(BaseModel):
+    """A cabto task set: objects, predicates, one initial state and named goals."""
+
+    model_config = ConfigDict(extra="forbid", title="cabto task set")
+
+    version: int = Field(FORMAT_VERSION, description="Format version; 1 is the only one so far.")
+    name: str = Field(description="The task set's name (letters, digits, '_' and '-').")
+    description: str = Field("", description="What the task set is about.")
+    platform: Platform = Field(description="The robot platform: single-arm, dual-arm or mobile.")
+    types: dict[str, str] = Field(
+        default_factory=dict,
+        description="Type hierarchy: each type mapped to its parent (`object` is the root).",
+    )
+    objects: dict[str, ObjectSpec | str] = Field(
+        description="Objects by name: a type, or {type, description}."
+    )
+    predicates: dict[str, PredicateSpec] = Field(description="The predicate vocabulary, by name.")
+    init: list[str] = Field(description="The initial state: the atoms that hold, e.g. 'On(a, table)'.")
+    goals: dict[str, list[str]] = Field(
+        description="Named goals (e.g. easy, medium, hard), each a conjunction of atoms."
+    )
+    scene: dict[str, Any] = Field(
+        default_factory=dict, description="Optional hints for simulators (free-form)."
+    )
+
+    @field_validator("version")
+    @classmethod
+    def _known_version(cls, v: int) -> int:
+        if v != FORMAT_VERSION:
+            raise ValueError(f"unknown format version {v}; this cabto reads version {FORMAT_VERSION}")
+        return v
+
+
+def taskset_json_schema() -> dict[str, Any]:
+    return TaskSetFile.model_json_schema()
+
+
+def _pydantic_error(e: ValidationError, file: str, lines: dict) -> InputError:
+    err = e.errors()[0]
+    loc = tuple(err["loc"])
+    # `objects.a.ObjectSpec.type`: drop the union-branch names pydantic inserts.
+    clean = tuple(p for p in loc if p not in ("ObjectSpec", "str"))
+    msg = err["msg"]
+    if err["type"] == "missing":
+        msg = "required field is missing"
+    elif err["type"] == "extra_forbidden":
+        msg = "unknown field"
+    elif "input" in err and err["type"] in ("dict_type", "list_type", "string_type", "int_type", "model_type"):
+        msg = f"{msg}, got {type(err['input']).__name__} {str(err['input'])[:40]!r}"
+    return InputError(msg, file=file, line=line_of(lines, clean), field=dotted(clean) or None)
+
+
+def parse_taskset(text: str, file: str = "<string>") -> TaskSet:
+    """Parse and validate task-set YAML text; every error names file, line and field."""
+    data, lines = load_yaml(text, file)
+    if not isinstance(data, dict):
+        raise InputError(f"expected a mapping of task-set fields, got {type(data).__name__}", file=file, line=1)
+    try:
+        spec = TaskSetFile.model_validate(data)
+    except ValidationError as e:
+        raise _pydantic_error(e, file, lines) from None
+    return _to_core(spec, file, lines)
+
+
+def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
+    def fail(msg: str, path: tuple) -> InputError:
+        return InputError(msg, file=file, line=line_of(lines, path), field=dotted(path))
+
+    def at(path: tuple, fn):
+        try:
+            return fn()
+        except InputError:
+            raise
+        except CabtoError as e:
+            raise fail(e.message, path) from None
+
+    for t, parent in spec.types.items():
+        if t == ROOT_TYPE:
+            raise fail(f"{ROOT_TYPE!r} is the implicit root type and is not declared", ("types", t))
+        if parent != ROOT_TYPE and parent not in spec.types:
+            raise fail(f"parent type {parent!r} of {t!r} is not declared", ("types", t))
+    types = at(("types",), lambda: TypeHierarchy.from_mapping(spec.types))
+
+    objects = []
+    for name, o in spec.objects.items():
+        o = ObjectSpec(type=o) if isinstance(o, str) else o
+        if o.type not in types:
+            raise fail(f"object {name!r} has undeclared type {o.type!r}", ("objects", name))
+        objects.append(Object(str(name), o.type, o.description))
+
+    preds = []
+    for name, p in spec.predicates.items():
+        for i, t in enumerate(p.args):
+            if t not in types:
+                raise fail(f"predicate {name!r}: argument type {t!r} is not declared", ("predicates", name, "args", i))
+        params = tuple(Parameter(n, t) for n, t in zip(default_param_names(len(p.args)), p.args))
+        preds.append(Predicate(str(name), params, p.meaning))
+
+    vocab = at(("objects",), lambda: at(("predicates",), lambda: Vocabulary(types, tuple(preds), tuple(objects))))
+
+    def atoms(texts: list[str], path: tuple, where: str) -> frozenset[Atom]:
+        out = set()
+        for i, t in enumerate(texts):
+            a = at(path + (i,), lambda: parse_atom(t))
+            if not a.is_ground:
+                raise fail(f"atom {a}: parameters ('?x') are not allowed here", path + (i,))
+            at(path + (i,), lambda: vocab.check_atom(a, where))
+            out.add(a)
+        return frozenset(out)
+
+    init = atoms(spec.init, ("init",), "init")
+    goals = []
+    if not spec.goals:
+        raise fail("at least one goal is required", ("goals",))
+    for gname, texts in spec.goals.items():
+        if not texts:
+            raise fail(f"goal {gname!r} is empty", ("goals", gname))
+        goals.append((str(gname), atoms(texts, ("goals", gname), f"goal {gname!r}")))
+    ts = TaskSet(
+        spec.name, types, tuple(preds), tuple(objects), init, tuple(goals),
+        spec.platform, spec.description, spec.scene,
+    )
+    at(("name",), ts.validate)
+    return ts
+
+
+def load_taskset(path: str | Path) -> TaskSet:
+    file = str(path)
+    return parse_taskset(read_text(path, "task-set file"), file)
+
+
+def dump_taskset(ts: TaskSet) -> str:
+    """Task-set YAML text that :func:`parse_taskset` reads back to an equal TaskSet."""
+    data: dict[str, Any] = {"version": FORMAT_VERSION, "name": ts.name}
+    if ts.description:
+        data["description"] = ts.description
+    data["platform"] = ts.platform.value
+    if ts.types.parents:
+        data["types"] = dict(ts.types.parents)
+    data["objects"] = {
+        o.name: ({"type": o.type, "description": o.description} if o.description else o.type)
+        for o in ts.objects
+    }
+    data["predicates"] = {
+        p.name: ({"args": list(p.types), "meaning": p.meaning} if p.meaning else {"args": list(p.types)})
+        for p in ts.predicates
+    }
+    data["init"] = format_atoms(ts.init)
+    data["goals"] = {n: format_atoms(g) for n, g in ts.goals}
+    if ts.scene:
+        data["scene"] = ts.scene_dict()
+    return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=100)
+
+
+def save_taskset(ts: TaskSet, path: str | Path) -> Path:
+    return write_atomic(path, dump_taskset(ts))
+
+
+# -- built-in task sets --------------------------------------------------------
+
+def _data_dir(kind: str) -> Path:
+    """Where the built-in ``tasksets/`` or ``domains/`` live.
+
+    In a wheel they are packaged under ``cabto/data/``; in a source checkout
+    (editable install) they are the repository's top-level folders.
+    """
+    here = Path(__file__).resolve().parent.parent
+    packaged = here / "data" / kind
+    if packaged.is_dir():
+        return packaged
+    return here.parent.parent / kind
+
+
+def builtin_taskset_dir() -> Path:
+    return _data_dir("tasksets")
+
+
+def builtin_domain_dir() -> Path:
+    return _data_dir("domains")
+
+
+def builtin_taskset_names() -> list[str]:
+    d = builtin_taskset_dir()
+    return sorted(p.stem for p in d.glob("*.yaml")) if d.is_dir() else []
+
+
+def resolve_taskset_path(spec: str) -> Path:
+    """TASKSET on the command line: a path, or the name of a built-in task set."""
+    p = Path(spec)
+    if p.exists() or p.suffix in (".yaml", ".yml") or "/" in spec:
+        return p
+    builtin = builtin_taskset_dir() / f"{spec}.yaml"
+    if builtin.is_file():
+        return builtin
+    names = ", ".join(builtin_taskset_names())
+    raise InputError(f"no such file, and no built-in task set {spec!r} (built-in: {names})")
+
+
+def reference_domain_path(taskset_name: str) -> Path | None:
+    p = builtin_domain_dir() / f"{taskset_name}.pddl"
+    return p if p.is_file() else None
+
+
+def load_tasksets(specs: Iterable[str]) -> list[TaskSet]:
+    return [load_taskset(resolve_taskset_path(s)) for s in specs]

@@ -1,0 +1,91 @@
+"""YAML loading that remembers where each value came from.
+
+PyYAML's safe loader gives no positions for constructed values and silently
+keeps the last of two duplicate keys; task-set errors must name a line and a
+duplicate object must be an error, so we walk the composed node tree ourselves.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import yaml
+
+from cabto.errors import InputError
+
+Path_ = tuple[Any, ...]
+
+
+def load_yaml(text: str, file: str) -> tuple[Any, dict[Path_, int]]:
+    """Parse one YAML document; return the data and a map from key paths to lines."""
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        line = mark.line + 1 if mark is not None else None
+        raise InputError(f"YAML syntax error: {e.problem or e}", file=file, line=line) from None
+    except yaml.YAMLError as e:
+        raise InputError(f"YAML error: {e}", file=file) from None
+    except RecursionError:
+        raise InputError("nesting is too deep", file=file) from None
+    if node is None:
+        raise InputError("file holds no YAML document", file=file)
+    lines: dict[Path_, int] = {}
+    try:
+        data = _construct(node, (), lines, file)
+    except RecursionError:
+        raise InputError("nesting is too deep", file=file) from None
+    return data, lines
+
+
+def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str) -> Any:
+    lines[path] = node.start_mark.line + 1
+    if isinstance(node, yaml.MappingNode):
+        out: dict[Any, Any] = {}
+        for key_node, value_node in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                raise InputError("YAML merge keys ('<<') are not supported", file=file,
+                                 line=key_node.start_mark.line + 1)
+            # Keys are names here; YAML 1.1 would read `On:` or `No:` as booleans.
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise InputError("a mapping key must be a plain name", file=file,
+                                 line=key_node.start_mark.line + 1)
+            key = key_node.value
+            if key in out:
+                raise InputError(f"duplicate key {key!r}", file=file, line=key_node.start_mark.line + 1,
+                                 field=_dotted(path) or None)
+            out[key] = _construct(value_node, path + (key,), lines, file)
+            lines[path + (key,)] = key_node.start_mark.line + 1
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        return [_construct(v, path + (i,), lines, file) for i, v in enumerate(node.value)]
+    return _scalar(node, file)
+
+
+def _scalar(node: yaml.Node, file: str) -> Any:
+    if not isinstance(node, yaml.ScalarNode):
+        raise InputError("a mapping key must be a plain value", file=file, line=node.start_mark.line + 1)
+    try:
+        return yaml.SafeLoader(" ").construct_object(node)
+    except yaml.YAMLError as e:
+        raise InputError(f"bad value: {e}", file=file, line=node.start_mark.line + 1) from None
+
+
+def _dotted(path: Path_) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
+    return out
+
+
+def line_of(lines: dict[Path_, int], path: Path_) -> int | None:
+    """The line of ``path``, or of its closest ancestor that has one."""
+    path = tuple(path)
+    while path:
+        if path in lines:
+            return lines[path]
+        path = path[:-1]
+    return lines.get(())
+
+
+dotted = _dotted
