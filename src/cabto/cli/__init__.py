@@ -20,28 +20,20 @@ def _debug_requested(argv: list[str]) -> bool:
 
 
 def main(argv: list[str] | None = None) -> None:
-    import click
-
     from cabto.cli.app import app
     from cabto.errors import CabtoError
 
     argv = list(sys.argv[1:] if argv is None else argv)
     debug = _debug_requested(argv)
     try:
-        rc = app(args=argv, prog_name="cabto", standalone_mode=False)
+        # Standalone mode: typer/click report usage errors (exit 2) themselves;
+        # cabto's own errors propagate out of it and are reported here.
+        app(args=argv, prog_name="cabto")
     except CabtoError as e:
         if debug:
             traceback.print_exc()
         print(f"error: {e.format()}", file=sys.stderr)
         sys.exit(1)
-    except click.exceptions.Exit as e:
-        sys.exit(e.exit_code)
-    except click.exceptions.Abort:
-        print("interrupted", file=sys.stderr)
-        sys.exit(130)
-    except click.ClickException as e:
-        e.show()
-        sys.exit(e.exit_code)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         sys.exit(130)
@@ -50,4 +42,3 @@ def main(argv: list[str] | None = None) -> None:
             traceback.print_exc()
         print("error: input is nested too deeply to process", file=sys.stderr)
         sys.exit(1)
-    sys.exit(0)

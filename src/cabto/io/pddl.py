@@ -101,6 +101,22 @@ def domain_name_of_problem(text: str) -> str | None:
     return m.group(1).lower() if m else None
 
 
+_UP_MESSAGES = [
+    # UP's reader messages, rephrased for people; the line goes in front.
+    (re.compile(r"^\w+Error\((['\"])(.*)\1\)$", re.S), r"\2"),
+    (re.compile(r"^In FluentExp, fluent: (\S+) has arity (\d+) but (\d+) parameters were passed\.?"),
+     r"predicate \1 takes \2 argument(s), got \3"),
+    (re.compile(r"^Not able to handle: (.*?) (?:found at|, from|from) line.*", re.S | re.I),
+     r"cannot read \1: undeclared predicate or unsupported expression"),
+    (re.compile(r"^Found invalid expression: ([^\s.]+)\..*", re.S),
+     r"unknown name '\1' (not a declared object, constant or parameter)"),
+    (re.compile(r"^Undefined parameter's type: ([^\s.]+)\..*", re.S), r"undeclared type '\1'"),
+    (re.compile(r"^Undefined name found: ([^\s.]+)\..*", re.S), r"unknown name '\1'"),
+    (re.compile(r"^Name (\S+) already defined!.*", re.S), r"name '\1' is defined twice"),
+    (re.compile(r"^The expression '(.*)' is not well-formed", re.S), r"\1: an argument has the wrong type"),
+]
+
+
 def _parse_error(e: BaseException, file: str) -> InputError:
     """Turn whatever UP's reader raised into one located, one-line InputError."""
     line = getattr(e, "lineno", None)
@@ -112,10 +128,14 @@ def _parse_error(e: BaseException, file: str) -> InputError:
     first = msg.splitlines()[0] if msg else msg
     if type(e).__name__ in ("ParseException", "ParseSyntaxException"):
         first = f"PDDL syntax error: {getattr(e, 'msg', first)}"
-    if isinstance(e, RecursionError):
+    elif isinstance(e, RecursionError):
         first = "nesting is too deep"
-    if isinstance(e, KeyError):
-        first = f"undefined name {msg}"
+    elif isinstance(e, KeyError):
+        first = f"undeclared name {msg}"
+    else:
+        for pattern, repl in _UP_MESSAGES:
+            first = pattern.sub(repl, first)
+        first = re.sub(r"\s*\.?\s*(Error )?[Ff]rom line:.*$", "", first)
     return InputError(first, file=file, line=line)
 
 
@@ -229,6 +249,11 @@ def _feature_name(fnode: Any) -> str:
     return f"the condition {fnode}"
 
 
+def _is_total_cost(fluent: Any, reqs: set[str]) -> bool:
+    """The `total-cost` function of :action-costs, which cabto reads as action costs."""
+    return ":action-costs" in reqs and fluent.name == "total-cost" and fluent.arity == 0
+
+
 def _schemas_of(pb: "upm.Problem", reqs: set[str], file: str) -> tuple[ActionSchema, ...]:
     from unified_planning.model import InstantaneousAction
     from unified_planning.model.metrics import MinimizeActionCosts
@@ -268,6 +293,11 @@ def _schemas_of(pb: "upm.Problem", reqs: set[str], file: str) -> tuple[ActionSch
         add: set[Atom] = set()
         delete: set[Atom] = set()
         for e in a.effects:
+            if e.is_increase() and _is_total_cost(e.fluent.fluent(), reqs):
+                if not e.value.is_constant():
+                    raise UnsupportedError(f"{where}: cost {e.value} is not a constant", file=file)
+                costs[a.name] = float(e.value.constant_value())
+                continue
             if e.is_conditional():
                 raise UnsupportedError(f"{where}: conditional effects (:conditional-effects)", file=file)
             if e.is_forall():
@@ -298,12 +328,12 @@ def _domain_name(text: str) -> str:
 
 def _domain_from_up(pb: Any, text: str, reqs: set[str], file: str, infer_constants: bool) -> Domain:
     for f in pb.fluents:
-        if not f.type.is_bool_type():
+        if not f.type.is_bool_type() and not _is_total_cost(f, reqs):
             raise UnsupportedError(f"function {f.name!r}: numeric fluents (:fluents) are not supported", file=file)
     preds = tuple(
         Predicate(f.name, tuple(Parameter("?" + p.name, p.type.name if p.type.is_user_type() else ROOT_TYPE)
                                 for p in f.signature))
-        for f in pb.fluents
+        for f in pb.fluents if f.type.is_bool_type()
     )
     schemas = _schemas_of(pb, reqs, file)
     objects = [Object(o.name, o.type.name) for o in pb.all_objects]
@@ -359,7 +389,7 @@ def _parse_domain(text: str, file: str, problem_text: str | None) -> tuple[Domai
     return _domain_from_up(pb, text, reqs, file, infer_constants=False), text
 
 
-_INVALID_NAME_RE = re.compile(r"invalid expression: ([A-Za-z][\w\-]*)")
+_INVALID_NAME_RE = re.compile(r"unknown name '([A-Za-z][\w\-]*)'")
 
 
 def _problem_objects(problem_text: str) -> dict[str, str]:
@@ -432,6 +462,8 @@ def parse_problem(domain: Domain, domain_text: str, text: str, file: str = "<pro
     objects = tuple(Object(o.name, o.type.name) for o in pb.all_objects if o.name not in constants)
     init = set()
     for fe, val in pb.explicit_initial_values.items():
+        if fe.fluent().name == "total-cost" and fe.fluent().arity == 0:
+            continue
         if not val.is_bool_constant():
             raise UnsupportedError(f"initial value {fe} := {val} is not supported", file=file)
         if val.bool_constant_value():

@@ -1,0 +1,2 @@
+- name: mini
+- platform: single-arm

@@ -1,0 +1,97 @@
+"""The CLI: commands, exit codes, clean stdout, atomic outputs."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from cabto import __version__
+from cabto.io.taskset import load_taskset
+
+from conftest import IPC
+
+
+def test_version(cli):
+    code, out, err = cli("--version")
+    assert code == 0 and out.strip() == f"cabto {__version__}"
+
+
+def test_tasksets_lists_the_seven(cli):
+    code, out, _ = cli("tasksets")
+    assert code == 0
+    names = [line.split()[0] for line in out.splitlines()]
+    assert names == sorted(["cover", "blocks", "storage", "handover", "pour", "tidy_home", "cook_meal"])
+
+
+def test_schema_taskset_is_json(cli):
+    code, out, _ = cli("schema", "taskset")
+    assert code == 0 and json.loads(out)["title"] == "cabto task set"
+
+
+def test_export_pddl_writes_domain_and_problems_and_stdout_stays_clean(cli, tmp_path):
+    code, out, err = cli("export", "pddl", "handover", "--out", tmp_path)
+    assert code == 0
+    assert sorted(p.name for p in (tmp_path / "problems").iterdir()) == ["easy.pddl", "hard.pddl", "medium.pddl"]
+    # stdout has only the written paths: no unified-planning credits banner
+    assert out.splitlines() == [str(tmp_path / "domain.pddl")] + [
+        str(tmp_path / "problems" / f"{g}.pddl") for g in ("easy", "medium", "hard")]
+    code, out, err = cli("validate", tmp_path / "domain.pddl", *sorted((tmp_path / "problems").iterdir()))
+    assert code == 0 and out.count("ok:") == 4, err
+
+
+def test_export_with_explicit_domain_and_bad_domain_keeps_old_output(cli, tmp_path):
+    from conftest import REPO
+
+    code, _, _ = cli("export", "pddl", REPO / "tasksets" / "cover.yaml", "--domain", REPO / "domains" / "cover.pddl", "--out", tmp_path)
+    assert code == 0
+    before = (tmp_path / "domain.pddl").read_text()
+    code, _, err = cli("export", "pddl", "cover", "--domain", REPO / "domains" / "blocks.pddl", "--out", tmp_path)
+    assert code == 1 and "not a type of task set 'cover'" in err
+    assert (tmp_path / "domain.pddl").read_text() == before
+    assert not [p for p in tmp_path.rglob("*.tmp")]
+
+
+def test_import_pddl_writes_a_valid_task_set(cli, tmp_path):
+    out_file = tmp_path / "gripper.yaml"
+    code, out, err = cli("import", "pddl", IPC / "gripper" / "domain.pddl", IPC / "gripper" / "prob01.pddl", "--out", out_file)
+    assert code == 0, err
+    ts = load_taskset(out_file)
+    assert ts.goal_names == ("strips-gripper-x-1",) and len(ts.objects) == 8
+    code, out, err = cli("validate", out_file)
+    assert code == 0
+
+
+def test_import_rejects_problems_with_different_initial_states(cli, tmp_path):
+    b = IPC / "blocks"
+    code, _, err = cli("import", "pddl", b / "domain.pddl", b / "probBLOCKS-4-0.pddl", b / "probBLOCKS-4-1.pddl", "--out", tmp_path / "x.yaml")
+    assert code == 1 and "different" in err and "Traceback" not in err
+    assert not (tmp_path / "x.yaml").exists()
+
+
+def test_usage_errors_exit_2(cli):
+    assert cli("no-such-command")[0] == 2
+    assert cli("export", "pddl")[0] == 2
+    assert cli("import", "pddl", "d.pddl", "p.pddl", "--out", "x.yaml", "--platform", "tank")[0] == 2
+
+
+def test_unknown_task_set_is_invalid_input(cli):
+    code, out, err = cli("export", "pddl", "nonesuch", "--out", "/tmp/never")
+    assert code == 1 and "no built-in task set 'nonesuch'" in err and "cover" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_debug_shows_traceback(cli):
+    code, _, err = cli("--debug", "export", "pddl", "nonesuch", "--out", "/tmp/never")
+    assert code == 1 and "Traceback" in err
+
+
+def test_real_entry_point_starts_without_heavy_imports(tmp_path):
+    env = dict(os.environ, PYTHONPATH="")
+    code = ("import sys, runpy; sys.argv=['cabto','--version']\n"
+            "try:\n    runpy.run_module('cabto', run_name='__main__')\nexcept SystemExit: pass\n"
+            "heavy=[m for m in ('unified_planning','litellm','pybullet','up_fast_downward') if m in sys.modules]\n"
+            "print('HEAVY', heavy)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
+    assert "HEAVY []" in r.stdout, r.stdout + r.stderr

@@ -1,0 +1,112 @@
+"""PDDL interop: the IPC round trip, exports that both parsers read, Fast Downward on every reference goal."""
+
+import pddl
+import pytest
+
+from cabto.errors import InputError, UnsupportedError
+from cabto.io.pddl import (
+    bind_to_taskset, domain_to_pddl, load_domain, load_pddl, parse_domain, parse_problem,
+    task_to_pddl, taskset_from_pddl, write_pddl,
+)
+from cabto.io.taskset import builtin_taskset_dir, builtin_taskset_names, load_taskset, reference_domain_path
+
+from conftest import ipc_instances
+
+
+@pytest.mark.parametrize("domain_file, problems", ipc_instances(), ids=lambda x: getattr(x, "parent", x).name if hasattr(x, "parent") else None)
+def test_ipc_round_trip_is_identity(domain_file, problems):
+    model = load_pddl(domain_file, problems)
+    dtext = domain_to_pddl(model.domain)
+    again = parse_domain(dtext, "exported")
+    assert again == model.domain
+    for task in model.tasks:
+        assert parse_problem(again, dtext, task_to_pddl(model.domain, task), "exported") == task
+
+
+def reference(name):
+    ts = load_taskset(builtin_taskset_dir() / f"{name}.yaml")
+    return ts, bind_to_taskset(load_domain(reference_domain_path(name)), ts)
+
+
+@pytest.mark.parametrize("name", builtin_taskset_names())
+def test_reference_domain_export_parses_with_both_readers_and_fast_downward_solves(name, tmp_path):
+    from unified_planning.engines import PlanGenerationResultStatus
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner
+
+    ts, dom = reference(name)
+    write_pddl(dom, ts.tasks(), tmp_path)
+    d = tmp_path / "domain.pddl"
+    pd = pddl.parse_domain(d)
+    assert {a.name for a in pd.actions} == {s.name.lower() for s in dom.schemas}
+    for goal in ts.goal_names:
+        p = tmp_path / "problems" / f"{goal}.pddl"
+        assert pddl.parse_problem(p).name == goal
+        problem = PDDLReader().parse_problem(str(d), str(p))
+        with OneshotPlanner(name="fast-downward") as planner:
+            result = planner.solve(problem)
+        assert result.status in (PlanGenerationResultStatus.SOLVED_SATISFICING,
+                                 PlanGenerationResultStatus.SOLVED_OPTIMALLY), (name, goal)
+        assert len(result.plan.actions) >= 1
+
+
+def test_bound_reference_domain_keeps_task_set_spelling():
+    ts, dom = reference("tidy_home")
+    assert {p.name for p in dom.predicates} == {p.name for p in ts.predicates}
+    assert bind_to_taskset(parse_domain(domain_to_pddl(dom)), ts) == dom
+
+
+def test_binding_rejects_foreign_predicates(tmp_path):
+    ts = load_taskset(builtin_taskset_dir() / "cover.yaml")
+    with pytest.raises(Exception, match="type 'support' is not a type of task set 'cover'"):
+        bind_to_taskset(load_domain(reference_domain_path("blocks")), ts)
+    foreign = parse_domain("(define (domain d) (:requirements :strips) (:predicates (Glow)) "
+                           "(:action a :parameters () :precondition () :effect (Glow)))")
+    with pytest.raises(Exception, match="predicate 'glow' is not in the vocabulary of task set 'cover'"):
+        bind_to_taskset(foreign, ts)
+
+
+def test_negative_preconditions_and_costs_round_trip():
+    text = """(define (domain sw) (:requirements :strips :typing :negative-preconditions :action-costs)
+      (:types lamp) (:predicates (on ?l - lamp) (broken ?l - lamp)) (:functions (total-cost) - number)
+      (:action turn-on :parameters (?l - lamp) :precondition (and (not (on ?l)) (not (broken ?l)))
+        :effect (and (on ?l) (increase (total-cost) 3))))"""
+    prob = "(define (problem p) (:domain sw) (:objects l1 - lamp) (:init (= (total-cost) 0)) (:goal (on l1)) (:metric minimize (total-cost)))"
+    d = parse_domain(text)
+    (s,) = d.schemas
+    assert {str(a) for a in s.neg_pre} == {"on(?l)", "broken(?l)"}
+    t = parse_problem(d, text, prob)
+    out = domain_to_pddl(d)
+    assert ":negative-preconditions" in out
+    assert parse_domain(out).schemas[0].neg_pre == s.neg_pre
+    assert parse_problem(parse_domain(out), out, task_to_pddl(d, t)) == t
+
+
+def test_costs_are_read_from_a_problem_metric():
+    # UP attaches action costs to the problem's metric: read with a problem, they survive.
+    text = """(define (domain sw) (:requirements :strips :action-costs) (:predicates (on))
+      (:functions (total-cost) - number) (:action a :parameters () :precondition () :effect (and (on) (increase (total-cost) 3))))"""
+    prob = "(define (problem p) (:domain sw) (:init (= (total-cost) 0)) (:goal (on)) (:metric minimize (total-cost)))"
+    from pathlib import Path
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        Path(d, "d.pddl").write_text(text)
+        Path(d, "p.pddl").write_text(prob)
+        model = load_pddl(Path(d, "d.pddl"), [Path(d, "p.pddl")])
+    assert model.domain.schemas[0].cost == 3.0
+
+
+@pytest.mark.parametrize("req", [":conditional-effects", ":durative-actions", ":adl", ":fluents", ":equality"])
+def test_unsupported_requirements_are_named(req):
+    text = f"(define (domain x) (:requirements :strips {req}) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (not (p))))"
+    with pytest.raises(UnsupportedError, match=f"requirement {req} is not supported"):
+        parse_domain(text, "x.pddl")
+
+
+def test_import_into_a_task_set_needs_a_shared_initial_state(tmp_path):
+    blocks = [d for d, _ in ipc_instances() if d.parent.name == "blocks"][0]
+    probs = sorted(blocks.parent.glob("probBLOCKS-4-*.pddl"))
+    with pytest.raises(InputError, match="different"):
+        taskset_from_pddl(load_pddl(blocks, probs[:2]))
+    ts = taskset_from_pddl(load_pddl(blocks, probs[:1]), name="b4")
+    assert ts.name == "b4" and len(ts.goals) == 1 and len(ts.objects) == 4
