@@ -95,3 +95,45 @@ def test_real_entry_point_starts_without_heavy_imports(tmp_path):
             "print('HEAVY', heavy)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
     assert "HEAVY []" in r.stdout, r.stdout + r.stderr
+
+
+def test_plan_writes_bts_and_summary(cli, tmp_path):
+    code, out, err = cli("plan", "tidy_home", "--out", tmp_path)
+    assert code == 0, err
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert set(summary["goals"]) == {"easy", "medium", "hard"}
+    for goal, entry in summary["goals"].items():
+        assert entry["status"] == "solved" and entry["reaches_goal"]
+        for ext in ("xml", "dot", "txt"):
+            assert (tmp_path / "bt" / f"{goal}.{ext}").stat().st_size > 0
+    assert "digraph" in (tmp_path / "bt" / "hard.dot").read_text()
+    assert out.strip() == str(tmp_path / "summary.json")
+
+
+def test_plan_with_fast_downward_on_a_pddl_problem(cli, tmp_path):
+    code, out, err = cli("plan", IPC / "gripper" / "prob01.pddl", "--domain", IPC / "gripper" / "domain.pddl",
+                         "--planner", "fast-downward", "--export", "xml", "--out", tmp_path)
+    assert code == 0, err
+    entry = json.loads((tmp_path / "summary.json").read_text())["goals"]["strips-gripper-x-1"]
+    assert entry["status"] == "solved" and entry["plan_length"] == 11
+
+
+def test_plan_reports_unsolvable_goals_with_their_context(cli, tmp_path):
+    from conftest import REPO
+
+    # Cover's reference models cut down to the picking action cannot place anything:
+    # the planning context names the atom that no action adds.
+    dom = tmp_path / "pick_only.pddl"
+    dom.write_text((REPO / "domains" / "cover.pddl").read_text().split("  (:action PickFromPlace")[0] + ")\n")
+    code, out, err = cli("plan", "cover", "--domain", dom, "--goal", "easy", "--out", tmp_path / "o")
+    assert code == 0, err
+    entry = json.loads((tmp_path / "o" / "summary.json").read_text())["goals"]["easy"]
+    assert entry["status"] == "unsolvable"
+    assert entry["planning_context"]["unsupported"] == ["On(a, place_a)"]
+
+
+def test_plan_rejects_unknown_goal_and_planner(cli, tmp_path):
+    code, _, err = cli("plan", "cover", "--goal", "impossible", "--out", tmp_path)
+    assert code == 1 and "no goal 'impossible'" in err
+    code, _, err = cli("plan", "cover", "--planner", "nosuch", "--out", tmp_path)
+    assert code == 1 and "unknown planner 'nosuch'" in err

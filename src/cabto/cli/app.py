@@ -197,3 +197,88 @@ def import_pddl(
     save_taskset(ts, out)
     typer.echo(str(out))
     _err().print(f"task set {ts.name!r}: {len(ts.objects)} objects, {len(ts.goals)} goals")
+
+
+# -- plan ----------------------------------------------------------------------
+
+@app.command("plan")
+def plan_cmd(
+    taskset: str = typer.Argument(..., help="A task-set file, a built-in task set, or a PDDL problem file."),
+    domain: Optional[Path] = typer.Option(None, "--domain", help="PDDL domain with the action models "
+                                          "(default: the built-in reference domain of a built-in task set)."),
+    goal: Optional[List[str]] = typer.Option(None, "--goal", help="Plan only this goal (repeatable)."),
+    planner: str = typer.Option("bt-expansion", "--planner",
+                                help="bt-expansion, fast-downward, pyperplan or any unified-planning engine."),
+    export: str = typer.Option("xml,dot,ascii", "--export", help="BT formats to write: xml, dot, ascii."),
+    out: Path = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
+    max_expanded: Optional[int] = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
+    time_limit: Optional[float] = typer.Option(None, "--time-limit", help="Seconds per goal."),
+    full_tree: bool = typer.Option(False, "--full-tree", help="BT Expansion: output the whole expanded tree."),
+) -> None:
+    """Plan one BT per goal and write it in BehaviorTree.CPP XML, dot and ASCII."""
+    import time
+
+    from cabto.bt.export import to_ascii, to_btcpp_xml, to_dot
+    from cabto.bt.nodes import execute, size
+    from cabto.io.files import write_atomic
+
+    formats = [f.strip() for f in export.split(",") if f.strip()]
+    bad = [f for f in formats if f not in ("xml", "dot", "ascii")]
+    if bad:
+        raise typer.BadParameter(f"unknown format {bad[0]!r}; expected xml, dot, ascii", param_hint="--export")
+    if taskset.endswith(".pddl"):
+        from cabto.io.pddl import load_pddl
+
+        if domain is None:
+            raise InputError("a PDDL problem needs its domain: give --domain DOMAIN.pddl", file=taskset)
+        model = load_pddl(domain, [taskset])
+        dom, tasks = model.domain, list(model.tasks)
+    else:
+        ts = load_taskset_arg(taskset)
+        dom = load_domain_for(ts, domain)
+        tasks = ts.tasks()
+    if goal:
+        names = {t.name for t in tasks}
+        for g in goal:
+            if g not in names:
+                raise InputError(f"no goal {g!r} (goals: {', '.join(sorted(names))})", field="--goal")
+        tasks = [t for t in tasks if t.name in goal]
+
+    console = _err()
+    summary: dict = {"planner": planner, "domain": dom.name, "goals": {}}
+    for task in tasks:
+        t0 = time.perf_counter()
+        entry: dict = {}
+        if planner == "bt-expansion":
+            from cabto.planning.expansion import bt_expansion
+            from cabto.planning.grounding import ground
+
+            result = bt_expansion(ground(dom, task), max_expanded=max_expanded, time_limit=time_limit,
+                                  output="full" if full_tree else "chain")
+            tree = result.tree
+            entry.update(status=result.status.value, expanded=result.context.expanded)
+            if not result.solved:
+                entry["planning_context"] = result.context.model_dump(mode="json")
+        else:
+            from cabto.planning.compile import compile_plan, solve_classical
+
+            cres = solve_classical(dom, task, planner, timeout=time_limit)
+            tree = compile_plan(cres.plan, task.goal) if cres.solved else None
+            entry.update(status="solved" if cres.solved else cres.status, expanded=None)
+        entry["time_s"] = round(time.perf_counter() - t0, 4)
+        if tree is not None:
+            run = execute(tree, task.init)
+            entry.update(bt_size=size(tree), plan_length=len(run.actions),
+                         plan=[a.name for a in run.actions], reaches_goal=task.goal <= run.state)
+            if "xml" in formats:
+                write_atomic(out / "bt" / f"{task.name}.xml", to_btcpp_xml({task.name: tree}, dom))
+            if "dot" in formats:
+                write_atomic(out / "bt" / f"{task.name}.dot", to_dot(tree, task.name))
+            if "ascii" in formats:
+                write_atomic(out / "bt" / f"{task.name}.txt", to_ascii(tree) + "\n")
+        summary["goals"][task.name] = entry
+        console.print(f"{task.name}: {entry['status']}"
+                      + (f", {entry['plan_length']} steps, BT size {entry['bt_size']}" if tree is not None else "")
+                      + f" ({entry['time_s']:.3f} s)")
+    write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    typer.echo(str(out / "summary.json"))

@@ -12,6 +12,7 @@ touch PDDL start fast.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import warnings
 from collections import OrderedDict
@@ -335,7 +336,12 @@ def _domain_from_up(pb: Any, text: str, reqs: set[str], file: str, infer_constan
                                 for p in f.signature))
         for f in pb.fluents if f.type.is_bool_type()
     )
-    schemas = _schemas_of(pb, reqs, file)
+    # UP lower-cases names; PDDL is case-insensitive, so keep the author's
+    # spelling of action names (they become BT node IDs).
+    spelled = {m.group(1).lower(): m.group(1)
+               for m in re.finditer(r"\(\s*:action\s+([^\s()]+)", _COMMENT_RE.sub("", text), re.I)}
+    schemas = tuple(dataclasses.replace(sc, name=spelled.get(sc.name, sc.name))
+                    for sc in _schemas_of(pb, reqs, file))
     objects = [Object(o.name, o.type.name) for o in pb.all_objects]
     if infer_constants:
         used = {x for sc in schemas for a in sc.pre | sc.add | sc.delete | sc.neg_pre
@@ -683,8 +689,11 @@ def _writer_class():
                 # Parameters are scoped to their predicate or action, and actions
                 # have a namespace of their own (tyreworld's action and predicate
                 # are both `open`): neither needs UP's file-wide renaming.
-                if isinstance(item, (UPParameter, UPAction)):
+                if isinstance(item, UPParameter):
                     return _get_pddl_name(item, self.pddl_keywords)
+                if isinstance(item, UPAction):  # keep the case the author chose
+                    name = _get_pddl_name(item, self.pddl_keywords)
+                    return item.name if item.name.lower() == name else name
                 # UP renames a type called `object` to `object_`; ours is PDDL's root.
                 if getattr(item, "name", None) == ROOT_TYPE and getattr(item, "is_user_type", lambda: False)():
                     return ROOT_TYPE

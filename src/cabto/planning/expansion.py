@@ -1,0 +1,269 @@
+"""BT Expansion (Cai et al., AAAI 2021): a sound and complete BT planner.
+
+Starting from the goal condition, each unexpanded condition c (breadth-first,
+in a deterministic order) is expanded by every action a that adds an atom of c
+and deletes none: c' = pre(a) ∪ (c \\ add(a)), unless an explored condition is
+a subset of c' (pruning). In the tree, c becomes Fallback(c, Sequence(c', a), ...).
+The search stops as soon as the initial state satisfies a condition (solved),
+or when nothing is left to expand (unsolvable: the completeness proof).
+
+Conditions and states are bitsets (Python ints) over the grounded atoms, so
+the subset tests of the hot loop are two integer operations. With
+``cost_aware=True`` the cheapest condition (by summed action cost from the
+goal) is expanded first, in the spirit of the authors' OBTEA.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from collections import deque
+from dataclasses import dataclass
+from enum import Enum
+from typing import Literal
+
+from pydantic import BaseModel, Field
+
+from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
+from cabto.core import Atom, GroundAction
+from cabto.errors import ModelError
+from cabto.planning.grounding import GroundProblem
+
+
+class PlanningStatus(str, Enum):
+    SOLVED = "solved"
+    UNSOLVABLE = "unsolvable"
+    LIMIT = "limit reached"
+
+
+class PlanningContext(BaseModel):
+    """What BT planning found out about one goal: the paper's planning context (Eq. 3).
+
+    ``unsupported`` are the atoms in the goal or in expanded conditions that no
+    action adds and the initial state does not hold: the gaps that a model
+    proposer must fill.
+    """
+
+    goal: list[str]
+    status: PlanningStatus
+    expanded: int = Field(description="conditions expanded")
+    explored: int = Field(description="conditions in the tree")
+    sketch: str = Field(description="the BT explored so far, as a bounded ASCII tree")
+    frontier: list[list[str]] = Field(description="unexpanded conditions (bounded)")
+    frontier_size: int
+    unsupported: list[str]
+    time_s: float
+
+    def to_text(self) -> str:
+        """Compact text for LM prompts."""
+        lines = [
+            f"goal: {' & '.join(self.goal)}",
+            f"status: {self.status.value}; expanded {self.expanded} conditions, {self.explored} in the tree",
+        ]
+        if self.unsupported:
+            lines.append("unsupported atoms (no action adds them, the initial state lacks them): "
+                         + ", ".join(self.unsupported))
+        if self.frontier:
+            lines.append(f"unexpanded conditions ({self.frontier_size}):")
+            lines += [f"  {' & '.join(c) or 'True'}" for c in self.frontier]
+        lines.append("BT sketch:")
+        lines += ["  " + s for s in self.sketch.splitlines()]
+        return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class ExpansionResult:
+    status: PlanningStatus
+    tree: Node | None
+    context: PlanningContext
+
+    @property
+    def solved(self) -> bool:
+        return self.status is PlanningStatus.SOLVED
+
+
+class _Index:
+    """Bit positions of atoms; masks of sets of atoms."""
+
+    def __init__(self, atoms: tuple[Atom, ...]):
+        self.atoms = atoms
+        self.bit = {a: i for i, a in enumerate(atoms)}
+
+    def mask(self, atoms) -> int:
+        m = 0
+        for a in atoms:
+            m |= 1 << self.bit[a]
+        return m
+
+    def unmask(self, m: int) -> frozenset[Atom]:
+        out = []
+        while m:
+            low = m & -m
+            out.append(self.atoms[low.bit_length() - 1])
+            m ^= low
+        return frozenset(out)
+
+
+def bt_expansion(
+    problem: GroundProblem,
+    *,
+    max_expanded: int | None = None,
+    time_limit: float | None = None,
+    output: Literal["chain", "full"] = "chain",
+    cost_aware: bool = False,
+    sketch_lines: int = 40,
+    frontier_items: int = 10,
+) -> ExpansionResult:
+    """Plan a BT for ``problem.task`` with BT Expansion.
+
+    ``output="chain"`` returns only the branch that the initial state needs
+    (the authors' default); ``"full"`` returns the whole expanded tree.
+    """
+    t0 = time.perf_counter()
+    actions = problem.actions
+    for a in actions:
+        if a.neg_pre:
+            raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
+                             "use a classical planner (--planner fast-downward) for negative preconditions")
+    idx = _Index(problem.atoms)
+    pre = [idx.mask(a.pre) for a in actions]
+    add = [idx.mask(a.add) for a in actions]
+    dele = [idx.mask(a.delete) for a in actions]
+    adders: dict[int, list[int]] = {}
+    for i, m in enumerate(add):
+        while m:
+            low = m & -m
+            adders.setdefault(low, []).append(i)
+            m ^= low
+    s0 = idx.mask(problem.task.init)
+    goal = idx.mask(problem.task.goal)
+
+    masks = [goal]                     # explored conditions, in creation order
+    parent: list[tuple[int, int]] = [(-1, -1)]  # (parent condition, action) for each
+    cost = [0.0]
+    expanded_flags = [False]
+    solved_at = 0 if goal & s0 == goal else -1
+    if cost_aware:
+        heap: list[tuple[float, int]] = [(0.0, 0)]
+    else:
+        queue: deque[int] = deque([0])
+    n_expanded = 0
+    status = PlanningStatus.SOLVED if solved_at >= 0 else PlanningStatus.UNSOLVABLE
+
+    while solved_at < 0:
+        if cost_aware:
+            if not heap:
+                break
+            _, ci = heapq.heappop(heap)
+        else:
+            if not queue:
+                break
+            ci = queue.popleft()
+        if (max_expanded is not None and n_expanded >= max_expanded) or (
+            time_limit is not None and time.perf_counter() - t0 > time_limit
+        ):
+            status = PlanningStatus.LIMIT
+            # put it back so the context shows it as unexpanded
+            if cost_aware:
+                heapq.heappush(heap, (cost[ci], ci))
+            else:
+                queue.appendleft(ci)
+            break
+        n_expanded += 1
+        expanded_flags[ci] = True
+        c = masks[ci]
+        cand: set[int] = set()
+        m = c
+        while m:
+            low = m & -m
+            cand.update(adders.get(low, ()))
+            m ^= low
+        for ai in sorted(cand):
+            if dele[ai] & c:
+                continue
+            cp = pre[ai] | (c & ~add[ai])
+            pruned = False
+            for x in masks:
+                if x & cp == x:
+                    pruned = True
+                    break
+            if pruned:
+                continue
+            masks.append(cp)
+            parent.append((ci, ai))
+            cost.append(cost[ci] + actions[ai].cost)
+            expanded_flags.append(False)
+            k = len(masks) - 1
+            if cp & s0 == cp:
+                solved_at = k
+                status = PlanningStatus.SOLVED
+                break
+            if cost_aware:
+                heapq.heappush(heap, (cost[k], k))
+            else:
+                queue.append(k)
+
+    children: dict[int, list[tuple[int, int]]] = {}
+    for k in range(1, len(masks)):
+        p, a = parent[k]
+        children.setdefault(p, []).append((k, a))
+
+    def full(k: int) -> Node:
+        cond = Condition(idx.unmask(masks[k]))
+        kids = children.get(k)
+        if not kids:
+            return cond
+        return Fallback((cond,) + tuple(Sequence((full(ch), Action(actions[a]))) for ch, a in kids))
+
+    tree: Node | None = None
+    if status is PlanningStatus.SOLVED:
+        if output == "full":
+            tree = full(0)
+        else:
+            chain = [solved_at]
+            while chain[-1] != 0:
+                chain.append(parent[chain[-1]][0])
+            chain.reverse()  # root ... solved condition
+            node: Node = Condition(idx.unmask(masks[chain[-1]]))
+            for j in range(len(chain) - 1, 0, -1):
+                k = chain[j]
+                act = Action(actions[parent[k][1]])
+                node = Fallback((Condition(idx.unmask(masks[chain[j - 1]])), Sequence((node, act))))
+            tree = node
+
+    # planning context
+    added_any = 0
+    for m in add:
+        added_any |= m
+    gaps = goal
+    for k, done in enumerate(expanded_flags):
+        if done:
+            gaps |= masks[k]
+    gaps &= ~added_any & ~s0
+    if cost_aware:
+        pending = [k for _, k in sorted(heap)]
+    else:
+        pending = list(queue)
+    from cabto.bt.export import to_ascii
+
+    sketch_tree = full(0) if len(masks) <= 4 * sketch_lines else tree or Condition(idx.unmask(goal))
+    sketch = to_ascii(sketch_tree, max_lines=sketch_lines)
+    ctx = PlanningContext(
+        goal=[str(a) for a in sorted(problem.task.goal)],
+        status=status,
+        expanded=n_expanded,
+        explored=len(masks),
+        sketch=sketch,
+        frontier=[[str(a) for a in sorted(idx.unmask(masks[k]))] for k in pending[:frontier_items]],
+        frontier_size=len(pending),
+        unsupported=[str(a) for a in sorted(idx.unmask(gaps))],
+        time_s=round(time.perf_counter() - t0, 6),
+    )
+    return ExpansionResult(status, tree, ctx)
+
+
+def plan_actions(tree: Node, init: frozenset[Atom]) -> list[GroundAction]:
+    """The action sequence that ticking ``tree`` from ``init`` executes."""
+    from cabto.bt.nodes import execute
+
+    return list(execute(tree, init).actions)

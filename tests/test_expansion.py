@@ -1,0 +1,121 @@
+"""BT Expansion against exhaustive search on random STRIPS problems, and its planning contexts."""
+
+from collections import deque
+
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from cabto.bt.nodes import Status, execute
+from cabto.bt.runtime import SymbolicWorld, run_py_trees
+from cabto.core import Atom, GroundAction, Object, Task
+from cabto.planning.compile import compile_plan
+from cabto.planning.expansion import PlanningStatus, bt_expansion
+from cabto.planning.grounding import GroundProblem
+
+ATOMS = [Atom(f"p{i}") for i in range(6)]
+
+
+@st.composite
+def strips_problems(draw):
+    n = draw(st.integers(2, 6))
+    atoms = ATOMS[:n]
+    sub = st.sets(st.sampled_from(atoms))
+    actions = []
+    for k in range(draw(st.integers(1, 6))):
+        pre, add, dele = draw(sub), draw(sub), draw(sub)
+        dele = dele - add
+        actions.append(GroundAction(f"a{k}", (), frozenset(pre), frozenset(add), frozenset(dele)))
+    init = frozenset(draw(sub))
+    goal = frozenset(draw(st.sets(st.sampled_from(atoms), min_size=1)))
+    task = Task("t", (), init, goal)
+    return GroundProblem(task, tuple(actions), frozenset(atoms))
+
+
+def bfs_plan(gp):
+    """Exhaustive forward search: a shortest plan, or None when none exists."""
+    start = gp.task.init
+    seen = {start: None}
+    q = deque([start])
+    while q:
+        s = q.popleft()
+        if gp.task.goal <= s:
+            plan = []
+            while seen[s] is not None:
+                prev, a = seen[s]
+                plan.append(a)
+                s = prev
+            return plan[::-1]
+        for a in gp.actions:
+            if a.applicable(s):
+                t = a.apply(s)
+                if t not in seen:
+                    seen[t] = (s, a)
+                    q.append(t)
+    return None
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(strips_problems())
+def test_bt_expansion_solves_exactly_the_solvable_problems(gp):
+    plan = bfs_plan(gp)
+    result = bt_expansion(gp)
+    assert result.status is not PlanningStatus.LIMIT
+    assert result.solved == (plan is not None)
+    if result.solved:
+        run = execute(result.tree, gp.task.init, max_ticks=200)
+        assert run.status is Status.SUCCESS and gp.task.goal <= run.state
+        full = bt_expansion(gp, output="full")
+        run_full = execute(full.tree, gp.task.init, max_ticks=200)
+        assert run_full.status is Status.SUCCESS and gp.task.goal <= run_full.state
+        compiled = compile_plan(plan, gp.task.goal)
+        run_c = execute(compiled, gp.task.init, max_ticks=200)
+        assert run_c.status is Status.SUCCESS and gp.task.goal <= run_c.state
+        assert len(run_c.actions) == len(plan)
+
+
+@settings(max_examples=100, deadline=None)
+@given(strips_problems())
+def test_cost_aware_variant_agrees_on_solvability(gp):
+    assert bt_expansion(gp, cost_aware=True).solved == bt_expansion(gp).solved
+
+
+def _chain():
+    a = GroundAction("make_q", (), frozenset({Atom("p")}), frozenset({Atom("q")}), frozenset())
+    b = GroundAction("make_r", (), frozenset({Atom("q"), Atom("s")}), frozenset({Atom("r")}), frozenset())
+    return a, b
+
+
+def test_unsolvable_context_names_the_unsupported_atom():
+    a, b = _chain()
+    gp = GroundProblem(Task("t", (), frozenset({Atom("p")}), frozenset({Atom("r")})), (a, b),
+                       frozenset({Atom("p"), Atom("q"), Atom("r"), Atom("s")}))
+    result = bt_expansion(gp)
+    assert result.status is PlanningStatus.UNSOLVABLE and result.tree is None
+    ctx = result.context
+    assert ctx.unsupported == ["s()"]
+    assert ctx.expanded >= 2 and ctx.frontier == []
+    text = ctx.to_text()
+    assert "unsupported atoms" in text and "s()" in text and "BT sketch" in text
+
+
+def test_limit_is_neither_solved_nor_unsolvable():
+    a, b = _chain()
+    gp = GroundProblem(Task("t", (), frozenset({Atom("p"), Atom("s")}), frozenset({Atom("r")})), (a, b),
+                       frozenset({Atom("p"), Atom("q"), Atom("r"), Atom("s")}))
+    assert bt_expansion(gp).solved
+    limited = bt_expansion(gp, max_expanded=1)
+    assert limited.status is PlanningStatus.LIMIT and limited.context.frontier_size >= 1
+
+
+def test_bt_recovers_when_an_effect_is_undone():
+    a, b = _chain()
+    gp = GroundProblem(Task("t", (), frozenset({Atom("p"), Atom("s")}), frozenset({Atom("r")})), (a, b),
+                       frozenset({Atom("p"), Atom("q"), Atom("r"), Atom("s")}))
+    tree = bt_expansion(gp).tree
+    world = SymbolicWorld(gp.task.init)
+    assert run_py_trees(tree, world) is Status.SUCCESS
+    assert [x.name for x in world.executed] == ["make_q()", "make_r()"]
+    # a reactive tree skips what already holds: start with q true
+    world2 = SymbolicWorld(frozenset({Atom("q"), Atom("s")}))
+    assert run_py_trees(tree, world2) is Status.SUCCESS
+    assert [x.name for x in world2.executed] == ["make_r()"]
