@@ -256,7 +256,7 @@ def plan_cmd(
             result = bt_expansion(ground(dom, task), max_expanded=max_expanded, time_limit=time_limit,
                                   output="full" if full_tree else "chain")
             tree = result.tree
-            entry.update(status=result.status.value, expanded=result.context.expanded)
+            entry.update(status=result.status.value, expanded=result.expanded)
             if not result.solved:
                 entry["planning_context"] = result.context.model_dump(mode="json")
         else:

@@ -18,7 +18,6 @@ from __future__ import annotations
 import heapq
 import time
 from collections import deque
-from dataclasses import dataclass
 from enum import Enum
 from typing import Literal
 
@@ -71,15 +70,25 @@ class PlanningContext(BaseModel):
         return "\n".join(lines)
 
 
-@dataclass(frozen=True)
 class ExpansionResult:
-    status: PlanningStatus
-    tree: Node | None
-    context: PlanningContext
+    """The outcome of BT Expansion; the planning context is built on first use."""
+
+    def __init__(self, status: PlanningStatus, tree: Node | None, expanded: int, make_context):
+        self.status = status
+        self.tree = tree
+        self.expanded = expanded
+        self._make_context = make_context
+        self._context: PlanningContext | None = None
 
     @property
     def solved(self) -> bool:
         return self.status is PlanningStatus.SOLVED
+
+    @property
+    def context(self) -> PlanningContext:
+        if self._context is None:
+            self._context = self._make_context()
+        return self._context
 
 
 class _Index:
@@ -231,35 +240,34 @@ def bt_expansion(
                 node = Fallback((Condition(idx.unmask(masks[chain[j - 1]])), Sequence((node, act))))
             tree = node
 
-    # planning context
-    added_any = 0
-    for m in add:
-        added_any |= m
-    gaps = goal
-    for k, done in enumerate(expanded_flags):
-        if done:
-            gaps |= masks[k]
-    gaps &= ~added_any & ~s0
-    if cost_aware:
-        pending = [k for _, k in sorted(heap)]
-    else:
-        pending = list(queue)
-    from cabto.bt.export import to_ascii
+    elapsed = time.perf_counter() - t0
+    pending = [k for _, k in sorted(heap)] if cost_aware else list(queue)
 
-    sketch_tree = full(0) if len(masks) <= 4 * sketch_lines else tree or Condition(idx.unmask(goal))
-    sketch = to_ascii(sketch_tree, max_lines=sketch_lines)
-    ctx = PlanningContext(
-        goal=[str(a) for a in sorted(problem.task.goal)],
-        status=status,
-        expanded=n_expanded,
-        explored=len(masks),
-        sketch=sketch,
-        frontier=[[str(a) for a in sorted(idx.unmask(masks[k]))] for k in pending[:frontier_items]],
-        frontier_size=len(pending),
-        unsupported=[str(a) for a in sorted(idx.unmask(gaps))],
-        time_s=round(time.perf_counter() - t0, 6),
-    )
-    return ExpansionResult(status, tree, ctx)
+    def make_context() -> PlanningContext:
+        from cabto.bt.export import to_ascii
+
+        added_any = 0
+        for m in add:
+            added_any |= m
+        gaps = goal
+        for k, done in enumerate(expanded_flags):
+            if done:
+                gaps |= masks[k]
+        gaps &= ~added_any & ~s0
+        sketch_tree = full(0) if len(masks) <= 4 * sketch_lines else tree or Condition(idx.unmask(goal))
+        return PlanningContext(
+            goal=[str(a) for a in sorted(problem.task.goal)],
+            status=status,
+            expanded=n_expanded,
+            explored=len(masks),
+            sketch=to_ascii(sketch_tree, max_lines=sketch_lines),
+            frontier=[[str(a) for a in sorted(idx.unmask(masks[k]))] for k in pending[:frontier_items]],
+            frontier_size=len(pending),
+            unsupported=[str(a) for a in sorted(idx.unmask(gaps))],
+            time_s=round(elapsed, 6),
+        )
+
+    return ExpansionResult(status, tree, n_expanded, make_context)
 
 
 def plan_actions(tree: Node, init: frozenset[Atom]) -> list[GroundAction]:

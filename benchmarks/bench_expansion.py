@@ -1,0 +1,137 @@
+"""BT Expansion on random problems in the style of the BT Expansion paper, and on IPC instances.
+
+Run: python benchmarks/bench_expansion.py [--quick]
+
+Random problems: n literals, a random start state, actions generated along
+random walks from the start (for each literal: if it holds it becomes a
+precondition with probability 1/2 and is then deleted with probability 1/2;
+otherwise it is added with probability 1/2, else deleted with probability 1/2),
+goal = the end state of a walk of depth n. The baseline, measured in the same
+run on the same problems, is a straightforward set-based implementation of the
+same algorithm (frozensets, linear pruning scan). Then, for IPC instances, BT
+Expansion against Fast Downward plus plan compilation.
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import statistics
+import time
+from collections import deque
+from pathlib import Path
+
+from cabto.core import Atom, GroundAction, Task
+from cabto.planning.expansion import bt_expansion
+from cabto.planning.grounding import GroundProblem
+
+IPC = Path(__file__).resolve().parents[2] / "shared" / "ipc"
+
+
+def random_problem(n: int, rng: random.Random) -> GroundProblem:
+    atoms = [Atom(f"l{i}") for i in range(n)]
+    start = frozenset(a for a in atoms if rng.random() < 0.5)
+    state = set(start)
+    actions = []
+    for k in range(n):  # walk depth n, one action per step
+        pre, add, dele = set(), set(), set()
+        for a in atoms:
+            if a in state:
+                if rng.random() < 0.5:
+                    pre.add(a)
+                    if rng.random() < 0.5:
+                        dele.add(a)
+            elif rng.random() < 0.5:
+                add.add(a)
+            else:
+                dele.add(a)
+        dele -= add
+        act = GroundAction(f"a{k}", (), frozenset(pre), frozenset(add), frozenset(dele))
+        actions.append(act)
+        state = set(act.apply(frozenset(state)))
+    goal = frozenset(state) or frozenset(atoms[:1])
+    return GroundProblem(Task("r", (), start, goal), tuple(actions), frozenset(atoms))
+
+
+def baseline(gp: GroundProblem) -> bool:
+    """The same algorithm on frozensets: the reference point for the speed-up."""
+    s0, goal = gp.task.init, gp.task.goal
+    if goal <= s0:
+        return True
+    explored = [goal]
+    queue = deque([goal])
+    while queue:
+        c = queue.popleft()
+        for a in gp.actions:
+            if a.add & c and not a.delete & c:
+                cp = a.pre | (c - a.add)
+                if any(x <= cp for x in explored):
+                    continue
+                explored.append(cp)
+                if cp <= s0:
+                    return True
+                queue.append(cp)
+    return False
+
+
+def bench_random(n: int, count: int, seed: int) -> None:
+    rng = random.Random(seed + n)
+    problems = [random_problem(n, rng) for _ in range(count)]
+    ours, base, expanded, sizes = [], [], [], []
+    from cabto.bt.nodes import size
+
+    for gp in problems:
+        t = time.perf_counter()
+        r = bt_expansion(gp)
+        ours.append((time.perf_counter() - t) * 1000)
+        t = time.perf_counter()
+        b = baseline(gp)
+        base.append((time.perf_counter() - t) * 1000)
+        assert r.solved == b, "implementations disagree"
+        expanded.append(r.expanded)
+        sizes.append(size(r.tree) if r.tree is not None else 0)
+    med, bmed = statistics.median(ours), statistics.median(base)
+    print(f"n={n:<3} problems={count:<5} median {med:8.3f} ms  max {max(ours):9.2f} ms  "
+          f"baseline median {bmed:8.3f} ms  speed-up {bmed / med:5.2f}x  "
+          f"expanded median {statistics.median(expanded):6.0f}  BT size median {statistics.median(sizes):5.0f}")
+
+
+def bench_ipc() -> None:
+    from cabto.bt.nodes import execute
+    from cabto.io.pddl import load_pddl
+    from cabto.planning.compile import compile_plan, solve_classical
+    from cabto.planning.grounding import ground
+
+    print(f"\n{'instance':<28} {'BT Expansion':>14} {'expanded':>9} {'FD+compile':>11} {'FD steps':>9}")
+    for folder, prob in [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-5-0"), ("gripper", "prob01"),
+                         ("hanoi", "pfile1"), ("hanoi", "pfile2"), ("depot", "pfile1"),
+                         ("logistics00", "problogistics-4-0")]:
+        m = load_pddl(IPC / folder / "domain.pddl", [IPC / folder / f"{prob}.pddl"])
+        task = m.tasks[0]
+        t = time.perf_counter()
+        r = bt_expansion(ground(m.domain, task), time_limit=20)
+        te = time.perf_counter() - t
+        t = time.perf_counter()
+        c = solve_classical(m.domain, task)
+        tree = compile_plan(c.plan, task.goal)
+        steps = len(execute(tree, task.init).actions)
+        tc = time.perf_counter() - t
+        bt = f"{te:.2f} s" if r.solved else f"{r.status.value}"
+        print(f"{folder + '/' + prob:<28} {bt:>14} {r.expanded:>9} {tc:>9.2f} s {steps:>9}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer problems")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--no-ipc", action="store_true")
+    args = ap.parse_args()
+    counts = {10: 1000, 20: 300, 30: 100, 50: 30} if not args.quick else {10: 200, 20: 50, 30: 20, 50: 10}
+    for n, count in counts.items():
+        bench_random(n, count, args.seed)
+    if not args.no_ipc:
+        bench_ipc()
+
+
+if __name__ == "__main__":
+    main()
