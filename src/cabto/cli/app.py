@@ -125,10 +125,10 @@ def validate_cmd(paths: List[Path] = typer.Argument(..., help="Task-set files (.
                 text = read_text(p)
             except CabtoError:
                 continue
-            from cabto.io.pddl import _domain_name, pddl_file_kind
+            from cabto.io.pddl import domain_name_of, pddl_file_kind
 
             if pddl_file_kind(text) == "domain":
-                domains[_domain_name(text)] = (p, text)
+                domains[domain_name_of(text)] = (p, text)
     failed = 0
     for p in paths:
         try:

@@ -322,7 +322,7 @@ class PDDLModel:
     tasks: tuple[Task, ...] = ()
 
 
-def _domain_name(text: str) -> str:
+def domain_name_of(text: str) -> str:
     m = re.search(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)", _COMMENT_RE.sub("", text), re.I)
     return _strip_suffix(m.group(1).lower(), "-domain") if m else "domain"
 
@@ -348,7 +348,7 @@ def _domain_from_up(pb: Any, text: str, reqs: set[str], file: str, infer_constan
                 for x in a.args if not x.startswith("?")}
         objects = [o for o in objects if o.name in used]
     try:
-        return Domain(_domain_name(text), _types_of(pb), preds, schemas, tuple(objects)).validate()
+        return Domain(domain_name_of(text), _types_of(pb), preds, schemas, tuple(objects)).validate()
     except UnsupportedError:
         raise
     except CabtoError as e:
