@@ -8,6 +8,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from cabto.bt.nodes import Status, execute
 from cabto.bt.runtime import SymbolicWorld, run_py_trees
 from cabto.core import Atom, GroundAction, Object, Task
+from cabto.errors import ModelError
 from cabto.planning.compile import compile_plan
 from cabto.planning.expansion import PlanningStatus, bt_expansion
 from cabto.planning.grounding import GroundProblem
@@ -119,3 +120,10 @@ def test_bt_recovers_when_an_effect_is_undone():
     world2 = SymbolicWorld(frozenset({Atom("q"), Atom("s")}))
     assert run_py_trees(tree, world2) is Status.SUCCESS
     assert [x.name for x in world2.executed] == ["make_r()"]
+
+
+def test_negative_preconditions_are_refused_with_a_pointer_to_a_classical_planner():
+    a = GroundAction("a", (), frozenset(), frozenset({Atom("p")}), frozenset(), neg_pre=frozenset({Atom("q")}))
+    gp = GroundProblem(Task("t", (), frozenset(), frozenset({Atom("p")})), (a,), frozenset({Atom("p"), Atom("q")}))
+    with pytest.raises(ModelError, match="fast-downward"):
+        bt_expansion(gp)

@@ -100,7 +100,3 @@ def walk(node: Node) -> Iterator[Node]:
 
 def size(node: Node) -> int:
     return sum(1 for _ in walk(node))
-
-
-def actions_of(node: Node) -> list[GroundAction]:
-    return [n.action for n in walk(node) if isinstance(n, Action)]

@@ -87,14 +87,10 @@ def _line_of_token(text: str, token: str) -> int | None:
     return text.count("\n", 0, idx) + 1 if idx >= 0 else None
 
 
-def _kind(text: str) -> str:
-    m = re.search(r"\(\s*define\s*\(\s*(domain|problem)\b", _COMMENT_RE.sub("", text), re.I)
-    return m.group(1).lower() if m else ""
-
-
 def pddl_file_kind(text: str) -> str:
     """'domain', 'problem', or '' when the text is neither."""
-    return _kind(text)
+    m = re.search(r"\(\s*define\s*\(\s*(domain|problem)\b", _COMMENT_RE.sub("", text), re.I)
+    return m.group(1).lower() if m else ""
 
 
 def domain_name_of_problem(text: str) -> str | None:
@@ -367,7 +363,7 @@ def parse_domain(text: str, file: str = "<domain>", problem_text: str | None = N
 
 def _parse_domain(text: str, file: str, problem_text: str | None) -> tuple[Domain, str]:
     """The domain, and domain text that UP can parse problems against."""
-    kind = _kind(text)
+    kind = pddl_file_kind(text)
     if kind != "domain":
         raise InputError("not a PDDL domain: expected '(define (domain NAME) ...)'", file=file, line=1)
     reqs = _check_requirements(text, file)
@@ -460,7 +456,7 @@ def _declare_constant(domain_text: str, name: str, type_: str) -> str:
 
 def parse_problem(domain: Domain, domain_text: str, text: str, file: str = "<problem>") -> Task:
     """Parse PDDL problem text for ``domain`` (whose source is ``domain_text``)."""
-    if _kind(text) != "problem":
+    if pddl_file_kind(text) != "problem":
         raise InputError("not a PDDL problem: expected '(define (problem NAME) ...)'", file=file, line=1)
     _check_requirements(text, file)
     constants = {o.name for o in domain.constants}

@@ -13,7 +13,7 @@ Atoms are written as in the paper: ``On(a, table)``, ``IsHandEmpty()``.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
@@ -256,7 +256,3 @@ def resolve_taskset_path(spec: str) -> Path:
 def reference_domain_path(taskset_name: str) -> Path | None:
     p = builtin_domain_dir() / f"{taskset_name}.pddl"
     return p if p.is_file() else None
-
-
-def load_tasksets(specs: Iterable[str]) -> list[TaskSet]:
-    return [load_taskset(resolve_taskset_path(s)) for s in specs]

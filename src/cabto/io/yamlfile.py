@@ -31,14 +31,16 @@ def load_yaml(text: str, file: str) -> tuple[Any, dict[Path_, int]]:
     if node is None:
         raise InputError("file holds no YAML document", file=file)
     lines: dict[Path_, int] = {}
+    constructor = yaml.constructor.SafeConstructor()
     try:
-        data = _construct(node, (), lines, file)
+        data = _construct(node, (), lines, file, constructor)
     except RecursionError:
         raise InputError("nesting is too deep", file=file) from None
     return data, lines
 
 
-def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str) -> Any:
+def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str,
+               constructor: yaml.constructor.SafeConstructor) -> Any:
     lines[path] = node.start_mark.line + 1
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
@@ -54,19 +56,13 @@ def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str)
             if key in out:
                 raise InputError(f"duplicate key {key!r}", file=file, line=key_node.start_mark.line + 1,
                                  field=_dotted(path) or None)
-            out[key] = _construct(value_node, path + (key,), lines, file)
+            out[key] = _construct(value_node, path + (key,), lines, file, constructor)
             lines[path + (key,)] = key_node.start_mark.line + 1
         return out
     if isinstance(node, yaml.SequenceNode):
-        return [_construct(v, path + (i,), lines, file) for i, v in enumerate(node.value)]
-    return _scalar(node, file)
-
-
-def _scalar(node: yaml.Node, file: str) -> Any:
-    if not isinstance(node, yaml.ScalarNode):
-        raise InputError("a mapping key must be a plain value", file=file, line=node.start_mark.line + 1)
+        return [_construct(v, path + (i,), lines, file, constructor) for i, v in enumerate(node.value)]
     try:
-        return yaml.SafeLoader(" ").construct_object(node)
+        return constructor.construct_object(node)
     except yaml.YAMLError as e:
         raise InputError(f"bad value: {e}", file=file, line=node.start_mark.line + 1) from None
 

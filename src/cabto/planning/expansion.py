@@ -268,10 +268,3 @@ def bt_expansion(
         )
 
     return ExpansionResult(status, tree, n_expanded, make_context)
-
-
-def plan_actions(tree: Node, init: frozenset[Atom]) -> list[GroundAction]:
-    """The action sequence that ticking ``tree`` from ``init`` executes."""
-    from cabto.bt.nodes import execute
-
-    return list(execute(tree, init).actions)
