@@ -44,8 +44,26 @@ def _version(value: bool) -> None:
 def _root(
     version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Show the version."),
     debug: bool = typer.Option(False, "--debug", help="Show tracebacks for errors."),
+    disable_plugin: Optional[List[str]] = typer.Option(
+        None, "--disable-plugin", metavar="NAME",
+        help="Do not load the plugin NAME (repeatable; also CABTO_DISABLE_PLUGINS=NAME,NAME)."),
 ) -> None:
     """cabto: complete and consistent BT systems from task sets."""
+    from cabto.plugins.registry import configure
+
+    configure(disabled=disable_plugin or ())  # also forgets a registry built by an earlier in-process call
+
+
+def registry():
+    """The plugin registry, with a warning on stderr for each plugin that failed to load."""
+    from cabto.plugins.registry import get_registry
+
+    reg = get_registry()
+    if not getattr(reg, "_warned", False):
+        reg._warned = True
+        for problem in reg.problems:
+            print(f"warning: {problem}", file=sys.stderr)
+    return reg
 
 
 # -- tasksets / schema ---------------------------------------------------------
@@ -208,8 +226,10 @@ def plan_cmd(
                                           "(default: the built-in reference domain of a built-in task set)."),
     goal: Optional[List[str]] = typer.Option(None, "--goal", help="Plan only this goal (repeatable)."),
     planner: str = typer.Option("bt-expansion", "--planner",
-                                help="bt-expansion, fast-downward, pyperplan or any unified-planning engine."),
-    export: str = typer.Option("xml,dot,ascii", "--export", help="BT formats to write: xml, dot, ascii."),
+                                help="bt-expansion, fast-downward, pyperplan, a plugin's planner "
+                                     "(see cabto plugins) or any unified-planning engine."),
+    export: str = typer.Option("xml,dot,ascii", "--export",
+                               help="BT exporters to write: xml, dot, ascii, or a plugin's exporter."),
     out: Path = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
     max_expanded: Optional[int] = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
     time_limit: Optional[float] = typer.Option(None, "--time-limit", help="Seconds per goal."),
@@ -218,14 +238,18 @@ def plan_cmd(
     """Plan one BT per goal and write it in BehaviorTree.CPP XML, dot and ASCII."""
     import time
 
-    from cabto.bt.export import to_ascii, to_btcpp_xml, to_dot
     from cabto.bt.nodes import execute, size
     from cabto.io.files import write_atomic
 
-    formats = [f.strip() for f in export.split(",") if f.strip()]
-    bad = [f for f in formats if f not in ("xml", "dot", "ascii")]
+    reg = registry()
+    formats = list(dict.fromkeys(f.strip() for f in export.split(",") if f.strip()))
+    known = reg.names("exporter")
+    bad = [f for f in formats if f not in known]
     if bad:
-        raise typer.BadParameter(f"unknown format {bad[0]!r}; expected xml, dot, ascii", param_hint="--export")
+        raise typer.BadParameter(f"unknown format {bad[0]!r}; expected {', '.join(known) or 'an exporter, but none is enabled'}",
+                                 param_hint="--export")
+    exporters = {f: reg.create("exporter", f) for f in formats}
+    bt_planner = _planner(reg, planner)
     if taskset.endswith(".pddl"):
         from cabto.io.pddl import load_pddl
 
@@ -249,36 +273,87 @@ def plan_cmd(
     for task in tasks:
         t0 = time.perf_counter()
         entry: dict = {}
-        if planner == "bt-expansion":
-            from cabto.planning.expansion import bt_expansion
-            from cabto.planning.grounding import ground
-
-            result = bt_expansion(ground(dom, task), max_expanded=max_expanded, time_limit=time_limit,
-                                  output="full" if full_tree else "chain")
-            tree = result.tree
-            entry.update(status=result.status.value, expanded=result.expanded)
-            if not result.solved:
-                entry["planning_context"] = result.context.model_dump(mode="json")
-        else:
-            from cabto.planning.compile import compile_plan, solve_classical
-
-            cres = solve_classical(dom, task, planner, timeout=time_limit)
-            tree = compile_plan(cres.plan, task.goal) if cres.solved else None
-            entry.update(status="solved" if cres.solved else cres.status, expanded=None)
+        outcome = bt_planner.plan(dom, task, time_limit=time_limit, max_expanded=max_expanded,
+                                  full_tree=full_tree)
+        tree = outcome.tree
+        entry.update(status=outcome.status, expanded=outcome.expanded)
+        if outcome.context is not None:
+            entry["planning_context"] = outcome.context.model_dump(mode="json")
         entry["time_s"] = round(time.perf_counter() - t0, 4)
         if tree is not None:
             run = execute(tree, task.init)
             entry.update(bt_size=size(tree), plan_length=len(run.actions),
                          plan=[a.name for a in run.actions], reaches_goal=task.goal <= run.state)
-            if "xml" in formats:
-                write_atomic(out / "bt" / f"{task.name}.xml", to_btcpp_xml({task.name: tree}, dom))
-            if "dot" in formats:
-                write_atomic(out / "bt" / f"{task.name}.dot", to_dot(tree, task.name))
-            if "ascii" in formats:
-                write_atomic(out / "bt" / f"{task.name}.txt", to_ascii(tree) + "\n")
+            for exporter in exporters.values():
+                write_atomic(out / "bt" / f"{task.name}{exporter.suffix}", exporter.export(task.name, tree, dom))
         summary["goals"][task.name] = entry
         console.print(f"{task.name}: {entry['status']}"
                       + (f", {entry['plan_length']} steps, BT size {entry['bt_size']}" if tree is not None else "")
                       + f" ({entry['time_s']:.3f} s)")
     write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     typer.echo(str(out / "summary.json"))
+
+
+def _planner(reg, name: str):
+    """A registered planner, or any unified-planning engine compiled to BTs."""
+    if name in reg.names("planner"):
+        return reg.create("planner", name)
+    from cabto.planning.compile import available_engines
+    from cabto.plugins.builtin import ClassicalPlanner
+
+    if name in available_engines():
+        return ClassicalPlanner(name)
+    raise InputError(f"unknown planner {name!r}; available: {', '.join(reg.names('planner'))}, "
+                     f"or a unified-planning engine: {', '.join(available_engines())}", field="--planner")
+
+
+# -- plugins -------------------------------------------------------------------
+
+@app.command("plugins")
+def plugins_cmd(
+    kind: Optional[str] = typer.Option(None, "--kind", help="Only this kind: lm, policy, simulator, planner, exporter."),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
+) -> None:
+    """List every registration of every plugin: kind, name, description, provider.
+
+    Plugins that failed to load are reported on stderr, one line each, naming
+    the plugin and its distribution; the rest are listed.
+    """
+    from cabto.plugins.registry import DEFAULTS, HOOKS
+
+    if kind is not None and kind not in HOOKS:
+        raise typer.BadParameter(f"unknown kind {kind!r}; expected {', '.join(HOOKS)}", param_hint="--kind")
+    reg = registry()
+    for name in reg.unknown_disabled:
+        print(f"warning: --disable-plugin {name}: no plugin has this name "
+              f"(plugins: {', '.join(sorted(reg.plugins))})", file=sys.stderr)
+    rows = []
+    for e in reg.entries(kind):
+        rows.append({
+            "kind": e.kind, "name": e.name, "description": e.registration.description,
+            "provider": str(e.provider), "plugin": e.provider.plugin,
+            "capabilities": sorted(e.registration.capabilities),
+            "default": DEFAULTS.get(e.kind) == e.name,
+            "shadows": [f"{p.plugin} ({p})" for p in e.shadowed],
+        })
+    if as_json:
+        typer.echo(json.dumps({"registrations": rows, "problems": [str(p) for p in reg.problems],
+                               "disabled": list(reg.disabled)}, indent=2))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(box=None, pad_edge=False, show_edge=False)
+    for col in ("kind", "name", "description", "provider"):
+        table.add_column(col, overflow="fold")
+    for r in rows:
+        name = r["name"] + (" *" if r["default"] else "")
+        desc = r["description"]
+        if r["capabilities"]:
+            desc += f" [{', '.join(r['capabilities'])}]"
+        if r["shadows"]:
+            desc += f" (replaces {', '.join(r['shadows'])})"
+        table.add_row(r["kind"], name, desc, f"{r['provider']} ({r['plugin']})")
+    console = Console(width=None if sys.stdout.isatty() else 160, highlight=False, markup=False)
+    console.print(table)
+    console.print("* the default of its kind")

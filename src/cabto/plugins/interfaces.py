@@ -1,0 +1,276 @@
+"""What a plugin implements: the interfaces of LM backends, policy types, simulators,
+planners and exporters.
+
+They are abstract base classes. A plugin's class may subclass them (then
+Python itself refuses to instantiate it while an abstract method is missing)
+or merely provide the same methods; the registry checks either way and names
+the plugin and the missing methods when one is absent.
+
+The grounding loop, the planners and the CLI see simulators, LM backends and
+policy types only through these interfaces, so a built-in and a third-party
+plugin are indistinguishable.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Iterator, Mapping, Sequence
+
+from cabto.core.actions import ActionSchema
+from cabto.core.atoms import Atom
+from cabto.core.system import PolicyRef
+from cabto.core.types import Parameter
+
+if TYPE_CHECKING:  # pragma: no cover - typing only
+    import random
+
+    from cabto.bt.nodes import Node
+    from cabto.core.tasks import Domain, Task, TaskSet
+    from cabto.planning.expansion import PlanningContext
+
+
+# -- skills and policies --------------------------------------------------------
+
+@dataclass(frozen=True)
+class HyperParameter:
+    """One tunable number of a skill, with the range a policy sampler may search."""
+
+    name: str
+    default: float
+    low: float | None = None
+    high: float | None = None
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class Skill:
+    """A parameterised skill of a policy type: what a model proposer reads.
+
+    ``intent`` is one line saying what the skill is for ("pick up ?obj from
+    ?place with ?arm"); ``parameters`` are typed with the task set's types.
+    """
+
+    name: str
+    parameters: tuple[Parameter, ...]
+    intent: str
+    hyperparameters: tuple[HyperParameter, ...] = ()
+    capabilities: frozenset[str] = frozenset()
+
+    def defaults(self) -> tuple[tuple[str, Any], ...]:
+        return tuple((h.name, h.default) for h in self.hyperparameters)
+
+
+class PolicyFailure(Exception):
+    """Raised by a policy that cannot go on (no IK solution, nothing grasped, step budget...).
+
+    ``reason`` is a short sentence for the execution context.
+    """
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+class UnrealizableState(Exception):
+    """Raised by :meth:`Simulator.reset` for a state the scene cannot be put in."""
+
+    def __init__(self, reason: str, atoms: Sequence[Atom] = ()):
+        super().__init__(reason)
+        self.reason = reason
+        self.atoms = tuple(atoms)
+
+
+# -- simulators -----------------------------------------------------------------
+
+class Simulator(ABC):
+    """A world in which control policies run and atoms are observed.
+
+    Life cycle: the factory makes an unloaded simulator; :meth:`load` builds
+    the scene of a task set; then any number of ``reset`` → policy execution →
+    ``observe`` rounds; :meth:`close` frees it. One simulator belongs to one
+    process (PyBullet holds the GIL; parallelism means processes).
+    """
+
+    #: What the simulator offers policies, e.g. ``{"physics", "vision", "dual-arm"}``.
+    capabilities: frozenset[str] = frozenset()
+
+    @abstractmethod
+    def load(self, taskset: "TaskSet", seed: int = 0) -> None:
+        """Build the scene of ``taskset``, deterministically for ``seed``."""
+
+    @abstractmethod
+    def observable_predicates(self) -> frozenset[str]:
+        """The predicates :meth:`observe` can decide in this scene."""
+
+    @abstractmethod
+    def reset(self, state: frozenset[Atom]) -> None:
+        """Arrange the world so that the atoms of ``state`` hold (and the other
+        observable atoms, where the scene allows, do not). Raises
+        :class:`UnrealizableState` naming the atoms that cannot be realized."""
+
+    @abstractmethod
+    def sample_state(self, required: frozenset[Atom], rng: "random.Random") -> frozenset[Atom]:
+        """A realizable state (a set of observable atoms) that includes ``required``,
+        varied by ``rng``; raises :class:`UnrealizableState` if there is none."""
+
+    @abstractmethod
+    def observe(self) -> frozenset[Atom]:
+        """Every observable atom that holds now."""
+
+    @abstractmethod
+    def render(self, width: int = 320, height: int = 240) -> bytes:
+        """A PNG image of the scene from its fixed camera (``b""`` if it has none)."""
+
+    @property
+    @abstractmethod
+    def steps(self) -> int:
+        """Simulation steps taken since :meth:`load` (the shared step counter)."""
+
+    @abstractmethod
+    def close(self) -> None:
+        """Free the simulator's resources; it may not be used afterwards."""
+
+
+# -- policy types -----------------------------------------------------------------
+
+class PolicyType(ABC):
+    """A kind of control policy: its skill catalogue, a sampler, and execution."""
+
+    #: Simulator capabilities the policies need (checked by :meth:`supports`).
+    requires: frozenset[str] = frozenset()
+
+    def supports(self, sim: Simulator) -> bool:
+        """Whether the policies of this type can run in ``sim``."""
+        return self.requires <= frozenset(getattr(sim, "capabilities", frozenset()))
+
+    @abstractmethod
+    def skills(self, taskset: "TaskSet") -> list[Skill]:
+        """The skill catalogue for ``taskset``: the skills a model proposer may use."""
+
+    @abstractmethod
+    def sample(self, skill: Skill, rng: "random.Random",
+               feedback: Sequence[Any] = ()) -> PolicyRef:
+        """A policy for ``skill`` (hyperparameters drawn by ``rng``), given the
+        execution contexts of earlier failed attempts in ``feedback``."""
+
+    @abstractmethod
+    def execute(self, sim: Simulator, policy: PolicyRef, args: tuple[str, ...],
+                max_steps: int) -> Iterator[int]:
+        """Run ``policy`` on the objects ``args`` in ``sim``. A generator: it yields
+        the simulation steps each chunk took (so a BT runtime can tick between
+        chunks), returns when the policy is done, and raises
+        :class:`PolicyFailure` when it cannot go on or exceeds ``max_steps``."""
+
+
+# -- LM backends ----------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ProposalRequest:
+    """What a model proposer is given (the paper's Eq. 3 inputs).
+
+    ``feedback`` holds the planning contexts of the goals the previous
+    proposal failed; ``explore`` (when the loop offers it) runs a skill in the
+    simulator from a state and returns the observed (before, after, error),
+    for proposers that learn models from interaction.
+    """
+
+    taskset: "TaskSet"
+    skills: tuple[Skill, ...]
+    feedback: Mapping[str, "PlanningContext"] = field(default_factory=dict)
+    previous: tuple[ActionSchema, ...] = ()
+    explore: Any = None
+
+
+@dataclass(frozen=True)
+class PolicyRequest:
+    """What a policy sampler is given: a model, the skill to realize it, and contexts."""
+
+    taskset: "TaskSet"
+    model: ActionSchema
+    skill: Skill
+    policy_type: str
+    feedback: tuple[Any, ...] = ()
+
+
+@dataclass(frozen=True)
+class RefinementRequest:
+    """What cross-level refinement is given: a model no policy satisfied, and both contexts."""
+
+    taskset: "TaskSet"
+    model: ActionSchema
+    models: tuple[ActionSchema, ...]
+    execution: tuple[Any, ...] = ()
+    planning: Mapping[str, "PlanningContext"] = field(default_factory=dict)
+
+
+@dataclass
+class Usage:
+    """What an LM backend spent: calls, tokens and dollars (0 offline)."""
+
+    calls: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    cost_usd: float = 0.0
+
+
+class LMBackend(ABC):
+    """A (language) model that proposes action models, samples policies and refines models."""
+
+    @abstractmethod
+    def propose_models(self, request: ProposalRequest) -> list[ActionSchema]:
+        """Lifted action models, each named after the skill that realizes it."""
+
+    @abstractmethod
+    def sample_policy(self, request: PolicyRequest) -> PolicyRef | None:
+        """A policy for the model, or ``None`` to let the policy type sample one."""
+
+    @abstractmethod
+    def refine_model(self, request: RefinementRequest) -> ActionSchema | None:
+        """A corrected model, or ``None`` when the backend has no better one."""
+
+    def usage(self) -> Usage:
+        """Calls, tokens and cost so far."""
+        return Usage()
+
+
+# -- planners and exporters -----------------------------------------------------------
+
+@dataclass
+class PlanOutcome:
+    """What a planner returns for one task."""
+
+    status: str  # "solved", "unsolvable", "limit reached", or a planner's own word
+    tree: "Node | None" = None
+    expanded: int | None = None
+    context: "PlanningContext | None" = None
+
+
+class Planner(ABC):
+    """A BT planner: a task in, a BT (or a reason there is none) out."""
+
+    @abstractmethod
+    def plan(self, domain: "Domain", task: "Task", *, time_limit: float | None = None,
+             max_expanded: int | None = None, full_tree: bool = False) -> PlanOutcome:
+        """Plan a BT that reaches ``task.goal`` from ``task.init``."""
+
+
+class Exporter(ABC):
+    """Writes a BT in some format."""
+
+    #: File name suffix, with the dot (".xml").
+    suffix: str = ""
+
+    @abstractmethod
+    def export(self, name: str, tree: "Node", domain: "Domain") -> str:
+        """The text of ``tree`` (the BT of goal ``name``) in this format."""
+
+
+#: The interface each kind's factory must produce.
+INTERFACES: dict[str, type] = {
+    "lm": LMBackend,
+    "policy": PolicyType,
+    "simulator": Simulator,
+    "planner": Planner,
+    "exporter": Exporter,
+}
