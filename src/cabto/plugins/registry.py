@@ -60,6 +60,8 @@ DEFAULTS: dict[str, str] = {"lm": "offline", "policy": "scripted", "simulator": 
 BUILTIN_PLUGINS: dict[str, str] = {
     "cabto.planners": "cabto.plugins.builtin:planners",
     "cabto.exporters": "cabto.plugins.builtin:exporters",
+    "cabto.pybullet": "cabto.sim.pybullet.plugin:pybullet",
+    "cabto.scripted": "cabto.sim.pybullet.plugin:scripted",
 }
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.:/-]*$")

@@ -1,0 +1,1 @@
+"""Simulators: the consistency check (any simulator) and the built-in PyBullet simulator."""

@@ -1,0 +1,1 @@
+"""The built-in PyBullet simulator and its scripted skills (registered as plugins)."""

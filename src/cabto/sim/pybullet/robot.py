@@ -1,0 +1,201 @@
+"""The Franka Panda in PyBullet: iterated IK, joint-space motions, a coupled gripper
+and contact-gated grasping.
+
+Measured techniques (see the project's NOTES): the fingers are coupled by a gear
+constraint so a grasped object does not slip; an object is attached (a fixed
+constraint) only once both finger pads touch it; IK from the current state can
+be centimetres off, so it is iterated with the joints reset to each solution
+and clipped to the joint limits; descents follow Cartesian waypoints.
+
+Every motion is a generator that steps the world and yields the number of
+steps each chunk took, so a BT runtime can tick between chunks.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Iterator
+
+import pybullet as p
+
+from cabto.plugins.interfaces import PolicyFailure
+
+ARM_JOINTS = tuple(range(7))
+FINGERS = (9, 10)
+EE_LINK = 11  # panda_grasptarget, between the finger pads
+HOME = (0.0, -0.5, 0.0, -2.3, 0.0, 1.8, 0.785)
+DOWN = p.getQuaternionFromEuler((math.pi, 0.0, 0.0))
+FINGER_OPEN = 0.04
+CHUNK = 8  # steps per yield
+
+
+def down(yaw: float = 0.0) -> tuple[float, float, float, float]:
+    """A gripper orientation pointing down, rotated by ``yaw`` about the vertical."""
+    return p.getQuaternionFromEuler((math.pi, 0.0, yaw))
+
+
+class Panda:
+    """One Panda arm, its gripper, and what it holds."""
+
+    def __init__(self, world, name: str, base: tuple[float, float, float], yaw: float = 0.0):
+        self.world = world
+        self.name = name
+        self.cid = world.cid
+        self.base = base
+        self.body = p.loadURDF("franka_panda/panda.urdf", base, p.getQuaternionFromEuler((0, 0, yaw)),
+                               useFixedBase=True, physicsClientId=self.cid,
+                               flags=p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES)
+        info = [p.getJointInfo(self.body, j, physicsClientId=self.cid) for j in ARM_JOINTS]
+        self.lower = [i[8] for i in info]
+        self.upper = [i[9] for i in info]
+        self.ranges = [u - lo for lo, u in zip(self.lower, self.upper)]
+        gear = p.createConstraint(self.body, FINGERS[0], self.body, FINGERS[1], p.JOINT_GEAR, (1, 0, 0),
+                                  (0, 0, 0), (0, 0, 0), physicsClientId=self.cid)
+        p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=self.cid)
+        for link in FINGERS:
+            p.changeDynamics(self.body, link, lateralFriction=1.5, spinningFriction=0.01,
+                             physicsClientId=self.cid)
+        self.held: int | None = None  # body id of the attached object
+        self._grasp: int | None = None  # its fixed constraint
+        self.q_target = list(HOME)
+        self.finger_target = FINGER_OPEN
+        self.set_joints(HOME, FINGER_OPEN)
+
+    # -- state --------------------------------------------------------------------
+
+    def joints(self) -> list[float]:
+        return [s[0] for s in p.getJointStates(self.body, ARM_JOINTS, physicsClientId=self.cid)]
+
+    def set_joints(self, q, fingers: float | None = None) -> None:
+        """Teleport the arm (used by reset, never by a skill)."""
+        for j, v in zip(ARM_JOINTS, q):
+            p.resetJointState(self.body, j, v, 0.0, physicsClientId=self.cid)
+        if fingers is not None:
+            for j in FINGERS:
+                p.resetJointState(self.body, j, fingers, 0.0, physicsClientId=self.cid)
+            self.finger_target = fingers
+        self.q_target = list(q)
+        self.hold_targets()
+
+    def hold_targets(self) -> None:
+        """Send the current joint and finger targets to the motors (called every step)."""
+        p.setJointMotorControlArray(self.body, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=self.q_target,
+                                    forces=[240.0] * 7, positionGains=[0.3] * 7, physicsClientId=self.cid)
+        p.setJointMotorControlArray(self.body, FINGERS, p.POSITION_CONTROL,
+                                    targetPositions=[self.finger_target] * 2, forces=[40.0, 40.0],
+                                    physicsClientId=self.cid)
+
+    def ee_pose(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        s = p.getLinkState(self.body, EE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)
+        return s[4], s[5]
+
+    def finger_width(self) -> float:
+        return sum(s[0] for s in p.getJointStates(self.body, FINGERS, physicsClientId=self.cid))
+
+    # -- kinematics -----------------------------------------------------------------
+
+    def ik(self, pos, orn=DOWN, iterations: int = 6, tol: float = 1e-3) -> list[float]:
+        """Joint angles that put the grasp target at ``pos`` with ``orn``.
+
+        Iterated from the current configuration, which is restored afterwards;
+        raises PolicyFailure when the pose is out of reach.
+        """
+        saved = self.joints()
+        q = saved
+        err = float("inf")
+        try:
+            for _ in range(iterations):
+                sol = p.calculateInverseKinematics(
+                    self.body, EE_LINK, pos, orn, lowerLimits=self.lower, upperLimits=self.upper,
+                    jointRanges=self.ranges, restPoses=list(HOME), maxNumIterations=60, residualThreshold=1e-5,
+                    physicsClientId=self.cid)
+                q = [min(max(v, lo), hi) for v, lo, hi in zip(sol[:7], self.lower, self.upper)]
+                for j, v in zip(ARM_JOINTS, q):
+                    p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+                got = self.ee_pose()[0]
+                err = math.dist(got, pos)
+                if err < tol:
+                    break
+        finally:
+            for j, v in zip(ARM_JOINTS, saved):
+                p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+        if err > 0.01:
+            raise PolicyFailure(f"{self.name}: pose {tuple(round(c, 3) for c in pos)} is out of reach "
+                                f"(IK error {err * 100:.1f} cm)")
+        return q
+
+    # -- motions (generators) -----------------------------------------------------------
+
+    def move_joints(self, q, speed: float = 1.5) -> Iterator[int]:
+        """Interpolate to joint angles ``q`` at about ``speed`` rad/s, then settle."""
+        start = list(self.q_target)
+        dist = max(abs(a - b) for a, b in zip(q, start))
+        n = max(4, int(math.ceil(dist / speed * self.world.hz)))
+        for k in range(1, n + 1):
+            f = k / n
+            f = f * f * (3 - 2 * f)  # smoothstep: no jerk at either end
+            self.q_target = [a + (b - a) * f for a, b in zip(start, q)]
+            yield from self.world.run(1)
+        yield from self.world.run(CHUNK)
+
+    def move_to(self, pos, orn=DOWN, speed: float = 1.5) -> Iterator[int]:
+        yield from self.move_joints(self.ik(pos, orn), speed)
+
+    def move_line(self, pos, orn=DOWN, step: float = 0.03, speed: float = 0.8) -> Iterator[int]:
+        """A Cartesian straight line to ``pos`` through waypoints ``step`` apart."""
+        here = self.ee_pose()[0]
+        n = max(1, int(math.ceil(math.dist(here, pos) / step)))
+        for k in range(1, n + 1):
+            wp = tuple(h + (t - h) * k / n for h, t in zip(here, pos))
+            yield from self.move_joints(self.ik(wp, orn), speed)
+
+    def home(self) -> Iterator[int]:
+        yield from self.move_joints(HOME)
+
+    def open_gripper(self) -> Iterator[int]:
+        self.release()
+        self.finger_target = FINGER_OPEN
+        yield from self.world.run(3 * CHUNK)
+
+    def close_gripper(self, body: int, max_steps: int = 120) -> Iterator[int]:
+        """Close on ``body``; attach it once both finger pads touch it. PolicyFailure if they never do."""
+        self.finger_target = 0.0
+        taken = 0
+        while taken < max_steps:
+            yield from self.world.run(4)
+            taken += 4
+            if self.touching(body):
+                # squeeze a little more, then attach at the current relative pose
+                yield from self.world.run(CHUNK)
+                self.attach(body)
+                return
+        raise PolicyFailure(f"{self.name}: the gripper closed without grasping {self.world.name_of(body)}")
+
+    # -- grasping --------------------------------------------------------------------------
+
+    def touching(self, body: int, dist: float = 0.002) -> bool:
+        return all(p.getClosestPoints(self.body, body, dist, linkIndexA=f, physicsClientId=self.cid)
+                   for f in FINGERS)
+
+    def attach(self, body: int) -> None:
+        hand_pos, hand_orn = self.ee_pose()
+        obj_pos, obj_orn = p.getBasePositionAndOrientation(body, physicsClientId=self.cid)
+        inv_pos, inv_orn = p.invertTransform(hand_pos, hand_orn)
+        rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        self._grasp = p.createConstraint(self.body, EE_LINK, body, -1, p.JOINT_FIXED, (0, 0, 0), rel_pos,
+                                         (0, 0, 0), rel_orn, physicsClientId=self.cid)
+        p.changeConstraint(self._grasp, maxForce=400, physicsClientId=self.cid)
+        self.held = body
+
+    def attach_at(self, body: int, rel_pos=(0.0, 0.0, 0.0), rel_orn=(0, 0, 0, 1)) -> None:
+        """Put ``body`` in the closed gripper at a relative pose (reset only)."""
+        hand_pos, hand_orn = self.ee_pose()
+        pos, orn = p.multiplyTransforms(hand_pos, hand_orn, rel_pos, rel_orn)
+        p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.cid)
+        self.attach(body)
+
+    def release(self) -> None:
+        if self._grasp is not None:
+            p.removeConstraint(self._grasp, physicsClientId=self.cid)
+        self._grasp = None
+        self.held = None

@@ -1,0 +1,270 @@
+"""Scenes from task sets: what each object is physically, where it stands, and its bodies.
+
+A task set does not say that ``a`` is a 4 cm cube or that ``place_a`` is a
+marked square; the scene is inferred from what the file gives — the type
+hierarchy, object names and descriptions, the roles objects play in the
+initial state and goals (what stands on what) — and the optional ``scene``
+hints (positions, sizes). The inference is general, not a table of the
+paper's task sets, so unseen task sets get scenes too; an object whose kind
+cannot be built yet is a clear :class:`~cabto.errors.UnsupportedError`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from enum import Enum
+
+from cabto.core.tasks import Platform, TaskSet
+from cabto.errors import UnsupportedError
+
+
+class Kind(str, Enum):
+    ARM = "arm"              # a robot arm (the platform's)
+    SURFACE = "surface"      # a table or board things stand on
+    PLACE = "place"          # a marked area on a surface
+    ITEM = "item"            # a graspable object (cube, brick, small box, book...)
+    BOX = "box"              # an open container items are put in
+    VESSEL = "vessel"        # a cup or bottle with liquid
+    DOOR = "door"            # a container with a hinged door (cabinet, fridge)
+    APPLIANCE = "appliance"  # a door and an on/off button (oven, microwave)
+    SWITCH = "switch"        # an on/off button (light, radio)
+
+
+BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX}
+
+_WORDS = re.compile(r"[a-z]+")
+
+
+def _words(*texts: str) -> set[str]:
+    out: set[str] = set()
+    for t in texts:
+        out.update(_WORDS.findall(t.lower().replace("_", " ")))
+    return out
+
+
+@dataclass
+class ObjectSpec:
+    """One object of the scene: its kind, size (half extents, m), pose and colour."""
+
+    name: str
+    kind: Kind
+    half: tuple[float, float, float] = (0.02, 0.02, 0.02)
+    xy: tuple[float, float] | None = (0.0, 0.0)  # items: a preferred spot, or None
+    support: str | None = None  # what it stands on in the initial layout
+    rgba: tuple[float, float, float, float] = (0.6, 0.6, 0.6, 1.0)
+    yaw: float = 0.0
+    mass: float = 0.05
+
+
+@dataclass
+class SceneSpec:
+    """The whole scene: platform, arms (name -> base xy) and objects, in creation order."""
+
+    platform: Platform
+    arms: dict[str, tuple[float, float]]
+    objects: dict[str, ObjectSpec] = field(default_factory=dict)
+    reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it reaches
+    table_z: float = 0.0
+    camera: tuple[tuple[float, float, float], tuple[float, float, float]] = ((1.2, 0.0, 0.8), (0.45, 0.0, 0.0))
+
+    def of(self, kind: Kind) -> list[ObjectSpec]:
+        return [o for o in self.objects.values() if o.kind == kind]
+
+
+COLOURS = {
+    "red": (0.85, 0.15, 0.15, 1), "green": (0.2, 0.7, 0.25, 1), "blue": (0.2, 0.35, 0.85, 1),
+    "yellow": (0.9, 0.8, 0.15, 1), "orange": (0.95, 0.55, 0.1, 1), "purple": (0.55, 0.25, 0.7, 1),
+    "white": (0.95, 0.95, 0.95, 1), "black": (0.1, 0.1, 0.1, 1), "brown": (0.55, 0.35, 0.2, 1),
+}
+PALETTE = list(COLOURS.values())
+
+
+def _roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
+    """Objects that move (first argument of On/In/Holding), support things, contain things."""
+    movers, supports, containers = set(), set(), set()
+    atoms = set(ts.init)
+    for _, g in ts.goals:
+        atoms |= g
+    for a in atoms:
+        key = a.predicate.lower()
+        if key == "on" and len(a.args) == 2:
+            movers.add(a.args[0])
+            supports.add(a.args[1])
+        elif key in ("in", "inside") and len(a.args) == 2:
+            movers.add(a.args[0])
+            containers.add(a.args[1])
+        elif key in ("holding", "isholding") and a.args:
+            movers.add(a.args[-1])
+    return movers, supports, containers
+
+
+def classify(ts: TaskSet) -> dict[str, Kind]:
+    """Each object's physical kind, from its types, name, description and roles."""
+    movers, supports, containers = _roles(ts)
+    out: dict[str, Kind] = {}
+    for o in ts.objects:
+        types = set(ts.types.ancestors(o.type))
+        tw = _words(o.name, *types)     # what the object is called and typed as
+        w = tw | _words(o.description)  # descriptions mention other things too ("on the left table")
+        if tw & {"robot", "arm", "franka", "panda", "gripper"}:
+            kind = Kind.ARM
+        elif o.name in movers and not (o.name in supports and tw & {"board", "table", "surface", "shelf"}):
+            if w & {"cup", "bottle", "glass", "mug", "jug", "vessel", "milk"} or "vessel" in types:
+                kind = Kind.VESSEL
+            elif o.name in containers:
+                kind = Kind.BOX
+            else:
+                kind = Kind.ITEM
+        elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
+            kind = Kind.APPLIANCE
+        elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe"}:
+            kind = Kind.DOOR
+        elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
+            kind = Kind.SWITCH
+        elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray"}:
+            kind = Kind.BOX
+        elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
+                (w & {"marked", "square"} and o.name not in supports - set()):
+            kind = Kind.PLACE
+        elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk"}:
+            kind = Kind.SURFACE
+        elif "location" in types:
+            kind = Kind.SURFACE
+        else:
+            kind = Kind.ITEM
+        out[o.name] = kind
+    return out
+
+
+def _item_half(w: set[str], hint: float | None) -> tuple[float, float, float]:
+    if hint:
+        return (hint / 2,) * 3
+    if w & {"lego", "brick"}:
+        return (0.016, 0.024, 0.012)
+    if "book" in w:
+        return (0.06, 0.02, 0.04)
+    if "pen" in w:
+        return (0.07, 0.01, 0.01)
+    if "banana" in w:
+        return (0.07, 0.018, 0.018)
+    if "box" in w:
+        return (0.025, 0.025, 0.025)
+    return (0.02, 0.02, 0.02)
+
+
+def _surface_side(name: str, desc: str) -> float:
+    w = _words(name, desc)
+    if "left" in w:
+        return 1.0
+    if "right" in w:
+        return -1.0
+    return 0.0
+
+
+def build_spec(ts: TaskSet) -> SceneSpec:
+    """Lay out the scene of ``ts`` (deterministic: no randomness here)."""
+    kinds = classify(ts)
+    if ts.platform == Platform.MOBILE:
+        raise UnsupportedError(f"task set {ts.name!r}: the mobile platform is not built in the PyBullet "
+                               "simulator yet (single-arm and dual-arm tabletop scenes are)")
+    unbuilt = sorted((n, k.value) for n, k in kinds.items() if k not in BUILT)
+    if unbuilt:
+        raise UnsupportedError(f"task set {ts.name!r}: the PyBullet simulator cannot build "
+                               + ", ".join(f"{n} ({k})" for n, k in unbuilt) + " yet")
+    scene = ts.scene_dict()
+    descs = {o.name: o.description for o in ts.objects}
+    table_z = float(scene.get("table_height", 0.0) or 0.0)
+    arms = [n for n, k in kinds.items() if k == Kind.ARM]
+    spacing = float(scene.get("arm_spacing", 0.7))
+    if ts.platform == Platform.DUAL_ARM:
+        if len(arms) != 2:
+            raise UnsupportedError(f"task set {ts.name!r}: a dual-arm scene needs exactly two arm objects, "
+                                   f"found {len(arms)}")
+        arms.sort(key=lambda n: -_surface_side(n, descs[n]) or 0)
+        arm_xy = {arms[0]: (0.0, spacing / 2), arms[1]: (0.0, -spacing / 2)}
+    else:
+        if len(arms) > 1:
+            raise UnsupportedError(f"task set {ts.name!r}: a single-arm scene with {len(arms)} arm objects")
+        arm_xy = {arms[0] if arms else "robot": (0.0, 0.0)}
+    spec = SceneSpec(ts.platform, arm_xy, table_z=table_z)
+    for name in arms:
+        spec.objects[name] = ObjectSpec(name, Kind.ARM, xy=arm_xy[name])
+
+    # Supports of the initial layout: On(x, s) / In(x, c) in init.
+    init_support: dict[str, str] = {}
+    for a in sorted(ts.init):
+        if a.predicate.lower() in ("on", "in", "inside") and len(a.args) == 2 and kinds.get(a.args[0]) != Kind.ARM:
+            init_support.setdefault(a.args[0], a.args[1])
+
+    # Surfaces: tables side by side (left/centre/right), boards on a table.
+    surfaces = [n for n, k in kinds.items() if k == Kind.SURFACE]
+    boards = [n for n in surfaces if n in init_support]  # a surface that stands on another one
+    tables = [n for n in surfaces if n not in boards]
+    if ts.platform == Platform.DUAL_ARM:
+        slots = {1.0: (0.45, spacing / 2 + 0.12), 0.0: (0.55, 0.0), -1.0: (0.45, -spacing / 2 - 0.12)}
+        used: dict[float, int] = {}
+        for n in tables:
+            side = _surface_side(n, descs[n])
+            k = used.get(side, 0)
+            used[side] = k + 1
+            x, y = slots[side]
+            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.14, 0.16, 0.01), xy=(x + 0.3 * k, y),
+                                         rgba=(0.72, 0.6, 0.45, 1))
+        spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
+    else:
+        for k, n in enumerate(tables):
+            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.2, 0.36, 0.01), xy=(0.5, 0.8 * k),
+                                         rgba=(0.72, 0.6, 0.45, 1))
+    for k, n in enumerate(boards):
+        base = spec.objects[init_support[n]]
+        spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.07, 0.07, 0.005), support=base.name,
+                                     xy=(base.xy[0] + 0.05, base.xy[1] + 0.08 - 0.16 * k), rgba=(0.4, 0.3, 0.2, 1))
+
+    # Places: marked squares on the (first) table, at hinted or evenly spread positions.
+    places = [n for n, k in kinds.items() if k == Kind.PLACE]
+    hinted = scene.get("places", {}) or {}
+    main = spec.objects[tables[0]] if tables else None
+    for k, n in enumerate(places):
+        if n in hinted:
+            xy = tuple(hinted[n])
+        elif main is not None:
+            xy = (main.xy[0] + 0.08, main.xy[1] + (k - (len(places) - 1) / 2) * 0.15)
+        else:
+            raise UnsupportedError(f"task set {ts.name!r}: place {n!r} needs a table to lie on")
+        spec.objects[n] = ObjectSpec(n, Kind.PLACE, half=(0.035, 0.035, 0.0005), xy=xy,  # type: ignore[arg-type]
+                                     support=main.name if main else None, rgba=(0.3, 0.3, 0.3, 1))
+
+    # Open boxes and items.
+    size_hint = scene.get("item_size") or scene.get("block_size")
+    item_hints = {**(scene.get("items", {}) or {}), **(scene.get("blocks", {}) or {})}
+    for n, k in kinds.items():
+        if k not in (Kind.ITEM, Kind.BOX):
+            continue
+        w = _words(n, descs[n])
+        colour = next((COLOURS[c] for c in COLOURS if c in w), PALETTE[len(spec.objects) % len(PALETTE)])
+        if k == Kind.BOX:
+            half = (0.06, 0.06, 0.035)
+            mass = 0.3
+        else:
+            half = _item_half(w, float(size_hint) if size_hint else None)
+            mass = 0.05
+        sup = init_support.get(n)
+        if sup is None or sup not in spec.objects and sup not in kinds:
+            sup = tables[0] if tables else None
+        spec.objects[n] = ObjectSpec(n, k, half=half, support=sup, rgba=colour, mass=mass)
+    # Positions: hinted ones are preferred spots; the others are chosen free at reset time.
+    for o in spec.objects.values():
+        if o.kind in (Kind.ITEM, Kind.BOX):
+            o.xy = tuple(item_hints[o.name]) if o.name in item_hints else None  # type: ignore[assignment]
+    for name in arms:
+        on = {a.args[1] for a in ts.init if a.predicate.lower() == "on" and a.args[:1] == (name,)}
+        hint = (scene.get("reach", {}) or {}).get(name)
+        spec.reach[name] = frozenset(hint) if hint else frozenset(on) or frozenset(surfaces)
+    return spec
+
+
+def yaw_of(quat) -> float:
+    x, y, z, w = quat
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))

@@ -1,0 +1,126 @@
+"""What a task set's predicates mean physically.
+
+A predicate is recognized by its name (case and underscores ignored, an
+``Is`` prefix optional) and decided from the scene's *facts*: what each
+movable object rests on or lies in, and what each gripper holds. Unrecognized
+predicates that appear only in the initial state are *static* (scene
+constants such as ``CanGrasp`` or ``BigBoxNeedTwoFrankaHoldTogether``: they
+hold exactly when the initial state says so); unrecognized predicates that a
+goal mentions are not observable, and ``observable_predicates`` leaves them
+out, so a consistency check never claims to have seen them.
+
+Decisions, documented because a model must agree with them:
+- ``On(x, s)`` names the most specific support: a cube on a marked place is
+  on the place, not on the table under it; a robot is ``On`` the surfaces it
+  reaches (the paper's convention).
+- ``Clear(x)``: nothing rests on ``x`` and ``x`` is not held (as in the
+  classical blocks world, a held block is not clear).
+- ``IsEmpty(p)``: nothing rests on a place, nothing lies in a container.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from cabto.core.atoms import Atom
+from cabto.core.tasks import TaskSet
+from cabto.core.types import Predicate
+
+ROLES = {
+    "on": "on", "ontop": "on",
+    "in": "in", "inside": "in",
+    "holding": "holding", "holds": "holding", "grasping": "holding",
+    "handempty": "handempty", "handisempty": "handempty", "gripperempty": "handempty", "armempty": "handempty",
+    "clear": "clear",
+    "empty": "empty",
+}
+
+
+def role_of(pred: Predicate) -> str | None:
+    n = pred.name.lower().replace("_", "")
+    if n.startswith("is") and n[2:] in ROLES:
+        n = n[2:]
+    return ROLES.get(n)
+
+
+@dataclass
+class Facts:
+    """The physical situation, in the few relations every recognized predicate is computed from."""
+
+    support: dict[str, str] = field(default_factory=dict)   # movable -> what it rests on
+    inside: dict[str, str] = field(default_factory=dict)    # movable -> the container it lies in
+    held: dict[str, str | None] = field(default_factory=dict)  # arm -> what it holds
+    reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it reaches
+
+
+class Semantics:
+    """Turns :class:`Facts` into the task set's atoms (and says which predicates it can decide)."""
+
+    def __init__(self, ts: TaskSet, kinds: dict[str, str], arms: list[str]):
+        self.ts = ts
+        self.kinds = kinds
+        self.arms = arms
+        self.types = {o.name: o.type for o in ts.objects}
+        in_goals = {a.predicate for _, g in ts.goals for a in g}
+        self.roles: dict[str, str] = {}
+        self.static: dict[str, frozenset[Atom]] = {}
+        for pred in ts.predicates:
+            role = role_of(pred)
+            if role is not None:
+                self.roles[pred.name] = role
+            elif pred.name not in in_goals:
+                self.static[pred.name] = frozenset(a for a in ts.init if a.predicate == pred.name)
+        self.preds = {p.name: p for p in ts.predicates}
+
+    @property
+    def observable(self) -> frozenset[str]:
+        return frozenset(self.roles) | frozenset(self.static)
+
+    def _fits(self, pred: Predicate, args: tuple[str, ...]) -> bool:
+        if len(args) != pred.arity:
+            return False
+        for a, p in zip(args, pred.params):
+            t = self.types.get(a)
+            if t is None or not self.ts.types.is_subtype(t, p.type):
+                return False
+        return True
+
+    def atoms(self, f: Facts) -> frozenset[Atom]:
+        out: set[Atom] = set()
+        held_by = {x: arm for arm, x in f.held.items() if x}
+        resting_on: dict[str, set[str]] = {}
+        for x, s in f.support.items():
+            resting_on.setdefault(s, set()).add(x)
+        contents: dict[str, set[str]] = {}
+        for x, c in f.inside.items():
+            contents.setdefault(c, set()).add(x)
+        for name, role in self.roles.items():
+            pred = self.preds[name]
+            cands: list[tuple[str, ...]] = []
+            if role == "on":
+                cands = [(x, s) for x, s in f.support.items()]
+                cands += [(arm, s) for arm, ss in f.reach.items() for s in ss]
+            elif role == "in":
+                cands = [(x, c) for x, c in f.inside.items()]
+            elif role == "holding":
+                if pred.arity == 1:
+                    cands = [(x,) for x in held_by]
+                else:
+                    cands = [(arm, x) for x, arm in held_by.items()]
+            elif role == "handempty":
+                free = [arm for arm, x in f.held.items() if not x]
+                if pred.arity == 0:
+                    cands = [()] if free and len(f.held) == 1 else []
+                else:
+                    cands = [(arm,) for arm in free]
+            elif role == "clear":
+                cands = [(x,) for x in f.support if x not in resting_on]
+            elif role == "empty":
+                cands = [(o,) for o, k in self.kinds.items()
+                         if (k == "place" and o not in resting_on) or (k == "box" and o not in contents)]
+            for args in cands:
+                if self._fits(pred, args):
+                    out.add(Atom(name, args))
+        for atoms in self.static.values():
+            out |= atoms
+        return frozenset(out)

@@ -1,0 +1,372 @@
+"""The PyBullet simulator: scenes built from task sets, reset to symbolic states,
+observation from geometry, and rendering.
+
+``reset(state)`` puts every movable object where the state says (on a
+support, in a container, in a gripper), at a free spot drawn from the
+simulator's seeded generator, lets the world settle, and verifies by
+observation. ``observe()`` decides every observable atom from poses and
+closest points (see :mod:`cabto.sim.pybullet.semantics` for what each
+predicate means).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+import pybullet as p
+
+from cabto.core.atoms import Atom
+from cabto.core.tasks import TaskSet
+from cabto.plugins.interfaces import Simulator, UnrealizableState
+from cabto.sim.pybullet.robot import DOWN, HOME, Panda
+from cabto.sim.pybullet.scene import Kind, ObjectSpec, SceneSpec, build_spec, classify
+from cabto.sim.pybullet.semantics import Facts, Semantics
+from cabto.sim.pybullet.world import World
+
+REST_TOL = 0.012  # how far (m) a bottom may float above a support and still rest on it
+WALL = 0.006      # box wall thickness
+
+
+class PyBulletSimulator(Simulator):
+    """Franka Panda scenes in PyBullet (DIRECT mode): single-arm and dual-arm tabletop."""
+
+    def __init__(self, settle_steps: int = 24):
+        self.settle_steps = settle_steps
+        self.world: World | None = None
+        self.capabilities = frozenset({"physics", "vision", "pybullet"})
+
+    # -- building ------------------------------------------------------------------------
+
+    def load(self, taskset: TaskSet, seed: int = 0) -> None:
+        if self.world is not None:
+            self.world.close()
+        self.ts = taskset
+        self.spec: SceneSpec = build_spec(taskset)
+        self.kinds = {n: k.value for n, k in classify(taskset).items()}
+        self.rng = random.Random(seed)
+        self.world = w = World()
+        p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
+                                          physicsClientId=w.cid)
+        self.arms: dict[str, Panda] = {}
+        for name, (x, y) in self.spec.arms.items():
+            arm = Panda(w, name, (x, y, self.spec.table_z))
+            self.arms[name] = arm
+            w.robots.append(arm)
+        for o in self.spec.objects.values():
+            self._build(o)
+        self.semantics = Semantics(taskset, self.kinds, [a for a in self.arms if a in self.kinds])
+        for i, o in enumerate(self.movables()):  # parked apart, out of the way
+            p.resetBasePositionAndOrientation(self.body(o.name), (5 + 0.3 * i, 5, 1), (0, 0, 0, 1),
+                                              physicsClientId=w.cid)
+        # Every reset starts from this snapshot: teleporting bodies over stale contact
+        # manifolds makes Bullet push them apart, and a reset must not depend on history.
+        self._clean = p.saveState(physicsClientId=w.cid)
+        self.capabilities = frozenset({"physics", "vision", "pybullet", "tabletop"}
+                                      | ({"dual-arm"} if len(self.arms) == 2 else {"single-arm"}))
+        self.reset(taskset.init)
+        w.steps = 0
+
+    def _top(self, name: str) -> float:
+        """The z of the top face of a surface or place (static)."""
+        o = self.spec.objects[name]
+        if o.kind == Kind.PLACE:
+            return self._top(o.support) if o.support else self.spec.table_z
+        if o.support:
+            return self._top(o.support) + 2 * o.half[2]
+        return self.spec.table_z
+
+    def _build(self, o: ObjectSpec) -> None:
+        w, cid = self.world, self.world.cid
+        if o.kind == Kind.ARM:
+            w.add(o.name, self.arms[o.name].body)
+            return
+        if o.kind == Kind.SURFACE:
+            top = self._top(o.name)
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=o.half, physicsClientId=cid)
+            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba, physicsClientId=cid)
+            b = p.createMultiBody(0, col, vis, (o.xy[0], o.xy[1], top - o.half[2]), physicsClientId=cid)
+            p.changeDynamics(b, -1, lateralFriction=1.0, physicsClientId=cid)
+            w.add(o.name, b)
+        elif o.kind == Kind.PLACE:
+            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba, physicsClientId=cid)
+            b = p.createMultiBody(0, -1, vis, (o.xy[0], o.xy[1], self._top(o.name) + o.half[2]),
+                                  physicsClientId=cid)
+            w.add(o.name, b)
+        elif o.kind == Kind.ITEM:
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=o.half, physicsClientId=cid)
+            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba, physicsClientId=cid)
+            b = p.createMultiBody(o.mass, col, vis, (0, 0, -0.5), physicsClientId=cid)
+            p.changeDynamics(b, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.0001,
+                             physicsClientId=cid)
+            w.add(o.name, b)
+        elif o.kind == Kind.BOX:
+            # An open box: a compound of five boxes (concave meshes cannot move in Bullet).
+            hx, hy, hz = o.half
+            parts = [((hx, hy, WALL / 2), (0, 0, -hz + WALL / 2)),
+                     ((WALL / 2, hy, hz), (hx - WALL / 2, 0, 0)), ((WALL / 2, hy, hz), (-hx + WALL / 2, 0, 0)),
+                     ((hx, WALL / 2, hz), (0, hy - WALL / 2, 0)), ((hx, WALL / 2, hz), (0, -hy + WALL / 2, 0))]
+            col = p.createCollisionShapeArray([p.GEOM_BOX] * 5, halfExtents=[h for h, _ in parts],
+                                              collisionFramePositions=[c for _, c in parts], physicsClientId=cid)
+            vis = p.createVisualShapeArray([p.GEOM_BOX] * 5, halfExtents=[h for h, _ in parts],
+                                           visualFramePositions=[c for _, c in parts],
+                                           rgbaColors=[o.rgba] * 5, physicsClientId=cid)
+            b = p.createMultiBody(o.mass, col, vis, (0, 0, -0.5), physicsClientId=cid)
+            p.changeDynamics(b, -1, lateralFriction=0.8, physicsClientId=cid)
+            w.add(o.name, b)
+
+    # -- interface ---------------------------------------------------------------------------
+
+    def observable_predicates(self) -> frozenset[str]:
+        return self.semantics.observable
+
+    @property
+    def steps(self) -> int:
+        return self.world.steps
+
+    def close(self) -> None:
+        if self.world is not None:
+            self.world.close()
+        self.world = None
+
+    def render(self, width: int = 320, height: int = 240) -> bytes:
+        eye, target = self.spec.camera
+        return self.world.render(eye, target, width, height)
+
+    def body(self, name: str) -> int:
+        return self.world.bodies[name]
+
+    def movables(self) -> list[ObjectSpec]:
+        return [o for o in self.spec.objects.values() if o.kind in (Kind.ITEM, Kind.BOX)]
+
+    def facts_arms(self) -> list[str]:
+        """The arms as observation names them ("" for the one arm a task set does not name)."""
+        return [a if a in self.kinds else "" for a in self.arms]
+
+    def arm_for(self, name: str | None) -> Panda:
+        if not name:
+            return next(iter(self.arms.values()))
+        return self.arms[name]
+
+    # -- observation ---------------------------------------------------------------------------
+
+    def facts(self) -> Facts:
+        w, cid = self.world, self.world.cid
+        f = Facts(reach={a: s for a, s in self.spec.reach.items() if a in self.kinds})
+        for a, r in self.arms.items():  # an arm the task set does not name is ""
+            f.held[a if a in self.kinds else ""] = w.name_of(r.held) if r.held is not None else None
+        held = {x for x in f.held.values() if x}
+        mov = self.movables()
+        aabb = {o.name: p.getAABB(self.body(o.name), physicsClientId=cid) for o in mov}
+        poses = {o.name: p.getBasePositionAndOrientation(self.body(o.name), physicsClientId=cid) for o in mov}
+        for o in mov:
+            if o.name in held:
+                continue
+            pos, _ = poses[o.name]
+            bottom = aabb[o.name][0][2]
+            box = self._container_of(o, pos, poses)
+            if box is not None:
+                f.inside[o.name] = box
+                continue
+            sup = None
+            for s in mov:  # resting on another movable (a block on a block)
+                if s.name == o.name or s.name in held or s.kind == Kind.BOX:
+                    continue
+                lo, hi = aabb[s.name]
+                if abs(bottom - hi[2]) < REST_TOL and lo[0] < pos[0] < hi[0] and lo[1] < pos[1] < hi[1]:
+                    sup = s.name
+                    break
+            if sup is None:
+                for s in self.spec.of(Kind.PLACE):
+                    if (abs(bottom - self._top(s.name)) < REST_TOL and abs(pos[0] - s.xy[0]) < s.half[0] + 0.01
+                            and abs(pos[1] - s.xy[1]) < s.half[1] + 0.01):
+                        sup = s.name
+                        break
+            if sup is None:
+                for s in self.spec.of(Kind.SURFACE):
+                    if (abs(bottom - self._top(s.name)) < REST_TOL and abs(pos[0] - s.xy[0]) < s.half[0]
+                            and abs(pos[1] - s.xy[1]) < s.half[1]):
+                        sup = s.name
+                if sup is not None and not p.getClosestPoints(self.body(o.name), self.body(sup), 0.01,
+                                                               physicsClientId=cid):
+                    sup = None
+            if sup is not None:
+                f.support[o.name] = sup
+        return f
+
+    def _container_of(self, o: ObjectSpec, pos, poses) -> str | None:
+        for c in self.spec.of(Kind.BOX):
+            if c.name == o.name:
+                continue
+            cpos, corn = poses[c.name]
+            inv_p, inv_o = p.invertTransform(cpos, corn)
+            rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
+            hx, hy, hz = c.half
+            if abs(rel[0]) < hx - WALL and abs(rel[1]) < hy - WALL and -hz < rel[2] < hz + 0.01:
+                return c.name
+        return None
+
+    def observe(self) -> frozenset[Atom]:
+        return self.semantics.atoms(self.facts())
+
+    # -- reset ------------------------------------------------------------------------------------
+
+    def _relations(self, state: frozenset[Atom]) -> tuple[dict[str, tuple[str, str]], list[Atom]]:
+        """movable -> ("on"|"in"|"held", target) as the state says; and the contradictions."""
+        rel: dict[str, tuple[str, str]] = {}
+        bad: list[Atom] = []
+        roles = self.semantics.roles
+        arm_names = [a for a in self.arms if a in self.kinds]
+        for a in sorted(state):
+            role = roles.get(a.predicate)
+            if role in ("on", "in") and len(a.args) == 2 and self.kinds.get(a.args[0]) in ("item", "box"):
+                new = (role, a.args[1])
+            elif role == "holding" and a.args:
+                arm = a.args[0] if len(a.args) == 2 else (arm_names[0] if arm_names else "")
+                new = ("held", arm)
+            else:
+                continue
+            x = a.args[-1] if role == "holding" else a.args[0]
+            if x in rel and rel[x] != new:
+                bad.append(a)
+            rel[x] = new
+        return rel, bad
+
+    def reset(self, state: frozenset[Atom]) -> None:
+        state = frozenset(state)
+        vocab = self.ts.vocabulary
+        unknown = []
+        for a in sorted(state):
+            try:
+                vocab.check_atom(a, "state")
+            except Exception:
+                unknown.append(a)
+        if unknown:
+            raise UnrealizableState("atoms outside the task set's vocabulary", unknown)
+        rel, bad = self._relations(state)
+        if bad:
+            raise UnrealizableState("an object cannot be in two places at once", bad)
+        init_rel, _ = self._relations(self.ts.init)
+        for o in self.movables():  # objects the state says nothing about stay where init puts them
+            rel.setdefault(o.name, init_rel.get(o.name, ("on", o.support or "")))
+        holders = [r for r in rel.values() if r[0] == "held"]
+        if len(holders) != len(set(holders)):
+            raise UnrealizableState("a gripper cannot hold two things",
+                                    [a for a in state if self.semantics.roles.get(a.predicate) == "holding"])
+        w, cid = self.world, self.world.cid
+        for arm in self.arms.values():
+            arm.release()
+        p.restoreState(self._clean, physicsClientId=cid)
+        # restoreState keeps the contact pairs of the old layout; a collision pass with the
+        # bodies parked apart drops them (else a stale manifold shoves the new stack apart).
+        p.performCollisionDetection(physicsClientId=cid)
+        for arm in self.arms.values():
+            arm.set_joints(HOME, 0.04)
+        placed: dict[str, tuple[float, float, float]] = {}
+        occupied: dict[str, list[tuple[float, float, float]]] = {}  # support -> [(x, y, radius)]
+        pending = dict(rel)
+        for _ in range(len(pending) + 1):
+            progress = False
+            for x, (how, target) in sorted(pending.items()):
+                o = self.spec.objects[x]
+                if how == "on" and self.kinds.get(target) in ("item", "box") and target not in placed:
+                    continue  # its support is not placed yet
+                if how == "on" and self.kinds.get(target) in ("item", "box") and \
+                        any(t == ("on", target) for y, t in rel.items() if y != x and y in placed):
+                    raise UnrealizableState(f"{target} cannot carry two things",
+                                            [Atom(a.predicate, a.args) for a in state if a.args[-1:] == (target,)])
+                self._place(o, how, target, placed, occupied, state)
+                del pending[x]
+                progress = True
+                break
+            if not pending:
+                break
+            if not progress:
+                raise UnrealizableState("objects stand on each other in a cycle",
+                                        [a for a in state if a.args and a.args[0] in pending])
+        w.step(self.settle_steps)
+        got = self.observe()
+        missing = sorted(state - got)
+        if missing:
+            raise UnrealizableState("after settling the scene does not show these atoms", missing)
+
+    def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state) -> None:
+        cid = self.world.cid
+        body = self.body(o.name)
+        hz = o.half[2]
+        if how == "held":
+            arm = self.arm_for(target or None)
+            reach = sorted(self.spec.reach.get(arm.name, ())) or [s.name for s in self.spec.of(Kind.SURFACE)]
+            s = self.spec.objects[reach[0]]
+            hold = (s.xy[0], s.xy[1] * 0.6 + arm.base[1] * 0.4, self._top(s.name) + 0.22)
+            arm.set_joints(arm.ik(hold, DOWN), fingers=min(o.half[0], o.half[1]))
+            inv = p.invertTransform((0, 0, 0), DOWN)[1]
+            arm.attach_at(body, (0, 0, 0), inv)
+            placed[o.name] = hold
+            return
+        tgt = self.spec.objects.get(target)
+        if tgt is None:
+            raise UnrealizableState(f"{o.name} has nowhere to be", [a for a in state if o.name in a.args])
+        if how == "in":
+            cpos = placed.get(target)
+            if cpos is None:
+                raise UnrealizableState(f"{target} is not placed", [])
+            n = len(occupied.setdefault(target, []))
+            if n >= 4:
+                raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
+            dx = (tgt.half[0] - WALL) / 2 * (1 if n % 2 else -1)
+            dy = (tgt.half[1] - WALL) / 2 * (1 if n // 2 else -1)
+            occupied[target].append((dx, dy, 0))
+            xyz = (cpos[0] + dx * 0.5, cpos[1] + dy * 0.5, cpos[2] - tgt.half[2] + WALL + hz + 0.002)
+        elif tgt.kind in (Kind.ITEM, Kind.BOX):
+            sx, sy, sz = placed[target]
+            xyz = (sx, sy, sz + tgt.half[2] + hz + 0.001)
+        elif tgt.kind == Kind.PLACE:
+            if occupied.get(target):
+                raise UnrealizableState(f"{target} can hold one thing", [a for a in state if a.args[-1:] == (target,)])
+            occupied[target] = [(tgt.xy[0], tgt.xy[1], 0.0)]
+            xyz = (tgt.xy[0], tgt.xy[1], self._top(target) + hz + 0.001)
+        elif tgt.kind == Kind.SURFACE:
+            xy = self.free_spot(target, o, occupied, prefer=o.xy)
+            if xy is None:
+                raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
+            xyz = (xy[0], xy[1], self._top(target) + hz + 0.001)
+        else:
+            raise UnrealizableState(f"{o.name} cannot be on {target}", [a for a in state if o.name in a.args])
+        radius = math.hypot(o.half[0], o.half[1])
+        occupied.setdefault(target, []).append((xyz[0], xyz[1], radius))
+        yaw = 0.0
+        p.resetBasePositionAndOrientation(body, xyz, p.getQuaternionFromEuler((0, 0, yaw)), physicsClientId=cid)
+        placed[o.name] = xyz
+
+    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None):
+        """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none)."""
+        s = self.spec.objects[surface]
+        if occupied is None:
+            occupied = {}
+            f = self.facts()
+            for x, sup in f.support.items():
+                if sup == surface and x != o.name:
+                    pos = p.getBasePositionAndOrientation(self.body(x), physicsClientId=self.world.cid)[0]
+                    q = self.spec.objects[x]
+                    occupied.setdefault(surface, []).append((pos[0], pos[1], math.hypot(q.half[0], q.half[1])))
+        taken = list(occupied.get(surface, []))
+        taken += [(q.xy[0], q.xy[1], math.hypot(q.half[0], q.half[1])) for q in self.spec.of(Kind.PLACE)
+                  if q.support == surface]
+        taken += [(q.xy[0], q.xy[1], math.hypot(q.half[0], q.half[1])) for q in self.spec.of(Kind.SURFACE)
+                  if q.support == surface]
+        r = math.hypot(o.half[0], o.half[1])
+        mx, my = s.half[0] - r - 0.02, s.half[1] - r - 0.02
+        candidates = [tuple(prefer)] if prefer else []
+        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
+        for xy in candidates:
+            if all(math.hypot(xy[0] - tx, xy[1] - ty) > r + tr + 0.025 for tx, ty, tr in taken):
+                return xy
+        return None
+
+    # -- sampling ------------------------------------------------------------------------------
+
+    def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
+        from cabto.sim.pybullet.sampling import sample_state
+
+        return sample_state(self, frozenset(required), rng)

@@ -1,0 +1,228 @@
+"""Scripted skills: the rule-based policy type for the PyBullet simulator.
+
+Each skill is a parameterised motion program with a one-line intent (the
+catalogue a model proposer reads) and hyperparameters a policy sampler may
+search. The catalogue is built per task set from its predicates' argument
+types, so a skill's parameters are typed in the task set's own types; on a
+dual-arm platform every skill names the arm first.
+
+A skill does what its motion does and nothing more: ``pick`` closes the
+gripper on its object wherever that object is, ``place`` lets go above its
+target. Whether the world then matches an action model is for the
+consistency check to observe.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from typing import Iterator
+
+import pybullet as p
+
+from cabto.core.system import PolicyRef
+from cabto.core.types import Parameter
+from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
+from cabto.sim.pybullet.robot import down
+from cabto.sim.pybullet.scene import Kind, classify
+from cabto.sim.pybullet.semantics import Semantics
+
+HYPER = {
+    "approach": HyperParameter("approach", 0.10, 0.06, 0.18, "height above the grasp or drop pose (m)"),
+    "grasp_offset": HyperParameter("grasp_offset", 0.0, -0.012, 0.012, "grasp height relative to the object's centre (m)"),
+    "lift": HyperParameter("lift", 0.14, 0.08, 0.22, "height to lift after grasping (m)"),
+    "speed": HyperParameter("speed", 2.0, 0.8, 3.0, "joint speed (rad/s)"),
+    "clearance": HyperParameter("clearance", 0.006, 0.0, 0.02, "gap left under an object before letting go (m)"),
+}
+
+INTENTS = {
+    "pick": "pick up {x} from {s} with the gripper",
+    "place": "put the held {x} down on {s}",
+    "stack": "put the held {x} on top of {s}",
+    "put_in": "drop the held {x} into the open container {s}",
+}
+
+
+def _lca(ts, names: list[str]) -> str | None:
+    """The most specific type every object of ``names`` has."""
+    if not names:
+        return None
+    common = None
+    for n in names:
+        anc = ts.types.ancestors(next(o.type for o in ts.objects if o.name == n))
+        common = list(anc) if common is None else [t for t in common if t in anc]
+    return common[0] if common else None
+
+
+def catalogue(ts) -> list[Skill]:
+    """The scripted skills that make sense for ``ts`` (typed with its own types)."""
+    kinds = {n: k.value for n, k in classify(ts).items()}
+    sem = Semantics(ts, kinds, [n for n, k in kinds.items() if k == "arm"])
+    arms = sorted(n for n, k in kinds.items() if k == "arm")
+    movables = sorted(n for n, k in kinds.items() if k in ("item", "box"))
+    graspable = [x for x in movables if any(
+        sem._fits(sem.preds[n], (x,) if sem.preds[n].arity == 1 else (a, x))
+        for n, r in sem.roles.items() if r == "holding" for a in (arms or [""]))] or movables
+
+    def supports(pred_role: str, allowed: set[str]) -> list[str]:
+        out = set()
+        for n, r in sem.roles.items():
+            if r != pred_role:
+                continue
+            for x in graspable:
+                for s, k in kinds.items():
+                    if k in allowed and s != x and sem._fits(sem.preds[n], (x, s)):
+                        out.add(s)
+        return sorted(out)
+
+    arm_param = (Parameter("r", _lca(ts, arms)),) if len(arms) > 1 or (arms and ts.platform.value == "dual-arm") else ()
+    x_type = _lca(ts, graspable)
+    out: list[Skill] = []
+    hyper = tuple(HYPER.values())
+    on_any = supports("on", {"surface", "place", "item", "box"})
+    place_targets = supports("on", {"surface", "place"})
+    stack_targets = supports("on", {"item"})
+    box_targets = supports("in", {"box"})
+    if x_type is None:
+        return out
+    x = Parameter("x", x_type)
+
+    def skill(name: str, targets: list[str]) -> None:
+        t = _lca(ts, targets)
+        if t is None:
+            return
+        params = arm_param + (x, Parameter("s", t))
+        intent = INTENTS[name].format(x="?x", s="?s") + (" (?r is the arm)" if arm_param else "")
+        out.append(Skill(name, params, intent, hyper, frozenset({"physics"})))
+
+    skill("pick", on_any + box_targets)
+    skill("place", place_targets)
+    if stack_targets:
+        skill("stack", stack_targets)
+    if box_targets:
+        skill("put_in", box_targets)
+    return out
+
+
+class ScriptedPolicyType(PolicyType):
+    """Parameterised pick / place / stack / put-in skills for Franka Panda scenes."""
+
+    requires = frozenset({"pybullet"})
+
+    def skills(self, taskset) -> list[Skill]:
+        return catalogue(taskset)
+
+    def sample(self, skill: Skill, rng: random.Random, feedback=()) -> PolicyRef:
+        if not feedback:
+            return PolicyRef("scripted", skill.name, skill.defaults())
+        params = []
+        for h in skill.hyperparameters:
+            lo, hi = (h.low if h.low is not None else h.default), (h.high if h.high is not None else h.default)
+            params.append((h.name, round(rng.uniform(lo, hi), 4)))
+        return PolicyRef("scripted", skill.name, tuple(params))
+
+    def execute(self, sim, policy: PolicyRef, args: tuple[str, ...], max_steps: int) -> Iterator[int]:
+        from cabto.sim.pybullet.sim import PyBulletSimulator
+
+        if not isinstance(sim, PyBulletSimulator):
+            raise PolicyFailure("scripted skills run only in the PyBullet simulator")
+        prog = PROGRAMS.get(policy.skill)
+        if prog is None:
+            raise PolicyFailure(f"no scripted skill named {policy.skill!r}")
+        hp = {h.name: h.default for h in HYPER.values()}
+        hp.update(dict(policy.params))
+        dual = any(k == Kind.ARM for k in classify(sim.ts).values()) and len(sim.arms) > 1
+        if dual or (args and args[0] in sim.arms):
+            arm_name, rest = args[0], args[1:]
+        else:
+            arm_name, rest = None, args
+        if len(rest) != 2:
+            raise PolicyFailure(f"{policy.skill} takes an object and a target, got {', '.join(args) or 'nothing'}")
+        for a in rest:
+            if a not in sim.world.bodies:
+                raise PolicyFailure(f"{policy.skill}: there is no object {a!r} in the scene")
+        arm = sim.arm_for(arm_name)
+        sim.world.budget = max_steps
+        try:
+            yield from prog(sim, arm, rest[0], rest[1], hp)
+        finally:
+            sim.world.budget = None
+
+
+def _pose(sim, name):
+    return p.getBasePositionAndOrientation(sim.body(name), physicsClientId=sim.world.cid)
+
+
+def _grasp_yaw(orn) -> float:
+    """Align the fingers with the object's faces: its yaw, folded into [-pi/4, pi/4]."""
+    from cabto.sim.pybullet.scene import yaw_of
+
+    y = yaw_of(orn)
+    return (y + math.pi / 4) % (math.pi / 2) - math.pi / 4
+
+
+def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    if arm.held is not None:
+        raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
+    body = sim.body(x)
+    (px, py, pz), orn = _pose(sim, x)
+    o = sim.spec.objects[x]
+    orient = down(_grasp_yaw(orn))
+    grasp_z = pz + hp["grasp_offset"] + (o.half[2] - 0.02 if o.kind == Kind.BOX else 0.0)
+    yield from arm.open_gripper()
+    yield from arm.move_to((px, py, grasp_z + hp["approach"]), orient, hp["speed"])
+    yield from arm.move_line((px, py, grasp_z), orient)
+    yield from arm.close_gripper(body)
+    yield from arm.move_line((px, py, grasp_z + hp["lift"]), orient)
+    yield from arm.home()
+
+
+def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
+    """Lower the held ``x`` until its bottom is ``clearance`` above ``z_bottom`` at ``xy``, let go."""
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
+    obj_pos, _ = _pose(sim, x)
+    ee_pos, ee_orn = arm.ee_pose()
+    o = sim.spec.objects[x]
+    offset = ee_pos[2] - obj_pos[2]  # the grasp target above the object's centre
+    z = z_bottom + o.half[2] + hp["clearance"] + offset
+    orient = down(0.0)
+    yield from arm.move_to((xy[0], xy[1], z + hp["approach"]), orient, hp["speed"])
+    yield from arm.move_line((xy[0], xy[1], z), orient)
+    yield from arm.open_gripper()
+    yield from arm.move_line((xy[0], xy[1], z + hp["approach"]), orient)
+    yield from arm.home()
+
+
+def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    t = sim.spec.objects[s]
+    o = sim.spec.objects[x]
+    if t.kind == Kind.PLACE:
+        xy = t.xy
+    elif t.kind == Kind.SURFACE:
+        xy = sim.free_spot(s, o)
+        if xy is None:
+            raise PolicyFailure(f"there is no free spot on {s}")
+    else:
+        raise PolicyFailure(f"{s} is not a surface or a place")
+    yield from _drop(sim, arm, x, xy, sim._top(s), hp)
+
+
+def stack(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    if sim.spec.objects[s].kind not in (Kind.ITEM, Kind.BOX):
+        raise PolicyFailure(f"{s} is not something to stack on")
+    (sx, sy, _), _ = _pose(sim, s)
+    top = p.getAABB(sim.body(s), physicsClientId=sim.world.cid)[1][2]
+    yield from _drop(sim, arm, x, (sx, sy), top, hp)
+
+
+def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    c = sim.spec.objects[s]
+    if c.kind != Kind.BOX:
+        raise PolicyFailure(f"{s} is not an open container")
+    (cx, cy, _), _ = _pose(sim, s)
+    rim = p.getAABB(sim.body(s), physicsClientId=sim.world.cid)[1][2]
+    yield from _drop(sim, arm, x, (cx, cy), rim + 0.01, hp)
+
+
+PROGRAMS = {"pick": pick, "place": place, "stack": stack, "put_in": put_in}
