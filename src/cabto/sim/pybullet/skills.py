@@ -101,6 +101,11 @@ def catalogue(ts) -> list[Skill]:
         skill("stack", stack_targets)
     if box_targets:
         skill("put_in", box_targets)
+    holding2 = [n for n, r in sem.roles.items() if r == "holding" and sem.preds[n].arity == 2]
+    if len(arms) >= 2 and holding2:
+        r = arm_param[0].type if arm_param else _lca(ts, arms)
+        out.append(Skill("handover", (Parameter("r", r), Parameter("r2", r), x),
+                         "the arm ?r hands the held ?x over to the arm ?r2", hyper, frozenset({"physics", "dual-arm"})))
     return out
 
 
@@ -132,6 +137,10 @@ class ScriptedPolicyType(PolicyType):
         hp = {h.name: h.default for h in HYPER.values()}
         hp.update(dict(policy.params))
         dual = any(k == Kind.ARM for k in classify(sim.ts).values()) and len(sim.arms) > 1
+        if policy.skill == "handover":  # (giver, receiver, object)
+            if len(args) != 3 or args[0] not in sim.arms or args[1] not in sim.arms:
+                raise PolicyFailure(f"handover takes two arms and an object, got {', '.join(args) or 'nothing'}")
+            args = (args[0], args[2], args[1])
         if dual or (args and args[0] in sim.arms):
             arm_name, rest = args[0], args[1:]
         else:
@@ -181,13 +190,12 @@ def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
     """Lower the held ``x`` until its bottom is ``clearance`` above ``z_bottom`` at ``xy``, let go."""
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
-    obj_pos, _ = _pose(sim, x)
-    ee_pos, ee_orn = arm.ee_pose()
-    o = sim.spec.objects[x]
-    offset = ee_pos[2] - obj_pos[2]  # the grasp target above the object's centre
-    z = z_bottom + o.half[2] + hp["clearance"] + offset
     orient = down(0.0)
-    yield from arm.move_to((xy[0], xy[1], z + hp["approach"]), orient, hp["speed"])
+    o = sim.spec.objects[x]
+    yield from arm.move_to((xy[0], xy[1], z_bottom + 2 * max(o.half) + hp["approach"]), orient, hp["speed"])
+    # Measure how far the grasp target is above the object's bottom in this grasp, then descend.
+    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
+    z = z_bottom + hp["clearance"] + gap
     yield from arm.move_line((xy[0], xy[1], z), orient)
     yield from arm.open_gripper()
     yield from arm.move_line((xy[0], xy[1], z + hp["approach"]), orient)
@@ -225,4 +233,35 @@ def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     yield from _drop(sim, arm, x, (cx, cy), rim + 0.01, hp)
 
 
-PROGRAMS = {"pick": pick, "place": place, "stack": stack, "put_in": put_in}
+def handover(sim, giver, x: str, receiver_name: str, hp) -> Iterator[int]:
+    """The giver presents ``x`` sideways between the arms; the receiver grasps it from the other side."""
+    receiver = sim.arm_for(receiver_name)
+    if receiver is giver:
+        raise PolicyFailure("a handover needs two different arms")
+    if giver.held != sim.body(x):
+        raise PolicyFailure(f"{giver.name} does not hold {x}")
+    if receiver.held is not None:
+        raise PolicyFailure(f"{receiver.name} already holds {sim.world.name_of(receiver.held)}")
+    side = 1.0 if giver.base[1] > receiver.base[1] else -1.0  # +1: the giver is on the left (+y)
+    mid = ((giver.base[0] + receiver.base[0]) / 2 + 0.5, (giver.base[1] + receiver.base[1]) / 2, sim.spec.table_z + 0.3)
+    # Giver: gripper pointing at the receiver, fingers closing vertically (on what was the top and bottom).
+    give = p.getQuaternionFromEuler((side * math.pi / 2, 0.0, 0.0))
+    # Receiver: pointing back at the giver, rotated about its approach axis so its fingers close horizontally.
+    take = p.multiplyTransforms((0, 0, 0), p.getQuaternionFromEuler((-side * math.pi / 2, 0.0, 0.0)),
+                                (0, 0, 0), p.getQuaternionFromEuler((0.0, 0.0, math.pi / 2)))[1]
+    yield from giver.move_to(mid, give, hp["speed"])
+    (cx, cy, cz), _ = _pose(sim, x)
+    o = sim.spec.objects[x]
+    standoff = max(o.half) + hp["approach"]
+    yield from receiver.open_gripper()
+    yield from receiver.move_to((cx, cy - side * standoff, cz), take, hp["speed"])
+    yield from receiver.move_line((cx, cy + side * hp["grasp_offset"], cz), take)
+    yield from receiver.close_gripper(sim.body(x))
+    yield from giver.open_gripper()
+    yield from giver.move_line((mid[0], mid[1] + side * standoff, mid[2]), give)
+    yield from giver.home()
+    yield from receiver.move_line((cx, cy - side * standoff, cz), take)
+    yield from receiver.home()
+
+
+PROGRAMS = {"pick": pick, "place": place, "stack": stack, "put_in": put_in, "handover": handover}

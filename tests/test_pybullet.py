@@ -1,0 +1,258 @@
+"""The PyBullet simulator (real physics, DIRECT mode): observation, reset, skills, consistency checks."""
+
+import hashlib
+import json
+import random
+import subprocess
+import sys
+from dataclasses import replace
+
+import pybullet as p
+import pytest
+
+from cabto.core import parse_atom
+from cabto.errors import UnsupportedError
+from cabto.io.pddl import bind_to_taskset, load_domain
+from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
+from cabto.plugins import PluginRegistry, UnrealizableState
+from cabto.sim.check import check
+
+BUILT = ["cover", "blocks", "handover"]
+
+# Which scripted skill realizes each reference action (the reference domains are ground truth
+# for tests only; the grounding loop never reads them).
+SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
+            "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
+            "Handover": "handover"}
+
+
+def A(*texts):
+    return frozenset(parse_atom(t) for t in texts)
+
+
+@pytest.fixture(scope="module")
+def registry():
+    return PluginRegistry(entry_points=False)
+
+
+@pytest.fixture(scope="module")
+def sims(registry):
+    made = {}
+
+    def get(name):
+        if name not in made:
+            ts = load_taskset(resolve_taskset_path(name))
+            sim = registry.create("simulator", "pybullet")
+            sim.load(ts, seed=0)
+            made[name] = (ts, sim)
+        return made[name]
+
+    yield get
+    for _, sim in made.values():
+        sim.close()
+
+
+def reference(ts):
+    return {s.name: s for s in bind_to_taskset(load_domain(reference_domain_path(ts.name)), ts).schemas}
+
+
+def policy_for(registry, ts, skill):
+    pt = registry.create("policy", "scripted")
+    sk = next(s for s in pt.skills(ts) if s.name == skill)
+    return pt, pt.sample(sk, random.Random(0))
+
+
+def cid(sim):
+    return sim.world.cid
+
+
+# -- observation ------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", BUILT)
+def test_initial_scene_shows_exactly_the_initial_state(sims, name):
+    ts, sim = sims(name)
+    sim.reset(ts.init)
+    assert sim.observe() == ts.init
+
+
+def test_on_place_and_on_table_and_in_the_air(sims):
+    ts, sim = sims("cover")
+    sim.reset(ts.init)
+    a = sim.body("a")
+    px, py = sim.spec.objects["place_a"].xy
+    p.resetBasePositionAndOrientation(a, (px, py, 0.021), (0, 0, 0, 1), physicsClientId=cid(sim))
+    sim.world.step(30)
+    obs = sim.observe()
+    assert A("On(a, place_a)") <= obs
+    assert not A("On(a, table)", "IsEmpty(place_a)") & obs
+    # Just outside the place's square: on the table, and the place is empty again.
+    p.resetBasePositionAndOrientation(a, (px, py + 0.07, 0.021), (0, 0, 0, 1), physicsClientId=cid(sim))
+    sim.world.step(30)
+    obs = sim.observe()
+    assert A("On(a, table)", "IsEmpty(place_a)") <= obs and not A("On(a, place_a)") & obs
+    # Held high in the air by nothing (a frozen body): on nothing at all.
+    p.changeDynamics(a, -1, mass=0, physicsClientId=cid(sim))
+    p.resetBasePositionAndOrientation(a, (px, py, 0.2), (0, 0, 0, 1), physicsClientId=cid(sim))
+    obs = sim.observe()
+    p.changeDynamics(a, -1, mass=sim.spec.objects["a"].mass, physicsClientId=cid(sim))
+    assert not {x for x in obs if "a" in x.args}
+
+
+def test_clear_and_stacks(sims):
+    ts, sim = sims("blocks")
+    state = sim.sample_state(A("On(a, b)", "On(b, c)"), random.Random(3))
+    sim.reset(state)
+    obs = sim.observe()
+    assert A("On(a, b)", "On(b, c)", "Clear(a)") <= obs
+    assert not A("Clear(b)", "Clear(c)") & obs
+    held = sim.sample_state(A("IsHolding(d)"), random.Random(0))
+    sim.reset(held)
+    obs = sim.observe()
+    assert A("IsHolding(d)") <= obs and not A("Clear(d)", "IsHandEmpty()") & obs
+    assert not {x for x in obs if x.predicate == "On" and x.args[0] == "d"}
+
+
+def test_two_arms_hold_and_reach(sims):
+    ts, sim = sims("handover")
+    state = sim.sample_state(A("IsHolding(right_franka, left_box1)"), random.Random(0))
+    sim.reset(state)
+    obs = sim.observe()
+    assert A("IsHolding(right_franka, left_box1)", "On(left_franka, left_table)", "On(right_franka, right_table)") <= obs
+    assert not A("IsHandEmpty(right_franka)") & obs
+    assert not A("On(left_franka, right_table)") & obs, "reach is what the scene says"
+
+
+# -- reset -------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", BUILT)
+def test_reset_round_trips_sampled_states(sims, name):
+    ts, sim = sims(name)
+    rng = random.Random(7)
+    for _ in range(12):
+        s = sim.sample_state(frozenset(), rng)
+        sim.reset(s)
+        assert sim.observe() == s
+
+
+def test_unrealizable_states_are_clear_errors(sims):
+    ts, sim = sims("cover")
+    with pytest.raises(UnrealizableState) as e:
+        sim.reset(A("On(a, place_a)", "On(b, place_a)"))
+    assert "one thing" in e.value.reason and parse_atom("On(b, place_a)") in e.value.atoms
+    with pytest.raises(UnrealizableState, match="two places"):
+        sim.reset(A("On(a, place_a)", "On(a, place_b)"))
+    ts, sim = sims("blocks")
+    with pytest.raises(UnrealizableState, match="cycle"):
+        sim.reset(A("On(a, b)", "On(b, a)"))
+    with pytest.raises(UnrealizableState, match="vocabulary"):
+        sim.reset(A("On(a, nowhere)"))
+    with pytest.raises(UnrealizableState):
+        sim.sample_state(A("IsHolding(a)", "IsHolding(b)"), random.Random(0))
+
+
+def test_mobile_scenes_are_reported_as_not_built_yet(registry):
+    sim = registry.create("simulator", "pybullet")
+    with pytest.raises(UnsupportedError, match="mobile platform is not built"):
+        sim.load(load_taskset(resolve_taskset_path("tidy_home")))
+
+
+def test_render_is_a_png(sims):
+    ts, sim = sims("cover")
+    png = sim.render(64, 48)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(png[16:20], "big") == 64
+
+
+# -- skills and consistency checks -----------------------------------------------------------
+
+@pytest.mark.parametrize("name,action", [(n, a) for n in BUILT for a in
+                                         {"cover": ["PickFromSurface", "PickFromPlace", "PlaceOnPlace", "PlaceOnSurface"],
+                                          "blocks": ["Pick", "Unstack", "PutDown", "Stack"],
+                                          "handover": ["Pick", "Put", "Handover"]}[n]])
+def test_each_skill_realizes_its_reference_model(registry, sims, name, action):
+    ts, sim = sims(name)
+    model = reference(ts)[action]
+    pt, pol = policy_for(registry, ts, SKILL_OF[action])
+    ctx = check(model, pt, pol, sim, ts, n_starts=2, seed=11)
+    assert len(ctx.outcomes) == 2 and ctx.consistent, ctx.to_text()
+    assert all(o.steps > 0 for o in ctx.outcomes)
+
+
+def test_violated_precondition_fails_with_the_reason(registry, sims):
+    ts, sim = sims("cover")
+    pt, pol = policy_for(registry, ts, "place")
+    wrong = replace(reference(ts)["PlaceOnPlace"], pre=A("IsHandEmpty()", "IsEmpty(?p)"))  # not holding ?x
+    ctx = check(wrong, pt, pol, sim, ts, n_starts=2, seed=0)
+    assert not ctx.consistent
+    assert all(o.error and "does not hold" in o.error for o in ctx.outcomes)
+    assert "does not hold" in ctx.to_text()
+
+
+def test_a_missing_delete_is_caught(registry, sims):
+    ts, sim = sims("blocks")
+    pt, pol = policy_for(registry, ts, "pick")
+    right = reference(ts)["Pick"]
+    wrong = replace(right, delete=right.delete - A("On(?x, ?s)"))
+    ctx = check(wrong, pt, pol, sim, ts, n_starts=2, seed=4)
+    assert ctx.consistent_starts == 0
+    for o in ctx.outcomes:
+        assert o.error is None and o.unexpected == [f"-On({o.args[0]}, {o.args[1]})"]
+    wrong_add = replace(right, add=right.add | A("Clear(?x)"))
+    ctx = check(wrong_add, pt, pol, sim, ts, n_starts=1, seed=4)
+    assert ctx.outcomes[0].missing_adds == [f"Clear({ctx.outcomes[0].args[0]})"]
+
+
+def test_images_in_the_execution_context(registry, sims):
+    ts, sim = sims("cover")
+    pt, pol = policy_for(registry, ts, "pick")
+    ctx = check(reference(ts)["PickFromSurface"], pt, pol, sim, ts, n_starts=1, images=True)
+    import base64
+
+    o = ctx.outcomes[0]
+    assert base64.b64decode(o.before_png)[:4] == b"\x89PNG" and o.before_png != o.after_png
+
+
+# -- determinism ------------------------------------------------------------------------------
+
+DIGEST = """
+import hashlib, json, random, sys
+from cabto.io.pddl import bind_to_taskset, load_domain
+from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
+from cabto.plugins import PluginRegistry
+from cabto.sim.check import check
+import pybullet as p
+reg = PluginRegistry(entry_points=False)
+ts = load_taskset(resolve_taskset_path("blocks"))
+sim = reg.create("simulator", "pybullet"); sim.load(ts, seed=5)
+pt = reg.create("policy", "scripted")
+skills = {s.name: s for s in pt.skills(ts)}
+dom = {s.name: s for s in bind_to_taskset(load_domain(reference_domain_path("blocks")), ts).schemas}
+out = []
+for action, skill in (("Stack", "stack"), ("Unstack", "pick")):
+    ctx = check(dom[action], pt, pt.sample(skills[skill], random.Random(1)), sim, ts, n_starts=2, seed=9)
+    out.append(ctx.model_dump(exclude={"time_s"}))
+poses = [p.getBasePositionAndOrientation(sim.body(n), physicsClientId=sim.world.cid) for n in "abcd"]
+print(hashlib.sha256((json.dumps(out, sort_keys=True) + repr(poses)).encode()).hexdigest())
+"""
+
+
+def test_same_seed_is_bitwise_identical_in_process_and_in_a_fresh_one():
+    runs = [subprocess.run([sys.executable, "-c", DIGEST], capture_output=True, text=True, check=True).stdout.split()[-1]
+            for _ in range(2)]
+    ns: dict = {}
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        exec(DIGEST, ns)
+    assert runs[0] == runs[1] == buf.getvalue().split()[-1]
+
+
+def test_builtins_are_plugins(registry):
+    sim = registry.get("simulator")
+    assert sim.name == "pybullet" and sim.provider.plugin == "cabto.pybullet"
+    assert registry.get("policy").name == "scripted"
+    ts = load_taskset(resolve_taskset_path("blocks"))
+    skills = {s.name: [str(x) for x in s.parameters] for s in registry.create("policy", "scripted").skills(ts)}
+    assert skills == {"pick": ["x - block", "s - support"], "place": ["x - block", "s - surface"],
+                      "stack": ["x - block", "s - block"]}
