@@ -126,28 +126,54 @@ class Panda:
 
     # -- motions (generators) -----------------------------------------------------------
 
-    def move_joints(self, q, speed: float = 1.5) -> Iterator[int]:
+    def move_joints(self, q, speed: float = 1.5, settle: int = CHUNK) -> Iterator[int]:
         """Interpolate to joint angles ``q`` at about ``speed`` rad/s, then settle."""
+        yield from self.move_path([q], speed, settle)
+
+    def move_path(self, path, speed: float = 1.5, settle: int = CHUNK) -> Iterator[int]:
+        """Follow joint-space waypoints without stopping, smoothed at the ends, then settle."""
         start = list(self.q_target)
-        dist = max(abs(a - b) for a, b in zip(q, start))
-        n = max(4, int(math.ceil(dist / speed * self.world.hz)))
+        points = [start] + [list(q) for q in path]
+        lengths = [max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(points, points[1:])]
+        total = sum(lengths)
+        n = max(4, int(math.ceil(total / speed * self.world.hz)))
         for k in range(1, n + 1):
             f = k / n
             f = f * f * (3 - 2 * f)  # smoothstep: no jerk at either end
-            self.q_target = [a + (b - a) * f for a, b in zip(start, q)]
-            yield from self.world.run(1)
-        yield from self.world.run(CHUNK)
+            d = f * total
+            i = 0
+            while i < len(lengths) - 1 and d > lengths[i]:
+                d -= lengths[i]
+                i += 1
+            t = d / lengths[i] if lengths[i] > 0 else 1.0
+            self.q_target = [a + (b - a) * t for a, b in zip(points[i], points[i + 1])]
+            if k % CHUNK == 0 or k == n:
+                yield from self.world.run(1)
+            else:
+                self.world.step(1)
+        if settle:
+            yield from self.world.run(settle)
 
     def move_to(self, pos, orn=DOWN, speed: float = 1.5) -> Iterator[int]:
         yield from self.move_joints(self.ik(pos, orn), speed)
 
-    def move_line(self, pos, orn=DOWN, step: float = 0.03, speed: float = 0.8) -> Iterator[int]:
-        """A Cartesian straight line to ``pos`` through waypoints ``step`` apart."""
+    def move_line(self, pos, orn=DOWN, step: float = 0.03, speed: float = 1.2) -> Iterator[int]:
+        """A Cartesian straight line to ``pos`` through IK waypoints ``step`` apart."""
         here = self.ee_pose()[0]
         n = max(1, int(math.ceil(math.dist(here, pos) / step)))
-        for k in range(1, n + 1):
-            wp = tuple(h + (t - h) * k / n for h, t in zip(here, pos))
-            yield from self.move_joints(self.ik(wp, orn), speed)
+        path = []
+        saved = self.joints()
+        try:
+            for k in range(1, n + 1):
+                wp = tuple(h + (t - h) * k / n for h, t in zip(here, pos))
+                q = self.ik(wp, orn)
+                path.append(q)
+                for j, v in zip(ARM_JOINTS, q):  # the next solve starts from this waypoint
+                    p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+        finally:
+            for j, v in zip(ARM_JOINTS, saved):
+                p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+        yield from self.move_path(path, speed)
 
     def home(self) -> Iterator[int]:
         yield from self.move_joints(HOME)
@@ -155,7 +181,7 @@ class Panda:
     def open_gripper(self) -> Iterator[int]:
         self.release()
         self.finger_target = FINGER_OPEN
-        yield from self.world.run(3 * CHUNK)
+        yield from self.world.run(2 * CHUNK)
 
     def close_gripper(self, body: int, max_steps: int = 120) -> Iterator[int]:
         """Close on ``body``; attach it once both finger pads touch it. PolicyFailure if they never do."""
@@ -185,6 +211,9 @@ class Panda:
         self._grasp = p.createConstraint(self.body, EE_LINK, body, -1, p.JOINT_FIXED, (0, 0, 0), rel_pos,
                                          (0, 0, 0), rel_orn, physicsClientId=self.cid)
         p.changeConstraint(self._grasp, maxForce=400, physicsClientId=self.cid)
+        # The constraint carries the object now; finger-object contacts would only cost solver time.
+        for link in (8,) + FINGERS:
+            p.setCollisionFilterPair(self.body, body, link, -1, 0, physicsClientId=self.cid)
         self.held = body
 
     def attach_at(self, body: int, rel_pos=(0.0, 0.0, 0.0), rel_orn=(0, 0, 0, 1)) -> None:
@@ -197,5 +226,7 @@ class Panda:
     def release(self) -> None:
         if self._grasp is not None:
             p.removeConstraint(self._grasp, physicsClientId=self.cid)
+            for link in (8,) + FINGERS:
+                p.setCollisionFilterPair(self.body, self.held, link, -1, 1, physicsClientId=self.cid)
         self._grasp = None
         self.held = None

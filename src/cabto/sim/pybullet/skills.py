@@ -31,7 +31,7 @@ HYPER = {
     "approach": HyperParameter("approach", 0.10, 0.06, 0.18, "height above the grasp or drop pose (m)"),
     "grasp_offset": HyperParameter("grasp_offset", 0.0, -0.012, 0.012, "grasp height relative to the object's centre (m)"),
     "lift": HyperParameter("lift", 0.14, 0.08, 0.22, "height to lift after grasping (m)"),
-    "speed": HyperParameter("speed", 2.0, 0.8, 3.0, "joint speed (rad/s)"),
+    "speed": HyperParameter("speed", 2.5, 1.0, 3.0, "joint speed (rad/s)"),
     "clearance": HyperParameter("clearance", 0.006, 0.0, 0.02, "gap left under an object before letting go (m)"),
 }
 

@@ -26,7 +26,9 @@ class World:
         p.resetSimulation(physicsClientId=self.cid)
         p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.cid)
         p.setTimeStep(1.0 / HZ, physicsClientId=self.cid)
-        p.setPhysicsEngineParameter(numSolverIterations=50, deterministicOverlappingPairs=1,
+        # 20 solver iterations and pyramid friction: measured 1.7x faster checks than the
+        # defaults (50, cone friction) with the same skill success (benchmarks/bench_sim.py).
+        p.setPhysicsEngineParameter(numSolverIterations=20, enableConeFriction=0, deterministicOverlappingPairs=1,
                                     physicsClientId=self.cid)
         p.setGravity(0, 0, -9.81, physicsClientId=self.cid)
         self.steps = 0
