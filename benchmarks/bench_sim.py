@@ -23,10 +23,11 @@ import time
 
 os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 
-TASKSETS = ["cover", "blocks", "handover"]
+TASKSETS = ["cover", "blocks", "handover", "storage"]
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
-            "Handover": "handover"}
+            "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
+            "PlaceTogether": "place_together"}
 
 _cache: dict = {}
 
@@ -49,6 +50,24 @@ def _setup(name: str, seed: int = 0):
     return _cache[name]
 
 
+def reachable_bindings(sim, ts, model, n: int, seed: int) -> list[tuple[str, ...]]:
+    """Random bindings whose surfaces every named arm reaches: skill success is measured where the
+    skill can physically act (a model that allows more is the consistency check's business)."""
+    from cabto.sim.check import _bindings
+
+    out = []
+    gen = _bindings(model, ts, random.Random(seed))
+    for args in gen:
+        arms = [a for a in args if a in sim.arms]
+        surfaces = [a for a in args if sim.kinds.get(a) == "surface"]
+        if all(s in sim.spec.reach.get(a, {s}) or sim.spec.objects[s].support in sim.spec.reach.get(a, ())
+               for a in arms for s in surfaces):
+            out.append(args)
+        if len(out) >= 20 * n:
+            break
+    return out
+
+
 def unit(job: tuple[str, str, int, int]) -> dict:
     """Check one action from ``n`` starts: the work unit shipped to pool workers."""
     from cabto.sim.check import check
@@ -57,7 +76,8 @@ def unit(job: tuple[str, str, int, int]) -> dict:
     ts, sim, pt, skills, models = _setup(name)
     pol = pt.sample(skills[SKILL_OF[action]], random.Random(0))
     t0 = time.perf_counter()
-    ctx = check(models[action], pt, pol, sim, ts, n_starts=n, seed=seed)
+    ctx = check(models[action], pt, pol, sim, ts, n_starts=n, seed=seed,
+                bindings=reachable_bindings(sim, ts, models[action], n, seed))
     return {"taskset": name, "action": action, "ok": ctx.consistent_starts, "runs": len(ctx.outcomes),
             "steps": [o.steps for o in ctx.outcomes], "time": time.perf_counter() - t0,
             "errors": sorted({o.error for o in ctx.outcomes if o.error})[:2],

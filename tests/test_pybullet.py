@@ -17,13 +17,14 @@ from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskse
 from cabto.plugins import PluginRegistry, UnrealizableState
 from cabto.sim.check import check
 
-BUILT = ["cover", "blocks", "handover"]
+BUILT = ["cover", "blocks", "handover", "storage"]
 
 # Which scripted skill realizes each reference action (the reference domains are ground truth
 # for tests only; the grounding loop never reads them).
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
-            "Handover": "handover"}
+            "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
+            "PlaceTogether": "place_together"}
 
 
 def A(*texts):
@@ -150,6 +151,21 @@ def test_unrealizable_states_are_clear_errors(sims):
         sim.sample_state(A("IsHolding(a)", "IsHolding(b)"), random.Random(0))
 
 
+def test_two_arms_carry_what_one_gripper_cannot(registry, sims):
+    ts, sim = sims("storage")
+    with pytest.raises(UnrealizableState, match="too big for one gripper"):
+        sim.reset(A("IsHolding(left_franka, center_big_box)", "IsHandEmpty(right_franka)"))
+    state = sim.sample_state(A("IsHolding(left_franka, center_big_box)", "IsHolding(right_franka, center_big_box)"),
+                             random.Random(0))
+    sim.reset(state)
+    assert sim.observe() == state
+    # One arm alone cannot pick the big box: its fingers close on air.
+    pt, pol = policy_for(registry, ts, "pick")
+    one_arm = replace(reference(ts)["Pick"], pre=A("IsHandEmpty(?r)", "On(?x, ?s)"))
+    ctx = check(one_arm, pt, pol, sim, ts, n_starts=1, bindings=[("left_franka", "center_big_box", "center_table")])
+    assert len(ctx.outcomes) == 1 and "closed without grasping" in ctx.outcomes[0].error
+
+
 def test_mobile_scenes_are_reported_as_not_built_yet(registry):
     sim = registry.create("simulator", "pybullet")
     with pytest.raises(UnsupportedError, match="mobile platform is not built"):
@@ -167,12 +183,15 @@ def test_render_is_a_png(sims):
 @pytest.mark.parametrize("name,action", [(n, a) for n in BUILT for a in
                                          {"cover": ["PickFromSurface", "PickFromPlace", "PlaceOnPlace", "PlaceOnSurface"],
                                           "blocks": ["Pick", "Unstack", "PutDown", "Stack"],
-                                          "handover": ["Pick", "Put", "Handover"]}[n]])
+                                          "handover": ["Pick", "Put", "Handover"],
+                                          "storage": ["PutIn", "LiftTogether", "PlaceTogether"]}[n]])
 def test_each_skill_realizes_its_reference_model(registry, sims, name, action):
     ts, sim = sims(name)
     model = reference(ts)[action]
     pt, pol = policy_for(registry, ts, SKILL_OF[action])
-    ctx = check(model, pt, pol, sim, ts, n_starts=2, seed=11)
+    bindings = {"LiftTogether": [("left_franka", "right_franka", "center_big_box", "center_table")],
+                "PlaceTogether": [("left_franka", "right_franka", "center_big_box", "box_board")]}.get(action)
+    ctx = check(model, pt, pol, sim, ts, n_starts=2, seed=11, bindings=bindings and bindings * 2)
     assert len(ctx.outcomes) == 2 and ctx.consistent, ctx.to_text()
     assert all(o.steps > 0 for o in ctx.outcomes)
 

@@ -159,21 +159,7 @@ class Panda:
 
     def move_line(self, pos, orn=DOWN, step: float = 0.03, speed: float = 1.2) -> Iterator[int]:
         """A Cartesian straight line to ``pos`` through IK waypoints ``step`` apart."""
-        here = self.ee_pose()[0]
-        n = max(1, int(math.ceil(math.dist(here, pos) / step)))
-        path = []
-        saved = self.joints()
-        try:
-            for k in range(1, n + 1):
-                wp = tuple(h + (t - h) * k / n for h, t in zip(here, pos))
-                q = self.ik(wp, orn)
-                path.append(q)
-                for j, v in zip(ARM_JOINTS, q):  # the next solve starts from this waypoint
-                    p.resetJointState(self.body, j, v, physicsClientId=self.cid)
-        finally:
-            for j, v in zip(ARM_JOINTS, saved):
-                p.resetJointState(self.body, j, v, physicsClientId=self.cid)
-        yield from self.move_path(path, speed)
+        yield from self.move_path(line_path(self, pos, orn, step), speed)
 
     def home(self) -> Iterator[int]:
         yield from self.move_joints(HOME)
@@ -230,3 +216,52 @@ class Panda:
                 p.setCollisionFilterPair(self.body, self.held, link, -1, 1, physicsClientId=self.cid)
         self._grasp = None
         self.held = None
+
+
+def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
+    """IK waypoints of a Cartesian line from ``arm``'s grasp target to ``pos`` (joints restored)."""
+    here = arm.ee_pose()[0]
+    n = max(1, int(math.ceil(math.dist(here, pos) / step)))
+    saved = arm.joints()
+    path = []
+    try:
+        for k in range(1, n + 1):
+            q = arm.ik(tuple(h + (t - h) * k / n for h, t in zip(here, pos)), orn)
+            path.append(q)
+            for j, v in zip(ARM_JOINTS, q):
+                p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+    finally:
+        for j, v in zip(ARM_JOINTS, saved):
+            p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+    return path
+
+
+def move_together(moves: list[tuple[Panda, list[list[float]]]], speed: float = 1.2,
+                  settle: int = CHUNK) -> Iterator[int]:
+    """Move several arms along their joint paths in lockstep (same start, same end), e.g. carrying
+    one object together; each arm's path is resampled to the common number of steps."""
+    world = moves[0][0].world
+    plans = []
+    n = 4
+    for arm, path in moves:
+        pts = [list(arm.q_target)] + [list(q) for q in path]
+        lens = [max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(pts, pts[1:])]
+        plans.append((arm, pts, lens, sum(lens)))
+        n = max(n, int(math.ceil(sum(lens) / speed * world.hz)))
+    for k in range(1, n + 1):
+        f = k / n
+        f = f * f * (3 - 2 * f)
+        for arm, pts, lens, total in plans:
+            d = f * total
+            i = 0
+            while i < len(lens) - 1 and d > lens[i]:
+                d -= lens[i]
+                i += 1
+            t = d / lens[i] if lens[i] > 0 else 1.0
+            arm.q_target = [a + (b - a) * t for a, b in zip(pts[i], pts[i + 1])]
+        if k % CHUNK == 0 or k == n:
+            yield from world.run(1)
+        else:
+            world.step(1)
+    if settle:
+        yield from world.run(settle)

@@ -22,6 +22,11 @@ from cabto.sim.pybullet.semantics import Facts
 def _options(sim, x: str) -> list[tuple[str, str]]:
     sem = sim.semantics
     out: list[tuple[str, str]] = []
+    # Something only two arms can carry only ever stands where both arms reach.
+    shared = None
+    if sim.too_big_for_one_gripper(x) and len(sim.arms) > 1:
+        shared = set.intersection(*(set(sim.spec.reach.get(a, ())) for a in sim.arms))
+        shared |= {o.name for o in sim.spec.objects.values() if o.kind.value == "surface" and o.support in shared}
     for name, role in sem.roles.items():
         pred = sem.preds[name]
         if role == "on":
@@ -30,9 +35,14 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
         elif role == "in":
             out += [("in", c) for c, k in sim.kinds.items() if k == "box" and c != x and sem._fits(pred, (x, c))]
         elif role == "holding":
-            for arm in sim.facts_arms():
-                if sem._fits(pred, (x,) if pred.arity == 1 else (arm, x)):
-                    out.append(("held", arm))
+            arms = [a for a in sim.facts_arms() if sem._fits(pred, (x,) if pred.arity == 1 else (a, x))]
+            if sim.too_big_for_one_gripper(x):
+                if len(arms) >= 2 and pred.arity == 2:
+                    out.append(("held2", "|".join(sorted(arms[:2]))))
+            else:
+                out += [("held", a) for a in arms]
+    if shared is not None:
+        out = [(h, t) for h, t in out if h != "on" or sim.kinds.get(t) != "surface" or t in shared]
     return sorted(set(out))
 
 
@@ -42,10 +52,17 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
         raise UnrealizableState("an object cannot be in two places at once", bad)
     movables = [o.name for o in sim.movables()]
     options = {x: _options(sim, x) for x in movables}
+    for x, (how, target) in fixed.items():
+        if how == "on" and sim.kinds.get(target) == "surface" and ("on", target) not in options.get(x, [("on", target)]):
+            return _raise(required, f"{x} never stands on {target}: the arms that must carry it together "
+                                    "do not both reach it")
     for x, (how, target) in list(fixed.items()):
+        if how == "held" and sim.too_big_for_one_gripper(x):
+            return _raise(required, f"{x} is too big for one gripper")
         if how == "held" and target == "" and sim.facts_arms():
             fixed[x] = ("held", sim.facts_arms()[0])
-    reach = {a: s for a, s in sim.spec.reach.items() if a in sim.kinds}
+    reach = {a: s for a, s in sim.spec.observed_reach.items() if a in sim.kinds}
+    boards = {o.name: o.support for o in sim.spec.objects.values() if o.kind.value == "surface" and o.support}
     for _ in range(tries):
         rel = dict(fixed)
         for x in rng.sample(movables, len(movables)):
@@ -59,7 +76,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
             rel[x] = rng.choices(opts, weights)[0]
         if not _feasible(sim, rel):
             continue
-        f = Facts(reach=reach)
+        f = Facts(reach=reach, support=dict(boards))
         for arm in sim.facts_arms():
             f.held[arm] = None
         for x, (how, t) in rel.items():
@@ -68,9 +85,14 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
             elif how == "in":
                 f.inside[x] = t
             else:
-                f.held[t] = x
+                for arm in t.split("|"):
+                    f.held[arm] = x
         atoms = sim.semantics.atoms(f)
         if required <= atoms:
+            try:
+                sim.arrange(atoms)  # a dry placement finds what does not fit (no room on a table)
+            except UnrealizableState:
+                continue
             return atoms
     raise UnrealizableState(f"no sensible state with these atoms was found in {tries} draws", sorted(required))
 
@@ -83,9 +105,25 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
         k = sim.kinds.get(t)
         if how == "held" and n > 1:
             return False
+        if how == "held2" and (n > 1 or any(h == "held" and a in t.split("|") for (h, a) in load)):
+            return False
         if how == "on" and k in ("place", "item", "box") and n > 1:
             return False
         if how == "in" and n > 4:
+            return False
+    # Room on surfaces: footprints must fit; something bigger than its surface stands alone.
+    spec = sim.spec.objects
+    on_surface: dict[str, list[str]] = {}
+    for x, (how, t) in rel.items():
+        if how == "on" and sim.kinds.get(t) == "surface":
+            on_surface.setdefault(t, []).append(x)
+    for s, xs in on_surface.items():
+        sh = spec[s].half
+        fixed = sum(4 * o.half[0] * o.half[1] for o in spec.values() if o.support == s and o.kind.value in ("place", "surface"))
+        if any(spec[x].half[0] > sh[0] or spec[x].half[1] > sh[1] for x in xs):
+            if len(xs) > 1:
+                return False
+        elif fixed + sum(4 * spec[x].half[0] * spec[x].half[1] for x in xs) > 0.5 * 4 * sh[0] * sh[1]:
             return False
     for x, (how, t) in rel.items():
         if how == "on" and sim.kinds.get(t) in ("item", "box"):
@@ -102,3 +140,7 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
             if sim.kinds.get(x) == "box" and sim.kinds.get(t) == "item":
                 return False
     return True
+
+
+def _raise(required, why):
+    raise UnrealizableState(why, sorted(required))

@@ -65,7 +65,8 @@ class SceneSpec:
     platform: Platform
     arms: dict[str, tuple[float, float]]
     objects: dict[str, ObjectSpec] = field(default_factory=dict)
-    reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it reaches
+    reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it can work on
+    observed_reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> what On(arm, s) says
     table_z: float = 0.0
     camera: tuple[tuple[float, float, float], tuple[float, float, float]] = ((1.2, 0.0, 0.8), (0.45, 0.0, 0.0))
 
@@ -117,6 +118,8 @@ def classify(ts: TaskSet) -> dict[str, Kind]:
                 kind = Kind.BOX
             else:
                 kind = Kind.ITEM
+        elif tw & {"board", "table", "surface", "shelf", "counter", "desk"}:
+            kind = Kind.SURFACE
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
             kind = Kind.APPLIANCE
         elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe"}:
@@ -210,7 +213,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             k = used.get(side, 0)
             used[side] = k + 1
             x, y = slots[side]
-            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.14, 0.16, 0.01), xy=(x + 0.3 * k, y),
+            carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
+            half = (0.16, 0.24, 0.01) if carries else (0.14, 0.16, 0.01)
+            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                          rgba=(0.72, 0.6, 0.45, 1))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
     else:
@@ -219,8 +224,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                                          rgba=(0.72, 0.6, 0.45, 1))
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
-        spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.07, 0.07, 0.005), support=base.name,
-                                     xy=(base.xy[0] + 0.05, base.xy[1] + 0.08 - 0.16 * k), rgba=(0.4, 0.3, 0.2, 1))
+        spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
+                                     xy=(base.xy[0], base.xy[1] - base.half[1] + 0.1 + 0.2 * k),
+                                     rgba=(0.4, 0.3, 0.2, 1))
 
     # Places: marked squares on the (first) table, at hinted or evenly spread positions.
     places = [n for n, k in kinds.items() if k == Kind.PLACE]
@@ -244,7 +250,10 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             continue
         w = _words(n, descs[n])
         colour = next((COLOURS[c] for c in COLOURS if c in w), PALETTE[len(spec.objects) % len(PALETTE)])
-        if k == Kind.BOX:
+        if k == Kind.BOX and w & {"big", "large", "heavy", "two", "both"}:
+            half = (0.075, 0.12, 0.05)  # wider than the gripper opens: only two arms can lift it
+            mass = 1.5
+        elif k == Kind.BOX:
             half = (0.06, 0.06, 0.035)
             mass = 0.3
         else:
@@ -262,6 +271,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         on = {a.args[1] for a in ts.init if a.predicate.lower() == "on" and a.args[:1] == (name,)}
         hint = (scene.get("reach", {}) or {}).get(name)
         spec.reach[name] = frozenset(hint) if hint else frozenset(on) or frozenset(surfaces)
+        # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
+        spec.observed_reach[name] = frozenset(on)
     return spec
 
 

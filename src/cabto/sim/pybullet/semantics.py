@@ -87,7 +87,7 @@ class Semantics:
 
     def atoms(self, f: Facts) -> frozenset[Atom]:
         out: set[Atom] = set()
-        held_by = {x: arm for arm, x in f.held.items() if x}
+        held_by = [(x, arm) for arm, x in f.held.items() if x]  # a big box may be held by two arms
         resting_on: dict[str, set[str]] = {}
         for x, s in f.support.items():
             resting_on.setdefault(s, set()).add(x)
@@ -104,9 +104,9 @@ class Semantics:
                 cands = [(x, c) for x, c in f.inside.items()]
             elif role == "holding":
                 if pred.arity == 1:
-                    cands = [(x,) for x in held_by]
+                    cands = [(x,) for x, _ in held_by]
                 else:
-                    cands = [(arm, x) for x, arm in held_by.items()]
+                    cands = [(arm, x) for x, arm in held_by]
             elif role == "handempty":
                 free = [arm for arm, x in f.held.items() if not x]
                 if pred.arity == 0:

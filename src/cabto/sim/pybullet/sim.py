@@ -139,6 +139,10 @@ class PyBulletSimulator(Simulator):
     def movables(self) -> list[ObjectSpec]:
         return [o for o in self.spec.objects.values() if o.kind in (Kind.ITEM, Kind.BOX)]
 
+    def too_big_for_one_gripper(self, name: str) -> bool:
+        o = self.spec.objects[name]
+        return 2 * min(o.half[0], o.half[1]) > 0.075  # the Panda opens 8 cm
+
     def facts_arms(self) -> list[str]:
         """The arms as observation names them ("" for the one arm a task set does not name)."""
         return [a if a in self.kinds else "" for a in self.arms]
@@ -152,9 +156,12 @@ class PyBulletSimulator(Simulator):
 
     def facts(self) -> Facts:
         w, cid = self.world, self.world.cid
-        f = Facts(reach={a: s for a, s in self.spec.reach.items() if a in self.kinds})
+        f = Facts(reach={a: s for a, s in self.spec.observed_reach.items() if a in self.kinds})
         for a, r in self.arms.items():  # an arm the task set does not name is ""
             f.held[a if a in self.kinds else ""] = w.name_of(r.held) if r.held is not None else None
+        for o in self.spec.of(Kind.SURFACE):  # boards are fixed on their tables
+            if o.support:
+                f.support[o.name] = o.support
         held = {x for x in f.held.values() if x}
         mov = self.movables()
         aabb = {o.name: p.getAABB(self.body(o.name), physicsClientId=cid) for o in mov}
@@ -228,12 +235,30 @@ class PyBulletSimulator(Simulator):
                 continue
             x = a.args[-1] if role == "holding" else a.args[0]
             if x in rel and rel[x] != new:
-                bad.append(a)
+                if new[0] == "held" and rel[x][0] in ("held", "held2") and new[1] not in rel[x][1].split("|"):
+                    new = ("held2", "|".join(sorted(rel[x][1].split("|") + [new[1]])))  # two arms carry it
+                else:
+                    bad.append(a)
             rel[x] = new
         return rel, bad
 
     def reset(self, state: frozenset[Atom]) -> None:
         state = frozenset(state)
+        for attempt in range(6):  # free spots are drawn at random; a crowded table may need a redraw
+            try:
+                self.arrange(state)
+                break
+            except UnrealizableState as e:
+                if not e.reason.startswith("no room") or attempt == 5:
+                    raise
+        self.world.step(self.settle_steps)
+        got = self.observe()
+        missing = sorted(state - got)
+        if missing:
+            raise UnrealizableState("after settling the scene does not show these atoms", missing)
+
+    def arrange(self, state: frozenset[Atom]) -> None:
+        """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify)."""
         vocab = self.ts.vocabulary
         unknown = []
         for a in sorted(state):
@@ -249,7 +274,7 @@ class PyBulletSimulator(Simulator):
         init_rel, _ = self._relations(self.ts.init)
         for o in self.movables():  # objects the state says nothing about stay where init puts them
             rel.setdefault(o.name, init_rel.get(o.name, ("on", o.support or "")))
-        holders = [r for r in rel.values() if r[0] == "held"]
+        holders = [arm for how, t in rel.values() if how in ("held", "held2") for arm in t.split("|")]
         if len(holders) != len(set(holders)):
             raise UnrealizableState("a gripper cannot hold two things",
                                     [a for a in state if self.semantics.roles.get(a.predicate) == "holding"])
@@ -284,16 +309,17 @@ class PyBulletSimulator(Simulator):
             if not progress:
                 raise UnrealizableState("objects stand on each other in a cycle",
                                         [a for a in state if a.args and a.args[0] in pending])
-        w.step(self.settle_steps)
-        got = self.observe()
-        missing = sorted(state - got)
-        if missing:
-            raise UnrealizableState("after settling the scene does not show these atoms", missing)
 
     def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state) -> None:
         cid = self.world.cid
         body = self.body(o.name)
         hz = o.half[2]
+        if how == "held2":
+            self._place_held_by_two(o, target.split("|"), placed)
+            return
+        if how == "held" and self.too_big_for_one_gripper(o.name):
+            raise UnrealizableState(f"{o.name} is too big for one gripper",
+                                    [a for a in state if a.args[-1:] == (o.name,)])
         if how == "held":
             arm = self.arm_for(target or None)
             reach = sorted(self.spec.reach.get(arm.name, ())) or [s.name for s in self.spec.of(Kind.SURFACE)]
@@ -316,7 +342,7 @@ class PyBulletSimulator(Simulator):
                 raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
             dx = (tgt.half[0] - WALL) / 2 * (1 if n % 2 else -1)
             dy = (tgt.half[1] - WALL) / 2 * (1 if n // 2 else -1)
-            occupied[target].append((dx, dy, 0))
+            occupied[target].append((dx, dy, 0.0, 0.0))
             xyz = (cpos[0] + dx * 0.5, cpos[1] + dy * 0.5, cpos[2] - tgt.half[2] + WALL + hz + 0.002)
         elif tgt.kind in (Kind.ITEM, Kind.BOX):
             sx, sy, sz = placed[target]
@@ -324,7 +350,7 @@ class PyBulletSimulator(Simulator):
         elif tgt.kind == Kind.PLACE:
             if occupied.get(target):
                 raise UnrealizableState(f"{target} can hold one thing", [a for a in state if a.args[-1:] == (target,)])
-            occupied[target] = [(tgt.xy[0], tgt.xy[1], 0.0)]
+            occupied[target] = [(tgt.xy[0], tgt.xy[1], 0.0, 0.0)]
             xyz = (tgt.xy[0], tgt.xy[1], self._top(target) + hz + 0.001)
         elif tgt.kind == Kind.SURFACE:
             xy = self.free_spot(target, o, occupied, prefer=o.xy)
@@ -333,11 +359,34 @@ class PyBulletSimulator(Simulator):
             xyz = (xy[0], xy[1], self._top(target) + hz + 0.001)
         else:
             raise UnrealizableState(f"{o.name} cannot be on {target}", [a for a in state if o.name in a.args])
-        radius = math.hypot(o.half[0], o.half[1])
-        occupied.setdefault(target, []).append((xyz[0], xyz[1], radius))
+        occupied.setdefault(target, []).append((xyz[0], xyz[1], o.half[0], o.half[1]))
         yaw = 0.0
         p.resetBasePositionAndOrientation(body, xyz, p.getQuaternionFromEuler((0, 0, yaw)), physicsClientId=cid)
         placed[o.name] = xyz
+
+    def wall_grasps(self, name: str, pose=None) -> dict[str, tuple[float, float, float]]:
+        """Where each arm grasps a big box: the top of the side wall facing it (world frame)."""
+        o = self.spec.objects[name]
+        (bx, by, bz), _ = pose or p.getBasePositionAndOrientation(self.body(name), physicsClientId=self.world.cid)
+        out = {}
+        for arm_name, arm in self.arms.items():
+            side = 1.0 if arm.base[1] > by else -1.0
+            out[arm_name] = (bx, by + side * (o.half[1] - WALL / 2), bz + o.half[2] - 0.02)
+        return out
+
+    def _place_held_by_two(self, o: ObjectSpec, arm_names: list[str], placed) -> None:
+        shared = set.intersection(*(set(self.spec.reach.get(a, ())) for a in arm_names)) or \
+            {s.name for s in self.spec.of(Kind.SURFACE)}
+        s = self.spec.objects[sorted(shared)[0]]
+        center = (s.xy[0], s.xy[1], self._top(s.name) + o.half[2] + 0.12)
+        body = self.body(o.name)
+        p.resetBasePositionAndOrientation(body, center, (0, 0, 0, 1), physicsClientId=self.world.cid)
+        grasps = self.wall_grasps(o.name, (center, (0, 0, 0, 1)))
+        for a in arm_names:
+            arm = self.arms[a]
+            arm.set_joints(arm.ik(grasps[a], DOWN), fingers=WALL / 2)
+            arm.attach(body)
+        placed[o.name] = center
 
     def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None):
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none)."""
@@ -349,18 +398,20 @@ class PyBulletSimulator(Simulator):
                 if sup == surface and x != o.name:
                     pos = p.getBasePositionAndOrientation(self.body(x), physicsClientId=self.world.cid)[0]
                     q = self.spec.objects[x]
-                    occupied.setdefault(surface, []).append((pos[0], pos[1], math.hypot(q.half[0], q.half[1])))
+                    occupied.setdefault(surface, []).append((pos[0], pos[1], q.half[0], q.half[1]))
+        # Footprints are axis-aligned rectangles (objects are reset and placed upright, yaw 0).
         taken = list(occupied.get(surface, []))
-        taken += [(q.xy[0], q.xy[1], math.hypot(q.half[0], q.half[1])) for q in self.spec.of(Kind.PLACE)
-                  if q.support == surface]
-        taken += [(q.xy[0], q.xy[1], math.hypot(q.half[0], q.half[1])) for q in self.spec.of(Kind.SURFACE)
-                  if q.support == surface]
-        r = math.hypot(o.half[0], o.half[1])
-        mx, my = s.half[0] - r - 0.02, s.half[1] - r - 0.02
+        taken += [(q.xy[0], q.xy[1], q.half[0], q.half[1]) for q in self.spec.objects.values()
+                  if q.kind in (Kind.PLACE, Kind.SURFACE) and q.support == surface]
+        hx, hy = o.half[0], o.half[1]
+        mx, my = max(0.0, s.half[0] - hx - 0.015), max(0.0, s.half[1] - hy - 0.015)
         candidates = [tuple(prefer)] if prefer else []
-        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
+        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(80)]
+        gap = 0.02
         for xy in candidates:
-            if all(math.hypot(xy[0] - tx, xy[1] - ty) > r + tr + 0.025 for tx, ty, tr in taken):
+            if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
+                continue
+            if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap for tx, ty, thx, thy in taken):
                 return xy
         return None
 

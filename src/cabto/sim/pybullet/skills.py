@@ -54,6 +54,13 @@ def _lca(ts, names: list[str]) -> str | None:
     return common[0] if common else None
 
 
+def _too_big(ts, name: str) -> bool:
+    from cabto.sim.pybullet.scene import build_spec
+
+    o = build_spec(ts).objects[name]
+    return 2 * min(o.half[0], o.half[1]) > 0.075
+
+
 def catalogue(ts) -> list[Skill]:
     """The scripted skills that make sense for ``ts`` (typed with its own types)."""
     kinds = {n: k.value for n, k in classify(ts).items()}
@@ -102,6 +109,14 @@ def catalogue(ts) -> list[Skill]:
     if box_targets:
         skill("put_in", box_targets)
     holding2 = [n for n, r in sem.roles.items() if r == "holding" and sem.preds[n].arity == 2]
+    big = [m for m in movables if _too_big(ts, m)]
+    if len(arms) >= 2 and holding2 and big:
+        r = arm_param[0].type if arm_param else _lca(ts, arms)
+        surf = _lca(ts, sorted(n for n, k in kinds.items() if k == "surface"))
+        for name, intent in (("lift_together", "the arms ?r and ?r2 lift ?x from ?s together"),
+                             ("place_together", "the arms ?r and ?r2 put the ?x they hold together down on ?s")):
+            out.append(Skill(name, (Parameter("r", r), Parameter("r2", r), Parameter("x", _lca(ts, big)),
+                                    Parameter("s", surf)), intent, hyper, frozenset({"physics", "dual-arm"})))
     if len(arms) >= 2 and holding2:
         r = arm_param[0].type if arm_param else _lca(ts, arms)
         out.append(Skill("handover", (Parameter("r", r), Parameter("r2", r), x),
@@ -131,12 +146,24 @@ class ScriptedPolicyType(PolicyType):
 
         if not isinstance(sim, PyBulletSimulator):
             raise PolicyFailure("scripted skills run only in the PyBullet simulator")
-        prog = PROGRAMS.get(policy.skill)
+        prog = PROGRAMS.get(policy.skill) or TWO_ARM.get(policy.skill)
         if prog is None:
             raise PolicyFailure(f"no scripted skill named {policy.skill!r}")
         hp = {h.name: h.default for h in HYPER.values()}
         hp.update(dict(policy.params))
         dual = any(k == Kind.ARM for k in classify(sim.ts).values()) and len(sim.arms) > 1
+        if policy.skill in TWO_ARM:  # (arm, arm, object, surface)
+            if len(args) != 4 or args[0] not in sim.arms or args[1] not in sim.arms:
+                raise PolicyFailure(f"{policy.skill} takes two arms, an object and a surface")
+            for a in args[2:]:
+                if a not in sim.world.bodies:
+                    raise PolicyFailure(f"{policy.skill}: there is no object {a!r} in the scene")
+            sim.world.budget = max_steps
+            try:
+                yield from TWO_ARM[policy.skill](sim, _two(sim, args[0], args[1]), args[2], args[3], hp)
+            finally:
+                sim.world.budget = None
+            return
         if policy.skill == "handover":  # (giver, receiver, object)
             if len(args) != 3 or args[0] not in sim.arms or args[1] not in sim.arms:
                 raise PolicyFailure(f"handover takes two arms and an object, got {', '.join(args) or 'nothing'}")
@@ -263,5 +290,85 @@ def handover(sim, giver, x: str, receiver_name: str, hp) -> Iterator[int]:
     yield from receiver.move_line((cx, cy - side * standoff, cz), take)
     yield from receiver.home()
 
+
+def _two(sim, a: str, b: str):
+    arms = sim.arm_for(a), sim.arm_for(b)
+    if arms[0] is arms[1]:
+        raise PolicyFailure("carrying together needs two different arms")
+    return arms
+
+
+def lift_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
+    """Both arms grasp the side walls facing them and lift the object in lockstep."""
+    from cabto.sim.pybullet.robot import line_path, move_together
+
+    left, right = arms
+    body = sim.body(x)
+    for arm in arms:
+        if arm.held is not None:
+            raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
+    grasps = sim.wall_grasps(x)
+    orient = down(0.0)
+    for arm in arms:
+        arm.release()
+        arm.finger_target = 0.04
+    yield from sim.world.run(16)
+    above = {a.name: (g[0], g[1], g[2] + hp["approach"]) for a in arms for g in [grasps[a.name]]}
+    yield from move_together([(a, [a.ik(above[a.name], orient)]) for a in arms], hp["speed"])
+    yield from move_together([(a, line_path(a, (grasps[a.name][0], grasps[a.name][1],
+                                                grasps[a.name][2] + hp["grasp_offset"]), orient)) for a in arms])
+    for arm in arms:
+        arm.finger_target = 0.0
+    for _ in range(30):
+        yield from sim.world.run(4)
+        if all(arm.touching(body) for arm in arms):
+            break
+    else:
+        raise PolicyFailure(f"the grippers closed without both grasping {x}")
+    yield from sim.world.run(8)
+    for arm in arms:
+        arm.attach(body)
+    yield from move_together([(a, line_path(a, tuple(c + (0, 0, hp["lift"])[i] for i, c in
+                                                     enumerate(a.ee_pose()[0])), orient)) for a in arms])
+
+
+def place_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
+    """Both arms carry the object over ``s``, lower it in lockstep, let go and go home."""
+    from cabto.sim.pybullet.robot import line_path, move_together
+
+    body = sim.body(x)
+    for arm in arms:
+        if arm.held != body:
+            raise PolicyFailure(f"{arm.name} does not hold {x}")
+    t = sim.spec.objects[s]
+    if t.kind != Kind.SURFACE:
+        raise PolicyFailure(f"{s} is not a surface")
+    o = sim.spec.objects[x]
+    xy = t.xy if o.half[0] >= t.half[0] or o.half[1] >= t.half[1] else sim.free_spot(s, o)
+    if xy is None:
+        raise PolicyFailure(f"there is no room on {s} for {x}")
+    (bx, by, bz), _ = _pose(sim, x)
+    bottom = p.getAABB(body, physicsClientId=sim.world.cid)[0][2]
+    dz = sim._top(s) + hp["clearance"] - bottom
+    orient = down(0.0)
+    lift = hp["approach"]
+    goals = {}
+    for a in arms:
+        e = a.ee_pose()[0]
+        goals[a.name] = (e[0] + xy[0] - bx, e[1] + xy[1] - by, e[2] + dz)
+    yield from move_together([(a, line_path(a, (goals[a.name][0], goals[a.name][1], max(goals[a.name][2] + lift,
+                                                a.ee_pose()[0][2])), orient)) for a in arms], hp["speed"] / 2)
+    yield from move_together([(a, line_path(a, goals[a.name], orient)) for a in arms])
+    for arm in arms:
+        arm.release()
+        arm.finger_target = 0.04
+    yield from sim.world.run(16)
+    yield from move_together([(a, line_path(a, tuple(c + (0, 0, lift)[i] for i, c in enumerate(a.ee_pose()[0])),
+                                            orient)) for a in arms])
+    for arm in arms:
+        yield from arm.home()
+
+
+TWO_ARM = {"lift_together": lift_together, "place_together": place_together}
 
 PROGRAMS = {"pick": pick, "place": place, "stack": stack, "put_in": put_in, "handover": handover}
