@@ -406,7 +406,9 @@ class PyBulletSimulator(Simulator):
         hx, hy = o.half[0], o.half[1]
         mx, my = max(0.0, s.half[0] - hx - 0.015), max(0.0, s.half[1] - hy - 0.015)
         candidates = [tuple(prefer)] if prefer else []
-        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(80)]
+        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
+        # then a systematic scan, so a crowded table's last free spot is found
+        candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
         gap = 0.02
         for xy in candidates:
             if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
