@@ -323,7 +323,8 @@ class PyBulletSimulator(Simulator):
         if how == "held":
             arm = self.arm_for(target or None)
             reach = sorted(self.spec.reach.get(arm.name, ())) or [s.name for s in self.spec.of(Kind.SURFACE)]
-            s = self.spec.objects[reach[0]]
+            # hold it over the arm's own side, out of the other arm's way
+            s = min((self.spec.objects[n] for n in reach), key=lambda o: (abs(o.xy[1] - arm.base[1]), o.name))
             hold = (s.xy[0], s.xy[1] * 0.6 + arm.base[1] * 0.4, self._top(s.name) + 0.22)
             arm.set_joints(arm.ik(hold, DOWN), fingers=min(o.half[0], o.half[1]))
             inv = p.invertTransform((0, 0, 0), DOWN)[1]

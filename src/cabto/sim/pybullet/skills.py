@@ -205,6 +205,9 @@ def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     o = sim.spec.objects[x]
     orient = down(_grasp_yaw(orn))
     grasp_z = pz + hp["grasp_offset"] + (o.half[2] - 0.02 if o.kind == Kind.BOX else 0.0)
+    # Flat things: keep the fingertips off whatever the object stands on.
+    bottom = p.getAABB(body, physicsClientId=sim.world.cid)[0][2]
+    grasp_z = max(grasp_z, bottom + 0.014)
     yield from arm.open_gripper()
     yield from arm.move_to((px, py, grasp_z + hp["approach"]), orient, hp["speed"])
     yield from arm.move_line((px, py, grasp_z), orient)
