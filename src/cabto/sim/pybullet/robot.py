@@ -132,27 +132,7 @@ class Panda:
 
     def move_path(self, path, speed: float = 1.5, settle: int = CHUNK) -> Iterator[int]:
         """Follow joint-space waypoints without stopping, smoothed at the ends, then settle."""
-        start = list(self.q_target)
-        points = [start] + [list(q) for q in path]
-        lengths = [max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(points, points[1:])]
-        total = sum(lengths)
-        n = max(4, int(math.ceil(total / speed * self.world.hz)))
-        for k in range(1, n + 1):
-            f = k / n
-            f = f * f * (3 - 2 * f)  # smoothstep: no jerk at either end
-            d = f * total
-            i = 0
-            while i < len(lengths) - 1 and d > lengths[i]:
-                d -= lengths[i]
-                i += 1
-            t = d / lengths[i] if lengths[i] > 0 else 1.0
-            self.q_target = [a + (b - a) * t for a, b in zip(points[i], points[i + 1])]
-            if k % CHUNK == 0 or k == n:
-                yield from self.world.run(1)
-            else:
-                self.world.step(1)
-        if settle:
-            yield from self.world.run(settle)
+        yield from move_together([(self, path)], speed, settle)
 
     def move_to(self, pos, orn=DOWN, speed: float = 1.5) -> Iterator[int]:
         yield from self.move_joints(self.ik(pos, orn), speed)
