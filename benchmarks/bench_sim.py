@@ -23,11 +23,11 @@ import time
 
 os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 
-TASKSETS = ["cover", "blocks", "handover", "storage"]
+TASKSETS = ["cover", "blocks", "handover", "storage", "pour"]
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
             "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
-            "PlaceTogether": "place_together"}
+            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour"}
 
 _cache: dict = {}
 

@@ -17,14 +17,14 @@ from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskse
 from cabto.plugins import PluginRegistry, UnrealizableState
 from cabto.sim.check import check
 
-BUILT = ["cover", "blocks", "handover", "storage"]
+BUILT = ["cover", "blocks", "handover", "storage", "pour"]
 
 # Which scripted skill realizes each reference action (the reference domains are ground truth
 # for tests only; the grounding loop never reads them).
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
             "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
-            "PlaceTogether": "place_together"}
+            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour"}
 
 
 def A(*texts):
@@ -166,6 +166,48 @@ def test_two_arms_carry_what_one_gripper_cannot(registry, sims):
     assert len(ctx.outcomes) == 1 and "closed without grasping" in ctx.outcomes[0].error
 
 
+def test_fill_levels_are_counted_particles(sims):
+    ts, sim = sims("pour")
+    state = sim.sample_state(A("IsHalfFull(left_cup)", "IsHalfFull(left_milk)", "IsEmpty(right_milk)"), random.Random(2))
+    sim.reset(state)
+    counts = sim.fill_counts()
+    assert counts["left_cup"] == counts["left_milk"] == sim.spec.capacity // 2 and counts["right_milk"] == 0
+    assert A("IsHalfFull(left_cup)", "IsHalfFull(left_milk)", "IsEmpty(right_milk)") <= sim.observe()
+    with pytest.raises(UnrealizableState, match="liquid for 24 particles"):
+        sim.reset(A("IsFull(left_cup)", "IsFull(right_cup)", "IsFull(left_milk)", "IsFull(right_milk)",
+                    "IsFull(left_cup)"))
+    # A held bottle stays upright in a side grasp and keeps its liquid.
+    held = sim.sample_state(A("IsHolding(right_franka, right_milk)", "IsFull(right_milk)"), random.Random(0))
+    sim.reset(held)
+    sim.world.step(120)
+    assert sim.fill_counts()["right_milk"] == sim.spec.capacity
+
+
+def test_vessels_are_picked_and_put_upright(registry, sims):
+    """From the task set's own initial scene: pick the milk, put it back, liquid kept."""
+    ts, sim = sims("pour")
+    sim.reset(ts.init)
+    for action, skill, args in (("Pick", "pick", ("left_franka", "left_milk", "left_table")),
+                                ("Put", "place", ("left_franka", "left_milk", "left_table"))):
+        pt, pol = policy_for(registry, ts, skill)
+        g = reference(ts)[action].ground(list(args))
+        before = sim.observe()
+        assert g.applicable(before)
+        for _ in pt.execute(sim, pol, args, 6000):
+            pass
+        assert sim.observe() == g.apply(before), action
+    assert sim.fill_counts()["left_milk"] == sim.spec.capacity
+
+
+def test_pouring_half_a_bottle(registry, sims):
+    ts, sim = sims("pour")
+    pt, pol = policy_for(registry, ts, "pour")
+    ctx = check(reference(ts)["PourHalf"], pt, pol, sim, ts, n_starts=1, seed=1,
+                bindings=[("right_franka", "right_milk", "right_cup", "right_table")])
+    assert ctx.consistent, ctx.to_text()
+    assert A("IsHalfFull(right_cup)", "IsHalfFull(right_milk)") <= frozenset(map(parse_atom, ctx.outcomes[0].final))
+
+
 def test_mobile_scenes_are_reported_as_not_built_yet(registry):
     sim = registry.create("simulator", "pybullet")
     with pytest.raises(UnsupportedError, match="mobile platform is not built"):
@@ -184,7 +226,8 @@ def test_render_is_a_png(sims):
                                          {"cover": ["PickFromSurface", "PickFromPlace", "PlaceOnPlace", "PlaceOnSurface"],
                                           "blocks": ["Pick", "Unstack", "PutDown", "Stack"],
                                           "handover": ["Pick", "Put", "Handover"],
-                                          "storage": ["PutIn", "LiftTogether", "PlaceTogether"]}[n]])
+                                          "storage": ["PutIn", "LiftTogether", "PlaceTogether"],
+                                          "pour": []}[n]])
 def test_each_skill_realizes_its_reference_model(registry, sims, name, action):
     ts, sim = sims(name)
     model = reference(ts)[action]

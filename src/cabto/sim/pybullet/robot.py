@@ -29,6 +29,18 @@ FINGER_OPEN = 0.04
 CHUNK = 8  # steps per yield
 
 
+def side(yaw: float = 0.0, tilt: float = 0.0) -> tuple[float, float, float, float]:
+    """A gripper orientation pointing horizontally along ``yaw`` (fingers closing sideways),
+    rolled by ``tilt`` about that pointing axis (what pouring does)."""
+    q = p.multiplyTransforms((0, 0, 0), p.getQuaternionFromEuler((0.0, 0.0, yaw)),
+                             (0, 0, 0), p.getQuaternionFromEuler((0.0, math.pi / 2, 0.0)))[1]
+    if tilt:
+        axis = (math.cos(yaw), math.sin(yaw), 0.0)
+        roll = p.getQuaternionFromAxisAngle(axis, tilt)
+        q = p.multiplyTransforms((0, 0, 0), roll, (0, 0, 0), q)[1]
+    return q
+
+
 def down(yaw: float = 0.0) -> tuple[float, float, float, float]:
     """A gripper orientation pointing down, rotated by ``yaw`` about the vertical."""
     return p.getQuaternionFromEuler((math.pi, 0.0, yaw))
@@ -97,23 +109,38 @@ class Panda:
     def ik(self, pos, orn=DOWN, iterations: int = 6, tol: float = 1e-3) -> list[float]:
         """Joint angles that put the grasp target at ``pos`` with ``orn``.
 
-        Iterated from the current configuration, which is restored afterwards;
-        raises PolicyFailure when the pose is out of reach.
+        Iterated from the current configuration, which is restored afterwards.
+        The null space is first pulled towards the home pose (tidy elbow-up
+        solutions); orientations far from it (side grasps, pouring) need the
+        rest pose to follow the iterate, and sometimes a restart from another
+        configuration (deterministic). Raises PolicyFailure when the pose is out
+        of reach.
         """
+        import random
+
         saved = self.joints()
         q = saved
         err = float("inf")
+        rng = random.Random(0)  # restarts are deterministic
+        starts = [(saved, True, iterations), (saved, False, 2 * iterations)]
+        starts += [([rng.uniform(lo, hi) for lo, hi in zip(self.lower, self.upper)], False, 2 * iterations)
+                   for _ in range(6)]
         try:
-            for _ in range(iterations):
-                sol = p.calculateInverseKinematics(
-                    self.body, EE_LINK, pos, orn, lowerLimits=self.lower, upperLimits=self.upper,
-                    jointRanges=self.ranges, restPoses=list(HOME), maxNumIterations=60, residualThreshold=1e-5,
-                    physicsClientId=self.cid)
-                q = [min(max(v, lo), hi) for v, lo, hi in zip(sol[:7], self.lower, self.upper)]
+            for start, rest_home, n in starts:
+                q = list(start)
                 for j, v in zip(ARM_JOINTS, q):
                     p.resetJointState(self.body, j, v, physicsClientId=self.cid)
-                got = self.ee_pose()[0]
-                err = math.dist(got, pos)
+                for _ in range(n):
+                    sol = p.calculateInverseKinematics(
+                        self.body, EE_LINK, pos, orn, lowerLimits=self.lower, upperLimits=self.upper,
+                        jointRanges=self.ranges, restPoses=list(HOME) if rest_home else q,
+                        maxNumIterations=100, residualThreshold=1e-5, physicsClientId=self.cid)
+                    q = [min(max(v, lo), hi) for v, lo, hi in zip(sol[:7], self.lower, self.upper)]
+                    for j, v in zip(ARM_JOINTS, q):
+                        p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+                    err = math.dist(self.ee_pose()[0], pos)
+                    if err < tol:
+                        break
                 if err < tol:
                     break
         finally:

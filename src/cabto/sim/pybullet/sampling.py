@@ -16,6 +16,7 @@ import random
 
 from cabto.core.atoms import Atom
 from cabto.plugins.interfaces import UnrealizableState
+from cabto.sim.pybullet.scene import Kind
 from cabto.sim.pybullet.semantics import Facts
 
 
@@ -27,10 +28,12 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
     if sim.too_big_for_one_gripper(x) and len(sim.arms) > 1:
         shared = set.intersection(*(set(sim.spec.reach.get(a, ())) for a in sim.arms))
         shared |= {o.name for o in sim.spec.objects.values() if o.kind.value == "surface" and o.support in shared}
+        shared.add(sim.spec.objects[x].support)  # where it stood at the start, it can stand
     for name, role in sem.roles.items():
         pred = sem.preds[name]
         if role == "on":
             out += [("on", s) for s, k in sim.kinds.items() if s != x and k in ("surface", "place", "item", "box")
+                    and not (sim.kinds.get(x) == "vessel" and k != "surface")
                     and sem._fits(pred, (x, s))]
         elif role == "in":
             out += [("in", c) for c, k in sim.kinds.items() if k == "box" and c != x and sem._fits(pred, (x, c))]
@@ -54,8 +57,8 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     options = {x: _options(sim, x) for x in movables}
     for x, (how, target) in fixed.items():
         if how == "on" and sim.kinds.get(target) == "surface" and ("on", target) not in options.get(x, [("on", target)]):
-            return _raise(required, f"{x} never stands on {target}: the arms that must carry it together "
-                                    "do not both reach it")
+            return _raise(required, f"{x} never stands on {target}: it stood elsewhere, and the arms that "
+                                    "must carry it together do not both reach it")
     for x, (how, target) in list(fixed.items()):
         if how == "held" and sim.too_big_for_one_gripper(x):
             return _raise(required, f"{x} is too big for one gripper")
@@ -87,6 +90,9 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
             else:
                 for arm in t.split("|"):
                     f.held[arm] = x
+        f.fill = _sample_fill(sim, required, rng)
+        if f.fill is None:
+            continue
         atoms = sim.semantics.atoms(f)
         if required <= atoms:
             try:
@@ -144,3 +150,26 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
 
 def _raise(required, why):
     raise UnrealizableState(why, sorted(required))
+
+
+def _sample_fill(sim, required: frozenset[Atom], rng: random.Random) -> dict[str, int] | None:
+    """Fill levels for the vessels: empty, half or full, within the liquid the world has."""
+    vessels = [v.name for v in sim.spec.of(Kind.VESSEL)]
+    if not vessels:
+        return {}
+    cap = sim.spec.capacity
+    amount = {"full": cap, "halffull": cap // 2, "empty": 0}
+    roles = sim.semantics.roles
+    forced = {a.args[0]: amount[roles[a.predicate]] for a in required
+              if roles.get(a.predicate) in amount and a.args and a.args[0] in vessels}
+    budget = len(sim.particles) - sum(forced.values())
+    if budget < 0:
+        return None
+    fill = dict(forced)
+    for v in rng.sample(vessels, len(vessels)):
+        if v in fill:
+            continue
+        opts = [n for n in (0, cap // 2, cap) if n <= budget]
+        fill[v] = rng.choice(opts)
+        budget -= fill[v]
+    return fill

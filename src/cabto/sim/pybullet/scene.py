@@ -32,7 +32,9 @@ class Kind(str, Enum):
     SWITCH = "switch"        # an on/off button (light, radio)
 
 
-BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX}
+BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL}
+MOVABLE = (Kind.ITEM, Kind.BOX, Kind.VESSEL)
+PARTICLE_RADIUS = 0.0065
 
 _WORDS = re.compile(r"[a-z]+")
 
@@ -69,6 +71,8 @@ class SceneSpec:
     observed_reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> what On(arm, s) says
     table_z: float = 0.0
     camera: tuple[tuple[float, float, float], tuple[float, float, float]] = ((1.2, 0.0, 0.8), (0.45, 0.0, 0.0))
+    capacity: int = 12   # particles that fill a vessel
+    particles: int = 0   # particles in the world (liquid is conserved)
 
     def of(self, kind: Kind) -> list[ObjectSpec]:
         return [o for o in self.objects.values() if o.kind == kind]
@@ -214,7 +218,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             used[side] = k + 1
             x, y = slots[side]
             carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
-            half = (0.18, 0.28, 0.01) if carries else (0.14, 0.16, 0.01)
+            wet = any(init_support.get(m) == n and kinds[m] == Kind.VESSEL for m in kinds)
+            half = (0.18, 0.28, 0.01) if carries else (0.17, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
             spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                          rgba=(0.72, 0.6, 0.45, 1))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
@@ -246,7 +251,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     size_hint = scene.get("item_size") or scene.get("block_size")
     item_hints = {**(scene.get("items", {}) or {}), **(scene.get("blocks", {}) or {})}
     for n, k in kinds.items():
-        if k not in (Kind.ITEM, Kind.BOX):
+        if k not in MOVABLE:
             continue
         w = _words(n, descs[n])
         colour = next((COLOURS[c] for c in COLOURS if c in w), PALETTE[len(spec.objects) % len(PALETTE)])
@@ -256,6 +261,11 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         elif k == Kind.BOX:
             half = (0.06, 0.06, 0.035)
             mass = 0.3
+        elif k == Kind.VESSEL:
+            # open-topped, square in section (a compound of boxes); bottles are taller than cups
+            tall = bool(w & {"bottle", "jug", "milk", "flask"})
+            half = (0.027, 0.027, 0.06) if tall else (0.032, 0.032, 0.036)
+            mass = 0.08
         else:
             half = _item_half(w, float(size_hint) if size_hint else None)
             mass = 0.05
@@ -265,8 +275,16 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         spec.objects[n] = ObjectSpec(n, k, half=half, support=sup, rgba=colour, mass=mass)
     # Positions: hinted ones are preferred spots; the others are chosen free at reset time.
     for o in spec.objects.values():
-        if o.kind in (Kind.ITEM, Kind.BOX):
+        if o.kind in MOVABLE:
             o.xy = tuple(item_hints[o.name]) if o.name in item_hints else None  # type: ignore[assignment]
+    # Liquid: particles per full vessel, and as many in the world as the initial state holds.
+    spec.capacity = int(scene.get("particles_per_bottle", 12) or 12)
+    vessels = [n for n, k in kinds.items() if k == Kind.VESSEL]
+    level = {"isfull": spec.capacity, "full": spec.capacity, "ishalffull": spec.capacity // 2,
+             "halffull": spec.capacity // 2}
+    spec.particles = sum(level.get(a.predicate.lower(), 0) for a in ts.init if a.args and a.args[0] in vessels)
+    if vessels and not spec.particles:
+        spec.particles = spec.capacity
     for name in arms:
         on = {a.args[1] for a in ts.init if a.predicate.lower() == "on" and a.args[:1] == (name,)}
         hint = (scene.get("reach", {}) or {}).get(name)

@@ -15,7 +15,9 @@ Decisions, documented because a model must agree with them:
   reaches (the paper's convention).
 - ``Clear(x)``: nothing rests on ``x`` and ``x`` is not held (as in the
   classical blocks world, a held block is not clear).
-- ``IsEmpty(p)``: nothing rests on a place, nothing lies in a container.
+- ``IsEmpty(p)``: nothing rests on a place, nothing lies in a container; a
+  vessel holds at most one particle of liquid. ``IsFull``: at least three
+  quarters of a vessel's capacity; ``IsHalfFull``: a quarter to three quarters.
 """
 
 from __future__ import annotations
@@ -33,6 +35,8 @@ ROLES = {
     "handempty": "handempty", "handisempty": "handempty", "gripperempty": "handempty", "armempty": "handempty",
     "clear": "clear",
     "empty": "empty",
+    "full": "full",
+    "halffull": "halffull", "half": "halffull",
 }
 
 
@@ -51,12 +55,14 @@ class Facts:
     inside: dict[str, str] = field(default_factory=dict)    # movable -> the container it lies in
     held: dict[str, str | None] = field(default_factory=dict)  # arm -> what it holds
     reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it reaches
+    fill: dict[str, int] = field(default_factory=dict)  # vessel -> particles inside
 
 
 class Semantics:
     """Turns :class:`Facts` into the task set's atoms (and says which predicates it can decide)."""
 
-    def __init__(self, ts: TaskSet, kinds: dict[str, str], arms: list[str]):
+    def __init__(self, ts: TaskSet, kinds: dict[str, str], arms: list[str], capacity: int = 12):
+        self.capacity = capacity
         self.ts = ts
         self.kinds = kinds
         self.arms = arms
@@ -71,6 +77,17 @@ class Semantics:
             elif pred.name not in in_goals:
                 self.static[pred.name] = frozenset(a for a in ts.init if a.predicate == pred.name)
         self.preds = {p.name: p for p in ts.predicates}
+
+    def level(self, n: int) -> str | None:
+        """A vessel's fill level from its particle count: full (>= 3/4), halffull (1/4..3/4), empty (<= 1)."""
+        c = self.capacity
+        if n >= 0.75 * c:
+            return "full"
+        if n >= 0.25 * c:
+            return "halffull"
+        if n <= 1:
+            return "empty"
+        return None  # a trace: neither empty nor half full
 
     @property
     def observable(self) -> frozenset[str]:
@@ -117,7 +134,11 @@ class Semantics:
                 cands = [(x,) for x in f.support if x not in resting_on]
             elif role == "empty":
                 cands = [(o,) for o, k in self.kinds.items()
-                         if (k == "place" and o not in resting_on) or (k == "box" and o not in contents)]
+                         if (k == "place" and o not in resting_on) or (k == "box" and o not in contents)
+                         or (k == "vessel" and self.level(f.fill.get(o, 0)) == "empty")]
+            elif role in ("full", "halffull"):
+                cands = [(o,) for o, k in self.kinds.items()
+                         if k == "vessel" and self.level(f.fill.get(o, 0)) == role]
             for args in cands:
                 if self._fits(pred, args):
                     out.add(Atom(name, args))

@@ -19,13 +19,14 @@ import pybullet as p
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.plugins.interfaces import Simulator, UnrealizableState
-from cabto.sim.pybullet.robot import DOWN, HOME, Panda
-from cabto.sim.pybullet.scene import Kind, ObjectSpec, SceneSpec, build_spec, classify
+from cabto.sim.pybullet.robot import DOWN, HOME, Panda, side
+from cabto.sim.pybullet.scene import MOVABLE, PARTICLE_RADIUS, Kind, ObjectSpec, SceneSpec, build_spec, classify
 from cabto.sim.pybullet.semantics import Facts, Semantics
 from cabto.sim.pybullet.world import World
 
 REST_TOL = 0.012  # how far (m) a bottom may float above a support and still rest on it
 WALL = 0.006      # box wall thickness
+VESSEL_WALL = 0.007
 
 
 class PyBulletSimulator(Simulator):
@@ -45,6 +46,8 @@ class PyBulletSimulator(Simulator):
         self.spec: SceneSpec = build_spec(taskset)
         self.kinds = {n: k.value for n, k in classify(taskset).items()}
         self.rng = random.Random(seed)
+        self._spots: dict[str, tuple[float, float]] = {}
+        self._spots_for: frozenset[Atom] | None = None
         self.world = w = World()
         p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
                                           physicsClientId=w.cid)
@@ -55,10 +58,13 @@ class PyBulletSimulator(Simulator):
             w.robots.append(arm)
         for o in self.spec.objects.values():
             self._build(o)
-        self.semantics = Semantics(taskset, self.kinds, [a for a in self.arms if a in self.kinds])
+        self.particles = [self._particle(i) for i in range(self.spec.particles)]
+        self.semantics = Semantics(taskset, self.kinds, [a for a in self.arms if a in self.kinds],
+                                   capacity=self.spec.capacity)
         for i, o in enumerate(self.movables()):  # parked apart, out of the way
             p.resetBasePositionAndOrientation(self.body(o.name), (5 + 0.3 * i, 5, 1), (0, 0, 0, 1),
                                               physicsClientId=w.cid)
+        self._park_particles(self.particles)
         # Every reset starts from this snapshot: teleporting bodies over stale contact
         # manifolds makes Bullet push them apart, and a reset must not depend on history.
         self._clean = p.saveState(physicsClientId=w.cid)
@@ -100,12 +106,13 @@ class PyBulletSimulator(Simulator):
             p.changeDynamics(b, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.0001,
                              physicsClientId=cid)
             w.add(o.name, b)
-        elif o.kind == Kind.BOX:
-            # An open box: a compound of five boxes (concave meshes cannot move in Bullet).
+        elif o.kind in (Kind.BOX, Kind.VESSEL):
+            # An open box or vessel: a compound of five boxes (concave meshes cannot move in Bullet).
             hx, hy, hz = o.half
-            parts = [((hx, hy, WALL / 2), (0, 0, -hz + WALL / 2)),
-                     ((WALL / 2, hy, hz), (hx - WALL / 2, 0, 0)), ((WALL / 2, hy, hz), (-hx + WALL / 2, 0, 0)),
-                     ((hx, WALL / 2, hz), (0, hy - WALL / 2, 0)), ((hx, WALL / 2, hz), (0, -hy + WALL / 2, 0))]
+            t = WALL if o.kind == Kind.BOX else VESSEL_WALL
+            parts = [((hx, hy, t / 2), (0, 0, -hz + t / 2)),
+                     ((t / 2, hy, hz), (hx - t / 2, 0, 0)), ((t / 2, hy, hz), (-hx + t / 2, 0, 0)),
+                     ((hx, t / 2, hz), (0, hy - t / 2, 0)), ((hx, t / 2, hz), (0, -hy + t / 2, 0))]
             col = p.createCollisionShapeArray([p.GEOM_BOX] * 5, halfExtents=[h for h, _ in parts],
                                               collisionFramePositions=[c for _, c in parts], physicsClientId=cid)
             vis = p.createVisualShapeArray([p.GEOM_BOX] * 5, halfExtents=[h for h, _ in parts],
@@ -114,6 +121,61 @@ class PyBulletSimulator(Simulator):
             b = p.createMultiBody(o.mass, col, vis, (0, 0, -0.5), physicsClientId=cid)
             p.changeDynamics(b, -1, lateralFriction=0.8, physicsClientId=cid)
             w.add(o.name, b)
+
+    def _particle(self, i: int) -> int:
+        cid = self.world.cid
+        col = p.createCollisionShape(p.GEOM_SPHERE, radius=PARTICLE_RADIUS, physicsClientId=cid)
+        vis = p.createVisualShape(p.GEOM_SPHERE, radius=PARTICLE_RADIUS, rgbaColor=(0.97, 0.97, 0.95, 1),
+                                  physicsClientId=cid)
+        b = p.createMultiBody(0.003, col, vis, (0, 0, -0.5), physicsClientId=cid)
+        p.changeDynamics(b, -1, lateralFriction=0.1, rollingFriction=0.0, restitution=0.0,
+                         ccdSweptSphereRadius=0.8 * PARTICLE_RADIUS, physicsClientId=cid)
+        return b
+
+    def _park_particles(self, bodies) -> None:
+        for i, b in enumerate(bodies):  # far away, apart: liquid that is nowhere
+            p.resetBasePositionAndOrientation(b, (-5 - 0.05 * (i % 20), -5 - 0.05 * (i // 20), 0.5), (0, 0, 0, 1),
+                                              physicsClientId=self.world.cid)
+            p.resetBaseVelocity(b, (0, 0, 0), (0, 0, 0), physicsClientId=self.world.cid)
+
+    def fill_counts(self) -> dict[str, int]:
+        """Particles inside each vessel (in its frame, within its inner walls)."""
+        cid = self.world.cid
+        vessels = self.spec.of(Kind.VESSEL)
+        if not vessels:
+            return {}
+        frames = {}
+        for v in vessels:
+            pos, orn = p.getBasePositionAndOrientation(self.body(v.name), physicsClientId=cid)
+            frames[v.name] = p.invertTransform(pos, orn)
+        counts = {v.name: 0 for v in vessels}
+        for b in self.particles:
+            pos, _ = p.getBasePositionAndOrientation(b, physicsClientId=cid)
+            for v in vessels:
+                inv_p, inv_o = frames[v.name]
+                rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
+                hx, hy, hz = v.half
+                if abs(rel[0]) < hx and abs(rel[1]) < hy and -hz < rel[2] < hz + 0.005:
+                    counts[v.name] += 1
+                    break
+        return counts
+
+    def _pour_into(self, vessel: str, n: int, bodies: list[int]) -> None:
+        """Put ``n`` particles (taken from ``bodies``) in layers inside ``vessel``, upright at its pose."""
+        v = self.spec.objects[vessel]
+        pos, orn = p.getBasePositionAndOrientation(self.body(vessel), physicsClientId=self.world.cid)
+        inner = v.half[0] - VESSEL_WALL - PARTICLE_RADIUS - 0.001
+        per_row = max(1, int(2 * inner / (2 * PARTICLE_RADIUS + 0.0005)) + 1)
+        step = 2 * inner / (per_row - 1) if per_row > 1 else 0.0
+        for k in range(n):
+            layer, cell = divmod(k, per_row * per_row)
+            i, j = divmod(cell, per_row)
+            local = (-inner + i * step, -inner + j * step,
+                     -v.half[2] + VESSEL_WALL + PARTICLE_RADIUS + 0.001 + layer * 2.05 * PARTICLE_RADIUS)
+            world, _ = p.multiplyTransforms(pos, orn, local, (0, 0, 0, 1))
+            b = bodies.pop()
+            p.resetBasePositionAndOrientation(b, world, (0, 0, 0, 1), physicsClientId=self.world.cid)
+            p.resetBaseVelocity(b, (0, 0, 0), (0, 0, 0), physicsClientId=self.world.cid)
 
     # -- interface ---------------------------------------------------------------------------
 
@@ -137,7 +199,7 @@ class PyBulletSimulator(Simulator):
         return self.world.bodies[name]
 
     def movables(self) -> list[ObjectSpec]:
-        return [o for o in self.spec.objects.values() if o.kind in (Kind.ITEM, Kind.BOX)]
+        return [o for o in self.spec.objects.values() if o.kind in MOVABLE]
 
     def too_big_for_one_gripper(self, name: str) -> bool:
         o = self.spec.objects[name]
@@ -177,7 +239,7 @@ class PyBulletSimulator(Simulator):
                 continue
             sup = None
             for s in mov:  # resting on another movable (a block on a block)
-                if s.name == o.name or s.name in held or s.kind == Kind.BOX:
+                if s.name == o.name or s.name in held or s.kind in (Kind.BOX, Kind.VESSEL):
                     continue
                 lo, hi = aabb[s.name]
                 if abs(bottom - hi[2]) < REST_TOL and lo[0] < pos[0] < hi[0] and lo[1] < pos[1] < hi[1]:
@@ -199,6 +261,7 @@ class PyBulletSimulator(Simulator):
                     sup = None
             if sup is not None:
                 f.support[o.name] = sup
+        f.fill = self.fill_counts()
         return f
 
     def _container_of(self, o: ObjectSpec, pos, poses) -> str | None:
@@ -226,7 +289,7 @@ class PyBulletSimulator(Simulator):
         arm_names = [a for a in self.arms if a in self.kinds]
         for a in sorted(state):
             role = roles.get(a.predicate)
-            if role in ("on", "in") and len(a.args) == 2 and self.kinds.get(a.args[0]) in ("item", "box"):
+            if role in ("on", "in") and len(a.args) == 2 and self.kinds.get(a.args[0]) in ("item", "box", "vessel"):
                 new = (role, a.args[1])
             elif role == "holding" and a.args:
                 arm = a.args[0] if len(a.args) == 2 else (arm_names[0] if arm_names else "")
@@ -258,7 +321,15 @@ class PyBulletSimulator(Simulator):
             raise UnrealizableState("after settling the scene does not show these atoms", missing)
 
     def arrange(self, state: frozenset[Atom]) -> None:
-        """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify)."""
+        """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify).
+
+        The spots chosen for the last arranged state are remembered, so a reset to a state that
+        ``sample_state`` has just arranged reuses its layout (a crowded table stays solvable)."""
+        self._new_spots: dict[str, tuple[float, float]] = {}
+        self._arrange(state)
+        self._spots, self._spots_for = self._new_spots, state
+
+    def _arrange(self, state: frozenset[Atom]) -> None:
         vocab = self.ts.vocabulary
         unknown = []
         for a in sorted(state):
@@ -309,6 +380,32 @@ class PyBulletSimulator(Simulator):
             if not progress:
                 raise UnrealizableState("objects stand on each other in a cycle",
                                         [a for a in state if a.args and a.args[0] in pending])
+        self._arrange_liquid(state)
+
+    def _arrange_liquid(self, state: frozenset[Atom]) -> None:
+        vessels = [v.name for v in self.spec.of(Kind.VESSEL)]
+        if not vessels:
+            return
+        roles = self.semantics.roles
+        cap = self.spec.capacity
+        amount = {"full": cap, "halffull": cap // 2, "empty": 0}
+        want: dict[str, int] = {}
+        for a in sorted(state):
+            role = roles.get(a.predicate)
+            if role in amount and a.args and a.args[0] in vessels:
+                if a.args[0] in want and want[a.args[0]] != amount[role]:
+                    raise UnrealizableState(f"{a.args[0]} cannot have two fill levels",
+                                            [b for b in state if b.args[:1] == a.args[:1] and roles.get(b.predicate) in amount])
+                want[a.args[0]] = amount[role]
+        total = sum(want.values())
+        if total > len(self.particles):
+            raise UnrealizableState(f"there is liquid for {len(self.particles)} particles, the state asks for {total}",
+                                    [a for a in state if roles.get(a.predicate) in ("full", "halffull")])
+        bodies = list(reversed(self.particles))
+        for v in vessels:
+            if want.get(v):
+                self._pour_into(v, want[v], bodies)
+        self._park_particles(bodies)
 
     def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state) -> None:
         cid = self.world.cid
@@ -326,8 +423,11 @@ class PyBulletSimulator(Simulator):
             # hold it over the arm's own side, out of the other arm's way
             s = min((self.spec.objects[n] for n in reach), key=lambda o: (abs(o.xy[1] - arm.base[1]), o.name))
             hold = (s.xy[0], s.xy[1] * 0.6 + arm.base[1] * 0.4, self._top(s.name) + 0.22)
-            arm.set_joints(arm.ik(hold, DOWN), fingers=min(o.half[0], o.half[1]))
-            inv = p.invertTransform((0, 0, 0), DOWN)[1]
+            orient = DOWN
+            if o.kind == Kind.VESSEL:  # vessels are carried upright in a side grasp
+                orient = side(math.atan2(hold[1] - arm.base[1], hold[0] - arm.base[0]))
+            arm.set_joints(arm.ik(hold, orient), fingers=min(o.half[0], o.half[1]))
+            inv = p.invertTransform((0, 0, 0), orient)[1]
             arm.attach_at(body, (0, 0, 0), inv)
             placed[o.name] = hold
             return
@@ -354,7 +454,9 @@ class PyBulletSimulator(Simulator):
             occupied[target] = [(tgt.xy[0], tgt.xy[1], 0.0, 0.0)]
             xyz = (tgt.xy[0], tgt.xy[1], self._top(target) + hz + 0.001)
         elif tgt.kind == Kind.SURFACE:
-            xy = self.free_spot(target, o, occupied, prefer=o.xy)
+            prefer = self._spots.get(o.name) if self._spots_for == state else o.xy
+            xy = self.free_spot(target, o, occupied, prefer=prefer)
+            self._new_spots[o.name] = xy
             if xy is None:
                 raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
             xyz = (xy[0], xy[1], self._top(target) + hz + 0.001)
@@ -410,10 +512,13 @@ class PyBulletSimulator(Simulator):
         candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
         # then a systematic scan, so a crowded table's last free spot is found
         candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
-        gap = 0.02
+        gap = 0.08 if o.kind == Kind.VESSEL else 0.02  # vessels are grasped from the side: room for the hand
         for xy in candidates:
             if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
                 continue
+            if o.kind == Kind.VESSEL and any(math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.42
+                                             for a in self.arms.values()):
+                continue  # a side grasp needs room between the arm's base and the vessel
             if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap for tx, ty, thx, thy in taken):
                 return xy
         return None

@@ -23,7 +23,7 @@ import pybullet as p
 from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
-from cabto.sim.pybullet.robot import down
+from cabto.sim.pybullet.robot import down, side
 from cabto.sim.pybullet.scene import Kind, classify
 from cabto.sim.pybullet.semantics import Semantics
 
@@ -33,6 +33,11 @@ HYPER = {
     "lift": HyperParameter("lift", 0.14, 0.08, 0.22, "height to lift after grasping (m)"),
     "speed": HyperParameter("speed", 2.5, 1.0, 3.0, "joint speed (rad/s)"),
     "clearance": HyperParameter("clearance", 0.006, 0.0, 0.02, "gap left under an object before letting go (m)"),
+}
+POUR_HYPER = {
+    "tilt": HyperParameter("tilt", 115.0, 80.0, 150.0, "tilt angle when pouring (degrees)"),
+    "pour_height": HyperParameter("pour_height", 0.012, 0.0, 0.06, "gap between the tilted source and the rim (m)"),
+    "amount": HyperParameter("amount", 0.5, 0.25, 1.0, "fraction of a full vessel to pour"),
 }
 
 INTENTS = {
@@ -66,7 +71,7 @@ def catalogue(ts) -> list[Skill]:
     kinds = {n: k.value for n, k in classify(ts).items()}
     sem = Semantics(ts, kinds, [n for n, k in kinds.items() if k == "arm"])
     arms = sorted(n for n, k in kinds.items() if k == "arm")
-    movables = sorted(n for n, k in kinds.items() if k in ("item", "box"))
+    movables = sorted(n for n, k in kinds.items() if k in ("item", "box", "vessel"))
     graspable = [x for x in movables if any(
         sem._fits(sem.preds[n], (x,) if sem.preds[n].arity == 1 else (a, x))
         for n, r in sem.roles.items() if r == "holding" for a in (arms or [""]))] or movables
@@ -108,6 +113,15 @@ def catalogue(ts) -> list[Skill]:
         skill("stack", stack_targets)
     if box_targets:
         skill("put_in", box_targets)
+    vessels = sorted(n for n, k in kinds.items() if k == "vessel")
+    fills = [n for n, r in sem.roles.items() if r in ("full", "halffull")]
+    if vessels and fills:
+        surf = _lca(ts, sorted(n for n, k in kinds.items() if k == "surface"))
+        out.append(Skill("pour", arm_param + (Parameter("x", _lca(ts, vessels)), Parameter("to", _lca(ts, vessels)),
+                                              Parameter("s", surf)),
+                         "pour from the held ?x into ?to standing on ?s until ?to is half full"
+                         + (" (?r is the arm)" if arm_param else ""),
+                         hyper + tuple(POUR_HYPER.values()), frozenset({"physics", "liquid"})))
     holding2 = [n for n, r in sem.roles.items() if r == "holding" and sem.preds[n].arity == 2]
     big = [m for m in movables if _too_big(ts, m)]
     if len(arms) >= 2 and holding2 and big:
@@ -146,10 +160,10 @@ class ScriptedPolicyType(PolicyType):
 
         if not isinstance(sim, PyBulletSimulator):
             raise PolicyFailure("scripted skills run only in the PyBullet simulator")
-        prog = PROGRAMS.get(policy.skill) or TWO_ARM.get(policy.skill)
+        prog = PROGRAMS.get(policy.skill) or TWO_ARM.get(policy.skill) or (pour if policy.skill == "pour" else None)
         if prog is None:
             raise PolicyFailure(f"no scripted skill named {policy.skill!r}")
-        hp = {h.name: h.default for h in HYPER.values()}
+        hp = {h.name: h.default for h in (*HYPER.values(), *POUR_HYPER.values())}
         hp.update(dict(policy.params))
         dual = any(k == Kind.ARM for k in classify(sim.ts).values()) and len(sim.arms) > 1
         if policy.skill in TWO_ARM:  # (arm, arm, object, surface)
@@ -161,6 +175,22 @@ class ScriptedPolicyType(PolicyType):
             sim.world.budget = max_steps
             try:
                 yield from TWO_ARM[policy.skill](sim, _two(sim, args[0], args[1]), args[2], args[3], hp)
+            finally:
+                sim.world.budget = None
+            return
+        if policy.skill == "pour":  # ([arm,] source, cup, surface)
+            if dual or (args and args[0] in sim.arms):
+                arm_name, rest = args[0], args[1:]
+            else:
+                arm_name, rest = None, args
+            if len(rest) != 3:
+                raise PolicyFailure(f"pour takes a source, a cup and a surface, got {', '.join(args) or 'nothing'}")
+            for a in rest:
+                if a not in sim.world.bodies:
+                    raise PolicyFailure(f"pour: there is no object {a!r} in the scene")
+            sim.world.budget = max_steps
+            try:
+                yield from pour(sim, sim.arm_for(arm_name), rest[0], rest[1], hp)
             finally:
                 sim.world.budget = None
             return
@@ -197,12 +227,57 @@ def _grasp_yaw(orn) -> float:
     return (y + math.pi / 4) % (math.pi / 2) - math.pi / 4
 
 
+def _side_yaw(arm, xy, sim=None, exclude: tuple[str, ...] = (), reach: float = 0.16) -> float:
+    """The direction to approach ``xy`` from the side: from the arm's base, or turned up to ±0.8 rad
+    when other objects stand in that corridor (the hand and fingers need about 5 cm each side)."""
+    base = math.atan2(xy[1] - arm.base[1], xy[0] - arm.base[0])
+    if sim is None:
+        return base
+    others = [(p.getBasePositionAndOrientation(sim.body(o.name), physicsClientId=sim.world.cid)[0], o)
+              for o in sim.movables() if o.name not in exclude]
+    for dyaw in (0.0, 0.4, -0.4, 0.8, -0.8):
+        yaw = base + dyaw
+        ux, uy = math.cos(yaw), math.sin(yaw)
+        clear = True
+        if math.hypot(xy[0] - ux * reach - arm.base[0], xy[1] - uy * reach - arm.base[1]) < 0.35:
+            continue  # the hand would have to start too close to the arm's own base
+        for (ox, oy, _), o in others:
+            rx, ry = ox - xy[0], oy - xy[1]
+            along = -(rx * ux + ry * uy)  # distance behind the target, towards the arm
+            across = abs(-rx * uy + ry * ux)
+            if -0.02 < along < reach and across < 0.05 + max(o.half[0], o.half[1]):
+                clear = False
+                break
+        if clear:
+            return yaw
+    return base
+
+
+def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
+    """Grasp a vessel from the side at mid-height and lift it upright (no liquid spilled)."""
+    body = sim.body(x)
+    (px, py, pz), _ = _pose(sim, x)
+    yaw = _side_yaw(arm, (px, py), sim, (x,))
+    orient = side(yaw)
+    back = (math.cos(yaw) * hp["approach"], math.sin(yaw) * hp["approach"])
+    z = pz + hp["grasp_offset"]
+    yield from arm.open_gripper()
+    yield from arm.move_to((px - back[0], py - back[1], z + 0.12), orient, hp["speed"])
+    yield from arm.move_line((px - back[0], py - back[1], z), orient)
+    yield from arm.move_line((px, py, z), orient)
+    yield from arm.close_gripper(body)
+    yield from arm.move_line((px, py, z + hp["lift"]), orient)
+
+
 def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if arm.held is not None:
         raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
     body = sim.body(x)
     (px, py, pz), orn = _pose(sim, x)
     o = sim.spec.objects[x]
+    if o.kind == Kind.VESSEL:
+        yield from pick_vessel(sim, arm, x, hp)
+        return
     orient = down(_grasp_yaw(orn))
     grasp_z = pz + hp["grasp_offset"] + (o.half[2] - 0.02 if o.kind == Kind.BOX else 0.0)
     # Flat things: keep the fingertips off whatever the object stands on.
@@ -232,6 +307,85 @@ def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
     yield from arm.home()
 
 
+def _drop_vessel(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
+    """Set a held vessel down upright at ``xy``, let go, back off sideways."""
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
+    yaw = _side_yaw(arm, xy, sim, (x,))
+    orient = side(yaw)
+    o = sim.spec.objects[x]
+    # Carried upright along Cartesian lines: a joint-space move would tilt it on the way and spill.
+    here = arm.ee_pose()[0]
+    high = max(here[2], z_bottom + 2 * o.half[2] + hp["approach"])
+    yield from arm.move_line((here[0], here[1], high), arm.ee_pose()[1])
+    yield from arm.move_line((xy[0], xy[1], high), orient)
+    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
+    yield from arm.move_line((xy[0], xy[1], z_bottom + hp["clearance"] + gap), orient)
+    yield from arm.open_gripper()
+    here = arm.ee_pose()[0]
+    yield from arm.move_line((here[0] - math.cos(yaw) * hp["approach"], here[1] - math.sin(yaw) * hp["approach"],
+                              here[2]), orient)
+    yield from arm.move_line((here[0] - math.cos(yaw) * hp["approach"], here[1] - math.sin(yaw) * hp["approach"],
+                              here[2] + 0.1), orient)
+    yield from arm.home()
+
+
+def pour(sim, arm, x: str, to: str, hp) -> Iterator[int]:
+    """Tilt the held vessel ``x`` over the cup ``to`` until ``to`` is half full (or ``x`` is empty)."""
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
+    src, dst = sim.spec.objects[x], sim.spec.objects[to]
+    if src.kind != Kind.VESSEL or dst.kind != Kind.VESSEL:
+        raise PolicyFailure(f"pouring needs two vessels ({x} into {to})")
+    cap = sim.spec.capacity
+    target = int(hp["amount"] * cap)
+    (cx, cy, cz), _ = _pose(sim, to)
+    rim = p.getAABB(sim.body(to), physicsClientId=sim.world.cid)[1][2]
+    ee, _ = arm.ee_pose()
+    (sx, sy, sz), _ = _pose(sim, x)
+    grip_above = ee[2] - sz  # the grasp point relative to the source's centre
+    # Approach from the cup's far side along the arm's pointing direction; tilt towards the cup.
+    yaw = _side_yaw(arm, (cx, cy))
+    normal = (-math.sin(yaw), math.cos(yaw))
+    sign = 1.0 if (cx - arm.base[0]) * normal[0] + (cy - arm.base[1]) * normal[1] <= 0 else -1.0
+    tilt = math.radians(hp["tilt"])
+    # The source's centre stays put while it tilts: beside the cup, high enough that the tilted
+    # source clears the rim, the spout a little short of the cup's centre (the stream carries on).
+    reach_out = src.half[2] * math.sin(tilt) + 0.015
+    lowest = src.half[2] * abs(math.cos(tilt)) + src.half[0] * math.sin(tilt)
+    hold = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
+            rim + hp["pour_height"] + lowest + grip_above)
+    here = arm.ee_pose()[0]
+    high = max(here[2], hold[2] + 0.08)
+    yield from arm.move_line((here[0], here[1], high), arm.ee_pose()[1])
+    yield from arm.move_line((hold[0], hold[1], high), side(yaw))
+    yield from arm.move_line(hold, side(yaw))
+    before = sim.fill_counts()
+    # Closed loop, like a person watching the stream: tilt quickly to where a full vessel is about
+    # to flow, then a few degrees at a time, holding the angle while liquid flows, until enough left.
+    angle = min(math.radians(60.0), tilt)
+    yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.5, settle=4)
+    last, still, waited = before[x], 0, 0
+    while waited < 1600:
+        yield from sim.world.run(8)
+        waited += 8
+        now = sim.fill_counts()[x]
+        rate = last - now  # particles that left in this chunk: about as many are on their way
+        if before[x] - now + rate >= target - 1 or now <= 1:
+            break
+        if now < last:
+            last, still = now, 0
+            continue
+        still += 8
+        if still >= 32 and angle < tilt:
+            angle = min(tilt, angle + math.radians(5.0))
+            yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.0, settle=0)
+            still = 0
+    yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle * 0.45)), 3.0, settle=0)
+    yield from arm.move_joints(arm.ik(hold, side(yaw, 0.0)), 2.0, settle=0)
+    yield from sim.world.run(40)  # let the last drops land
+
+
 def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     t = sim.spec.objects[s]
     o = sim.spec.objects[x]
@@ -243,6 +397,9 @@ def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
             raise PolicyFailure(f"there is no free spot on {s}")
     else:
         raise PolicyFailure(f"{s} is not a surface or a place")
+    if o.kind == Kind.VESSEL:
+        yield from _drop_vessel(sim, arm, x, xy, sim._top(s), hp)
+        return
     yield from _drop(sim, arm, x, xy, sim._top(s), hp)
 
 
