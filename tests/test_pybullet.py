@@ -17,14 +17,15 @@ from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskse
 from cabto.plugins import PluginRegistry, UnrealizableState
 from cabto.sim.check import check
 
-BUILT = ["cover", "blocks", "handover", "storage", "pour"]
+BUILT = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"]
 
 # Which scripted skill realizes each reference action (the reference domains are ground truth
 # for tests only; the grounding loop never reads them).
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
             "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
-            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour"}
+            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour", "TakeOut": "pick",
+            "Open": "open", "Close": "close", "SwitchOn": "press", "SwitchOff": "press", "SwitchOnAppliance": "press"}
 
 
 def A(*texts):
@@ -208,10 +209,41 @@ def test_pouring_half_a_bottle(registry, sims):
     assert A("IsHalfFull(right_cup)", "IsHalfFull(right_milk)") <= frozenset(map(parse_atom, ctx.outcomes[0].final))
 
 
-def test_mobile_scenes_are_reported_as_not_built_yet(registry):
+def test_scenes_that_cannot_be_built_are_clear_errors(registry):
+    ts = load_taskset(resolve_taskset_path("cover"))
     sim = registry.create("simulator", "pybullet")
-    with pytest.raises(UnsupportedError, match="mobile platform is not built"):
-        sim.load(load_taskset(resolve_taskset_path("tidy_home")))
+    from cabto.core.tasks import Platform
+
+    with pytest.raises(UnsupportedError, match="a dual-arm scene needs exactly two arm objects, found 0"):
+        sim.load(replace(ts, platform=Platform.DUAL_ARM))
+
+
+def test_lids_and_buttons(sims):
+    ts, sim = sims("cook_meal")
+    sim.reset(sim.sample_state(A("IsOpened(oven)", "IsClosed(microwave)", "IsSwitchedOn(radio)"), random.Random(0)))
+    assert sim.lid_angle("oven") >= 1.0 and abs(sim.lid_angle("microwave")) < 0.08
+    obs = sim.observe()
+    assert A("IsOpened(oven)", "IsClosed(microwave)", "IsSwitchedOn(radio)") <= obs
+    assert not A("IsClosed(oven)", "IsOpened(microwave)", "IsSwitchedOff(radio)") & obs
+    # Pushing the radio's button down (by hand, here) latches it off; released, it stays off.
+    body, joint = sim.buttons["radio"]
+    p.resetJointState(body, joint, -0.011, physicsClientId=cid(sim))
+    sim.world.step(1)
+    p.resetJointState(body, joint, 0.0, physicsClientId=cid(sim))
+    sim.world.step(30)
+    assert A("IsSwitchedOff(radio)") <= sim.observe()
+    # Halfway open is neither open nor closed.
+    p.resetJointState(sim.chests["oven"], 0, 0.5, physicsClientId=cid(sim))
+    assert not {a for a in sim.observe() if a.args == ("oven",) and a.predicate in ("IsOpened", "IsClosed")}
+
+
+def test_things_inside_a_chest(sims):
+    ts, sim = sims("tidy_home")
+    state = sim.sample_state(A("In(book, fridge)", "In(pen, fridge)", "IsClosed(fridge)"), random.Random(1))
+    sim.reset(state)
+    assert A("In(book, fridge)", "In(pen, fridge)", "IsClosed(fridge)") <= sim.observe()
+    with pytest.raises(UnrealizableState, match="is full"):
+        sim.reset(A("In(book, fridge)", "In(pen, fridge)", "In(banana, fridge)"))
 
 
 def test_render_is_a_png(sims):
@@ -227,7 +259,10 @@ def test_render_is_a_png(sims):
                                           "blocks": ["Pick", "Unstack", "PutDown", "Stack"],
                                           "handover": ["Pick", "Put", "Handover"],
                                           "storage": ["PutIn", "LiftTogether", "PlaceTogether"],
-                                          "pour": []}[n]])
+                                          "pour": [],
+                                          "tidy_home": ["Pick", "Put", "PutIn", "TakeOut", "Open", "Close"],
+                                          "cook_meal": ["PutIn", "Open", "Close", "SwitchOnAppliance", "SwitchOn",
+                                                        "SwitchOff"]}[n]])
 def test_each_skill_realizes_its_reference_model(registry, sims, name, action):
     ts, sim = sims(name)
     model = reference(ts)[action]

@@ -54,6 +54,7 @@ class Panda:
         self.name = name
         self.cid = world.cid
         self.base = base
+        self.yaw = yaw
         self.body = p.loadURDF("franka_panda/panda.urdf", base, p.getQuaternionFromEuler((0, 0, yaw)),
                                useFixedBase=True, physicsClientId=self.cid,
                                flags=p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES)
@@ -72,6 +73,45 @@ class Panda:
         self.q_target = list(HOME)
         self.finger_target = FINGER_OPEN
         self.set_joints(HOME, FINGER_OPEN)
+
+    # -- the (mobile) base ---------------------------------------------------------
+
+    def set_base(self, x: float, y: float, yaw: float) -> None:
+        """Put the base at ``(x, y)`` facing ``yaw`` (kinematic: the base is driven, not pushed)."""
+        self.base = (x, y, self.base[2])
+        self.yaw = yaw
+        p.resetBasePositionAndOrientation(self.body, self.base, p.getQuaternionFromEuler((0, 0, yaw)),
+                                          physicsClientId=self.cid)
+
+    def drive_to(self, x: float, y: float, yaw: float, speed: float = 0.8, turn: float = 2.0) -> Iterator[int]:
+        """Drive the base to a pose: turn towards the goal, go straight, turn to ``yaw``. A held
+        object follows through its grasp constraint."""
+        def turn_to(goal: float) -> Iterator[int]:
+            d = (goal - self.yaw + math.pi) % (2 * math.pi) - math.pi
+            n = max(1, int(abs(d) / turn * self.world.hz))
+            start = self.yaw
+            for k in range(1, n + 1):
+                self.set_base(self.base[0], self.base[1], start + d * k / n)
+                if k % CHUNK == 0 or k == n:
+                    yield from self.world.run(1)
+                else:
+                    self.world.step(1)
+
+        dist = math.hypot(x - self.base[0], y - self.base[1])
+        if dist > 1e-3:
+            yield from turn_to(math.atan2(y - self.base[1], x - self.base[0]))
+            sx, sy = self.base[0], self.base[1]
+            n = max(1, int(dist / speed * self.world.hz))
+            for k in range(1, n + 1):
+                f = k / n
+                f = f * f * (3 - 2 * f)
+                self.set_base(sx + (x - sx) * f, sy + (y - sy) * f, self.yaw)
+                if k % CHUNK == 0 or k == n:
+                    yield from self.world.run(1)
+                else:
+                    self.world.step(1)
+        yield from turn_to(yaw)
+        yield from self.world.run(CHUNK)
 
     # -- state --------------------------------------------------------------------
 
@@ -122,17 +162,21 @@ class Panda:
         q = saved
         err = float("inf")
         rng = random.Random(0)  # restarts are deterministic
-        starts = [(saved, True, iterations), (saved, False, 2 * iterations)]
-        starts += [([rng.uniform(lo, hi) for lo, hi in zip(self.lower, self.upper)], False, 2 * iterations)
-                   for _ in range(6)]
+        # A parallel gripper is symmetric: turned half a turn about its axis it grasps the same way,
+        # and that turn can keep the wrist inside its joint limits.
+        flipped = p.multiplyTransforms((0, 0, 0), orn, (0, 0, 0), p.getQuaternionFromEuler((0, 0, math.pi)))[1]
+        starts = [(saved, True, iterations, orn), (saved, False, 2 * iterations, orn),
+                  (saved, True, iterations, flipped), (saved, False, 2 * iterations, flipped)]
+        starts += [([rng.uniform(lo, hi) for lo, hi in zip(self.lower, self.upper)], False, 2 * iterations, o)
+                   for _ in range(3) for o in (orn, flipped)]
         try:
-            for start, rest_home, n in starts:
+            for start, rest_home, n, target in starts:
                 q = list(start)
                 for j, v in zip(ARM_JOINTS, q):
                     p.resetJointState(self.body, j, v, physicsClientId=self.cid)
                 for _ in range(n):
                     sol = p.calculateInverseKinematics(
-                        self.body, EE_LINK, pos, orn, lowerLimits=self.lower, upperLimits=self.upper,
+                        self.body, EE_LINK, pos, target, lowerLimits=self.lower, upperLimits=self.upper,
                         jointRanges=self.ranges, restPoses=list(HOME) if rest_home else q,
                         maxNumIterations=100, residualThreshold=1e-5, physicsClientId=self.cid)
                     q = [min(max(v, lo), hi) for v, lo, hi in zip(sol[:7], self.lower, self.upper)]
@@ -192,8 +236,10 @@ class Panda:
 
     # -- grasping --------------------------------------------------------------------------
 
-    def touching(self, body: int, dist: float = 0.002) -> bool:
-        return all(p.getClosestPoints(self.body, body, dist, linkIndexA=f, physicsClientId=self.cid)
+    def touching(self, body: int, dist: float = 0.002, link: int | None = None) -> bool:
+        """Both finger pads within ``dist`` of ``body`` (of its ``link``, if given)."""
+        extra = {} if link is None else {"linkIndexB": link}
+        return all(p.getClosestPoints(self.body, body, dist, linkIndexA=f, physicsClientId=self.cid, **extra)
                    for f in FINGERS)
 
     def attach(self, body: int) -> None:
@@ -209,6 +255,32 @@ class Panda:
             p.setCollisionFilterPair(self.body, body, link, -1, 0, physicsClientId=self.cid)
         self.held = body
 
+    def attach_point(self, body: int, link: int) -> None:
+        """Hold ``body``'s ``link`` by a point (a bar the hand may turn about)."""
+        hand_pos, _ = self.ee_pose()
+        state = p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=self.cid)
+        inv_p, inv_o = p.invertTransform(state[0], state[1])  # constraint frames are in the COM frame
+        local, _ = p.multiplyTransforms(inv_p, inv_o, hand_pos, (0, 0, 0, 1))
+        self._grasp = p.createConstraint(self.body, EE_LINK, body, link, p.JOINT_POINT2POINT, (0, 0, 0), (0, 0, 0),
+                                         local, physicsClientId=self.cid)
+        p.changeConstraint(self._grasp, maxForce=300, physicsClientId=self.cid)
+        self.held = body
+        self._held_link = link
+
+    def attach_link(self, body: int, link: int) -> None:
+        """Hold ``body``'s ``link`` (a handle) rigidly at the current relative pose."""
+        hand_pos, hand_orn = self.ee_pose()
+        state = p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=self.cid)
+        inv_p, inv_o = p.invertTransform(hand_pos, hand_orn)
+        rel_pos, rel_orn = p.multiplyTransforms(inv_p, inv_o, state[0], state[1])  # the link's COM frame
+        self._grasp = p.createConstraint(self.body, EE_LINK, body, link, p.JOINT_FIXED, (0, 0, 0), rel_pos,
+                                         (0, 0, 0), rel_orn, physicsClientId=self.cid)
+        p.changeConstraint(self._grasp, maxForce=300, physicsClientId=self.cid)
+        for f in (8,) + FINGERS:
+            p.setCollisionFilterPair(self.body, body, f, link, 0, physicsClientId=self.cid)
+        self.held = body
+        self._held_link = link
+
     def attach_at(self, body: int, rel_pos=(0.0, 0.0, 0.0), rel_orn=(0, 0, 0, 1)) -> None:
         """Put ``body`` in the closed gripper at a relative pose (reset only)."""
         hand_pos, hand_orn = self.ee_pose()
@@ -220,8 +292,10 @@ class Panda:
         if self._grasp is not None:
             p.removeConstraint(self._grasp, physicsClientId=self.cid)
             for link in (8,) + FINGERS:
-                p.setCollisionFilterPair(self.body, self.held, link, -1, 1, physicsClientId=self.cid)
+                p.setCollisionFilterPair(self.body, self.held, link, getattr(self, "_held_link", -1), 1,
+                                         physicsClientId=self.cid)
         self._grasp = None
+        self._held_link = -1
         self.held = None
 
 

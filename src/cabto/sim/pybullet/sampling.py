@@ -36,7 +36,8 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
                     and not (sim.kinds.get(x) == "vessel" and k != "surface")
                     and sem._fits(pred, (x, s))]
         elif role == "in":
-            out += [("in", c) for c, k in sim.kinds.items() if k == "box" and c != x and sem._fits(pred, (x, c))]
+            out += [("in", c) for c, k in sim.kinds.items() if k in ("box", "door", "appliance") and c != x
+                    and sem._fits(pred, (x, c))]
         elif role == "holding":
             arms = [a for a in sim.facts_arms() if sem._fits(pred, (x,) if pred.arity == 1 else (a, x))]
             if sim.too_big_for_one_gripper(x):
@@ -93,6 +94,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
         f.fill = _sample_fill(sim, required, rng)
         if f.fill is None:
             continue
+        _sample_fixtures(sim, required, rng, f)
         atoms = sim.semantics.atoms(f)
         if required <= atoms:
             try:
@@ -115,7 +117,7 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
             return False
         if how == "on" and k in ("place", "item", "box") and n > 1:
             return False
-        if how == "in" and n > 4:
+        if how == "in" and n > (2 if sim.kinds.get(t) in ("door", "appliance") else 4):
             return False
     # Room on surfaces: footprints must fit; something bigger than its surface stands alone.
     spec = sim.spec.objects
@@ -173,3 +175,15 @@ def _sample_fill(sim, required: frozenset[Atom], rng: random.Random) -> dict[str
         fill[v] = rng.choice(opts)
         budget -= fill[v]
     return fill
+
+
+def _sample_fixtures(sim, required: frozenset[Atom], rng: random.Random, f: Facts) -> None:
+    """Lids open or closed, devices on or off: as required, else at random."""
+    roles = sim.semantics.roles
+    want_door = {a.args[0]: roles[a.predicate] for a in required if roles.get(a.predicate) in ("open", "closed")}
+    want_on = {a.args[0]: roles[a.predicate] == "switchedon" for a in required
+               if roles.get(a.predicate) in ("switchedon", "switchedoff")}
+    for name in sorted(sim.chests):
+        f.door[name] = want_door.get(name) or rng.choice(["open", "closed"])
+    for name in sorted(sim.buttons):
+        f.switched[name] = want_on[name] if name in want_on else rng.random() < 0.5

@@ -32,7 +32,9 @@ class Kind(str, Enum):
     SWITCH = "switch"        # an on/off button (light, radio)
 
 
-BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL}
+BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH}
+FIXTURES = (Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH)
+CHESTS = (Kind.DOOR, Kind.APPLIANCE)
 MOVABLE = (Kind.ITEM, Kind.BOX, Kind.VESSEL)
 PARTICLE_RADIUS = 0.0065
 
@@ -71,6 +73,7 @@ class SceneSpec:
     observed_reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> what On(arm, s) says
     table_z: float = 0.0
     camera: tuple[tuple[float, float, float], tuple[float, float, float]] = ((1.2, 0.0, 0.8), (0.45, 0.0, 0.0))
+    stands: dict[str, tuple[float, float, float]] = field(default_factory=dict)  # station -> robot x, y, yaw
     capacity: int = 12   # particles that fill a vessel
     particles: int = 0   # particles in the world (liquid is conserved)
 
@@ -173,9 +176,6 @@ def _surface_side(name: str, desc: str) -> float:
 def build_spec(ts: TaskSet) -> SceneSpec:
     """Lay out the scene of ``ts`` (deterministic: no randomness here)."""
     kinds = classify(ts)
-    if ts.platform == Platform.MOBILE:
-        raise UnsupportedError(f"task set {ts.name!r}: the mobile platform is not built in the PyBullet "
-                               "simulator yet (single-arm and dual-arm tabletop scenes are)")
     unbuilt = sorted((n, k.value) for n, k in kinds.items() if k not in BUILT)
     if unbuilt:
         raise UnsupportedError(f"task set {ts.name!r}: the PyBullet simulator cannot build "
@@ -223,6 +223,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                          rgba=(0.72, 0.6, 0.45, 1))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
+    elif ts.platform == Platform.MOBILE:
+        _lay_out_stations(ts, spec, kinds, tables, scene)
     else:
         for k, n in enumerate(tables):
             spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.2, 0.36, 0.01), xy=(0.5, 0.8 * k),
@@ -292,6 +294,37 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
         spec.observed_reach[name] = frozenset(on)
     return spec
+
+
+STAND_OFF = 0.5  # how far in front of a station the mobile robot stands
+
+
+def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene) -> None:
+    """Mobile platform: tables and fixtures stand at stations around the room, fronts facing its
+    centre; the robot drives to a stand pose in front of each."""
+    hinted = scene.get("stations", {}) or {}
+    stations = tables + [n for n, k in kinds.items() if k in FIXTURES]
+    free = [n for n in stations if n not in hinted]
+    for i, n in enumerate(stations):
+        if n in hinted:
+            x, y = (float(v) for v in hinted[n])
+        else:
+            a = 2 * math.pi * free.index(n) / max(1, len(free))
+            x, y = 1.1 * math.cos(a), 1.1 * math.sin(a)
+        r = math.hypot(x, y) or 1.0
+        facing = math.atan2(-y, -x)  # the front looks at the room's centre
+        k = kinds[n]
+        if k == Kind.SURFACE:
+            o = ObjectSpec(n, k, half=(0.2, 0.2, 0.01), xy=(x, y), rgba=(0.72, 0.6, 0.45, 1))
+        elif k in CHESTS:
+            o = ObjectSpec(n, k, half=(0.12, 0.2, 0.08), xy=(x, y), yaw=facing, rgba=(0.85, 0.85, 0.8, 1))
+        else:
+            o = ObjectSpec(n, k, half=(0.06, 0.06, 0.1), xy=(x, y), yaw=facing)
+        spec.objects[n] = o
+        ux, uy = x / r, y / r
+        off = o.half[0] + 0.4 if k in CHESTS else STAND_OFF  # room to grasp the lid's handle head-on
+        spec.stands[n] = (x - ux * off, y - uy * off, math.atan2(uy, ux))
+    spec.camera = ((0.0, -0.3, 3.2), (0.0, 0.0, 0.0))
 
 
 def yaw_of(quat) -> float:

@@ -15,6 +15,9 @@ Decisions, documented because a model must agree with them:
   reaches (the paper's convention).
 - ``Clear(x)``: nothing rests on ``x`` and ``x`` is not held (as in the
   classical blocks world, a held block is not clear).
+- ``IsOpened(c)``: the lid is open past 1 rad; ``IsClosed(c)``: within 0.08 rad
+  of shut (in between, neither). ``IsSwitchedOn/Off(d)``: the latched state of
+  the device's button.
 - ``IsEmpty(p)``: nothing rests on a place, nothing lies in a container; a
   vessel holds at most one particle of liquid. ``IsFull``: at least three
   quarters of a vessel's capacity; ``IsHalfFull``: a quarter to three quarters.
@@ -36,6 +39,10 @@ ROLES = {
     "clear": "clear",
     "empty": "empty",
     "full": "full",
+    "open": "open", "opened": "open",
+    "closed": "closed", "shut": "closed",
+    "switchedon": "switchedon", "turnedon": "switchedon", "poweredon": "switchedon",
+    "switchedoff": "switchedoff", "turnedoff": "switchedoff", "poweredoff": "switchedoff",
     "halffull": "halffull", "half": "halffull",
 }
 
@@ -56,6 +63,8 @@ class Facts:
     held: dict[str, str | None] = field(default_factory=dict)  # arm -> what it holds
     reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it reaches
     fill: dict[str, int] = field(default_factory=dict)  # vessel -> particles inside
+    door: dict[str, str | None] = field(default_factory=dict)  # container -> "open", "closed" or None
+    switched: dict[str, bool] = field(default_factory=dict)  # device -> on
 
 
 class Semantics:
@@ -136,6 +145,10 @@ class Semantics:
                 cands = [(o,) for o, k in self.kinds.items()
                          if (k == "place" and o not in resting_on) or (k == "box" and o not in contents)
                          or (k == "vessel" and self.level(f.fill.get(o, 0)) == "empty")]
+            elif role in ("open", "closed"):
+                cands = [(o,) for o, st in f.door.items() if st == role]
+            elif role in ("switchedon", "switchedoff"):
+                cands = [(o,) for o, on in f.switched.items() if on == (role == "switchedon")]
             elif role in ("full", "halffull"):
                 cands = [(o,) for o, k in self.kinds.items()
                          if k == "vessel" and self.level(f.fill.get(o, 0)) == role]

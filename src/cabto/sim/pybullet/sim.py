@@ -20,10 +20,14 @@ from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.plugins.interfaces import Simulator, UnrealizableState
 from cabto.sim.pybullet.robot import DOWN, HOME, Panda, side
-from cabto.sim.pybullet.scene import MOVABLE, PARTICLE_RADIUS, Kind, ObjectSpec, SceneSpec, build_spec, classify
+from cabto.sim.pybullet import fixtures as FX
+from cabto.sim.pybullet.scene import (CHESTS, MOVABLE, PARTICLE_RADIUS, Kind, ObjectSpec, SceneSpec, build_spec,
+                                      classify)
 from cabto.sim.pybullet.semantics import Facts, Semantics
 from cabto.sim.pybullet.world import World
 
+LID_OPEN = 1.0     # rad: a lid open at least this far is open
+LID_SHUT = 0.08    # rad: within this of shut is closed
 REST_TOL = 0.012  # how far (m) a bottom may float above a support and still rest on it
 WALL = 0.006      # box wall thickness
 VESSEL_WALL = 0.007
@@ -51,6 +55,10 @@ class PyBulletSimulator(Simulator):
         self.world = w = World()
         p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
                                           physicsClientId=w.cid)
+        self.chests: dict[str, int] = {}                 # container -> body (joint 0: the lid hinge)
+        self.buttons: dict[str, tuple[int, int]] = {}     # device -> (body, joint)
+        self.switched: dict[str, bool] = {}
+        self._pressed: dict[str, bool] = {}
         self.arms: dict[str, Panda] = {}
         for name, (x, y) in self.spec.arms.items():
             arm = Panda(w, name, (x, y, self.spec.table_z))
@@ -58,6 +66,8 @@ class PyBulletSimulator(Simulator):
             w.robots.append(arm)
         for o in self.spec.objects.values():
             self._build(o)
+        if self.buttons:
+            w.hooks.append(self._latch)
         self.particles = [self._particle(i) for i in range(self.spec.particles)]
         self.semantics = Semantics(taskset, self.kinds, [a for a in self.arms if a in self.kinds],
                                    capacity=self.spec.capacity)
@@ -106,6 +116,27 @@ class PyBulletSimulator(Simulator):
             p.changeDynamics(b, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.0001,
                              physicsClientId=cid)
             w.add(o.name, b)
+        elif o.kind in CHESTS or o.kind == Kind.SWITCH:
+            if o.kind == Kind.SWITCH:
+                urdf = FX.switch_urdf(o.half)
+            else:
+                urdf = FX.chest_urdf(FX.ChestGeometry(o.half, button=o.kind == Kind.APPLIANCE), o.rgba)
+            lift = FX.COUNTER if o.kind in CHESTS else 0.0  # chests stand on a counter, at the arm's height
+            b = p.loadURDF(FX.urdf_file(urdf), (o.xy[0], o.xy[1], self.spec.table_z + lift),
+                           p.getQuaternionFromEuler((0, 0, o.yaw)), useFixedBase=True, physicsClientId=cid)
+            w.add(o.name, b)
+            if o.kind in CHESTS:
+                self.chests[o.name] = b
+                # joint friction holds the lid where it is left
+                p.setJointMotorControl2(b, 0, p.VELOCITY_CONTROL, targetVelocity=0, force=0.8, physicsClientId=cid)
+            if o.kind in (Kind.APPLIANCE, Kind.SWITCH):
+                joint = p.getNumJoints(b, physicsClientId=cid) - 1
+                self.buttons[o.name] = (b, joint)
+                # a weak spring pushes the button back up
+                p.setJointMotorControl2(b, joint, p.POSITION_CONTROL, targetPosition=0, force=3,
+                                        physicsClientId=cid)
+                self.switched[o.name] = False
+                self._pressed[o.name] = False
         elif o.kind in (Kind.BOX, Kind.VESSEL):
             # An open box or vessel: a compound of five boxes (concave meshes cannot move in Bullet).
             hx, hy, hz = o.half
@@ -121,6 +152,24 @@ class PyBulletSimulator(Simulator):
             b = p.createMultiBody(o.mass, col, vis, (0, 0, -0.5), physicsClientId=cid)
             p.changeDynamics(b, -1, lateralFriction=0.8, physicsClientId=cid)
             w.add(o.name, b)
+
+    def _latch(self) -> None:
+        """After every step: a button pushed past 60% of its travel toggles its device once."""
+        cid = self.world.cid
+        for name, (b, j) in self.buttons.items():
+            down = p.getJointState(b, j, physicsClientId=cid)[0] < -0.6 * FX.BUTTON_TRAVEL
+            if down and not self._pressed[name]:
+                self._set_switch(name, not self.switched[name])
+            self._pressed[name] = down
+
+    def _set_switch(self, name: str, on: bool) -> None:
+        self.switched[name] = on
+        b, j = self.buttons[name]
+        p.changeVisualShape(b, j, rgbaColor=(0.1, 0.8, 0.2, 1) if on else (0.8, 0.1, 0.1, 1),
+                            physicsClientId=self.world.cid)
+
+    def lid_angle(self, name: str) -> float:
+        return p.getJointState(self.chests[name], 0, physicsClientId=self.world.cid)[0]
 
     def _particle(self, i: int) -> int:
         cid = self.world.cid
@@ -262,9 +311,23 @@ class PyBulletSimulator(Simulator):
             if sup is not None:
                 f.support[o.name] = sup
         f.fill = self.fill_counts()
+        for name in self.chests:
+            a = self.lid_angle(name)
+            f.door[name] = "open" if a >= LID_OPEN else "closed" if a <= LID_SHUT else None
+        f.switched = dict(self.switched)
         return f
 
     def _container_of(self, o: ObjectSpec, pos, poses) -> str | None:
+        for name, body in self.chests.items():
+            cpos, corn = p.getBasePositionAndOrientation(body, physicsClientId=self.world.cid)
+            inv_p, inv_o = p.invertTransform(cpos, corn)
+            rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
+            ix, iy, _ = FX.ChestGeometry(self.spec.objects[name].half, False).inner
+            if abs(rel[0]) < ix and abs(rel[1]) < iy and 0 < rel[2] < 2 * self.spec.objects[name].half[2]:
+                return name
+        return self._box_of(o, pos, poses)
+
+    def _box_of(self, o: ObjectSpec, pos, poses) -> str | None:
         for c in self.spec.of(Kind.BOX):
             if c.name == o.name:
                 continue
@@ -356,8 +419,12 @@ class PyBulletSimulator(Simulator):
         # restoreState keeps the contact pairs of the old layout; a collision pass with the
         # bodies parked apart drops them (else a stale manifold shoves the new stack apart).
         p.performCollisionDetection(physicsClientId=cid)
+        if self.spec.platform.value == "mobile":
+            for arm in self.arms.values():
+                arm.set_base(0.0, 0.0, 0.0)  # the robot waits in the middle of the room
         for arm in self.arms.values():
             arm.set_joints(HOME, 0.04)
+        self._arrange_fixtures(state)
         placed: dict[str, tuple[float, float, float]] = {}
         occupied: dict[str, list[tuple[float, float, float]]] = {}  # support -> [(x, y, radius)]
         pending = dict(rel)
@@ -381,6 +448,39 @@ class PyBulletSimulator(Simulator):
                 raise UnrealizableState("objects stand on each other in a cycle",
                                         [a for a in state if a.args and a.args[0] in pending])
         self._arrange_liquid(state)
+
+    def _arrange_fixtures(self, state: frozenset[Atom]) -> None:
+        roles = self.semantics.roles
+        door: dict[str, str] = {}
+        on: dict[str, bool] = {}
+        for a in sorted(self.ts.init) + sorted(state):  # the state overrides the initial defaults
+            role = roles.get(a.predicate)
+            if role in ("open", "closed") and a.args and a.args[0] in self.chests:
+                door[a.args[0]] = role
+            elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
+                on[a.args[0]] = role == "switchedon"
+        for kind, table in (("door", door), ("switch", on)):
+            for a in state:
+                r = roles.get(a.predicate)
+                if a.args and ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or
+                               (kind == "switch" and r in ("switchedon", "switchedoff")
+                                and on.get(a.args[0]) != (r == "switchedon"))):
+                    raise UnrealizableState(f"{a.args[0]} cannot be both", [b for b in state if b.args == a.args
+                                                                            and roles.get(b.predicate) == r])
+        cid = self.world.cid
+        for name, body in self.chests.items():
+            p.resetJointState(body, 0, 1.35 if door.get(name) == "open" else 0.0, 0.0, physicsClientId=cid)
+        for name, (body, j) in self.buttons.items():
+            p.resetJointState(body, j, 0.0, 0.0, physicsClientId=cid)
+            self._pressed[name] = False
+            self._set_switch(name, on.get(name, False))
+
+    def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
+        """Two spots on the bottom of a chest, side by side (world frame, on the bottom's top face)."""
+        o = self.spec.objects[name]
+        ix, iy, _ = FX.ChestGeometry(o.half, False).inner
+        pos, orn = p.getBasePositionAndOrientation(self.chests[name], physicsClientId=self.world.cid)
+        return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1)]
 
     def _arrange_liquid(self, state: frozenset[Atom]) -> None:
         vessels = [v.name for v in self.spec.of(Kind.VESSEL)]
@@ -423,6 +523,9 @@ class PyBulletSimulator(Simulator):
             # hold it over the arm's own side, out of the other arm's way
             s = min((self.spec.objects[n] for n in reach), key=lambda o: (abs(o.xy[1] - arm.base[1]), o.name))
             hold = (s.xy[0], s.xy[1] * 0.6 + arm.base[1] * 0.4, self._top(s.name) + 0.22)
+            if self.spec.platform.value == "mobile":  # in front of the robot, wherever it is
+                hold = (arm.base[0] + 0.45 * math.cos(arm.yaw), arm.base[1] + 0.45 * math.sin(arm.yaw),
+                        self.spec.table_z + 0.25)
             orient = DOWN
             if o.kind == Kind.VESSEL:  # vessels are carried upright in a side grasp
                 orient = side(math.atan2(hold[1] - arm.base[1], hold[0] - arm.base[0]))
@@ -434,7 +537,14 @@ class PyBulletSimulator(Simulator):
         tgt = self.spec.objects.get(target)
         if tgt is None:
             raise UnrealizableState(f"{o.name} has nowhere to be", [a for a in state if o.name in a.args])
-        if how == "in":
+        if how == "in" and target in self.chests:
+            n = len(occupied.setdefault(target, []))
+            slots = self.chest_slots(target)
+            if n >= len(slots):
+                raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
+            sx, sy, sz = slots[n]  # (the placement is recorded in ``occupied`` below)
+            xyz = (sx, sy, sz + hz + 0.002)
+        elif how == "in":
             cpos = placed.get(target)
             if cpos is None:
                 raise UnrealizableState(f"{target} is not placed", [])
@@ -443,7 +553,6 @@ class PyBulletSimulator(Simulator):
                 raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
             dx = (tgt.half[0] - WALL) / 2 * (1 if n % 2 else -1)
             dy = (tgt.half[1] - WALL) / 2 * (1 if n // 2 else -1)
-            occupied[target].append((dx, dy, 0.0, 0.0))
             xyz = (cpos[0] + dx * 0.5, cpos[1] + dy * 0.5, cpos[2] - tgt.half[2] + WALL + hz + 0.002)
         elif tgt.kind in (Kind.ITEM, Kind.BOX):
             sx, sy, sz = placed[target]

@@ -94,7 +94,7 @@ def catalogue(ts) -> list[Skill]:
     on_any = supports("on", {"surface", "place", "item", "box"})
     place_targets = supports("on", {"surface", "place"})
     stack_targets = supports("on", {"item"})
-    box_targets = supports("in", {"box"})
+    box_targets = supports("in", {"box", "door", "appliance"})
     if x_type is None:
         return out
     x = Parameter("x", x_type)
@@ -113,6 +113,18 @@ def catalogue(ts) -> list[Skill]:
         skill("stack", stack_targets)
     if box_targets:
         skill("put_in", box_targets)
+    chests = sorted(n for n, k in kinds.items() if k in ("door", "appliance"))
+    lid_roles = {r for r in sem.roles.values()} & {"open", "closed"}
+    if chests and lid_roles:
+        t = _lca(ts, chests)
+        out.append(Skill("open", arm_param + (Parameter("c", t),), "open the lid or door of ?c", hyper,
+                         frozenset({"physics", "articulated"})))
+        out.append(Skill("close", arm_param + (Parameter("c", t),), "close the lid or door of ?c", hyper,
+                         frozenset({"physics", "articulated"})))
+    devices = sorted(n for n, k in kinds.items() if k in ("appliance", "switch"))
+    if devices and {r for r in sem.roles.values()} & {"switchedon", "switchedoff"}:
+        out.append(Skill("press", arm_param + (Parameter("d", _lca(ts, devices)),),
+                         "press the on/off button of ?d (it toggles)", hyper, frozenset({"physics"})))
     vessels = sorted(n for n, k in kinds.items() if k == "vessel")
     fills = [n for n, r in sem.roles.items() if r in ("full", "halffull")]
     if vessels and fills:
@@ -160,7 +172,8 @@ class ScriptedPolicyType(PolicyType):
 
         if not isinstance(sim, PyBulletSimulator):
             raise PolicyFailure("scripted skills run only in the PyBullet simulator")
-        prog = PROGRAMS.get(policy.skill) or TWO_ARM.get(policy.skill) or (pour if policy.skill == "pour" else None)
+        prog = (PROGRAMS.get(policy.skill) or TWO_ARM.get(policy.skill) or ONE_ARG.get(policy.skill)
+                or (pour if policy.skill == "pour" else None))
         if prog is None:
             raise PolicyFailure(f"no scripted skill named {policy.skill!r}")
         hp = {h.name: h.default for h in (*HYPER.values(), *POUR_HYPER.values())}
@@ -175,6 +188,16 @@ class ScriptedPolicyType(PolicyType):
             sim.world.budget = max_steps
             try:
                 yield from TWO_ARM[policy.skill](sim, _two(sim, args[0], args[1]), args[2], args[3], hp)
+            finally:
+                sim.world.budget = None
+            return
+        if policy.skill in ONE_ARG:  # ([arm,] fixture)
+            arm_name, rest = (args[0], args[1:]) if args and args[0] in sim.arms else (None, args)
+            if len(rest) != 1 or rest[0] not in sim.world.bodies:
+                raise PolicyFailure(f"{policy.skill} takes one fixture, got {', '.join(args) or 'nothing'}")
+            sim.world.budget = max_steps
+            try:
+                yield from ONE_ARG[policy.skill](sim, sim.arm_for(arm_name), rest[0], hp)
             finally:
                 sim.world.budget = None
             return
@@ -272,6 +295,7 @@ def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
 def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if arm.held is not None:
         raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
+    yield from navigate(sim, arm, s)
     body = sim.body(x)
     (px, py, pz), orn = _pose(sim, x)
     o = sim.spec.objects[x]
@@ -389,6 +413,8 @@ def pour(sim, arm, x: str, to: str, hp) -> Iterator[int]:
 def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     t = sim.spec.objects[s]
     o = sim.spec.objects[x]
+    if arm.held == sim.body(x):
+        yield from navigate(sim, arm, s)
     if t.kind == Kind.PLACE:
         xy = t.xy
     elif t.kind == Kind.SURFACE:
@@ -413,6 +439,20 @@ def stack(sim, arm, x: str, s: str, hp) -> Iterator[int]:
 
 def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     c = sim.spec.objects[s]
+    if arm.held == sim.body(x):
+        yield from navigate(sim, arm, s)
+    if s in sim.chests:
+        f = sim.facts()
+        used = [y for y, cc in f.inside.items() if cc == s]
+        slots = sim.chest_slots(s)
+        if len(used) >= len(slots):
+            raise PolicyFailure(f"{s} is full")
+        # the slot farthest from what is already inside
+        def clearance(xyz):
+            return min((math.dist(xyz[:2], _pose(sim, y)[0][:2]) for y in used), default=1.0)
+        sx, sy, sz = max(slots, key=clearance)
+        yield from _drop(sim, arm, x, (sx, sy), sz + 0.01, hp)
+        return
     if c.kind != Kind.BOX:
         raise PolicyFailure(f"{s} is not an open container")
     (cx, cy, _), _ = _pose(sim, s)
@@ -530,5 +570,182 @@ def place_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
 
 
 TWO_ARM = {"lift_together": lift_together, "place_together": place_together}
+
+
+# -- mobile manipulation: driving to stations, lids, buttons ------------------------------------
+
+def station_of(sim, name: str) -> str | None:
+    """The station (a table or fixture) where ``name`` is: itself, or what it rests on or lies in."""
+    seen = set()
+    while name not in sim.spec.stands:
+        if name in seen:
+            return None
+        seen.add(name)
+        f = sim.facts()
+        nxt = f.support.get(name) or f.inside.get(name)
+        if nxt is None:
+            return None
+        name = nxt
+    return name
+
+
+def navigate(sim, arm, target: str) -> Iterator[int]:
+    """On a mobile platform, drive to the stand pose in front of ``target``'s station."""
+    if sim.spec.platform.value != "mobile":
+        return
+    station = station_of(sim, target)
+    if station is None:
+        raise PolicyFailure(f"cannot tell where {target} is to drive there")
+    x, y, yaw = sim.spec.stands[station]
+    if math.hypot(arm.base[0] - x, arm.base[1] - y) < 0.01 and abs(arm.yaw - yaw) < 0.01:
+        return
+    yield from arm.home()
+    yield from arm.drive_to(x, y, yaw)
+
+
+def _chest_point(sim, name: str, local) -> tuple[float, float, float]:
+    o = sim.spec.objects[name]
+    pos, orn = p.getBasePositionAndOrientation(sim.chests[name], physicsClientId=sim.world.cid)
+    return p.multiplyTransforms(pos, orn, local, (0, 0, 0, 1))[0]
+
+
+def _handle_at(sim, name: str, angle: float) -> tuple[float, float, float]:
+    """The handle bar's centre when the lid stands at ``angle``."""
+    from cabto.sim.pybullet import fixtures as FX
+
+    hx, hy, hz = sim.spec.objects[name].half
+    u, w = 2 * hx + FX.HANDLE_RISE, FX.LID_T / 2
+    local = (-hx + u * math.cos(angle) - w * math.sin(angle), 0.0, 2 * hz + u * math.sin(angle) + w * math.cos(angle))
+    return _chest_point(sim, name, local)
+
+
+def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
+    if c not in sim.chests:
+        raise PolicyFailure(f"{c} has no lid or door")
+    if arm.held is not None:
+        raise PolicyFailure(f"{arm.name} holds {sim.world.name_of(arm.held)}; a hand is needed for the lid")
+    yield from navigate(sim, arm, c)
+    start = sim.lid_angle(c)
+    o = sim.spec.objects[c]
+    # Grasp the lip handle from above, fingers closing across the bar; the bar then turns inside
+    # the fingers (a point grasp) while the hand keeps pointing down, the arm's easiest pose. The
+    # bar stands off the lid's edge, so the fingers stay clear of the lid as it turns.
+    orient = down(o.yaw + math.pi / 2)
+
+    def hand(a: float):
+        return _handle_at(sim, c, a), orient
+
+    h = _handle_at(sim, c, start)
+    yield from arm.open_gripper()
+    arm.finger_target = 0.022  # half open: the back finger must fit between the bar and the lid
+    yield from arm.move_to((h[0], h[1], h[2] + hp["approach"]), orient, hp["speed"])
+    yield from arm.move_line((h[0], h[1], h[2] + hp["grasp_offset"]), orient)
+    arm.finger_target = 0.0
+    for _ in range(30):
+        yield from sim.world.run(4)
+        if arm.touching(sim.chests[c], link=0) and arm.finger_width() > 0.015:
+            break
+    else:
+        raise PolicyFailure(f"{arm.name}: the gripper closed without grasping the handle of {c}")
+    try:
+        arm.attach_point(sim.chests[c], 0)
+        yield from _turn_lid(sim, arm, hand, start, goal)
+    finally:
+        arm.release()
+        arm.finger_target = 0.025  # open, but not so wide that the back finger touches the lid
+    for _ in range(12):  # let the fingers leave the bar before lifting off it
+        yield from sim.world.run(4)
+        if arm.finger_width() > 0.045:
+            break
+    here = arm.ee_pose()[0]
+    yield from arm.move_line((here[0], here[1], here[2] + hp["approach"]), orient)
+    yield from arm.home()
+
+
+def _quat_from_axes(x, y, z) -> tuple[float, float, float, float]:
+    """The quaternion of the rotation whose columns are the unit axes x, y, z."""
+    m00, m11, m22 = x[0], y[1], z[2]
+    tr = m00 + m11 + m22
+    if tr > 0:
+        s = math.sqrt(tr + 1.0) * 2
+        return ((y[2] - z[1]) / s, (z[0] - x[2]) / s, (x[1] - y[0]) / s, 0.25 * s)
+    if m00 > m11 and m00 > m22:
+        s = math.sqrt(1.0 + m00 - m11 - m22) * 2
+        return (0.25 * s, (y[0] + x[1]) / s, (z[0] + x[2]) / s, (y[2] - z[1]) / s)
+    if m11 > m22:
+        s = math.sqrt(1.0 + m11 - m00 - m22) * 2
+        return ((y[0] + x[1]) / s, 0.25 * s, (z[1] + y[2]) / s, (z[0] - x[2]) / s)
+    s = math.sqrt(1.0 + m22 - m00 - m11) * 2
+    return ((z[0] + x[2]) / s, (z[1] + y[2]) / s, 0.25 * s, (x[1] - y[0]) / s)
+
+
+def _lid_hand(sim, c: str, o):
+    """angle -> (grasp point, gripper orientation) for the lip handle of ``c``'s lid."""
+    rot = p.getQuaternionFromEuler((0, 0, o.yaw))
+
+    def world(v):
+        return p.multiplyTransforms((0, 0, 0), rot, v, (0, 0, 0, 1))[0]
+
+    def hand(a: float):
+        plane = world((math.cos(a), 0.0, math.sin(a)))     # hinge -> front edge
+        normal = world((-math.sin(a), 0.0, math.cos(a)))   # the lid's outer side
+        z = tuple(-v for v in plane)                       # point at the hinge
+        y = normal                                         # fingers close through the lid's thickness
+        x = (y[1] * z[2] - y[2] * z[1], y[2] * z[0] - y[0] * z[2], y[0] * z[1] - y[1] * z[0])
+        return _handle_at(sim, c, a), _quat_from_axes(x, y, z)
+
+    return hand
+
+
+def _turn_lid(sim, arm, hand, start: float, goal: float) -> Iterator[int]:
+    n = max(2, int(abs(goal - start) / math.radians(8)))
+    path = []
+    saved = arm.joints()
+    try:
+        for k in range(1, n + 1):
+            q = arm.ik(*hand(start + (goal - start) * k / n))
+            path.append(q)
+            for j, v in enumerate(q):
+                p.resetJointState(arm.body, j, v, physicsClientId=sim.world.cid)
+    finally:
+        for j, v in enumerate(saved):
+            p.resetJointState(arm.body, j, v, physicsClientId=sim.world.cid)
+    yield from arm.move_path(path, 0.8)
+    yield from sim.world.run(16)
+
+
+def open_(sim, arm, c: str, hp) -> Iterator[int]:
+    from cabto.sim.pybullet import fixtures as FX
+
+    # 1.35 rad is well past "open" (1 rad); the lid's friction holds it there
+    yield from _move_lid(sim, arm, c, min(FX.LID_MAX, 1.35), hp)
+
+
+def close(sim, arm, c: str, hp) -> Iterator[int]:
+    yield from _move_lid(sim, arm, c, 0.0, hp)
+
+
+def press(sim, arm, d: str, hp) -> Iterator[int]:
+    """Push the device's button down with the closed fingers and let it spring back."""
+    from cabto.sim.pybullet import fixtures as FX
+
+    if d not in sim.buttons:
+        raise PolicyFailure(f"{d} has no button")
+    yield from navigate(sim, arm, d)
+    body, joint = sim.buttons[d]
+    top = p.getLinkState(body, joint, computeForwardKinematics=True, physicsClientId=sim.world.cid)[4]
+    z_top = top[2] + FX.BUTTON_HALF[2]
+    orient = down(sim.spec.objects[d].yaw + math.pi / 2)  # the hand's width along the fixture's side
+    arm.finger_target = 0.0
+    yield from arm.move_to((top[0], top[1], z_top + hp["approach"]), orient, hp["speed"])
+    # the grasp target is ~1 cm above the fingertips: go down by the button's travel
+    yield from arm.move_line((top[0], top[1], z_top + 0.01 - FX.BUTTON_TRAVEL), orient, speed=0.6)
+    yield from sim.world.run(8)
+    yield from arm.move_line((top[0], top[1], z_top + hp["approach"]), orient)
+    arm.finger_target = 0.04
+    yield from arm.home()
+
+
+ONE_ARG = {"open": open_, "close": close, "press": press}
 
 PROGRAMS = {"pick": pick, "place": place, "stack": stack, "put_in": put_in, "handover": handover}

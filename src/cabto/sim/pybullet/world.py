@@ -36,6 +36,7 @@ class World:
         self.names: dict[int, str] = {}
         self.robots: list = []
         self.budget: int | None = None  # steps left for the running policy
+        self.hooks: list = []  # called after every step (button latches)
         self.ground = p.loadURDF("plane.urdf", physicsClientId=self.cid)
 
     def add(self, name: str, body: int) -> int:
@@ -59,6 +60,8 @@ class World:
                 r.hold_targets()
             p.stepSimulation(physicsClientId=self.cid)
             self.steps += 1
+            for hook in self.hooks:
+                hook()
 
     def run(self, n: int) -> Iterator[int]:
         """Step ``n`` times and yield ``n`` (a chunk of a motion generator)."""
