@@ -23,11 +23,12 @@ import time
 
 os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 
-TASKSETS = ["cover", "blocks", "handover", "storage", "pour"]
+TASKSETS = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"]
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
             "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
-            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour"}
+            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour", "TakeOut": "pick",
+            "Open": "open", "Close": "close", "SwitchOn": "press", "SwitchOff": "press", "SwitchOnAppliance": "press"}
 
 _cache: dict = {}
 
