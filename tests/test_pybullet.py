@@ -284,6 +284,20 @@ def test_violated_precondition_fails_with_the_reason(registry, sims):
     assert "does not hold" in ctx.to_text()
 
 
+def test_putting_into_a_closed_container_fails_with_the_reason(registry, sims):
+    ts, sim = sims("tidy_home")
+    pt, pol = policy_for(registry, ts, "put_in")
+    careless = replace(reference(ts)["PutIn"], pre=A("IsHolding(?x)"))  # forgets IsOpened(?c)
+    ctx = check(careless, pt, pol, sim, ts, n_starts=6, seed=2, bindings=[("book", "fridge")] * 6)
+    closed = [o for o in ctx.outcomes if "IsClosed(fridge)" in o.start]
+    opened = [o for o in ctx.outcomes if "IsOpened(fridge)" in o.start]
+    assert closed and opened, "the sampled starts vary the lid"
+    for o in closed:  # the book lands on the lid: the execution context says what went wrong
+        assert not o.consistent and o.missing_adds == ["In(book, fridge)"]
+    assert all(o.consistent for o in opened), ctx.to_text()
+    assert "expected but not observed: In(book, fridge)" in ctx.to_text()
+
+
 def test_a_missing_delete_is_caught(registry, sims):
     ts, sim = sims("blocks")
     pt, pol = policy_for(registry, ts, "pick")
