@@ -219,7 +219,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             x, y = slots[side]
             carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
             wet = any(init_support.get(m) == n and kinds[m] == Kind.VESSEL for m in kinds)
-            half = (0.18, 0.28, 0.01) if carries else (0.17, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
+            half = (0.18, 0.28, 0.01) if carries else (0.2, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
+            x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
             spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                          rgba=(0.72, 0.6, 0.45, 1))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))

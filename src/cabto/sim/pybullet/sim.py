@@ -625,7 +625,7 @@ class PyBulletSimulator(Simulator):
         for xy in candidates:
             if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
                 continue
-            if o.kind == Kind.VESSEL and any(math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.42
+            if o.kind == Kind.VESSEL and any(math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.47
                                              for a in self.arms.values()):
                 continue  # a side grasp needs room between the arm's base and the vessel
             if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap for tx, ty, thx, thy in taken):

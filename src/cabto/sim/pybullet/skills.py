@@ -268,7 +268,8 @@ def _side_yaw(arm, xy, sim=None, exclude: tuple[str, ...] = (), reach: float = 0
             rx, ry = ox - xy[0], oy - xy[1]
             along = -(rx * ux + ry * uy)  # distance behind the target, towards the arm
             across = abs(-rx * uy + ry * ux)
-            if -0.02 < along < reach and across < 0.05 + max(o.half[0], o.half[1]):
+            # the hand is about 20 cm wide across its fingers, and reaches in from behind
+            if -0.04 < along < reach + 0.04 and across < 0.11 + max(o.half[0], o.half[1]):
                 clear = False
                 break
         if clear:
