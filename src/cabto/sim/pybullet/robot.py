@@ -69,6 +69,7 @@ class Panda:
             p.changeDynamics(self.body, link, lateralFriction=1.5, spinningFriction=0.01,
                              physicsClientId=self.cid)
         self.held: int | None = None  # body id of the attached object
+        self._held_link = -1
         self._grasp: int | None = None  # its fixed constraint
         self.q_target = list(HOME)
         self.finger_target = FINGER_OPEN
@@ -164,11 +165,14 @@ class Panda:
         rng = random.Random(0)  # restarts are deterministic
         # A parallel gripper is symmetric: turned half a turn about its axis it grasps the same way,
         # and that turn can keep the wrist inside its joint limits.
-        flipped = p.multiplyTransforms((0, 0, 0), orn, (0, 0, 0), p.getQuaternionFromEuler((0, 0, math.pi)))[1]
-        starts = [(saved, True, iterations, orn), (saved, False, 2 * iterations, orn),
-                  (saved, True, iterations, flipped), (saved, False, 2 * iterations, flipped)]
+        # (Not while holding something: the flip would turn it upside down.)
+        flips = [orn]
+        if self.held is None:
+            flips.append(p.multiplyTransforms((0, 0, 0), orn, (0, 0, 0), p.getQuaternionFromEuler((0, 0, math.pi)))[1])
+        starts = [(saved, rest_home, n, o) for o in flips for rest_home, n in ((True, iterations),
+                                                                              (False, 2 * iterations))]
         starts += [([rng.uniform(lo, hi) for lo, hi in zip(self.lower, self.upper)], False, 2 * iterations, o)
-                   for _ in range(3) for o in (orn, flipped)]
+                   for _ in range(3) for o in flips]
         try:
             for start, rest_home, n, target in starts:
                 q = list(start)
@@ -216,9 +220,14 @@ class Panda:
         yield from self.move_joints(HOME)
 
     def open_gripper(self) -> Iterator[int]:
-        self.release()
+        """Let go and open. Finger contacts come back only once the fingers are open: a grasp
+        squeezes the pads slightly into the object, and re-enabling contacts there would kick it."""
+        body, link = self.held, self._held_link
+        self.release(restore_contacts=False)
         self.finger_target = FINGER_OPEN
         yield from self.world.run(2 * CHUNK)
+        if body is not None:
+            self._contacts(body, link, True)
 
     def close_gripper(self, body: int, max_steps: int = 120) -> Iterator[int]:
         """Close on ``body``; attach it once both finger pads touch it. PolicyFailure if they never do."""
@@ -288,26 +297,34 @@ class Panda:
         p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.cid)
         self.attach(body)
 
-    def release(self) -> None:
+    def _contacts(self, body: int, link: int, on: bool) -> None:
+        for f in (8,) + FINGERS:
+            p.setCollisionFilterPair(self.body, body, f, link, int(on), physicsClientId=self.cid)
+
+    def release(self, restore_contacts: bool = True) -> None:
         if self._grasp is not None:
             p.removeConstraint(self._grasp, physicsClientId=self.cid)
-            for link in (8,) + FINGERS:
-                p.setCollisionFilterPair(self.body, self.held, link, getattr(self, "_held_link", -1), 1,
-                                         physicsClientId=self.cid)
+            if restore_contacts:
+                self._contacts(self.held, self._held_link, True)
         self._grasp = None
-        self._held_link = -1
         self.held = None
+        self._held_link = -1
 
 
 def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
     """IK waypoints of a Cartesian line from ``arm``'s grasp target to ``pos`` (joints restored)."""
-    here = arm.ee_pose()[0]
-    n = max(1, int(math.ceil(math.dist(here, pos) / step)))
+    here, here_orn = arm.ee_pose()
+    turn = p.getAxisAngleFromQuaternion(p.getDifferenceQuaternion(here_orn, orn))[1]
+    turn = min(abs(turn), 2 * math.pi - abs(turn))
+    # waypoints every ``step`` metres and every 0.15 rad of turn: the orientation is interpolated
+    # too, so a carried cup is never swung through a tilted pose between waypoints
+    n = max(1, int(math.ceil(math.dist(here, pos) / step)), int(math.ceil(turn / 0.15)))
     saved = arm.joints()
     path = []
     try:
         for k in range(1, n + 1):
-            q = arm.ik(tuple(h + (t - h) * k / n for h, t in zip(here, pos)), orn)
+            q = arm.ik(tuple(h + (t - h) * k / n for h, t in zip(here, pos)),
+                       p.getQuaternionSlerp(here_orn, orn, k / n))
             path.append(q)
             for j, v in zip(ARM_JOINTS, q):
                 p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)

@@ -347,6 +347,10 @@ def _drop_vessel(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
     yield from arm.move_line((xy[0], xy[1], z_bottom + hp["clearance"] + gap), orient)
     yield from arm.open_gripper()
+    for _ in range(10):  # the fingers must be clear of the vessel before the hand backs off
+        if arm.finger_width() > 2 * min(o.half[0], o.half[1]) + 0.015:
+            break
+        yield from sim.world.run(4)
     here = arm.ee_pose()[0]
     yield from arm.move_line((here[0] - math.cos(yaw) * hp["approach"], here[1] - math.sin(yaw) * hp["approach"],
                               here[2]), orient)
