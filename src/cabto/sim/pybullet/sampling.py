@@ -105,6 +105,12 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     raise UnrealizableState(f"no sensible state with these atoms was found in {tries} draws", sorted(required))
 
 
+def _footprint(o) -> float:
+    """The table area an object needs: vessels also need room for the side-grasping hand."""
+    pad = 0.06 if o.kind == Kind.VESSEL else 0.0
+    return 4 * (o.half[0] + pad) * (o.half[1] + pad)
+
+
 def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
     load: dict[tuple[str, str], int] = {}
     for how, t in rel.values():
@@ -131,7 +137,7 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
         if any(spec[x].half[0] > sh[0] or spec[x].half[1] > sh[1] for x in xs):
             if len(xs) > 1:
                 return False
-        elif fixed + sum(4 * spec[x].half[0] * spec[x].half[1] for x in xs) > 0.5 * 4 * sh[0] * sh[1]:
+        elif fixed + sum(_footprint(spec[x]) for x in xs) > 0.5 * 4 * sh[0] * sh[1]:
             return False
     for x, (how, t) in rel.items():
         if how == "on" and sim.kinds.get(t) in ("item", "box"):

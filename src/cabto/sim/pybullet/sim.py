@@ -621,15 +621,18 @@ class PyBulletSimulator(Simulator):
         candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
         # then a systematic scan, so a crowded table's last free spot is found
         candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
-        gap = 0.08 if o.kind == Kind.VESSEL else 0.02  # vessels are grasped from the side: room for the hand
-        for xy in candidates:
-            if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
-                continue
-            if o.kind == Kind.VESSEL and any(math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.47
-                                             for a in self.arms.values()):
-                continue  # a side grasp needs room between the arm's base and the vessel
-            if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap for tx, ty, thx, thy in taken):
-                return xy
+        # Vessels are grasped from the side: room for the hand if possible, else a little less.
+        for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):
+            for xy in candidates:
+                if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
+                    continue
+                if o.kind == Kind.VESSEL and any(
+                        not 0.47 < math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.75
+                        for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())):
+                    continue  # room between the arm's base and the vessel, and within reach
+                if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap
+                       for tx, ty, thx, thy in taken):
+                    return xy
         return None
 
     # -- sampling ------------------------------------------------------------------------------
