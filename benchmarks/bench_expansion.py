@@ -120,6 +120,42 @@ def bench_ipc() -> None:
         print(f"{folder + '/' + prob:<28} {bt:>14} {r.expanded:>9} {tc:>9.2f} s {steps:>9}")
 
 
+def bench_grounding() -> None:
+    """cabto's grounder (type-respecting join + delete-relaxed reachability) against
+    unified-planning's fastest tried, the Fast Downward grounder, on the same instances."""
+    from unified_planning.engines import CompilationKind
+    from unified_planning.shortcuts import Compiler
+
+    from cabto.io.pddl import load_pddl, to_up_problem, up_env
+    from cabto.planning.grounding import ground
+
+    up_env()
+    print(f"\n{'grounding':<28} {'cabto':>9} {'actions':>8} {'UP fast-downward-grounder':>26} {'actions':>8} {'ratio':>6}")
+    for folder, prob in [("blocks", "probBLOCKS-6-0"), ("gripper", "prob01"), ("hanoi", "pfile2"),
+                         ("depot", "pfile1"), ("logistics00", "problogistics-4-0"), ("rovers", "pfile1"),
+                         ("satellite", "pfile1")]:
+        path = IPC / folder / f"{prob}.pddl"
+        if not path.is_file():
+            continue
+        m = load_pddl(IPC / folder / "domain.pddl", [path])
+        task = m.tasks[0]
+        ours = []
+        for _ in range(5):
+            t = time.perf_counter()
+            gp = ground(m.domain, task)
+            ours.append(time.perf_counter() - t)
+        problem = to_up_problem(m.domain, task)
+        theirs = []
+        for _ in range(3):
+            t = time.perf_counter()
+            with Compiler(name="fast-downward-grounder") as g:
+                res = g.compile(problem, CompilationKind.GROUNDING)
+            theirs.append(time.perf_counter() - t)
+        a, b = statistics.median(ours), statistics.median(theirs)
+        print(f"{folder + '/' + prob:<28} {a * 1000:>7.1f}ms {len(gp.actions):>8} {b * 1000:>24.1f}ms "
+              f"{len(res.problem.actions):>8} {b / a:>5.1f}x")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer problems")
@@ -131,6 +167,7 @@ def main() -> None:
         bench_random(n, count, args.seed)
     if not args.no_ipc:
         bench_ipc()
+        bench_grounding()
 
 
 if __name__ == "__main__":
