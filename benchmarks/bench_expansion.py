@@ -103,8 +103,8 @@ def bench_ipc() -> None:
     from cabto.planning.grounding import ground
 
     print(f"\n{'instance':<28} {'BT Expansion':>14} {'expanded':>9} {'FD+compile':>11} {'FD steps':>9}")
-    for folder, prob in [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-5-0"), ("gripper", "prob01"),
-                         ("hanoi", "pfile1"), ("hanoi", "pfile2"), ("depot", "pfile1"),
+    for folder, prob in [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-5-0"), ("blocks", "probBLOCKS-6-0"),
+                         ("gripper", "prob01"), ("hanoi", "pfile1"), ("hanoi", "pfile2"), ("depot", "pfile1"),
                          ("logistics00", "problogistics-4-0")]:
         m = load_pddl(IPC / folder / "domain.pddl", [IPC / folder / f"{prob}.pddl"])
         task = m.tasks[0]

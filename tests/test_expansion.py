@@ -74,6 +74,69 @@ def test_bt_expansion_solves_exactly_the_solvable_problems(gp):
         assert len(run_c.actions) == len(plan)
 
 
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(strips_problems())
+def test_mutex_pruning_keeps_soundness_and_completeness(gp):
+    """h² mutex pruning from the first expansion: still exactly the solvable problems, valid BTs."""
+    plan = bfs_plan(gp)
+    result = bt_expansion(gp, mutex_after=0)
+    assert result.solved == (plan is not None)
+    if result.solved:
+        run = execute(result.tree, gp.task.init, max_ticks=200)
+        assert run.status is Status.SUCCESS and gp.task.goal <= run.state
+
+
+@settings(max_examples=100, deadline=None)
+@given(strips_problems())
+def test_h2_never_calls_reachable_pairs_mutex(gp):
+    """Every pair of atoms that some reachable state holds is compatible by h² (no false mutex)."""
+    from cabto.planning.expansion import _Index, h2_compatible
+
+    idx = _Index(gp.atoms)
+    compat = h2_compatible(len(gp.atoms), [idx.mask(a.pre) for a in gp.actions],
+                           [idx.mask(a.add) for a in gp.actions], [idx.mask(a.delete) for a in gp.actions],
+                           idx.mask(gp.task.init))
+    seen = {gp.task.init}
+    frontier = [gp.task.init]
+    while frontier and len(seen) < 400:
+        s = frontier.pop()
+        m = idx.mask(s)
+        for i in range(len(gp.atoms)):
+            if m >> i & 1:
+                assert compat[i] & m == m, f"{gp.atoms[i]} declared mutex with an atom of a reachable state"
+        for a in gp.actions:
+            if a.applicable(s):
+                t = a.apply(s)
+                if t not in seen:
+                    seen.add(t)
+                    frontier.append(t)
+
+
+def test_h2_finds_the_blocks_world_mutexes():
+    from conftest import IPC
+
+    from cabto.io.pddl import load_pddl
+    from cabto.planning.expansion import _Index, h2_compatible
+    from cabto.planning.grounding import ground
+
+    m = load_pddl(IPC / "blocks" / "domain.pddl", [IPC / "blocks" / "probBLOCKS-4-0.pddl"])
+    gp = ground(m.domain, m.tasks[0])
+    idx = _Index(gp.atoms)
+    compat = h2_compatible(len(gp.atoms), [idx.mask(a.pre) for a in gp.actions],
+                           [idx.mask(a.add) for a in gp.actions], [idx.mask(a.delete) for a in gp.actions],
+                           idx.mask(gp.task.init))
+    pos = {str(a).lower(): i for i, a in enumerate(gp.atoms)}
+
+    def compatible(x, y):
+        return bool(compat[pos[x]] >> pos[y] & 1)
+
+    assert not compatible("holding(a)", "holding(b)")
+    assert not compatible("on(a, b)", "on(a, c)")
+    assert not compatible("clear(a)", "on(b, a)")
+    assert not compatible("handempty()", "holding(a)")
+    assert compatible("on(a, b)", "on(c, d)") and compatible("holding(a)", "on(b, c)")
+
+
 @settings(max_examples=100, deadline=None)
 @given(strips_problems())
 def test_cost_aware_variant_agrees_on_solvability(gp):

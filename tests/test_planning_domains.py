@@ -45,9 +45,10 @@ def test_reference_goal_solved_by_both_planners_and_validated(name, dom, task):
     assert crun.status is Status.SUCCESS and validate_with_up(dom, task, crun.actions)
 
 
-SMALL_IPC = [("blocks", "probBLOCKS-4-0"), ("gripper", "prob01"), ("hanoi", "pfile1"), ("hanoi", "pfile2")]
-CLASSICAL_IPC = SMALL_IPC + [("blocks", "probBLOCKS-5-0"), ("blocks", "probBLOCKS-6-0"),
-                             ("depot", "pfile1"), ("logistics00", "problogistics-4-0")]
+SMALL_IPC = [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-5-0"), ("blocks", "probBLOCKS-6-0"),
+             ("gripper", "prob01"), ("hanoi", "pfile1"), ("hanoi", "pfile2"), ("depot", "pfile1"),
+             ("logistics00", "problogistics-4-0")]
+CLASSICAL_IPC = SMALL_IPC
 
 
 @pytest.mark.parametrize("folder, prob", SMALL_IPC)

@@ -29,6 +29,9 @@ from cabto.errors import ModelError
 from cabto.planning.grounding import GroundProblem
 
 
+MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
+
+
 class _SubsetIndex:
     """Explored conditions, answering "is any stored set a subset of this one?" quickly.
 
@@ -90,6 +93,70 @@ class _SubsetIndex:
                 if child is not None:
                     stack.append((child, j + 1))
         return False
+
+
+def h2_compatible(n_atoms: int, pre: list[int], add: list[int], dele: list[int], s0: int) -> list[int]:
+    """For each atom, the atoms it can be true together with in some reachable state (h², Haslum &
+    Geffner 2000): ``compat[q]`` has bit r set unless {q, r} is a mutex. An atom that is never
+    reachable has ``compat[q] == 0``.
+
+    Fixpoint over bitsets: an action whose precondition is reachable as a set of pairs makes its
+    adds reachable with each other, and with every atom q it does not delete that is reachable
+    together with all of its preconditions.
+    """
+    compat = [0] * n_atoms
+    reach = s0
+    m = s0
+    while m:
+        low = m & -m
+        compat[low.bit_length() - 1] = s0
+        m ^= low
+    changed = True
+    while changed:
+        changed = False
+        for pa, aa, da in zip(pre, add, dele):
+            if pa & reach != pa:
+                continue
+            ok = True
+            m = pa
+            while m:  # every pair of preconditions reachable
+                low = m & -m
+                if compat[low.bit_length() - 1] & pa != pa:
+                    ok = False
+                    break
+                m ^= low
+            if not ok:
+                continue
+            # atoms that can hold alongside the whole precondition and survive the action
+            keep = reach & ~da & ~aa
+            m = pa
+            while m:
+                low = m & -m
+                keep &= compat[low.bit_length() - 1]
+                m ^= low
+            if not pa:
+                keep = reach & ~da & ~aa
+            new_with_add = aa | keep
+            m = aa
+            while m:
+                low = m & -m
+                i = low.bit_length() - 1
+                if compat[i] | new_with_add != compat[i]:
+                    compat[i] |= new_with_add
+                    changed = True
+                m ^= low
+            if aa & ~reach:
+                reach |= aa
+                changed = True
+            m = keep
+            while m:
+                low = m & -m
+                i = low.bit_length() - 1
+                if compat[i] | aa != compat[i]:
+                    compat[i] |= aa
+                    changed = True
+                m ^= low
+    return compat
 
 
 class PlanningStatus(str, Enum):
@@ -185,11 +252,17 @@ def bt_expansion(
     cost_aware: bool = False,
     sketch_lines: int = 40,
     frontier_items: int = 10,
+    mutex_after: int | None = MUTEX_AFTER,
 ) -> ExpansionResult:
     """Plan a BT for ``problem.task`` with BT Expansion.
 
     ``output="chain"`` returns only the branch that the initial state needs
     (the authors' default); ``"full"`` returns the whole expanded tree.
+    ``mutex_after``: after this many expansions, conditions holding an h² mutex
+    pair are pruned (``None``: never). Beyond the authors' algorithm, and
+    sound: every condition on the regression of a valid plan holds in a
+    reachable state, so it has no mutex pair. It takes BT Expansion from
+    "limit reached" to solved on IPC blocks-5/6, depot and logistics.
     """
     t0 = time.perf_counter()
     actions = problem.actions
@@ -210,6 +283,9 @@ def bt_expansion(
     s0 = idx.mask(problem.task.init)
     goal = idx.mask(problem.task.goal)
 
+    # Conditions that hold a mutex pair (h²) can never be met by a reachable state: pruning them is
+    # sound and keeps completeness. Computed only once the search is big enough to repay it.
+    compat: list[int] | None = None
     masks = [goal]                     # explored conditions, in creation order
     trie: _SubsetIndex | None = None   # built once scanning ``masks`` gets slower than a trie
     parent: list[tuple[int, int]] = [(-1, -1)]  # (parent condition, action) for each
@@ -243,6 +319,8 @@ def bt_expansion(
                 queue.appendleft(ci)
             break
         n_expanded += 1
+        if mutex_after is not None and n_expanded == max(1, mutex_after):
+            compat = h2_compatible(len(problem.atoms), pre, add, dele, s0)
         expanded_flags[ci] = True
         c = masks[ci]
         cand: set[int] = set()
@@ -255,6 +333,17 @@ def bt_expansion(
             if dele[ai] & c:
                 continue
             cp = pre[ai] | (c & ~add[ai])
+            if compat is not None:
+                m = cp
+                mutex = False
+                while m:
+                    low = m & -m
+                    if compat[low.bit_length() - 1] & cp != cp:
+                        mutex = True
+                        break
+                    m ^= low
+                if mutex:
+                    continue
             if trie is None:
                 pruned = False
                 for x in masks:  # inline: the common, small case
