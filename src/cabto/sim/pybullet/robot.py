@@ -147,7 +147,7 @@ class Panda:
 
     # -- kinematics -----------------------------------------------------------------
 
-    def ik(self, pos, orn=DOWN, iterations: int = 6, tol: float = 1e-3) -> list[float]:
+    def ik(self, pos, orn=DOWN, iterations: int = 6, tol: float = 1e-3, near: bool = False) -> list[float]:
         """Joint angles that put the grasp target at ``pos`` with ``orn``.
 
         Iterated from the current configuration, which is restored afterwards.
@@ -169,10 +169,14 @@ class Panda:
         flips = [orn]
         if self.held is None:
             flips.append(p.multiplyTransforms((0, 0, 0), orn, (0, 0, 0), p.getQuaternionFromEuler((0, 0, math.pi)))[1])
-        starts = [(saved, rest_home, n, o) for o in flips for rest_home, n in ((True, iterations),
-                                                                              (False, 2 * iterations))]
+        # ``near``: a waypoint of a path, solved next to the current configuration first, so that
+        # the arm does not swing through another configuration with the same hand pose.
+        phases = ((False, 2 * iterations), (True, iterations)) if near else ((True, iterations),
+                                                                              (False, 2 * iterations))
+        starts = [(saved, rest_home, n, o) for o in flips for rest_home, n in phases]
         starts += [([rng.uniform(lo, hi) for lo, hi in zip(self.lower, self.upper)], False, 2 * iterations, o)
                    for _ in range(3) for o in flips]
+        best: tuple[float, list[float]] | None = None
         try:
             for start, rest_home, n, target in starts:
                 q = list(start)
@@ -189,11 +193,14 @@ class Panda:
                     err = math.dist(self.ee_pose()[0], pos)
                     if err < tol:
                         break
-                if err < tol:
+                if best is None or err < best[0]:
+                    best = (err, q)
+                if err < 4 * tol:  # good enough: keep the earliest (nearest) kind of solution
                     break
         finally:
             for j, v in zip(ARM_JOINTS, saved):
                 p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+        err, q = best if best is not None else (float("inf"), saved)
         if err > 0.01:
             raise PolicyFailure(f"{self.name}: pose {tuple(round(c, 3) for c in pos)} is out of reach "
                                 f"(IK error {err * 100:.1f} cm)")
@@ -324,7 +331,13 @@ def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
     try:
         for k in range(1, n + 1):
             q = arm.ik(tuple(h + (t - h) * k / n for h, t in zip(here, pos)),
-                       p.getQuaternionSlerp(here_orn, orn, k / n))
+                       p.getQuaternionSlerp(here_orn, orn, k / n), near=True)
+            prev = path[-1] if path else saved
+            if arm.held is not None and max(abs(a - b) for a, b in zip(q, prev)) > 1.2:
+                # the only solution is another arm configuration: moving there in joint space
+                # would sweep what the hand holds far off the line (and tip it)
+                raise PolicyFailure(f"{arm.name}: no continuous path along the line to "
+                                    f"{tuple(round(c, 3) for c in pos)} (a joint limit is in the way)")
             path.append(q)
             for j, v in zip(ARM_JOINTS, q):
                 p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)

@@ -39,7 +39,8 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
             out += [("in", c) for c, k in sim.kinds.items() if k in ("box", "door", "appliance") and c != x
                     and sem._fits(pred, (x, c))]
         elif role == "holding":
-            arms = [a for a in sim.facts_arms() if sem._fits(pred, (x,) if pred.arity == 1 else (a, x))]
+            arms = [a for a in sim.facts_arms() if sem._fits(pred, (x,) if pred.arity == 1 else (a, x))
+                    and sem.graspable(a, x)]
             if sim.too_big_for_one_gripper(x):
                 if len(arms) >= 2 and pred.arity == 2:
                     out.append(("held2", "|".join(sorted(arms[:2]))))
@@ -63,6 +64,8 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     for x, (how, target) in list(fixed.items()):
         if how == "held" and sim.too_big_for_one_gripper(x):
             return _raise(required, f"{x} is too big for one gripper")
+        if how == "held" and not sim.semantics.graspable(target, x):
+            return _raise(required, f"the task set says {target} cannot grasp {x}")
         if how == "held" and target == "" and sim.facts_arms():
             fixed[x] = ("held", sim.facts_arms()[0])
     reach = {a: s for a, s in sim.spec.observed_reach.items() if a in sim.kinds}

@@ -98,6 +98,24 @@ class Semantics:
             return "empty"
         return None  # a trace: neither empty nor half full
 
+    GRASP_NAMES = ("cangrasp", "cangrab", "canpick", "canhold", "graspable")
+
+    def graspable(self, arm: str, x: str) -> bool:
+        """What a static ``CanGrasp``-like predicate of the task set says (True when it has none).
+
+        Such a predicate is a scene constant: the task set declaring which arm can grasp what.
+        The state sampler honours it, so sampled starts never have an arm holding what it cannot
+        grasp."""
+        for name, atoms in self.static.items():
+            n = name.lower().replace("_", "")
+            if n in self.GRASP_NAMES:
+                arity = self.preds[name].arity
+                if arity == 2:
+                    return Atom(name, (arm, x)) in atoms
+                if arity == 1:
+                    return Atom(name, (x,)) in atoms
+        return True
+
     @property
     def observable(self) -> frozenset[str]:
         return frozenset(self.roles) | frozenset(self.static)

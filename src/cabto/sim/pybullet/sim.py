@@ -600,6 +600,22 @@ class PyBulletSimulator(Simulator):
             arm.attach(body)
         placed[o.name] = center
 
+    @staticmethod
+    def _corridor_blocked(arm, xy, taken, strict: bool) -> bool:
+        """Whether something stands where a side-grasping hand (about 20 cm wide) and its wrist come
+        in from ``arm``'s base towards ``xy`` (the last 25 cm)."""
+        if not strict:
+            return False
+        yaw = math.atan2(xy[1] - arm.base[1], xy[0] - arm.base[0])
+        ux, uy = math.cos(yaw), math.sin(yaw)
+        for tx, ty, thx, thy in taken:
+            rx, ry = tx - xy[0], ty - xy[1]
+            along = -(rx * ux + ry * uy)
+            across = abs(-rx * uy + ry * ux)
+            if 0.0 < along < 0.25 and across < 0.1 + max(thx, thy):
+                return True
+        return False
+
     def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None):
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none)."""
         s = self.spec.objects[surface]
@@ -628,6 +644,7 @@ class PyBulletSimulator(Simulator):
                     continue
                 if o.kind == Kind.VESSEL and any(
                         not 0.47 < math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.75
+                        or self._corridor_blocked(a, xy, taken, gap == 0.12)
                         for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())):
                     continue  # room between the arm's base and the vessel, and within reach
                 if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap

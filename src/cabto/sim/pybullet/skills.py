@@ -277,6 +277,23 @@ def _side_yaw(arm, xy, sim=None, exclude: tuple[str, ...] = (), reach: float = 0
     return base
 
 
+def _corridor_clear(sim, arm, xy, yaw: float, exclude: tuple[str, ...], reach: float = 0.16) -> bool:
+    """Whether nothing stands where the side-grasping hand comes in along ``yaw`` to ``xy``."""
+    if abs((yaw - math.atan2(xy[1] - arm.base[1], xy[0] - arm.base[0]) + math.pi) % (2 * math.pi) - math.pi) > 1.0:
+        return False  # not from the arm's side
+    ux, uy = math.cos(yaw), math.sin(yaw)
+    for o in sim.movables():
+        if o.name in exclude:
+            continue
+        (ox, oy, _), _ = p.getBasePositionAndOrientation(sim.body(o.name), physicsClientId=sim.world.cid)
+        rx, ry = ox - xy[0], oy - xy[1]
+        along = -(rx * ux + ry * uy)
+        across = abs(-rx * uy + ry * ux)
+        if -0.04 < along < reach + 0.04 and across < 0.11 + max(o.half[0], o.half[1]):
+            return False
+    return True
+
+
 def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
     """Grasp a vessel from the side at mid-height and lift it upright (no liquid spilled)."""
     body = sim.body(x)
@@ -336,7 +353,12 @@ def _drop_vessel(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
     """Set a held vessel down upright at ``xy``, let go, back off sideways."""
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
-    yaw = _side_yaw(arm, xy, sim, (x,))
+    # Keep the wrist as it is when the way in is clear (turning it while carrying can run into a
+    # joint limit), else approach from the clearest direction.
+    point = p.multiplyTransforms((0, 0, 0), arm.ee_pose()[1], (0, 0, 1), (0, 0, 0, 1))[0]
+    current = math.atan2(point[1], point[0])
+    best = _side_yaw(arm, xy, sim, (x,))
+    yaw = current if _corridor_clear(sim, arm, xy, current, (x,)) else best
     orient = side(yaw)
     o = sim.spec.objects[x]
     # Carried upright along Cartesian lines: a joint-space move would tilt it on the way and spill.
