@@ -355,17 +355,32 @@ def _drop_vessel(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
         raise PolicyFailure(f"{arm.name} does not hold {x}")
     # Keep the wrist as it is when the way in is clear (turning it while carrying can run into a
     # joint limit), else approach from the clearest direction.
+    from cabto.sim.pybullet.robot import line_path
+
     point = p.multiplyTransforms((0, 0, 0), arm.ee_pose()[1], (0, 0, 1), (0, 0, 0, 1))[0]
     current = math.atan2(point[1], point[0])
     best = _side_yaw(arm, xy, sim, (x,))
-    yaw = current if _corridor_clear(sim, arm, xy, current, (x,)) else best
-    orient = side(yaw)
     o = sim.spec.objects[x]
     # Carried upright along Cartesian lines: a joint-space move would tilt it on the way and spill.
     here = arm.ee_pose()[0]
     high = max(here[2], z_bottom + 2 * o.half[2] + hp["approach"])
     yield from arm.move_line((here[0], here[1], high), arm.ee_pose()[1])
-    yield from arm.move_line((xy[0], xy[1], high), orient)
+    # The wrist stays as it is when the way in is clear (turning it while carrying can run into a
+    # joint limit); else the clearest direction; else any clear one whose path is continuous.
+    candidates = [current] if _corridor_clear(sim, arm, xy, current, (x,)) else []
+    candidates += [best] + [best + d for d in (0.4, -0.4, 0.8, -0.8)
+                            if _corridor_clear(sim, arm, xy, best + d, (x,))]
+    failure = None
+    for yaw in candidates:
+        try:
+            path = line_path(arm, (xy[0], xy[1], high), side(yaw))
+            break
+        except PolicyFailure as e:
+            failure = e
+    else:
+        raise failure
+    orient = side(yaw)
+    yield from arm.move_path(path, 1.2)
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
     yield from arm.move_line((xy[0], xy[1], z_bottom + hp["clearance"] + gap), orient)
     yield from arm.open_gripper()
