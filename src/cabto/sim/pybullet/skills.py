@@ -349,36 +349,40 @@ def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
     yield from arm.home()
 
 
-def _drop_vessel(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
-    """Set a held vessel down upright at ``xy``, let go, back off sideways."""
-    if arm.held != sim.body(x):
-        raise PolicyFailure(f"{arm.name} does not hold {x}")
-    # Keep the wrist as it is when the way in is clear (turning it while carrying can run into a
-    # joint limit), else approach from the clearest direction.
+def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
+    """Set a held vessel down upright at the first of ``spots`` it can be carried to, let go,
+    back off sideways."""
     from cabto.sim.pybullet.robot import line_path
 
-    point = p.multiplyTransforms((0, 0, 0), arm.ee_pose()[1], (0, 0, 1), (0, 0, 0, 1))[0]
-    current = math.atan2(point[1], point[0])
-    best = _side_yaw(arm, xy, sim, (x,))
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
     o = sim.spec.objects[x]
     # Carried upright along Cartesian lines: a joint-space move would tilt it on the way and spill.
     here = arm.ee_pose()[0]
     high = max(here[2], z_bottom + 2 * o.half[2] + hp["approach"])
     yield from arm.move_line((here[0], here[1], high), arm.ee_pose()[1])
+    point = p.multiplyTransforms((0, 0, 0), arm.ee_pose()[1], (0, 0, 1), (0, 0, 0, 1))[0]
+    current = math.atan2(point[1], point[0])
     # The wrist stays as it is when the way in is clear (turning it while carrying can run into a
-    # joint limit); else the clearest direction; else any clear one whose path is continuous.
-    candidates = [current] if _corridor_clear(sim, arm, xy, current, (x,)) else []
-    candidates += [best] + [best + d for d in (0.4, -0.4, 0.8, -0.8)
-                            if _corridor_clear(sim, arm, xy, best + d, (x,))]
-    failure = None
-    for yaw in candidates:
-        try:
-            path = line_path(arm, (xy[0], xy[1], high), side(yaw))
+    # joint limit); else the clearest direction; else any clear one whose path is continuous; and
+    # if no direction works for a spot, the next spot.
+    failure: PolicyFailure | None = None
+    path = None
+    for xy in spots:
+        best = _side_yaw(arm, xy, sim, (x,))
+        candidates = [current] if _corridor_clear(sim, arm, xy, current, (x,)) else []
+        candidates += [best] + [best + d for d in (0.4, -0.4, 0.8, -0.8)
+                                if _corridor_clear(sim, arm, xy, best + d, (x,))]
+        for yaw in candidates:
+            try:
+                path = line_path(arm, (xy[0], xy[1], high), side(yaw))
+                break
+            except PolicyFailure as e:
+                failure = e
+        if path is not None:
             break
-        except PolicyFailure as e:
-            failure = e
-    else:
-        raise failure
+    if path is None:
+        raise failure or PolicyFailure(f"no way to set {x} down")
     orient = side(yaw)
     yield from arm.move_path(path, 1.2)
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
@@ -466,7 +470,13 @@ def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     else:
         raise PolicyFailure(f"{s} is not a surface or a place")
     if o.kind == Kind.VESSEL:
-        yield from _drop_vessel(sim, arm, x, xy, sim._top(s), hp)
+        spots = [xy]
+        if t.kind == Kind.SURFACE:  # a few other free spots, in case the carry path to one is blocked
+            for _ in range(5):
+                other = sim.free_spot(s, o)
+                if other is not None and all(math.dist(other, q) > 0.03 for q in spots):
+                    spots.append(other)
+        yield from _drop_vessel(sim, arm, x, spots, sim._top(s), hp)
         return
     yield from _drop(sim, arm, x, xy, sim._top(s), hp)
 
