@@ -1,6 +1,7 @@
 """The CLI: commands, exit codes, clean stdout, atomic outputs."""
 
 import json
+from pathlib import Path
 import os
 import subprocess
 import sys
@@ -95,6 +96,15 @@ def test_real_entry_point_starts_without_heavy_imports(tmp_path):
             "print('HEAVY', heavy)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60)
     assert "HEAVY []" in r.stdout, r.stdout + r.stderr
+
+
+def test_commands_without_plugins_do_not_load_the_plugin_machinery(tmp_path):
+    cover = Path(__file__).resolve().parent.parent / "tasksets" / "cover.yaml"
+    code = ("import sys, runpy; sys.argv=['cabto','--disable-plugin','x','validate',%r]\n"
+            "try:\n    runpy.run_module('cabto', run_name='__main__')\nexcept SystemExit: pass\n"
+            "print('LOADED', [m for m in ('pluggy', 'cabto.plugins') if m in sys.modules])" % str(cover))
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert "ok:" in r.stdout and "LOADED []" in r.stdout, r.stdout + r.stderr
 
 
 def test_plan_writes_bts_and_summary(cli, tmp_path):

@@ -49,21 +49,28 @@ def _root(
         help="Do not load the plugin NAME (repeatable; also CABTO_DISABLE_PLUGINS=NAME,NAME)."),
 ) -> None:
     """cabto: complete and consistent BT systems from task sets."""
-    from cabto.plugins.registry import configure
+    global _disabled, _registry
+    # Only remembered here: the plugin machinery is imported by the commands that use it, so
+    # commands without plugins start without it. Resetting also serves in-process callers.
+    _disabled = tuple(disable_plugin or ())
+    _registry = None
 
-    configure(disabled=disable_plugin or ())  # also forgets a registry built by an earlier in-process call
+
+_disabled: tuple[str, ...] = ()
+_registry = None
 
 
 def registry():
-    """The plugin registry, with a warning on stderr for each plugin that failed to load."""
-    from cabto.plugins.registry import get_registry
+    """This invocation's plugin registry (built on first use), with one warning on stderr for
+    each plugin that failed to load."""
+    global _registry
+    if _registry is None:
+        from cabto.plugins.registry import PluginRegistry, disabled_from_env
 
-    reg = get_registry()
-    if not getattr(reg, "_warned", False):
-        reg._warned = True
-        for problem in reg.problems:
+        _registry = PluginRegistry(disabled=disabled_from_env() + _disabled)
+        for problem in _registry.problems:
             print(f"warning: {problem}", file=sys.stderr)
-    return reg
+    return _registry
 
 
 # -- tasksets / schema ---------------------------------------------------------

@@ -361,22 +361,14 @@ class PluginRegistry:
         return obj
 
 
-# -- the process-wide registry that commands use ------------------------------------
+# -- the process-wide registry for library users ------------------------------------
 
-_disabled: tuple[str, ...] = ()
 _registry: PluginRegistry | None = None
 
 
-def configure(disabled: Iterable[str] = ()) -> None:
-    """Set the plugins to disable (besides ``CABTO_DISABLE_PLUGINS``) and forget the registry."""
-    global _disabled, _registry
-    _disabled = tuple(disabled)
-    _registry = None
-
-
 def get_registry() -> PluginRegistry:
-    """The registry of this process, built on first use."""
+    """A registry of this process, built on first use (plugins disabled by ``CABTO_DISABLE_PLUGINS``)."""
     global _registry
     if _registry is None:
-        _registry = PluginRegistry(disabled=disabled_from_env() + _disabled)
+        _registry = PluginRegistry(disabled=disabled_from_env())
     return _registry
