@@ -274,6 +274,23 @@ def test_each_skill_realizes_its_reference_model(registry, sims, name, action):
     assert all(o.steps > 0 for o in ctx.outcomes)
 
 
+def test_policy_arguments_are_checked(registry, sims):
+    from cabto.core import PolicyRef
+    from cabto.plugins import PolicyFailure
+
+    ts, sim = sims("handover")
+    pt = registry.create("policy", "scripted")
+    cases = [(PolicyRef("scripted", "fly"), ("left_franka",), "no scripted skill named 'fly'"),
+             (PolicyRef("scripted", "pick"), ("left_franka", "left_box1"), "pick takes 2 object"),
+             (PolicyRef("scripted", "pick"), ("left_franka", "ghost", "left_table"), "no object 'ghost'"),
+             (PolicyRef("scripted", "handover"), ("left_franka", "left_franka", "left_box1"), "two different arms"),
+             (PolicyRef("scripted", "handover"), ("left_franka", "left_box1"), "takes two arms")]
+    for ref, args, message in cases:
+        with pytest.raises(PolicyFailure, match=message):
+            list(pt.execute(sim, ref, args, 100))
+    assert sim.world.budget is None, "the step budget is cleared after a failure"
+
+
 def test_violated_precondition_fails_with_the_reason(registry, sims):
     ts, sim = sims("cover")
     pt, pol = policy_for(registry, ts, "place")

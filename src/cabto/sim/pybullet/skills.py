@@ -172,68 +172,27 @@ class ScriptedPolicyType(PolicyType):
 
         if not isinstance(sim, PyBulletSimulator):
             raise PolicyFailure("scripted skills run only in the PyBullet simulator")
-        prog = (PROGRAMS.get(policy.skill) or TWO_ARM.get(policy.skill) or ONE_ARG.get(policy.skill)
-                or (pour if policy.skill == "pour" else None))
-        if prog is None:
+        if policy.skill not in PROGRAMS:
             raise PolicyFailure(f"no scripted skill named {policy.skill!r}")
+        program, two_arms, n_objects = PROGRAMS[policy.skill]
         hp = {h.name: h.default for h in (*HYPER.values(), *POUR_HYPER.values())}
         hp.update(dict(policy.params))
-        dual = any(k == Kind.ARM for k in classify(sim.ts).values()) and len(sim.arms) > 1
-        if policy.skill in TWO_ARM:  # (arm, arm, object, surface)
-            if len(args) != 4 or args[0] not in sim.arms or args[1] not in sim.arms:
-                raise PolicyFailure(f"{policy.skill} takes two arms, an object and a surface")
-            for a in args[2:]:
-                if a not in sim.world.bodies:
-                    raise PolicyFailure(f"{policy.skill}: there is no object {a!r} in the scene")
-            sim.world.budget = max_steps
-            try:
-                yield from TWO_ARM[policy.skill](sim, _two(sim, args[0], args[1]), args[2], args[3], hp)
-            finally:
-                sim.world.budget = None
-            return
-        if policy.skill in ONE_ARG:  # ([arm,] fixture)
-            arm_name, rest = (args[0], args[1:]) if args and args[0] in sim.arms else (None, args)
-            if len(rest) != 1 or rest[0] not in sim.world.bodies:
-                raise PolicyFailure(f"{policy.skill} takes one fixture, got {', '.join(args) or 'nothing'}")
-            sim.world.budget = max_steps
-            try:
-                yield from ONE_ARG[policy.skill](sim, sim.arm_for(arm_name), rest[0], hp)
-            finally:
-                sim.world.budget = None
-            return
-        if policy.skill == "pour":  # ([arm,] source, cup, surface)
-            if dual or (args and args[0] in sim.arms):
-                arm_name, rest = args[0], args[1:]
-            else:
-                arm_name, rest = None, args
-            if len(rest) != 3:
-                raise PolicyFailure(f"pour takes a source, a cup and a surface, got {', '.join(args) or 'nothing'}")
-            for a in rest:
-                if a not in sim.world.bodies:
-                    raise PolicyFailure(f"pour: there is no object {a!r} in the scene")
-            sim.world.budget = max_steps
-            try:
-                yield from pour(sim, sim.arm_for(arm_name), rest[0], rest[1], hp)
-            finally:
-                sim.world.budget = None
-            return
-        if policy.skill == "handover":  # (giver, receiver, object)
-            if len(args) != 3 or args[0] not in sim.arms or args[1] not in sim.arms:
-                raise PolicyFailure(f"handover takes two arms and an object, got {', '.join(args) or 'nothing'}")
-            args = (args[0], args[2], args[1])
-        if dual or (args and args[0] in sim.arms):
-            arm_name, rest = args[0], args[1:]
+        given = ", ".join(args) or "nothing"
+        if two_arms:
+            if len(args) != 2 + n_objects or args[0] not in sim.arms or args[1] not in sim.arms:
+                raise PolicyFailure(f"{policy.skill} takes two arms and {n_objects} object(s), got {given}")
+            actor, objects = _two(sim, args[0], args[1]), args[2:]
         else:
-            arm_name, rest = None, args
-        if len(rest) != 2:
-            raise PolicyFailure(f"{policy.skill} takes an object and a target, got {', '.join(args) or 'nothing'}")
-        for a in rest:
+            arm_name, objects = (args[0], args[1:]) if args and args[0] in sim.arms else (None, args)
+            if len(objects) != n_objects:
+                raise PolicyFailure(f"{policy.skill} takes {n_objects} object(s), got {given}")
+            actor = sim.arm_for(arm_name)
+        for a in objects:
             if a not in sim.world.bodies:
                 raise PolicyFailure(f"{policy.skill}: there is no object {a!r} in the scene")
-        arm = sim.arm_for(arm_name)
         sim.world.budget = max_steps
         try:
-            yield from prog(sim, arm, rest[0], rest[1], hp)
+            yield from program(sim, actor, *objects, hp)
         finally:
             sim.world.budget = None
 
@@ -400,7 +359,7 @@ def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
     yield from arm.home()
 
 
-def pour(sim, arm, x: str, to: str, hp) -> Iterator[int]:
+def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     """Tilt the held vessel ``x`` over the cup ``to`` until ``to`` is half full (or ``x`` is empty)."""
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
@@ -512,11 +471,9 @@ def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     yield from _drop(sim, arm, x, (cx, cy), rim + 0.01, hp)
 
 
-def handover(sim, giver, x: str, receiver_name: str, hp) -> Iterator[int]:
+def handover(sim, arms, x: str, hp) -> Iterator[int]:
     """The giver presents ``x`` sideways between the arms; the receiver grasps it from the other side."""
-    receiver = sim.arm_for(receiver_name)
-    if receiver is giver:
-        raise PolicyFailure("a handover needs two different arms")
+    giver, receiver = arms
     if giver.held != sim.body(x):
         raise PolicyFailure(f"{giver.name} does not hold {x}")
     if receiver.held is not None:
@@ -546,7 +503,7 @@ def handover(sim, giver, x: str, receiver_name: str, hp) -> Iterator[int]:
 def _two(sim, a: str, b: str):
     arms = sim.arm_for(a), sim.arm_for(b)
     if arms[0] is arms[1]:
-        raise PolicyFailure("carrying together needs two different arms")
+        raise PolicyFailure(f"{a} and {b} are one arm; this skill needs two different arms")
     return arms
 
 
@@ -621,7 +578,6 @@ def place_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
         yield from arm.home()
 
 
-TWO_ARM = {"lift_together": lift_together, "place_together": place_together}
 
 
 # -- mobile manipulation: driving to stations, lids, buttons ------------------------------------
@@ -798,6 +754,12 @@ def press(sim, arm, d: str, hp) -> Iterator[int]:
     yield from arm.home()
 
 
-ONE_ARG = {"open": open_, "close": close, "press": press}
-
-PROGRAMS = {"pick": pick, "place": place, "stack": stack, "put_in": put_in, "handover": handover}
+#: skill -> (program, whether it takes two arms, how many objects). A program is called as
+#: program(sim, arm or (arm, arm), *objects, hyperparameters); a single arm may go unnamed when
+#: the task set names no arms.
+PROGRAMS = {
+    "pick": (pick, False, 2), "place": (place, False, 2), "stack": (stack, False, 2), "put_in": (put_in, False, 2),
+    "pour": (pour, False, 3), "open": (open_, False, 1), "close": (close, False, 1), "press": (press, False, 1),
+    "handover": (handover, True, 1), "lift_together": (lift_together, True, 2),
+    "place_together": (place_together, True, 2),
+}
