@@ -1,5 +1,4 @@
 import os
-import sys
 from pathlib import Path
 
 # litellm must never try to download its cost map (it can abort the process offline).

@@ -6,7 +6,6 @@ import os
 import subprocess
 import sys
 
-import pytest
 
 from cabto import __version__
 from cabto.io.taskset import load_taskset

@@ -7,7 +7,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from cabto.bt.nodes import Status, execute
 from cabto.bt.runtime import SymbolicWorld, run_py_trees
-from cabto.core import Atom, GroundAction, Object, Task
+from cabto.core import Atom, GroundAction, Task
 from cabto.errors import ModelError
 from cabto.planning.compile import compile_plan
 from cabto.planning.expansion import PlanningStatus, bt_expansion

@@ -1,7 +1,5 @@
 """The PyBullet simulator (real physics, DIRECT mode): observation, reset, skills, consistency checks."""
 
-import hashlib
-import json
 import random
 import subprocess
 import sys

@@ -58,6 +58,16 @@ class Vocabulary:
             merged[o.name] = o
         return Vocabulary(self.types, self.predicates, tuple(merged.values()))
 
+    def invalid_atoms(self, atoms, where: str = "state") -> list[tuple[Atom, str]]:
+        """The atoms (ground, in sorted order) that ``check_atom`` rejects, each with its reason."""
+        out = []
+        for a in sorted(atoms):
+            try:
+                self.check_atom(a, where)
+            except ModelError as e:
+                out.append((a, str(e)))
+        return out
+
     def check_atom(
         self,
         atom: Atom,

@@ -24,7 +24,7 @@ from typing import Literal
 from pydantic import BaseModel, Field
 
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
-from cabto.core import Atom, GroundAction
+from cabto.core import Atom
 from cabto.errors import ModelError
 from cabto.planning.grounding import GroundProblem
 

@@ -81,6 +81,14 @@ class UnrealizableState(Exception):
         self.atoms = tuple(atoms)
 
 
+def check_state_vocabulary(taskset: "TaskSet", state) -> None:
+    """Raise :class:`UnrealizableState` for atoms of ``state`` that the task set cannot express
+    (what every simulator's ``reset`` checks first)."""
+    bad = taskset.vocabulary.invalid_atoms(state)
+    if bad:
+        raise UnrealizableState(f"atoms outside the task set's vocabulary ({bad[0][1]})", [a for a, _ in bad])
+
+
 # -- simulators -----------------------------------------------------------------
 
 class Simulator(ABC):

@@ -25,6 +25,7 @@ from cabto.plugins import (
     Skill,
     UnrealizableState,
 )
+from cabto.plugins.interfaces import check_state_vocabulary
 
 
 def load_world_domain(taskset, domain: str | Path | None) -> tuple[ActionSchema, ...]:
@@ -63,15 +64,7 @@ class SymbolicSimulator(Simulator):
         return frozenset(p.name for p in self.taskset.predicates)
 
     def reset(self, state: frozenset[Atom]) -> None:
-        vocab = self.taskset.vocabulary
-        bad = []
-        for atom in sorted(state):
-            try:
-                vocab.check_atom(atom, "state")
-            except Exception:
-                bad.append(atom)
-        if bad:
-            raise UnrealizableState("atoms outside the task set's vocabulary", bad)
+        check_state_vocabulary(self.taskset, state)
         self._state = frozenset(state)
 
     def _reachable_states(self) -> list[frozenset[Atom]]:

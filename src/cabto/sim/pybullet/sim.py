@@ -18,7 +18,7 @@ import pybullet as p
 
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
-from cabto.plugins.interfaces import Simulator, UnrealizableState
+from cabto.plugins.interfaces import Simulator, UnrealizableState, check_state_vocabulary
 from cabto.sim.pybullet.robot import DOWN, HOME, Panda, side
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.scene import (CHESTS, MOVABLE, PARTICLE_RADIUS, Kind, ObjectSpec, SceneSpec, build_spec,
@@ -393,15 +393,7 @@ class PyBulletSimulator(Simulator):
         self._spots, self._spots_for = self._new_spots, state
 
     def _arrange(self, state: frozenset[Atom]) -> None:
-        vocab = self.ts.vocabulary
-        unknown = []
-        for a in sorted(state):
-            try:
-                vocab.check_atom(a, "state")
-            except Exception:
-                unknown.append(a)
-        if unknown:
-            raise UnrealizableState("atoms outside the task set's vocabulary", unknown)
+        check_state_vocabulary(self.ts, state)
         rel, bad = self._relations(state)
         if bad:
             raise UnrealizableState("an object cannot be in two places at once", bad)
@@ -412,7 +404,7 @@ class PyBulletSimulator(Simulator):
         if len(holders) != len(set(holders)):
             raise UnrealizableState("a gripper cannot hold two things",
                                     [a for a in state if self.semantics.roles.get(a.predicate) == "holding"])
-        w, cid = self.world, self.world.cid
+        cid = self.world.cid
         for arm in self.arms.values():
             arm.release()
         p.restoreState(self._clean, physicsClientId=cid)

@@ -612,7 +612,6 @@ def navigate(sim, arm, target: str) -> Iterator[int]:
 
 
 def _chest_point(sim, name: str, local) -> tuple[float, float, float]:
-    o = sim.spec.objects[name]
     pos, orn = p.getBasePositionAndOrientation(sim.chests[name], physicsClientId=sim.world.cid)
     return p.multiplyTransforms(pos, orn, local, (0, 0, 0, 1))[0]
 
