@@ -19,7 +19,7 @@ import heapq
 import time
 from collections import deque
 from enum import Enum
-from typing import Literal
+from typing import Iterator, Literal
 
 from pydantic import BaseModel, Field
 
@@ -62,10 +62,8 @@ class _SubsetIndex:
 
     def _insert(self, m: int) -> None:
         node = self.root
-        while m:
-            low = m & -m
-            node = node.setdefault(low.bit_length(), {})
-            m ^= low
+        for i in _indices(m):
+            node = node.setdefault(i, {})
         node[self.END] = True
 
     def has_subset_of(self, q: int) -> bool:
@@ -74,12 +72,7 @@ class _SubsetIndex:
                 if x & q == x:
                     return True
             return False
-        bits = []
-        m = q
-        while m:
-            low = m & -m
-            bits.append(low.bit_length())
-            m ^= low
+        bits = list(_indices(q))
         # depth-first over the trie, following only the query's bits (ascending)
         stack = [(self.root, 0)]
         n = len(bits)
@@ -95,6 +88,14 @@ class _SubsetIndex:
         return False
 
 
+def _indices(m: int) -> Iterator[int]:
+    """The positions of the set bits of ``m``, lowest first."""
+    while m:
+        low = m & -m
+        yield low.bit_length() - 1
+        m ^= low
+
+
 def h2_compatible(n_atoms: int, pre: list[int], add: list[int], dele: list[int], s0: int) -> list[int]:
     """For each atom, the atoms it can be true together with in some reachable state (h², Haslum &
     Geffner 2000): ``compat[q]`` has bit r set unless {q, r} is a mutex. An atom that is never
@@ -105,57 +106,30 @@ def h2_compatible(n_atoms: int, pre: list[int], add: list[int], dele: list[int],
     together with all of its preconditions.
     """
     compat = [0] * n_atoms
+    for i in _indices(s0):
+        compat[i] = s0
     reach = s0
-    m = s0
-    while m:
-        low = m & -m
-        compat[low.bit_length() - 1] = s0
-        m ^= low
     changed = True
     while changed:
         changed = False
         for pa, aa, da in zip(pre, add, dele):
-            if pa & reach != pa:
-                continue
-            ok = True
-            m = pa
-            while m:  # every pair of preconditions reachable
-                low = m & -m
-                if compat[low.bit_length() - 1] & pa != pa:
-                    ok = False
-                    break
-                m ^= low
-            if not ok:
-                continue
+            if pa & reach != pa or any(compat[i] & pa != pa for i in _indices(pa)):
+                continue  # some precondition, or pair of them, is not reachable yet
             # atoms that can hold alongside the whole precondition and survive the action
             keep = reach & ~da & ~aa
-            m = pa
-            while m:
-                low = m & -m
-                keep &= compat[low.bit_length() - 1]
-                m ^= low
-            if not pa:
-                keep = reach & ~da & ~aa
-            new_with_add = aa | keep
-            m = aa
-            while m:
-                low = m & -m
-                i = low.bit_length() - 1
-                if compat[i] | new_with_add != compat[i]:
-                    compat[i] |= new_with_add
+            for i in _indices(pa):
+                keep &= compat[i]
+            for i in _indices(aa):
+                if compat[i] | aa | keep != compat[i]:
+                    compat[i] |= aa | keep
                     changed = True
-                m ^= low
-            if aa & ~reach:
-                reach |= aa
-                changed = True
-            m = keep
-            while m:
-                low = m & -m
-                i = low.bit_length() - 1
+            for i in _indices(keep):
                 if compat[i] | aa != compat[i]:
                     compat[i] |= aa
                     changed = True
-                m ^= low
+            if aa & ~reach:
+                reach |= aa
+                changed = True
     return compat
 
 
