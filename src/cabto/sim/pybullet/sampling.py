@@ -59,13 +59,13 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     options = {x: _options(sim, x) for x in movables}
     for x, (how, target) in fixed.items():
         if how == "on" and sim.kinds.get(target) == "surface" and ("on", target) not in options.get(x, [("on", target)]):
-            return _raise(required, f"{x} never stands on {target}: it stood elsewhere, and the arms that "
-                                    "must carry it together do not both reach it")
+            raise UnrealizableState(f"{x} never stands on {target}: it stood elsewhere, and the arms that "
+                                    "must carry it together do not both reach it", sorted(required))
     for x, (how, target) in list(fixed.items()):
         if how == "held" and sim.too_big_for_one_gripper(x):
-            return _raise(required, f"{x} is too big for one gripper")
+            raise UnrealizableState(f"{x} is too big for one gripper", sorted(required))
         if how == "held" and not sim.semantics.graspable(target, x):
-            return _raise(required, f"the task set says {target} cannot grasp {x}")
+            raise UnrealizableState(f"the task set says {target} cannot grasp {x}", sorted(required))
         if how == "held" and target == "" and sim.facts_arms():
             fixed[x] = ("held", sim.facts_arms()[0])
     reach = {a: s for a, s in sim.spec.observed_reach.items() if a in sim.kinds}
@@ -157,10 +157,6 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
             if sim.kinds.get(x) == "box" and sim.kinds.get(t) == "item":
                 return False
     return True
-
-
-def _raise(required, why):
-    raise UnrealizableState(why, sorted(required))
 
 
 def _sample_fill(sim, required: frozenset[Atom], rng: random.Random) -> dict[str, int] | None:

@@ -136,7 +136,7 @@ def classify(ts: TaskSet) -> dict[str, Kind]:
         elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray"}:
             kind = Kind.BOX
         elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
-                (w & {"marked", "square"} and o.name not in supports - set()):
+                (w & {"marked", "square"} and o.name not in supports):
             kind = Kind.PLACE
         elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk"}:
             kind = Kind.SURFACE
@@ -326,6 +326,14 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene) -> N
         off = o.half[0] + 0.4 if k in CHESTS else STAND_OFF  # room to grasp the lid's handle head-on
         spec.stands[n] = (x - ux * off, y - uy * off, math.atan2(uy, ux))
     spec.camera = ((0.0, -0.3, 3.2), (0.0, 0.0, 0.0))
+
+
+GRIPPER_OPENING = 0.075  # the Panda opens 8 cm; leave a little room
+
+
+def too_big_for_one_gripper(o: ObjectSpec) -> bool:
+    """Wider than one parallel gripper opens along both horizontal axes: only two arms carry it."""
+    return 2 * min(o.half[0], o.half[1]) > GRIPPER_OPENING
 
 
 def yaw_of(quat) -> float:

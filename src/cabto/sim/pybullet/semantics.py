@@ -70,11 +70,10 @@ class Facts:
 class Semantics:
     """Turns :class:`Facts` into the task set's atoms (and says which predicates it can decide)."""
 
-    def __init__(self, ts: TaskSet, kinds: dict[str, str], arms: list[str], capacity: int = 12):
+    def __init__(self, ts: TaskSet, kinds: dict[str, str], capacity: int = 12):
         self.capacity = capacity
         self.ts = ts
         self.kinds = kinds
-        self.arms = arms
         self.types = {o.name: o.type for o in ts.objects}
         in_goals = {a.predicate for _, g in ts.goals for a in g}
         self.roles: dict[str, str] = {}

@@ -22,7 +22,7 @@ from cabto.plugins.interfaces import Simulator, UnrealizableState, check_state_v
 from cabto.sim.pybullet.robot import DOWN, HOME, Panda, side
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.scene import (CHESTS, MOVABLE, PARTICLE_RADIUS, Kind, ObjectSpec, SceneSpec, build_spec,
-                                      classify)
+                                      classify, too_big_for_one_gripper)
 from cabto.sim.pybullet.semantics import Facts, Semantics
 from cabto.sim.pybullet.world import World
 
@@ -69,8 +69,7 @@ class PyBulletSimulator(Simulator):
         if self.buttons:
             w.hooks.append(self._latch)
         self.particles = [self._particle(i) for i in range(self.spec.particles)]
-        self.semantics = Semantics(taskset, self.kinds, [a for a in self.arms if a in self.kinds],
-                                   capacity=self.spec.capacity)
+        self.semantics = Semantics(taskset, self.kinds, capacity=self.spec.capacity)
         for i, o in enumerate(self.movables()):  # parked apart, out of the way
             p.resetBasePositionAndOrientation(self.body(o.name), (5 + 0.3 * i, 5, 1), (0, 0, 0, 1),
                                               physicsClientId=w.cid)
@@ -251,8 +250,7 @@ class PyBulletSimulator(Simulator):
         return [o for o in self.spec.objects.values() if o.kind in MOVABLE]
 
     def too_big_for_one_gripper(self, name: str) -> bool:
-        o = self.spec.objects[name]
-        return 2 * min(o.half[0], o.half[1]) > 0.075  # the Panda opens 8 cm
+        return too_big_for_one_gripper(self.spec.objects[name])
 
     def facts_arms(self) -> list[str]:
         """The arms as observation names them ("" for the one arm a task set does not name)."""

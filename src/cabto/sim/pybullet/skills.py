@@ -24,7 +24,7 @@ from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
 from cabto.sim.pybullet.robot import down, side
-from cabto.sim.pybullet.scene import Kind, classify
+from cabto.sim.pybullet.scene import Kind, build_spec, classify, too_big_for_one_gripper
 from cabto.sim.pybullet.semantics import Semantics
 
 HYPER = {
@@ -59,17 +59,10 @@ def _lca(ts, names: list[str]) -> str | None:
     return common[0] if common else None
 
 
-def _too_big(ts, name: str) -> bool:
-    from cabto.sim.pybullet.scene import build_spec
-
-    o = build_spec(ts).objects[name]
-    return 2 * min(o.half[0], o.half[1]) > 0.075
-
-
 def catalogue(ts) -> list[Skill]:
     """The scripted skills that make sense for ``ts`` (typed with its own types)."""
     kinds = {n: k.value for n, k in classify(ts).items()}
-    sem = Semantics(ts, kinds, [n for n, k in kinds.items() if k == "arm"])
+    sem = Semantics(ts, kinds)
     arms = sorted(n for n, k in kinds.items() if k == "arm")
     movables = sorted(n for n, k in kinds.items() if k in ("item", "box", "vessel"))
     graspable = [x for x in movables if any(
@@ -135,7 +128,8 @@ def catalogue(ts) -> list[Skill]:
                          + (" (?r is the arm)" if arm_param else ""),
                          hyper + tuple(POUR_HYPER.values()), frozenset({"physics", "liquid"})))
     holding2 = [n for n, r in sem.roles.items() if r == "holding" and sem.preds[n].arity == 2]
-    big = [m for m in movables if _too_big(ts, m)]
+    spec = build_spec(ts)
+    big = [m for m in movables if too_big_for_one_gripper(spec.objects[m])]
     if len(arms) >= 2 and holding2 and big:
         r = arm_param[0].type if arm_param else _lca(ts, arms)
         surf = _lca(ts, sorted(n for n, k in kinds.items() if k == "surface"))
