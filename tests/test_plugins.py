@@ -73,6 +73,8 @@ def test_unknown_name_lists_what_is_available():
         PluginRegistry(entry_points=False, builtins=False).get("simulator", "x")
     with pytest.raises(PluginError, match="unknown plugin kind"):
         reg.get("robot", "x")
+    with pytest.raises(PluginError, match="no default exporter; name one"):
+        reg.get("exporter")
 
 
 # -- the example plugin, through its real entry point -----------------------------
