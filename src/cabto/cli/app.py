@@ -314,6 +314,97 @@ def _planner(reg, name: str):
                      f"or a unified-planning engine: {', '.join(available_engines())}", field="--planner")
 
 
+# -- ground --------------------------------------------------------------------
+
+def _options(pairs: Optional[List[str]], flag: str) -> dict:
+    """``KEY=VALUE`` pairs (numbers and true/false parsed) into a dict."""
+    out: dict = {}
+    for item in pairs or ():
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise typer.BadParameter(f"expected KEY=VALUE, got {item!r}", param_hint=flag)
+        v: object = value
+        for conv in (int, float):
+            try:
+                v = conv(value)
+                break
+            except ValueError:
+                pass
+        if value.lower() in ("true", "false"):
+            v = value.lower() == "true"
+        out[key.strip()] = v
+    return out
+
+
+@app.command("ground")
+def ground_cmd(
+    taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
+    out: Path = typer.Option(..., "--out", help="Run directory: domain.pddl, problems/, bt/, system.json, "
+                                                "report.json, report.md and the journal."),
+    lm: str = typer.Option("offline", "--lm", help="LM backend: offline (no network) or a plugin's backend."),
+    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
+                                                  help="Option for the LM backend (repeatable)."),
+    sim: str = typer.Option("pybullet", "--sim", help="Simulator: pybullet or a plugin's simulator."),
+    sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE",
+                                                   help="Option for the simulator (repeatable)."),
+    policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy type (repeatable; default: "
+                                               "every installed one that runs in the simulator)."),
+    policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
+                                                      help="Option for every chosen policy type (repeatable)."),
+    seed: int = typer.Option(0, "--seed", help="Seed: the same seed gives the same result."),
+    export: str = typer.Option("pddl,bt", "--export", help="What to write besides the report: pddl, bt."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Simulator worker processes."),
+    resume: bool = typer.Option(False, "--resume", help="Continue an interrupted run from its journal."),
+    n_max: int = typer.Option(3, "--n-max", min=1, help="Policy attempts per action model (N_max)."),
+    starts: int = typer.Option(5, "--starts", min=1, help="Sampled starts per consistency check."),
+    min_rate: float = typer.Option(0.8, "--min-rate", min=0.0, max=1.0,
+                                   help="Share of consistent starts that makes an action consistent."),
+    max_fc: int = typer.Option(5, "--max-fc", min=0, help="Most planning-context feedback cycles."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress on stderr."),
+) -> None:
+    """Ground a complete and consistent BT system for a task set (CABTO) and export it."""
+    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.outputs import EXPORTS
+    from cabto.grounding.run import ground_taskset
+    from cabto.io.taskset import resolve_taskset_path
+
+    exports = [e.strip() for e in export.split(",") if e.strip()]
+    bad = [e for e in exports if e not in EXPORTS]
+    if bad:
+        raise typer.BadParameter(f"unknown export {bad[0]!r}; expected {', '.join(EXPORTS)}", param_hint="--export")
+    path = resolve_taskset_path(taskset)
+    reg = registry()  # warnings about broken plugins, once
+    if lm not in reg.names("lm"):
+        raise InputError(f"no LM backend named {lm!r} (available: {', '.join(reg.names('lm'))})", field="--lm")
+    console = _err()
+
+    def progress(phase: str, msg: str) -> None:
+        if not quiet:
+            console.print(f"[{phase}] {msg}", markup=False)
+
+    config = GroundingConfig(seed=seed, n_max=n_max, n_starts=starts, min_rate=min_rate, max_fc=max_fc)
+    popts = _options(policy_option, "--policy-option")
+    names = list(dict.fromkeys(policy or ())) or None
+    try:
+        run = ground_taskset(
+            path, out, lm=lm, lm_options=_options(lm_option, "--lm-option"), simulator=sim,
+            simulator_options=_options(sim_option, "--sim-option"), policy_types=names,
+            policy_options={n: popts for n in (names or reg.names("policy"))} if popts else None,
+            config=config, jobs=jobs, exports=exports, resume=resume,
+            disabled=tuple(reg.disabled), progress=progress)
+    except KeyboardInterrupt:
+        console.print(f"interrupted: what was verified is in {out / 'journal.jsonl'}; "
+                      "rerun the same command with --resume to continue", markup=False)
+        raise typer.Exit(130)
+    m = run.report["metrics"]
+    console.print(f"{run.result.taskset.name}: ASR {m['asr']:.0%}, CSR {m['csr']:.0%}, FC {m['fc']}, "
+                  f"{m['acts']} actions, {m['conds']} condition predicates; "
+                  f"{run.report['time_s']['total']:.1f} s", markup=False)
+    typer.echo(str(Path(out) / "report.json"))
+    if m["csr"] < 1.0:
+        raise typer.Exit(2)
+
+
 # -- plugins -------------------------------------------------------------------
 
 @app.command("plugins")

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
-from cabto.core.atoms import NAME_RE, Atom
+from cabto.core.atoms import NAME_RE, Atom, format_atoms, parse_atoms
 from cabto.core.types import Parameter
 from cabto.core.vocabulary import Vocabulary
 from cabto.errors import ModelError
@@ -74,6 +74,25 @@ class ActionSchema:
 
     def signature(self) -> str:
         return f"{self.name}({', '.join(p.name for p in self.parameters)})"
+
+    def to_dict(self) -> dict:
+        """A JSON-ready form with atoms as canonical (sorted) strings."""
+        out = {"name": self.name, "parameters": [[p.name, p.type] for p in self.parameters],
+               "pre": format_atoms(self.pre), "add": format_atoms(self.add), "del": format_atoms(self.delete)}
+        if self.neg_pre:
+            out["neg_pre"] = format_atoms(self.neg_pre)
+        if self.cost != 1.0:
+            out["cost"] = self.cost
+        if self.description:
+            out["description"] = self.description
+        return out
+
+    @classmethod
+    def from_dict(cls, d: Mapping) -> "ActionSchema":
+        """The inverse of :meth:`to_dict`."""
+        return cls(d["name"], tuple(Parameter(n, t) for n, t in d.get("parameters", ())),
+                   parse_atoms(d.get("pre", ())), parse_atoms(d.get("add", ())), parse_atoms(d.get("del", ())),
+                   parse_atoms(d.get("neg_pre", ())), float(d.get("cost", 1.0)), d.get("description", ""))
 
 
 @dataclass(frozen=True)

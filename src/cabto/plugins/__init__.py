@@ -15,10 +15,12 @@ from cabto.plugins.interfaces import (
     PolicyFailure,
     PolicyRequest,
     PolicyType,
+    Probe,
     ProposalRequest,
     RefinementRequest,
     Simulator,
     Skill,
+    Transition,
     UnrealizableState,
     Usage,
 )
@@ -32,7 +34,7 @@ from cabto.plugins.registry import (
 
 __all__ = [
     "Exporter", "HyperParameter", "LMBackend", "Planner", "PlanOutcome", "PluginError",
-    "PluginRegistry", "PolicyFailure", "PolicyRequest", "PolicyType", "ProposalRequest",
-    "RefinementRequest", "Registration", "Simulator", "Skill", "UnrealizableState", "Usage",
+    "PluginRegistry", "PolicyFailure", "PolicyRequest", "PolicyType", "Probe", "ProposalRequest",
+    "RefinementRequest", "Registration", "Simulator", "Skill", "Transition", "UnrealizableState", "Usage",
     "get_registry", "hookimpl",
 ]

@@ -171,6 +171,42 @@ class PolicyType(ABC):
         :class:`PolicyFailure` when it cannot go on or exceeds ``max_steps``."""
 
 
+# -- exploration: running skills to learn from what they do ------------------------------
+
+@dataclass(frozen=True)
+class Probe:
+    """A request to run one skill once in the simulator, for a proposer that learns from interaction.
+
+    The start is drawn by the simulator's ``sample_state(required)`` with
+    ``random.Random(seed)``, redrawn (a few times) while one of ``forbidden``
+    holds. The policy is the skill's default policy of ``policy_type``.
+    """
+
+    policy_type: str
+    skill: str
+    args: tuple[str, ...]
+    required: frozenset[Atom] = frozenset()
+    forbidden: frozenset[Atom] = frozenset()
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class Transition:
+    """What a probe observed: the state before, the state after, and the policy's error.
+
+    ``before`` is ``None`` when no start satisfying the probe could be realized.
+    """
+
+    probe: Probe
+    before: frozenset[Atom] | None
+    after: frozenset[Atom] | None
+    error: str | None = None
+
+    @property
+    def succeeded(self) -> bool:
+        return self.before is not None and self.error is None and self.after != self.before
+
+
 # -- LM backends ----------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -178,9 +214,9 @@ class ProposalRequest:
     """What a model proposer is given (the paper's Eq. 3 inputs).
 
     ``feedback`` holds the planning contexts of the goals the previous
-    proposal failed; ``explore`` (when the loop offers it) runs a skill in the
-    simulator from a state and returns the observed (before, after, error),
-    for proposers that learn models from interaction.
+    proposal failed; ``explore`` (when the loop offers it) runs a batch of
+    :class:`Probe` in the simulator and returns their :class:`Transition` in
+    the same order, for proposers that learn models from interaction.
     """
 
     taskset: "TaskSet"
@@ -188,6 +224,8 @@ class ProposalRequest:
     feedback: Mapping[str, "PlanningContext"] = field(default_factory=dict)
     previous: tuple[ActionSchema, ...] = ()
     explore: Any = None
+    #: For each skill, the policy type whose default policy a probe of it runs.
+    policy_types: Mapping[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -210,6 +248,8 @@ class RefinementRequest:
     models: tuple[ActionSchema, ...]
     execution: tuple[Any, ...] = ()
     planning: Mapping[str, "PlanningContext"] = field(default_factory=dict)
+    skill: "Skill | None" = None
+    explore: Any = None
 
 
 @dataclass
@@ -224,6 +264,10 @@ class Usage:
 
 class LMBackend(ABC):
     """A (language) model that proposes action models, samples policies and refines models."""
+
+    #: ``True`` when every :meth:`propose_models` reply is the whole proposed model set (it then
+    #: replaces the previous proposal); ``False`` when replies add to, or revise, what came before.
+    complete_proposals: bool = False
 
     @abstractmethod
     def propose_models(self, request: ProposalRequest) -> list[ActionSchema]:

@@ -62,6 +62,7 @@ BUILTIN_PLUGINS: dict[str, str] = {
     "cabto.exporters": "cabto.plugins.builtin:exporters",
     "cabto.pybullet": "cabto.sim.pybullet.plugin:pybullet",
     "cabto.scripted": "cabto.sim.pybullet.plugin:scripted",
+    "cabto.offline": "cabto.lm.plugin:offline",
 }
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.:/-]*$")

@@ -1,0 +1,350 @@
+"""CABTO, Algorithm 2 of the paper: ground a complete and consistent BT system for a task set.
+
+Phases, with the paper's names:
+
+1. *High-level model proposal* (lines 3-12): the LM backend proposes action
+   models (Eq. 2); BT Expansion plans every goal with them; the planning
+   contexts of the goals that fail go back to the proposer (Eq. 3) until all
+   goals are solvable, the proposer has nothing new (the model space it can
+   reach is exhausted), or ``max_fc`` feedback cycles are spent.
+2. *Low-level policy sampling* (lines 14-25): for every proposed model, up
+   to ``n_max`` policies are sampled (Eq. 4; the LM backend first, the policy
+   type's sampler otherwise), each checked in the simulator from ``n_starts``
+   sampled starts that satisfy the model's preconditions; the execution
+   contexts of failed attempts guide the next one. A model whose policy is
+   consistent in at least ``min_rate`` of the starts becomes an action.
+3. *Cross-level refinement* (lines 27-30): a model no policy satisfied goes
+   back to the LM backend with its execution and planning contexts (Eq. 5);
+   the refined model is sampled in turn (at most ``max_refinements`` times
+   per model).
+4. The explored models are pruned to the validated ones (line 32), and the
+   loop repeats while some goal is unsolvable and progress is made. The
+   condition set C is induced from the actions (line 34).
+
+FC counts the proposal rounds that had planning-context feedback (the
+paper's Table 1); refinement cycles are counted apart. Nothing here knows
+which LM backend, policy types or simulator are installed: they come from the
+plugin registry; their work runs as units through a
+:class:`~cabto.grounding.runner.Runner` (journaled, possibly parallel).
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import time
+import zlib
+from dataclasses import dataclass, field, replace
+from typing import Any, Callable
+
+from cabto.core.actions import ActionSchema
+from cabto.core.system import BTSystem, GroundedAction, PolicyRef
+from cabto.errors import CabtoError
+from cabto.grounding.runner import Runner
+from cabto.grounding.work import CheckUnit
+from cabto.planning.expansion import ExpansionResult, bt_expansion
+from cabto.planning.grounding import ground as ground_problem
+from cabto.plugins.interfaces import PolicyRequest, ProposalRequest, RefinementRequest, Skill
+
+Progress = Callable[[str, str], None]
+
+
+@dataclass(frozen=True)
+class GroundingConfig:
+    """The loop's settings (all of them go into the journal's fingerprint)."""
+
+    seed: int = 0
+    n_max: int = 3
+    n_starts: int = 5
+    min_rate: float = 0.8
+    max_fc: int = 5
+    max_refinements: int = 2
+    max_expanded: int = 100_000
+    plan_time: float = 60.0
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+@dataclass
+class Attempt:
+    """One policy checked for one model."""
+
+    model: str
+    attempt: int
+    policy: PolicyRef
+    rate: float
+    consistent: bool
+    context: Any  # ExecutionContext
+
+
+@dataclass
+class Refinement:
+    model: str
+    before: dict
+    after: dict
+    why: str
+
+
+@dataclass
+class GroundingResult:
+    taskset: Any
+    system: BTSystem
+    plans: dict[str, ExpansionResult]
+    fc: int = 0
+    refinement_cycles: int = 0
+    exhausted: bool = False
+    proposals: list[dict] = field(default_factory=list)
+    attempts: list[Attempt] = field(default_factory=list)
+    refinements: list[Refinement] = field(default_factory=list)
+    rejected: list[dict] = field(default_factory=list)
+    phase_s: dict[str, float] = field(default_factory=dict)
+    checks: dict[str, Any] = field(default_factory=dict)  # final ExecutionContext per action
+
+    @property
+    def solved(self) -> list[str]:
+        return [g for g, r in self.plans.items() if r.solved]
+
+    @property
+    def asr(self) -> float:
+        return len(self.solved) / len(self.plans) if self.plans else 0.0
+
+    @property
+    def complete(self) -> bool:
+        return bool(self.plans) and len(self.solved) == len(self.plans)
+
+
+def model_key(m: ActionSchema) -> str:
+    """A model's content (its name and description aside): what 'explored' means."""
+    d = m.to_dict()
+    d.pop("name")
+    d.pop("description", None)
+    return json.dumps(d, sort_keys=True)
+
+
+def derive_seed(*parts: Any) -> int:
+    return zlib.crc32("|".join(map(str, parts)).encode())
+
+
+def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple[str, Skill] | None:
+    """The (policy type, skill) that realizes ``model``: named in its description as ``skill: NAME``,
+    or else the skill whose name is the longest prefix of the model's name (``PickFromPlace`` -> pick)."""
+    desc = model.description or ""
+    if desc.startswith("skill: "):
+        name = desc[len("skill: "):].split()[0]
+        if name in skills:
+            return skills[name]
+    flat = model.name.replace("_", "").lower()
+    best = max((s for s in skills if flat.startswith(s.replace("_", "").lower())), key=len, default=None)
+    return skills[best] if best else None
+
+
+def plan_goals(taskset, schemas, config: GroundingConfig) -> dict[str, ExpansionResult]:
+    """BT Expansion on every goal with ``schemas`` (the completeness check)."""
+    domain = taskset.domain(schemas)
+    out = {}
+    for task in taskset.tasks():
+        out[task.name] = bt_expansion(ground_problem(domain, task), max_expanded=config.max_expanded,
+                                      time_limit=config.plan_time)
+    return out
+
+
+class Cabto:
+    """One run of Algorithm 2 over one task set."""
+
+    def __init__(self, taskset, *, lm, policy_types: dict[str, Any], runner: Runner,
+                 config: GroundingConfig = GroundingConfig(), progress: Progress | None = None):
+        self.ts = taskset
+        self.lm = lm
+        self.policy_types = policy_types
+        self.runner = runner
+        self.cfg = config
+        self.say = progress or (lambda phase, msg: None)
+        self.skills: dict[str, tuple[str, Skill]] = {}
+        for pt_name, pt in policy_types.items():
+            for s in pt.skills(taskset):
+                self.skills.setdefault(s.name, (pt_name, s))
+        if not self.skills:
+            raise CabtoError("no skills: no installed policy type offers a skill for this task set and simulator")
+        self.timers: dict[str, float] = {"proposal": 0.0, "planning": 0.0, "sampling": 0.0, "refinement": 0.0}
+
+    def _timed(self, phase: str, fn, *a, **kw):
+        t0 = time.perf_counter()
+        try:
+            return fn(*a, **kw)
+        finally:
+            self.timers[phase] += time.perf_counter() - t0
+
+    # -- phase 1 ------------------------------------------------------------------------
+
+    def _request(self, feedback=None, previous=()) -> ProposalRequest:
+        return ProposalRequest(self.ts, tuple(s for _, s in self.skills.values()), feedback or {},
+                               tuple(previous), self.runner.run,
+                               {name: pt for name, (pt, _) in self.skills.items()})
+
+    def _admit(self, models, pool: dict[str, ActionSchema], failed: dict[str, str], res: GroundingResult) -> bool:
+        """Add proposed models to ``pool`` (replacing same-named ones, or all of them when the backend
+        makes complete proposals); ``True`` if anything changed."""
+        changed = False
+        if getattr(self.lm, "complete_proposals", False):
+            names = {m.name for m in models}
+            for n in [n for n in pool if n not in names]:
+                del pool[n]
+                changed = True
+        for m in models:
+            try:
+                m.validate(self.ts.vocabulary)
+            except CabtoError as e:
+                res.rejected.append({"model": m.name, "why": e.message})
+                continue
+            if skill_of(m, self.skills) is None:
+                res.rejected.append({"model": m.name, "why": "no skill of the installed policy types realizes it"})
+                continue
+            if model_key(m) in failed:
+                continue
+            if pool.get(m.name) != m:
+                pool[m.name] = m
+                changed = True
+        return changed
+
+    def _plan(self, pool) -> dict[str, ExpansionResult]:
+        plans = self._timed("planning", plan_goals, self.ts, list(pool.values()), self.cfg)
+        solved = sum(r.solved for r in plans.values())
+        self.say("planning", f"{len(pool)} models: {solved}/{len(plans)} goals solvable "
+                 + " ".join(f"{g}={'ok' if r.solved else r.status.value}" for g, r in plans.items()))
+        return plans
+
+    # -- phase 2 and 3 -------------------------------------------------------------------
+
+    def _sample(self, models: list[ActionSchema], res: GroundingResult, actions: dict[str, GroundedAction],
+                failed: dict[str, str], plans: dict[str, ExpansionResult]) -> None:
+        """Low-level policy sampling for ``models``, batched across models (attempt n of every model runs
+        together), with cross-level refinement of the models no policy satisfied."""
+        queue = [(m, 0) for m in models]  # (model, refinements so far)
+        history: dict[str, list] = {}
+        while queue:
+            units, meta = [], []
+            for m, depth in queue:
+                key = model_key(m)
+                ctxs = history.setdefault(key, [])
+                pt_name, skill = skill_of(m, self.skills)
+                n = len(ctxs)
+                policy = self.lm.sample_policy(PolicyRequest(self.ts, m, skill, pt_name, tuple(ctxs)))
+                if policy is None:
+                    rng = random.Random(derive_seed(self.cfg.seed, key, n))
+                    policy = self.policy_types[pt_name].sample(skill, rng, tuple(ctxs))
+                units.append(CheckUnit(m, policy, self.cfg.n_starts, derive_seed(self.cfg.seed, "check", key, n)))
+                meta.append((m, depth, key, n, policy))
+            results = self._timed("sampling", self.runner.run, units)
+            queue = []
+            for (m, depth, key, n, policy), ctx in zip(meta, results):
+                ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate
+                res.attempts.append(Attempt(m.name, n + 1, policy, ctx.rate, ok, ctx))
+                history[key].append(ctx)
+                self.say("sampling", f"{m.name} attempt {n + 1}: consistent in {ctx.consistent_starts}/"
+                         f"{len(ctx.outcomes)} starts" + ("" if ok else " - inconsistent"))
+                if ok:
+                    actions[m.name] = GroundedAction(m, policy, ctx.rate)
+                    res.checks[m.name] = ctx
+                elif n + 1 < self.cfg.n_max and ctx.outcomes:
+                    queue.append((m, depth))
+                else:
+                    failed[key] = "no start satisfies its preconditions" if not ctx.outcomes else \
+                        f"no policy consistent in {self.cfg.n_max} attempts"
+                    if depth < self.cfg.max_refinements and ctx.outcomes:
+                        refined = self._refine(m, history[key], plans, res)
+                        if refined is not None and model_key(refined) not in failed \
+                                and model_key(refined) not in history:
+                            queue.append((refined, depth + 1))
+
+    def _refine(self, m: ActionSchema, ctxs, plans, res: GroundingResult) -> ActionSchema | None:
+        pt_name, skill = skill_of(m, self.skills)
+        relevant = {g: r.context for g, r in plans.items() if m.name in _actions_in(r)} or \
+                   {g: r.context for g, r in plans.items()}
+        req = RefinementRequest(self.ts, m, tuple(self.pool.values()), tuple(ctxs), relevant, skill, self.runner.run)
+        refined = self._timed("refinement", self.lm.refine_model, req)
+        res.refinement_cycles += 1
+        if refined is None:
+            self.say("refinement", f"{m.name}: no refinement found")
+            return None
+        refined = replace(refined, name=m.name, description=refined.description or m.description)
+        try:
+            refined.validate(self.ts.vocabulary)
+        except CabtoError as e:
+            res.rejected.append({"model": m.name, "why": f"refinement: {e.message}"})
+            return None
+        why = _diff(m, refined)
+        res.refinements.append(Refinement(m.name, m.to_dict(), refined.to_dict(), why))
+        self.say("refinement", f"{m.name}: {why}")
+        return refined
+
+    # -- the loop ------------------------------------------------------------------------
+
+    def run(self) -> GroundingResult:
+        t0 = time.perf_counter()
+        res = GroundingResult(self.ts, BTSystem(), {})
+        self.pool: dict[str, ActionSchema] = {}  # H_E
+        failed: dict[str, str] = {}  # explored and inconsistent: removed from H_U
+        actions: dict[str, GroundedAction] = {}  # A
+        self.say("proposal", f"proposing models from {len(self.skills)} skills")
+        proposed = self._timed("proposal", self.lm.propose_models, self._request())
+        self._admit(proposed, self.pool, failed, res)
+        while True:
+            while True:  # high-level model proposal
+                plans = self._plan(self.pool)
+                res.proposals.append({"models": len(self.pool), "solved": sum(r.solved for r in plans.values()),
+                                      "feedback": res.fc})
+                failing = {g: r.context for g, r in plans.items() if not r.solved}
+                if not failing or res.fc >= self.cfg.max_fc:
+                    break
+                res.fc += 1
+                self.say("proposal", f"feedback cycle {res.fc}: planning contexts of {', '.join(failing)}")
+                new = self._timed("proposal", self.lm.propose_models, self._request(failing, self.pool.values()))
+                if not self._admit(new, self.pool, failed, res):
+                    res.exhausted = True
+                    self.say("proposal", "no new model: the reachable model space is exhausted")
+                    break
+            if getattr(self.lm, "complete_proposals", False):  # actions whose model is no longer proposed go
+                actions = {n: a for n, a in actions.items() if n in self.pool}
+            todo = [m for m in self.pool.values() if m.name not in actions or actions[m.name].model != m]
+            todo = [m for m in todo if model_key(m) not in failed]
+            before = set(actions)
+            if todo:
+                self._sample(todo, res, actions, failed, plans)
+            self.pool = {n: a.model for n, a in actions.items()}  # prune H_E to the validated set
+            plans = self._plan(self.pool)
+            if all(r.solved for r in plans.values()) or res.exhausted or res.fc >= self.cfg.max_fc:
+                break
+            if set(actions) == before and not todo:
+                break
+            failing = {g: r.context for g, r in plans.items() if not r.solved}
+            res.fc += 1
+            self.say("proposal", f"feedback cycle {res.fc}: planning contexts of {', '.join(failing)}")
+            new = self._timed("proposal", self.lm.propose_models, self._request(failing, self.pool.values()))
+            if not self._admit(new, self.pool, failed, res):
+                res.exhausted = True
+                break
+        res.plans = plans
+        res.system = BTSystem(tuple(actions[n] for n in sorted(actions)))
+        res.phase_s = {k: round(v, 3) for k, v in self.timers.items()}
+        res.phase_s["total"] = round(time.perf_counter() - t0, 3)
+        return res
+
+
+def _actions_in(result: ExpansionResult) -> set[str]:
+    from cabto.bt.nodes import Action, walk
+
+    if result.tree is None:
+        return set()
+    return {n.action.schema for n in walk(result.tree) if isinstance(n, Action)}
+
+
+def _diff(a: ActionSchema, b: ActionSchema) -> str:
+    parts = []
+    for label, x, y in (("pre", a.pre, b.pre), ("add", a.add, b.add), ("del", a.delete, b.delete)):
+        plus, minus = sorted(y - x), sorted(x - y)
+        if plus:
+            parts.append(f"{label} +" + ", +".join(map(str, plus)))
+        if minus:
+            parts.append(f"{label} -" + ", -".join(map(str, minus)))
+    return "; ".join(parts) or "unchanged"

@@ -1,0 +1,133 @@
+"""What ``cabto ground`` writes: PDDL, BTs, the BT system, and the report.
+
+Every file goes through :func:`~cabto.io.files.write_atomic` (a temporary file
+and a rename), so a crash never leaves a half-written file, and the report is
+written last: a run directory with a ``report.json`` is complete.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from cabto.bt.export import to_btcpp_xml, to_dot
+from cabto.bt.nodes import execute
+from cabto.grounding.loop import GroundingResult, skill_of
+from cabto.io.files import write_atomic
+
+EXPORTS = ("pddl", "bt")
+
+
+def system_dict(res: GroundingResult) -> dict:
+    """The BT system Φ = ⟨C, A⟩ as JSON: conditions and actions (model, policy, consistency)."""
+    return {
+        "taskset": res.taskset.name,
+        "conditions": sorted(res.system.conditions),
+        "condition_atoms": sorted(str(a) for a in res.system.condition_atoms),
+        "actions": [{"model": a.model.to_dict(),
+                     "policy": {"type": a.policy.type, "skill": a.policy.skill, "params": dict(a.policy.params)},
+                     "consistency": a.consistency} for a in res.system.actions],
+    }
+
+
+def metrics(res: GroundingResult) -> dict:
+    goals = {}
+    steps = []
+    for g, r in res.plans.items():
+        entry: dict[str, Any] = {"solvable": r.solved, "status": r.status.value, "expanded": r.expanded}
+        if r.tree is not None:
+            run = execute(r.tree, res.taskset.init)
+            entry["plan"] = [a.name for a in run.actions]
+            steps.append(len(run.actions))
+        else:
+            entry["unsupported"] = r.context.unsupported
+        goals[g] = entry
+    return {"asr": round(res.asr, 4), "csr": 1.0 if res.complete else 0.0, "fc": res.fc,
+            "refinement_cycles": res.refinement_cycles, "acts": len(res.system.actions),
+            "conds": len(res.system.conditions),
+            "steps": round(sum(steps) / len(steps), 2) if steps else 0.0,
+            "consistent": all((a.consistency or 0) > 0 for a in res.system.actions), "goals": goals}
+
+
+def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage: dict, lm_stats: dict,
+                skills: dict) -> dict:
+    per_action = []
+    for a in res.system.actions:
+        tried = [t for t in res.attempts if t.model == a.model.name]
+        ctx = res.checks.get(a.model.name)
+        per_action.append({"action": a.model.name, "skill": a.policy.skill, "policy_type": a.policy.type,
+                           "consistency": a.consistency, "attempts": len(tried),
+                           "consistent_starts": ctx.consistent_starts if ctx else None,
+                           "starts": len(ctx.outcomes) if ctx else None})
+    return {
+        "taskset": res.taskset.name,
+        "settings": settings,
+        "metrics": metrics(res),
+        "actions": per_action,
+        "attempts": [{"model": t.model, "attempt": t.attempt, "skill": t.policy.skill,
+                      "params": dict(t.policy.params), "rate": round(t.rate, 4), "consistent": t.consistent}
+                     for t in res.attempts],
+        "refinements": [r.__dict__ for r in res.refinements],
+        "rejected": res.rejected,
+        "proposals": res.proposals,
+        "exhausted": res.exhausted,
+        "lm": {"usage": lm_usage, **({"offline": lm_stats} if lm_stats else {})},
+        "simulator": runner,
+        "time_s": res.phase_s,
+    }
+
+
+def report_md(rep: dict) -> str:
+    m = rep["metrics"]
+    s = rep["settings"]
+    lines = [f"# Grounding report: {rep['taskset']}", "",
+             f"LM backend `{s.get('lm')}`, simulator `{s.get('simulator')}`, seed {s.get('seed')}.", "",
+             "| ASR | CSR | FC | refinement cycles | Acts | Conds | Steps |", "|---|---|---|---|---|---|---|",
+             f"| {m['asr']:.1%} | {m['csr']:.0%} | {m['fc']} | {m['refinement_cycles']} | {m['acts']} | "
+             f"{m['conds']} | {m['steps']} |", "", "## Goals", "", "| goal | solvable | BT Expansion | plan |",
+             "|---|---|---|---|"]
+    for g, e in m["goals"].items():
+        plan = ", ".join(e.get("plan", [])) or "unsupported: " + ", ".join(e.get("unsupported", []))
+        lines.append(f"| {g} | {'yes' if e['solvable'] else 'no'} | {e['status']}, {e['expanded']} expanded | {plan} |")
+    lines += ["", "## Actions", "", "| action | skill | consistency | attempts |", "|---|---|---|---|"]
+    for a in rep["actions"]:
+        lines.append(f"| {a['action']} | {a['policy_type']}/{a['skill']} | {a['consistent_starts']}/{a['starts']} "
+                     f"({a['consistency']:.0%}) | {a['attempts']} |")
+    lines += ["", "## Refinements", ""]
+    lines += [f"- {r['model']}: {r['why']}" for r in rep["refinements"]] or ["none"]
+    if rep["rejected"]:
+        lines += ["", "## Rejected proposals", ""] + [f"- {r['model']}: {r['why']}" for r in rep["rejected"]]
+    u, sim, t = rep["lm"]["usage"], rep["simulator"], rep["time_s"]
+    lines += ["", "## Cost", "",
+              f"- LM: {u['calls']} calls, {u['prompt_tokens'] + u['completion_tokens']} tokens, ${u['cost_usd']:.4f}",
+              f"- simulator: {sim['policy_executions']} policy executions ({sim['probes_run']} probes and "
+              f"{sim['checks_run']} checks run, {sim['replayed_from_journal']} replayed from the journal) on "
+              f"{sim['executor']} with {sim['workers']} worker(s)",
+              "- wall time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()), ""]
+    return "\n".join(lines)
+
+
+def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> list[Path]:
+    """Write the run directory; the report last."""
+    from cabto.io.pddl import write_pddl
+
+    out = Path(out)
+    ts = res.taskset
+    domain = ts.domain(res.system.schemas)
+    written: list[Path] = []
+    if "pddl" in exports:
+        written += write_pddl(domain, ts.tasks(), out)
+    if "bt" in exports:
+        for g, r in res.plans.items():
+            if r.tree is not None:
+                written.append(write_atomic(out / "bt" / f"{g}.xml", to_btcpp_xml({g: r.tree}, domain)))
+                written.append(write_atomic(out / "bt" / f"{g}.dot", to_dot(r.tree, g)))
+    written.append(write_atomic(out / "system.json", json.dumps(system_dict(res), indent=2) + "\n"))
+    rep = report_dict(res, **report_parts)
+    written.append(write_atomic(out / "report.md", report_md(rep)))
+    written.append(write_atomic(out / "report.json", json.dumps(rep, indent=2, sort_keys=True) + "\n"))
+    return written
+
+
+__all__ = ["EXPORTS", "metrics", "report_dict", "report_md", "skill_of", "system_dict", "write_outputs"]

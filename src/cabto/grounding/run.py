@@ -1,0 +1,86 @@
+"""``cabto ground`` as a function: set up the world, executor, journal and plugins, run CABTO, write.
+
+Everything that differs between installations (LM backend, simulator,
+policy types) comes from the plugin registry by name.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import cabto
+from cabto.errors import CabtoError
+from cabto.grounding.executor import make_executor
+from cabto.grounding.journal import Journal
+from cabto.grounding.loop import Cabto, GroundingConfig, GroundingResult, Progress
+from cabto.grounding.outputs import EXPORTS, write_outputs
+from cabto.grounding.runner import Runner
+from cabto.grounding.work import WorldSpec
+
+JOURNAL = "journal.jsonl"
+
+
+@dataclass
+class GroundingRun:
+    result: GroundingResult
+    report: dict
+    written: list[Path]
+
+
+def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
+                   lm_options: dict[str, Any] | None = None, simulator: str = "pybullet",
+                   simulator_options: dict[str, Any] | None = None,
+                   policy_types: Sequence[str] | None = None, policy_options: dict[str, dict] | None = None,
+                   config: GroundingConfig = GroundingConfig(), jobs: int = 1, exports: Sequence[str] = EXPORTS,
+                   resume: bool = False, disabled: Sequence[str] = (), entry_points: bool = True,
+                   progress: Progress | None = None) -> GroundingRun:
+    """Ground the task set in file ``taskset`` and write the run directory ``out``."""
+    from cabto.io.taskset import load_taskset
+    from cabto.plugins.registry import PluginRegistry
+
+    path = str(Path(taskset).resolve())
+    ts = load_taskset(path)
+    reg = PluginRegistry(disabled, entry_points=entry_points)
+    sim_options = dict(simulator_options or {})
+    probe_sim = reg.create("simulator", simulator, **sim_options)  # capabilities only; never loaded
+    names = list(policy_types) if policy_types else reg.names("policy")
+    pol_options = {k: dict(v) for k, v in (policy_options or {}).items()}
+    pts = {}
+    for n in names:
+        pt = reg.create("policy", n, **pol_options.get(n, {}))
+        if pt.supports(probe_sim):
+            pts[n] = pt
+        elif policy_types:
+            raise CabtoError(f"policy type {n!r} cannot run in simulator {simulator!r} "
+                             f"(it needs {', '.join(sorted(pt.requires))})", field="--policy")
+    if not pts:
+        raise CabtoError(f"no installed policy type runs in simulator {simulator!r}", field="--sim")
+    options = dict(lm_options or {})
+    if lm == "offline":
+        options.setdefault("seed", config.seed)
+    backend = reg.create("lm", lm, **options)
+    spec = WorldSpec(path, simulator, tuple(sorted(sim_options.items())),
+                     tuple((n, tuple(sorted(pol_options.get(n, {}).items()))) for n in pts),
+                     config.seed, tuple(disabled), entry_points)
+    settings = {"lm": lm, "simulator": simulator, "policy_types": list(pts), "seed": config.seed,
+                **{k: v for k, v in config.as_dict().items() if k != "seed"}}
+    fingerprint = {"cabto": cabto.__version__, "world": spec.digest(),
+                   "settings": json.loads(json.dumps(settings, default=str)),
+                   "lm_options": json.loads(json.dumps(options, sort_keys=True, default=str))}
+    out = Path(out)
+    journal = Journal(out / JOURNAL, fingerprint, resume=resume)
+    try:
+        with make_executor(spec, jobs) as ex:
+            runner = Runner(ex, journal)
+            res = Cabto(ts, lm=backend, policy_types=pts, runner=runner, config=config, progress=progress).run()
+        stats = getattr(backend, "stats", lambda: {})()
+        usage = backend.usage().__dict__
+        rep_parts = dict(settings=settings, runner=runner.stats(), lm_usage=usage, lm_stats=stats, skills={})
+        written = write_outputs(res, out, exports, **rep_parts)
+    finally:
+        journal.close()
+    report = json.loads((out / "report.json").read_text())
+    return GroundingRun(res, report, written)

@@ -1,0 +1,156 @@
+"""The independent work of grounding, as small serializable units, and the world that runs them.
+
+Two kinds of unit reach the simulator: a :class:`~cabto.plugins.Probe` (run one
+skill once from a sampled start, for proposers that learn from interaction)
+and a :class:`CheckUnit` (the consistency check of one action model with one
+policy from several sampled starts). Each unit carries its own seed, so its
+result depends only on the unit and the world, not on which process ran it or
+what ran before: that is what makes runs reproducible and lets the journal
+replay them.
+
+A :class:`World` is one process's simulator and policy types, built once from
+a :class:`WorldSpec` and reused across units (``reset`` restores a saved state
+instead of rebuilding the scene).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import random
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from cabto.core.actions import ActionSchema
+from cabto.core.atoms import format_atoms, parse_atoms
+from cabto.core.system import PolicyRef
+from cabto.plugins.interfaces import PolicyFailure, Probe, Transition, UnrealizableState
+from cabto.sim.check import ExecutionContext, check
+
+#: How often a probe redraws its start while a forbidden atom holds.
+REDRAWS = 8
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    """Everything a worker process needs to build the same world as every other worker."""
+
+    taskset: str
+    simulator: str = "pybullet"
+    simulator_options: tuple[tuple[str, Any], ...] = ()
+    policy_options: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = ()
+    seed: int = 0
+    disabled: tuple[str, ...] = ()
+    entry_points: bool = True
+    max_steps: int = 6000
+
+    def digest(self) -> str:
+        """A fingerprint of the world (task-set content included), for the journal's header."""
+        text = Path(self.taskset).read_bytes() if Path(self.taskset).is_file() else self.taskset.encode()
+        blob = json.dumps([self.simulator, [list(o) for o in self.simulator_options], repr(self.policy_options),
+                           self.seed, self.max_steps], sort_keys=True, default=str).encode()
+        return hashlib.sha256(text + b"\0" + blob).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class CheckUnit:
+    """Check ``model`` realized by ``policy`` from ``n_starts`` starts drawn with ``seed``."""
+
+    model: ActionSchema
+    policy: PolicyRef
+    n_starts: int = 5
+    seed: int = 0
+
+
+def unit_key(unit: Probe | CheckUnit) -> str:
+    """A canonical, content-derived key of a unit (the journal's and the cache's key)."""
+    if isinstance(unit, Probe):
+        body = {"kind": "probe", "type": unit.policy_type, "skill": unit.skill, "args": list(unit.args),
+                "required": format_atoms(unit.required), "forbidden": format_atoms(unit.forbidden),
+                "seed": unit.seed}
+    else:
+        body = {"kind": "check", "model": unit.model.to_dict(), "n": unit.n_starts, "seed": unit.seed,
+                "policy": [unit.policy.type, unit.policy.skill, [list(p) for p in unit.policy.params]]}
+    return hashlib.sha256(json.dumps(body, sort_keys=True, default=str).encode()).hexdigest()
+
+
+def result_to_json(result: Transition | ExecutionContext) -> dict:
+    if isinstance(result, Transition):
+        return {"kind": "transition",
+                "before": None if result.before is None else format_atoms(result.before),
+                "after": None if result.after is None else format_atoms(result.after), "error": result.error}
+    return {"kind": "execution", "context": result.model_dump(mode="json")}
+
+
+def result_from_json(unit: Probe | CheckUnit, data: dict) -> Transition | ExecutionContext:
+    if data["kind"] == "transition":
+        return Transition(unit, None if data["before"] is None else parse_atoms(data["before"]),
+                          None if data["after"] is None else parse_atoms(data["after"]), data["error"])
+    return ExecutionContext.model_validate(data["context"])
+
+
+@dataclass
+class World:
+    """One process's simulator and policy types (built lazily, reused across units)."""
+
+    spec: WorldSpec
+    _policy_types: dict[str, Any] = field(default_factory=dict)
+    _skills: dict[tuple[str, str], Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        from cabto.io.taskset import load_taskset
+        from cabto.plugins.registry import PluginRegistry
+
+        self.registry = PluginRegistry(disabled=self.spec.disabled, entry_points=self.spec.entry_points)
+        self.taskset = load_taskset(self.spec.taskset)
+        self.sim = self.registry.create("simulator", self.spec.simulator, **dict(self.spec.simulator_options))
+        self.sim.load(self.taskset, seed=self.spec.seed)
+
+    def policy_type(self, name: str):
+        if name not in self._policy_types:
+            options = dict(dict(self.spec.policy_options).get(name, ()))
+            pt = self.registry.create("policy", name, **options)
+            self._policy_types[name] = pt
+            for s in pt.skills(self.taskset):
+                self._skills[(name, s.name)] = s
+        return self._policy_types[name]
+
+    def skill(self, policy_type: str, name: str):
+        self.policy_type(policy_type)
+        return self._skills.get((policy_type, name))
+
+    def run(self, unit: Probe | CheckUnit) -> Transition | ExecutionContext:
+        if isinstance(unit, Probe):
+            return self.probe(unit)
+        return check(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,
+                     n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps)
+
+    def probe(self, probe: Probe) -> Transition:
+        pt = self.policy_type(probe.policy_type)
+        skill = self.skill(probe.policy_type, probe.skill)
+        if skill is None:
+            return Transition(probe, None, None, f"policy type {probe.policy_type!r} has no skill {probe.skill!r}")
+        rng = random.Random(probe.seed)
+        before = None
+        try:
+            for _ in range(REDRAWS):
+                state = self.sim.sample_state(probe.required, rng)
+                if not state & probe.forbidden:
+                    self.sim.reset(state)
+                    before = self.sim.observe()
+                    break
+        except UnrealizableState as e:
+            return Transition(probe, None, None, f"no start: {e.reason}")
+        if before is None or not probe.required <= before or before & probe.forbidden:
+            return Transition(probe, None, None, "no start: the sampled state could not be realized as asked")
+        error = None
+        try:
+            for _ in pt.execute(self.sim, pt.sample(skill, rng), probe.args, self.spec.max_steps):
+                pass
+        except PolicyFailure as e:
+            error = e.reason
+        return Transition(probe, before, self.sim.observe(), error)
+
+    def close(self) -> None:
+        self.sim.close()

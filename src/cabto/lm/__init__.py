@@ -1,0 +1,1 @@
+"""LM backends: the offline model learner (default) and, through plugins, language models."""

@@ -1,0 +1,135 @@
+"""The offline model proposer: the default LM backend, with no network and no language model.
+
+It proposes action models by running the skills of the installed policy
+types in the simulator and learning from what they do (:mod:`cabto.lm.sam`):
+
+1. *Discover*: every skill, for every typing of its arguments, from random
+   starts (then from starts borrowed from typings already understood).
+2. *Target the goals*: for each goal atom the initial state lacks and no
+   learned effect produces, try skills whose arguments include its objects
+   from starts where it is false.
+3. *Generalize* each learned model from starts that satisfy its
+   preconditions with fresh arguments (unreliable groups are dropped), and
+   *drop one* precondition at a time to see whether the skill still has the
+   same effect without it.
+
+With planning-context feedback it targets the unsupported atoms and retests
+the preconditions that mention them; with execution-context feedback it
+refines a model (:func:`refine`). It never reads a reference domain.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from cabto.core.actions import ActionSchema
+from cabto.core.atoms import Atom, parse_atom, parse_atoms
+from cabto.errors import CabtoError
+from cabto.lm.sam import Learner, lift
+from cabto.plugins.interfaces import LMBackend, ProposalRequest, RefinementRequest
+
+
+class OfflineBackend(LMBackend):
+    """Learns models from simulator interaction; refines them from execution contexts."""
+
+    complete_proposals = True  # each proposal is everything learned so far
+
+    def __init__(self, seed: int = 0, per_typing: int = 6):
+        self.seed = seed
+        self.per_typing = per_typing
+        self.learner: Learner | None = None
+        self.rounds = 0
+
+    def _learner(self, request: ProposalRequest) -> Learner:
+        if self.learner is None or self.learner.ts != request.taskset:
+            pairs = [(request.policy_types.get(s.name, ""), s) for s in request.skills]
+            self.learner = Learner(request.taskset, [(pt, s) for pt, s in pairs if pt], seed=self.seed)
+        return self.learner
+
+    def propose_models(self, request: ProposalRequest) -> list[ActionSchema]:
+        if request.explore is None:
+            raise CabtoError("the offline proposer learns models by running skills in a simulator; "
+                             "the grounding loop must offer it 'explore'")
+        lr = self._learner(request)
+        explore = request.explore
+        self.rounds += 1
+        if not request.feedback:
+            lr.discover(explore, self.per_typing)
+            lr.generalize(explore)
+            lr.discover(explore, self.per_typing)
+            ts = request.taskset
+            wanted = {a for _, g in ts.goals for a in g if a not in ts.init}
+            lr.targeted(explore, [a for a in wanted if not _produced(lr, a)])
+            lr.generalize(explore)
+            lr.drop_one(explore)
+            lr.generalize(explore)
+        else:
+            unsupported = {parse_atom(a) for ctx in request.feedback.values() for a in ctx.unsupported}
+            lr.targeted(explore, unsupported)
+            lr.discover(explore, 2 * self.per_typing)
+            lr.generalize(explore)
+            preds = {a.predicate for a in unsupported}
+            lr.drop_one(explore, atoms=lambda q: q.predicate in preds)
+            lr.generalize(explore)
+        return lr.models()
+
+    def sample_policy(self, request):
+        return None  # the policy type's own sampler, guided by the execution contexts
+
+    def refine_model(self, request: RefinementRequest) -> ActionSchema | None:
+        return refine(request.model, request.execution)
+
+    def stats(self) -> dict:
+        lr = self.learner
+        if lr is None:
+            return {}
+        return {"probes": lr.probes, "informative": lr.informative, "groups": len(lr.groups), "rounds": self.rounds}
+
+
+def _produced(lr: Learner, atom: Atom) -> bool:
+    return any(a.predicate == atom.predicate for g in lr.groups.values() for a in g.add)
+
+
+def refine(model: ActionSchema, contexts) -> ActionSchema | None:
+    """Cross-level refinement from execution contexts (the paper's Eq. 5, without a VLM).
+
+    - Some starts consistent, others not: a precondition is missing. Add the
+      lifted atoms that held in every consistent start and fewest... chosen
+      greedily to exclude the inconsistent starts.
+    - No start consistent, but the runs that finished agree on one effect:
+      the effect is wrong (an unverified add, a stale or missing delete).
+      Take the observed effect.
+    Returns ``None`` when neither explains the failures (a flaky policy).
+    """
+    params = [p.name for p in model.parameters]
+    good, bad, effects = [], [], []
+    for ctx in contexts:
+        for o in ctx.outcomes:
+            binding = dict(zip(o.args, params))
+            start, final = parse_atoms(o.start), parse_atoms(o.final)
+            lifted_start = lift(start, binding)
+            (good if o.consistent else bad).append(lifted_start)
+            up, down = final - start, start - final
+            if o.error is None and all(x in binding for a in up | down for x in a.args):
+                effects.append((lift(up, binding), lift(down, binding)))
+    if good and bad:
+        common = frozenset.intersection(*good) - model.pre
+        chosen: set[Atom] = set()
+        left = list(bad)
+        while left:
+            best = max(sorted(common - chosen), key=lambda a: sum(a not in s for s in left), default=None)
+            if best is None or not any(best not in s for s in left):
+                break
+            chosen.add(best)
+            left = [s for s in left if best in s]
+        if chosen and not left:
+            return replace(model, pre=model.pre | chosen)
+        return None
+    if not good and effects:
+        votes: dict[tuple, int] = {}
+        for e in effects:
+            votes[e] = votes.get(e, 0) + 1
+        (add, delete), n = max(sorted(votes.items(), key=repr), key=lambda kv: kv[1])
+        if n * 2 > len(effects) and (add, delete - add) != (model.add, model.delete - model.add):
+            return replace(model, add=add, delete=delete - add)
+    return None

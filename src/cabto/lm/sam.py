@@ -1,0 +1,361 @@
+"""Learning action models from observed skill executions (SAM-style).
+
+A transition of skill σ on arguments b is *informative* when the policy
+finished without error, something changed, and every atom that changed
+mentions only objects of b (the model is over the action's arguments; a
+change elsewhere — a neighbour knocked over, an object taken from somewhere
+other than the named place — is not explained by b). Its lifted form
+replaces the objects of b by the skill's parameters.
+
+Informative transitions are grouped by (skill, argument types, lifted
+effect). For each group the preconditions are the lifted atoms common to all
+its starts (Stern & Juba's SAM: safe — every precondition held in every
+observed success), and the effect is the group's lifted change. One skill may
+give several models: one per effect (pouring from a full or a half-full
+bottle) and one per argument typing whose effect differs (picking from a
+place frees it, picking from the table does not).
+
+Groups are then merged across typings when their models are identical and no
+other model of the skill covers the merged types with comparable
+preconditions, and named after the skill.
+
+Nothing here knows a task set: it sees predicates, objects and their types,
+the skill catalogue, and what the simulator reports.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+import re
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Sequence
+
+from cabto.core.actions import ActionSchema
+from cabto.core.atoms import Atom
+from cabto.core.types import Parameter
+from cabto.errors import CabtoError
+from cabto.plugins.interfaces import Probe, Skill, Transition
+
+Explore = Callable[[Sequence[Probe]], list[Transition]]
+
+
+def camel(name: str) -> str:
+    """``put_in`` -> ``PutIn``."""
+    return "".join(p[:1].upper() + p[1:] for p in re.split(r"[_\-\s]+", name) if p)
+
+
+def lift(atoms: Iterable[Atom], binding: dict[str, str]) -> frozenset[Atom]:
+    """The atoms over the objects of ``binding`` (object -> parameter), with the parameters substituted."""
+    return frozenset(Atom(a.predicate, tuple(binding[x] for x in a.args)) for a in atoms
+                     if all(x in binding for x in a.args))
+
+
+def ground(atoms: Iterable[Atom], params: Sequence[str], args: Sequence[str]) -> frozenset[Atom]:
+    m = dict(zip(params, args))
+    return frozenset(a.substitute(m) for a in atoms)
+
+
+@dataclass
+class Group:
+    """The informative transitions of one skill, typing and lifted effect."""
+
+    policy_type: str
+    skill: str
+    typing: tuple[str, ...]
+    add: frozenset[Atom]
+    delete: frozenset[Atom]
+    pre: frozenset[Atom]
+    support: int = 1
+    aimed: int = 0  # generalization probes aimed at this group
+    hits: int = 0  # ... that reproduced its effect
+    tested: set = field(default_factory=set)  # precondition atoms whose necessity was probed
+
+    @property
+    def key(self) -> tuple:
+        return (self.skill, self.typing, self.add, self.delete)
+
+    @property
+    def reliable(self) -> bool:
+        return self.aimed == 0 or self.hits * 2 >= self.aimed
+
+
+class Learner:
+    """Collects transitions and induces lifted action models from them."""
+
+    def __init__(self, taskset, skills: Sequence[tuple[str, Skill]], seed: int = 0):
+        self.ts = taskset
+        self.skills = {s.name: (pt, s) for pt, s in skills}
+        self.rng = random.Random(seed)
+        self._seed = seed * 1_000_003
+        self.type_of = {o.name: o.type for o in taskset.objects}
+        self.groups: dict[tuple, Group] = {}
+        self.changed_predicates: set[str] = set()
+        self.seen: set[Atom] = set(taskset.init)  # atoms observed true in some state
+        self.probes = 0
+        self.informative = 0
+        self.uninformative = 0
+
+    # -- the catalogue ---------------------------------------------------------------
+
+    def params(self, skill: str) -> tuple[str, ...]:
+        return tuple("?" + p.name.lstrip("?") for p in self.skills[skill][1].parameters)
+
+    def typings(self, skill: str) -> list[tuple[str, ...]]:
+        """Tuples of declared object types the skill's parameters can take (distinct objects)."""
+        cols = []
+        for p in self.skills[skill][1].parameters:
+            cols.append(sorted({o.type for o in self.ts.objects if self.ts.types.is_subtype(o.type, p.type)}))
+        out = []
+        for combo in itertools.product(*cols):
+            if self.bindings(skill, combo, limit=1):
+                out.append(combo)
+        return out
+
+    def bindings(self, skill: str, typing: tuple[str, ...], limit: int | None = None,
+                 containing: Iterable[str] = ()) -> list[tuple[str, ...]]:
+        pools = [sorted(o for o, t in self.type_of.items() if t == ty) for ty in typing]
+        need = set(containing)
+        out = []
+        for combo in itertools.product(*pools):
+            if len(set(combo)) == len(combo) and need <= set(combo):
+                out.append(combo)
+                if limit and len(out) >= limit:
+                    break
+        return out
+
+    # -- observing ------------------------------------------------------------------
+
+    def _probe(self, skill: str, args, required=frozenset(), forbidden=frozenset()) -> Probe:
+        self._seed += 1
+        return Probe(self.skills[skill][0], skill, tuple(args), frozenset(required), frozenset(forbidden),
+                     self._seed)
+
+    def lifted(self, t: Transition) -> tuple[frozenset, frozenset, frozenset] | None:
+        """(pre-state, add, delete) of an informative transition, lifted; ``None`` otherwise."""
+        if not t.succeeded or t.before is None or t.after is None:
+            return None
+        args = t.probe.args
+        up, down = t.after - t.before, t.before - t.after
+        if any(x not in args for a in up | down for x in a.args):
+            return None
+        binding = dict(zip(args, self.params(t.probe.skill)))
+        return lift(t.before, binding), lift(up, binding), lift(down, binding)
+
+    def observe(self, transitions: Iterable[Transition], aimed: dict[int, tuple] | None = None) -> None:
+        for t in transitions:
+            self.probes += 1
+            if t.before is not None and t.after is not None:
+                self.changed_predicates.update(a.predicate for a in t.before ^ t.after)
+                self.seen |= t.before | t.after
+            got = self.lifted(t)
+            target = (aimed or {}).get(t.probe.seed)
+            if got is None:
+                self.uninformative += t.before is not None
+                if target in self.groups:
+                    self.groups[target].aimed += 1
+                continue
+            self.informative += 1
+            pre, add, delete = got
+            typing = tuple(self.type_of[a] for a in t.probe.args)
+            key = (t.probe.skill, typing, add, delete)
+            g = self.groups.get(key)
+            if g is None:
+                self.groups[key] = Group(t.probe.policy_type, t.probe.skill, typing, add, delete, pre)
+            else:
+                g.pre &= pre
+                g.support += 1
+            if target in self.groups:
+                self.groups[target].aimed += 1
+                self.groups[target].hits += target == key
+
+    def run(self, explore: Explore, probes: list[Probe], aimed: dict[int, tuple] | None = None) -> int:
+        if probes:
+            self.observe(explore(probes), aimed)
+        return len(probes)
+
+    # -- exploration strategies -------------------------------------------------------
+
+    def _static_ok(self, atoms: Iterable[Atom]) -> bool:
+        """Atoms of predicates never seen to change must hold initially (they cannot be arranged)."""
+        return all(a in self.ts.init for a in atoms if a.predicate not in self.changed_predicates)
+
+    def _args(self, skill: str, typing, pre=frozenset(), containing: Iterable[str] = ()) -> tuple[str, ...] | None:
+        """Random arguments of ``typing`` under which the static atoms of ``pre`` hold, preferring
+        arguments under which every atom of ``pre`` has been seen true in some state."""
+        pool = self.bindings(skill, typing, limit=400, containing=containing)
+        ps = self.params(skill)
+        ok = [b for b in pool if self._static_ok(ground(pre, ps, b))]
+        seen = [b for b in ok if ground(pre, ps, b) <= self.seen]
+        return self.rng.choice(seen or ok) if ok else None
+
+    def _requirements(self, skill: str, args) -> list[frozenset[Atom]]:
+        """Starts worth trying ``skill`` on ``args`` from, borrowed from what is known: the
+        preconditions of the skill's groups for other typings, and the states that other skills'
+        groups produce on overlapping objects (holding something is what a pick leaves behind)."""
+        out = []
+        ps = self.params(skill)
+        for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
+            if not g.reliable:
+                continue
+            if g.skill == skill:
+                cands = [ground(g.pre, ps, args)]
+            else:
+                gps = self.params(g.skill)
+                pool = [b for b in self.bindings(g.skill, g.typing, limit=400) if set(b) & set(args)]
+                self.rng.shuffle(pool)
+                post = (g.pre - g.delete) | g.add
+                cands = [ground(post, gps, b) for b in pool[:3]]
+            for req in cands:
+                if req <= self.seen and self._static_ok(req) and not self.ts.vocabulary.invalid_atoms(req):
+                    out.append(req)
+        return out
+
+    def discover(self, explore: Explore, per_typing: int = 6) -> int:
+        """Every skill typing that has no group yet, from three kinds of start in turn: random, the
+        preconditions of the skill's groups for other typings, and states other skills produce."""
+        probes = []
+        for skill in sorted(self.skills):
+            for typing in self.typings(skill):
+                if any(g.skill == skill and g.typing == typing for g in self.groups.values()):
+                    continue
+                same = [g for g in sorted(self.groups.values(), key=lambda g: repr(g.key))
+                        if g.skill == skill and g.reliable]
+                for i in range(per_typing):
+                    req: frozenset[Atom] = frozenset()
+                    if i % 3 == 1 and same:
+                        g = self.rng.choice(same)
+                        args = self._args(skill, typing, g.pre)
+                        if args is None:
+                            continue
+                        req = ground(g.pre, self.params(skill), args)
+                    else:
+                        args = self._args(skill, typing)
+                        borrowed = self._requirements(skill, args) if i % 3 == 2 else []
+                        req = self.rng.choice(borrowed) if borrowed else frozenset()
+                    probes.append(self._probe(skill, args, req))
+        return self.run(explore, probes)
+
+    def generalize(self, explore: Explore, target_support: int = 3, per_group: int = 3) -> int:
+        """More starts satisfying a group's preconditions, with fresh arguments of its typing."""
+        probes, aimed = [], {}
+        for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
+            if g.support >= target_support and g.aimed:
+                continue
+            for _ in range(per_group):
+                args = self._args(g.skill, g.typing, g.pre)
+                if args is None:
+                    break
+                pr = self._probe(g.skill, args, ground(g.pre, self.params(g.skill), args))
+                aimed[pr.seed] = g.key
+                probes.append(pr)
+        return self.run(explore, probes, aimed)
+
+    def drop_one(self, explore: Explore, atoms: Callable[[Atom], bool] | None = None) -> int:
+        """For each precondition that could change, try the skill from a start where it does not hold:
+        if the effect is the same, intersection removes it."""
+        probes = []
+        for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
+            if not g.reliable:
+                continue
+            for q in sorted(g.pre):
+                if q.predicate not in self.changed_predicates or (q in g.tested and not (atoms and atoms(q))):
+                    continue
+                args = self._args(g.skill, g.typing, g.pre)
+                if args is None:
+                    continue
+                g.tested.add(q)
+                ps = self.params(g.skill)
+                probes.append(self._probe(g.skill, args, ground(g.pre - {q}, ps, args), ground({q}, ps, args)))
+        return self.run(explore, probes)
+
+    def targeted(self, explore: Explore, wanted: Iterable[Atom], per_atom: int = 4) -> int:
+        """Look for skills that make ``wanted`` (ground atoms the planner lacks) true: starts where the
+        atom is false, arguments that include its objects."""
+        probes = []
+        for u in sorted(set(wanted)):
+            for skill in sorted(self.skills):
+                for typing in self.typings(skill):
+                    if not self.bindings(skill, typing, limit=1, containing=u.args):
+                        continue
+                    for i in range(per_atom):
+                        args = self._args(skill, typing, containing=u.args)
+                        borrowed = [r - {u} for r in self._requirements(skill, args)] if i % 3 else []
+                        req = self.rng.choice(borrowed) if borrowed else frozenset()
+                        probes.append(self._probe(skill, args, req, {u}))
+        return self.run(explore, probes)
+
+    # -- models -----------------------------------------------------------------------
+
+    def _schema(self, name: str, g_skill: str, types: tuple[str, ...], pre, add, delete) -> ActionSchema:
+        pt = self.skills[g_skill][0]
+        params = tuple(Parameter(p, t) for p, t in zip(self.params(g_skill), types))
+        return ActionSchema(name, params, frozenset(pre), frozenset(add), frozenset(delete - add),
+                            description=f"skill: {g_skill} (policy type {pt})")
+
+    def _lca(self, types: Iterable[str]) -> str:
+        common = None
+        for t in types:
+            anc = self.ts.types.ancestors(t)
+            common = list(anc) if common is None else [a for a in common if a in anc]
+        return common[0]
+
+    def _valid(self, s: ActionSchema) -> bool:
+        try:
+            s.validate(self.ts.vocabulary)
+        except CabtoError:
+            return False
+        return True
+
+    def models(self) -> list[ActionSchema]:
+        """The learned models: reliable groups, merged across typings where that is safe, named."""
+        out: list[ActionSchema] = []
+        for skill in sorted(self.skills):
+            groups = [g for g in self.groups.values() if g.skill == skill and g.reliable]
+            structs: dict[tuple, list[tuple[str, ...]]] = {}
+            for g in groups:
+                structs.setdefault((g.pre, g.add, g.delete), []).append(g.typing)
+            chosen: list[tuple[tuple, tuple[str, ...]]] = []
+            for struct, typings in sorted(structs.items(), key=lambda kv: repr(kv)):
+                merged = tuple(self._lca(col) for col in zip(*typings))
+                covered = [(s, t) for s, ts in structs.items() if s != struct for t in ts
+                           if all(self.ts.types.is_subtype(a, b) for a, b in zip(t, merged))]
+                clash = any(s[0] <= struct[0] or struct[0] <= s[0] for s, _ in covered)
+                if len(typings) > 1 and not clash and self._valid(self._schema("M", skill, merged, *struct)):
+                    chosen.append((struct, merged))
+                else:
+                    chosen += [(struct, t) for t in sorted(typings)]
+            out += self._name(skill, self._undominated(chosen))
+        return out
+
+    def _undominated(self, chosen: list[tuple[tuple, tuple[str, ...]]]) -> list[tuple[tuple, tuple[str, ...]]]:
+        """Drop a model when another with the same effect covers its types and needs less."""
+        keep = []
+        for i, ((pre, add, delete), types) in enumerate(chosen):
+            dominated = any(j != i and (a2, d2) == (add, delete) and p2 <= pre and (p2 != pre or t2 != types)
+                            and all(self.ts.types.is_subtype(a, b) for a, b in zip(types, t2))
+                            for j, ((p2, a2, d2), t2) in enumerate(chosen))
+            if not dominated:
+                keep.append(chosen[i])
+        return keep
+
+    def _name(self, skill: str, chosen: list[tuple[tuple, tuple[str, ...]]]) -> list[ActionSchema]:
+        base = camel(skill)
+        if len(chosen) == 1:
+            return [self._schema(base, skill, chosen[0][1], *chosen[0][0])]
+        declared = tuple(p.type for p in self.skills[skill][1].parameters)
+        varying = [i for i in range(len(declared)) if len({t[i] for _, t in chosen}) > 1]
+        names = [base + "".join("_" + t[i] for i in varying) for _, t in chosen]
+        for n in set(names):
+            idx = [i for i, m in enumerate(names) if m == n]
+            if len(idx) < 2:
+                continue
+            for i in idx:  # tell them apart by a precondition predicate only this one has
+                mine = {a.predicate for a in chosen[i][0][0]}
+                others = set().union(*({a.predicate for a in chosen[j][0][0]} for j in idx if j != i))
+                only = sorted(mine - others)
+                names[i] = f"{n}_{only[0]}" if only else n
+            for k, i in enumerate(idx):
+                if names.count(names[i]) > 1:
+                    names[i] = f"{names[i]}_{k + 1}"
+        return [self._schema(n, skill, t, *s) for n, (s, t) in zip(names, chosen)]
