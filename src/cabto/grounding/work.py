@@ -140,7 +140,7 @@ class World:
                     self.sim.reset(state)
                     before = self.sim.observe()
                     break
-        except UnrealizableState as e:
+        except (UnrealizableState, PolicyFailure) as e:  # arranging a start can fail physically too
             return Transition(probe, None, None, f"no start: {e.reason}")
         if before is None or not probe.required <= before or before & probe.forbidden:
             return Transition(probe, None, None, "no start: the sampled state could not be realized as asked")

@@ -131,7 +131,7 @@ def check(model: ActionSchema, policy_type: PolicyType, policy: PolicyRef, sim: 
                 sim.reset(state)
                 start = sim.observe()
                 break
-            except UnrealizableState:
+            except (UnrealizableState, PolicyFailure):  # arranging a start can fail physically too
                 ctx.unrealizable.append(f"{g.name}")
         if start is None or args is None:
             continue

@@ -1,0 +1,232 @@
+"""The CABTO grounding loop: on the example plugin's symbolic world (fast) and on PyBullet end to end."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+import pddl
+import pytest
+
+from cabto.core.atoms import parse_atom
+from cabto.grounding.executor import InProcessExecutor
+from cabto.grounding.loop import Cabto, GroundingConfig, model_key
+from cabto.grounding.run import ground_taskset
+from cabto.grounding.runner import Runner
+from cabto.grounding.work import WorldSpec
+from cabto.io.pddl import bind_to_taskset, load_domain
+from cabto.io.taskset import builtin_taskset_dir, load_taskset, reference_domain_path
+from cabto.lm.offline import OfflineBackend, refine
+from cabto.plugins import LMBackend, PluginRegistry
+
+from conftest import REPO
+
+pytest.importorskip("cabto_example", reason="the example plugin (plugins/cabto-example) is not installed")
+
+
+def _path(name):
+    return str(builtin_taskset_dir() / f"{name}.yaml")
+
+
+def symbolic_loop(name, lm, **config):
+    """Run Algorithm 2 in-process on the symbolic world of task set ``name``."""
+    ts = load_taskset(_path(name))
+    reg = PluginRegistry()
+    with InProcessExecutor(WorldSpec(_path(name), "symbolic")) as ex:
+        runner = Runner(ex)
+        res = Cabto(ts, lm=lm, policy_types={"domain-action": reg.create("policy", "domain-action")},
+                    runner=runner, config=GroundingConfig(**config)).run()
+    return ts, res, runner
+
+
+def reference_models(name):
+    ts = load_taskset(_path(name))
+    return {s.name: s for s in bind_to_taskset(load_domain(reference_domain_path(name)), ts).schemas}
+
+
+@pytest.mark.parametrize("name", ["cover", "blocks", "tidy_home", "cook_meal"])
+def test_offline_loop_on_the_symbolic_world_learns_the_world_models(name):
+    """The symbolic world's skills are its domain's actions, so the learned models must be them."""
+    ts, res, runner = symbolic_loop(name, OfflineBackend(seed=0, per_typing=2))
+    assert res.complete, {g: r.context.unsupported for g, r in res.plans.items()}
+    truth = reference_models(name)
+    for a in res.system.actions:
+        ref = truth[a.policy.skill]
+        # the learned model is over the same arguments; it never needs more than the world
+        # (safe preconditions) and its effect on them is the world's
+        assert a.model.add == ref.add and a.model.delete == ref.delete - ref.add, a.model.name
+        assert ref.pre <= a.model.pre, a.model.name
+        assert a.consistency == 1.0
+    assert runner.stats()["probes_run"] > 0
+
+
+def test_planning_context_feedback_turns_an_incomplete_proposal_into_a_complete_one():
+    ts, res, _ = symbolic_loop("blocks", OfflineBackend(seed=0, per_typing=1))
+    first, last = res.proposals[0], res.proposals[-1]
+    assert first["solved"] < len(ts.goals), "the first proposal should be incomplete here"
+    assert res.fc >= 1 and last["solved"] == len(ts.goals) and res.complete
+    assert last["models"] > first["models"]
+
+
+class Defective(LMBackend):
+    """Proposes the world's models with one defect injected; refines like the offline backend."""
+
+    def __init__(self, name, action, **change):
+        self.models = dict(reference_models(name))
+        self.models[action] = self.models[action].__class__(**{**self.models[action].__dict__, **change})
+        self.refined = []
+
+    def propose_models(self, request):
+        return list(self.models.values())
+
+    def sample_policy(self, request):
+        return None
+
+    def refine_model(self, request):
+        out = refine(request.model, request.execution)
+        self.refined.append((request.model, out))
+        return out
+
+
+def test_a_model_with_a_wrong_delete_is_refined():
+    ref = reference_models("cover")["PickFromSurface"]
+    wrong = ref.delete - {parse_atom("On(?x, ?s)")}  # the stale location of the paper's Table 3
+    lm = Defective("cover", "PickFromSurface", delete=wrong)
+    _, res, _ = symbolic_loop("cover", lm)
+    assert [r.model for r in res.refinements] == ["PickFromSurface"]
+    assert "del +On(?x, ?s)" in res.refinements[0].why
+    fixed = {a.model.name: a for a in res.system.actions}["PickFromSurface"]
+    assert fixed.model.delete == ref.delete and fixed.consistency == 1.0
+    assert res.complete and res.refinement_cycles == 1
+
+
+def test_a_missing_precondition_is_refined_from_the_execution_contexts():
+    ref = reference_models("tidy_home")["PutIn"]
+    lm = Defective("tidy_home", "PutIn", pre=ref.pre - {parse_atom("IsOpened(?c)")})
+    _, res, _ = symbolic_loop("tidy_home", lm, n_starts=8)
+    fixed = {a.model.name: a for a in res.system.actions}["PutIn"]
+    assert parse_atom("IsOpened(?c)") in fixed.model.pre
+    assert any("pre +IsOpened(?c)" in r.why for r in res.refinements)
+
+
+def test_a_model_no_policy_satisfies_and_nothing_repairs_is_pruned():
+    ref = reference_models("cover")["PlaceOnSurface"]
+    # claims the item ends up nowhere: no policy can match, and the backend offers no refinement
+    lm = Defective("cover", "PlaceOnSurface", add=ref.add - {parse_atom("On(?x, ?s)")})
+    lm.refine_model = lambda request: None
+    _, res, _ = symbolic_loop("cover", lm)
+    assert "PlaceOnSurface" not in {a.model.name for a in res.system.actions}
+    assert [t.consistent for t in res.attempts if t.model == "PlaceOnSurface"] == [False] * 3
+    assert res.complete  # the other models still solve every goal
+
+
+def test_model_key_ignores_names():
+    m = reference_models("cover")["PickFromSurface"]
+    assert model_key(m) == model_key(m.__class__(**{**m.__dict__, "name": "Other"}))
+
+
+# -- the command, on PyBullet -----------------------------------------------------------
+
+def _check_outputs(out, ts):
+    from unified_planning.engines import PlanGenerationResultStatus
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import OneshotPlanner
+
+    import behaviortreepy as btpy
+
+    d = out / "domain.pddl"
+    assert pddl.parse_domain(d).name == ts.name
+    for goal in ts.goal_names:
+        p = out / "problems" / f"{goal}.pddl"
+        assert pddl.parse_problem(p).name == goal
+        with OneshotPlanner(name="fast-downward") as planner:
+            result = planner.solve(PDDLReader().parse_problem(str(d), str(p)))
+        assert result.status in (PlanGenerationResultStatus.SOLVED_SATISFICING,
+                                 PlanGenerationResultStatus.SOLVED_OPTIMALLY), goal
+        root = ET.parse(out / "bt" / f"{goal}.xml").getroot()
+        ids = {el.get("ID") for el in root.find("TreeNodesModel")}
+        for el in root.iter():
+            if el.tag in ids:
+                el.attrib.clear()
+        root.remove(root.find("TreeNodesModel"))
+        factory = btpy.BehaviorTreeFactory()
+        for el in ET.parse(out / "bt" / f"{goal}.xml").getroot().find("TreeNodesModel"):
+            reg = factory.register_simple_condition if el.tag == "Condition" else factory.register_simple_action
+            reg(el.get("ID"), lambda node: btpy.NodeStatus.SUCCESS)
+        factory.register_behavior_tree_from_text(ET.tostring(root, encoding="unicode"))
+        assert factory.create_tree(goal) is not None
+        assert (out / "bt" / f"{goal}.dot").read_text().startswith("digraph")
+    system = json.loads((out / "system.json").read_text())
+    assert system["actions"] and all(a["consistency"] >= 0.8 for a in system["actions"])
+    assert (out / "report.md").read_text().startswith(f"# Grounding report: {ts.name}")
+
+
+def test_cabto_ground_on_pybullet_end_to_end_and_reproducible(cli, tmp_path):
+    code, out, err = cli("ground", "cover", "--out", tmp_path / "a", "--seed", "3")
+    assert code == 0, err
+    assert "[proposal]" in err and "[sampling]" in err
+    ts = load_taskset(_path("cover"))
+    _check_outputs(tmp_path / "a", ts)
+    rep = json.loads((tmp_path / "a" / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0 and rep["metrics"]["asr"] == 1.0
+    assert rep["simulator"]["policy_executions"] > 0 and rep["settings"]["seed"] == 3
+    # same seed, two workers: byte-identical domain and the same figures
+    code, _, err = cli("ground", "cover", "--out", tmp_path / "b", "--seed", "3", "--jobs", "2", "-q")
+    assert code == 0, err
+    assert (tmp_path / "a" / "domain.pddl").read_bytes() == (tmp_path / "b" / "domain.pddl").read_bytes()
+    rep_b = json.loads((tmp_path / "b" / "report.json").read_text())
+    assert rep_b["metrics"] == rep["metrics"] and rep_b["actions"] == rep["actions"]
+    assert rep_b["simulator"]["workers"] == 2
+
+
+def test_resume_after_a_killed_run_gives_the_uninterrupted_result(cli, tmp_path):
+    code, _, err = cli("ground", "blocks", "--out", tmp_path / "full", "-q")
+    assert code == 0, err
+    journal = tmp_path / "cut" / "journal.jsonl"
+    proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "blocks", "--out", str(tmp_path / "cut"),
+                             "-q"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if journal.exists() and len(journal.read_text().splitlines()) > 25:
+            break
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run finished before it could be killed"
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (tmp_path / "cut" / "report.json").exists()
+    kept = len(journal.read_text().splitlines()) - 1
+    code, _, err = cli("ground", "blocks", "--out", tmp_path / "cut", "--resume", "-q")
+    assert code == 0, err
+    a, b = tmp_path / "full", tmp_path / "cut"
+    assert (a / "domain.pddl").read_bytes() == (b / "domain.pddl").read_bytes()
+    ra, rb = (json.loads((d / "report.json").read_text()) for d in (a, b))
+    assert ra["metrics"] == rb["metrics"] and ra["actions"] == rb["actions"]
+    assert rb["simulator"]["replayed_from_journal"] >= kept > 0
+
+
+def test_resume_refuses_a_journal_of_another_run(cli, tmp_path):
+    code, _, _ = cli("ground", "cover", "--out", tmp_path, "-q")
+    assert code == 0
+    code, _, err = cli("ground", "cover", "--out", tmp_path, "-q", "--resume", "--seed", "1")
+    assert code == 1 and "different run" in err and "Traceback" not in err
+
+
+def test_ground_on_the_symbolic_simulator_through_the_cli(cli, tmp_path):
+    code, _, err = cli("ground", "cover", "--sim", "symbolic", "--policy", "domain-action", "--out", tmp_path, "-q")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "report.json").read_text())
+    assert rep["settings"]["simulator"] == "symbolic" and rep["metrics"]["csr"] == 1.0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--lm", "nope"], "no LM backend named 'nope'"),
+    (["--export", "pdf"], "unknown export 'pdf'"),
+    (["--sim", "nope"], "no simulator named 'nope'"),
+    (["--policy", "domain-action"], "cannot run in simulator 'pybullet'"),
+])
+def test_ground_bad_options_are_clear_errors(cli, tmp_path, args, message):
+    code, _, err = cli("ground", "cover", "--out", tmp_path, *args)
+    assert code != 0 and message in err and "Traceback" not in err
