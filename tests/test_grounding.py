@@ -230,3 +230,23 @@ def test_ground_on_the_symbolic_simulator_through_the_cli(cli, tmp_path):
 def test_ground_bad_options_are_clear_errors(cli, tmp_path, args, message):
     code, _, err = cli("ground", "cover", "--out", tmp_path, *args)
     assert code != 0 and message in err and "Traceback" not in err
+
+
+def test_naive_algorithm_1_is_exhaustive_and_honest_about_its_cost():
+    from cabto.grounding.naive import naive_grounding, space_size
+
+    ts = load_taskset(_path("cover"))
+    reg = PluginRegistry()
+    pts = {"domain-action": reg.create("policy", "domain-action")}
+    with InProcessExecutor(WorldSpec(_path("cover"), "symbolic")) as ex:
+        full = naive_grounding(ts, policy_types=pts, runner=Runner(ex), max_models=10_000)
+        cut = naive_grounding(ts, policy_types=pts, runner=Runner(ex), max_models=100)
+    # four skills over two typed arguments each: 4 condition atoms for the place typings and
+    # 3 for the surface ones (IsEmpty takes a place)
+    assert full.space == 2 * space_size(4) + 2 * space_size(3) == full.checked and full.exhausted
+    assert full.complete
+    truth = reference_models("cover")
+    found = {(a.policy.skill, a.model.pre, a.model.add, a.model.delete) for a in full.system.actions}
+    for name, ref in truth.items():
+        assert (name, ref.pre, ref.add, ref.delete - ref.add) in found, name
+    assert cut.checked == 100 and not cut.exhausted
