@@ -11,6 +11,7 @@ then continues with fresh work.
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 from pathlib import Path
@@ -30,11 +31,19 @@ class Journal:
         self.entries: dict[str, dict] = {}
         self.replayed = 0
         header = {"journal": VERSION, **fingerprint}
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        # One run per directory: a second one would interleave its lines with ours.
+        self._lock = open(self.path.with_name(self.path.name + ".lock"), "w")
+        try:
+            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            self._lock.close()
+            raise InputError("another cabto run is writing to this directory; wait for it or choose another --out",
+                             file=str(self.path.parent)) from None
         if resume and self.path.exists():
             self._load(header)
             self._file = open(self.path, "a", encoding="utf-8")
         else:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
             self._file = open(self.path, "w", encoding="utf-8")
             self._write(header)
 
@@ -75,3 +84,5 @@ class Journal:
     def close(self) -> None:
         if not self._file.closed:
             self._file.close()
+        if not self._lock.closed:
+            self._lock.close()  # releases the lock

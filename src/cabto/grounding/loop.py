@@ -80,10 +80,13 @@ class Attempt:
 
 @dataclass
 class Refinement:
+    """One cross-level refinement: the model before and after, what changed, and the evidence."""
+
     model: str
     before: dict
     after: dict
-    why: str
+    why: str  # what changed, e.g. "pre +IsOpened(?c)"
+    evidence: str = ""  # the execution context that prompted it
 
 
 @dataclass
@@ -274,7 +277,8 @@ class Cabto:
             res.rejected.append({"model": m.name, "why": f"refinement: {e.message}"})
             return None
         why = _diff(m, refined)
-        res.refinements.append(Refinement(m.name, m.to_dict(), refined.to_dict(), why))
+        res.refinements.append(Refinement(m.name, m.to_dict(), refined.to_dict(), why,
+                                          ctxs[-1].to_text(max_starts=2) if ctxs else ""))
         self.say("refinement", f"{m.name}: {why}")
         return refined
 

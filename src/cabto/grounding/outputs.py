@@ -95,7 +95,11 @@ def report_md(rep: dict) -> str:
         lines.append(f"| {a['action']} | {a['policy_type']}/{a['skill']} | {a['consistent_starts']}/{a['starts']} "
                      f"({a['consistency']:.0%}) | {a['attempts']} |")
     lines += ["", "## Refinements", ""]
-    lines += [f"- {r['model']}: {r['why']}" for r in rep["refinements"]] or ["none"]
+    for r in rep["refinements"]:
+        lines.append(f"- {r['model']}: {r['why']}")
+        lines += [f"  > {e}" for e in r.get("evidence", "").splitlines()[:4]]
+    if not rep["refinements"]:
+        lines.append("none")
     if rep["rejected"]:
         lines += ["", "## Rejected proposals", ""] + [f"- {r['model']}: {r['why']}" for r in rep["rejected"]]
     u, sim, t = rep["lm"]["usage"], rep["simulator"], rep["time_s"]

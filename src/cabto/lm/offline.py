@@ -93,9 +93,10 @@ def _produced(lr: Learner, atom: Atom) -> bool:
 def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     """Cross-level refinement from execution contexts (the paper's Eq. 5, without a VLM).
 
-    - Some starts consistent, others not: a precondition is missing. Add the
-      lifted atoms that held in every consistent start and fewest... chosen
-      greedily to exclude the inconsistent starts.
+    - Some starts consistent, others not: a precondition is missing. Add
+      lifted atoms that held in every consistent start, chosen greedily to
+      exclude the most inconsistent starts, until at most a quarter of the
+      remaining starts are inconsistent (flaky runs).
     - No start consistent, but the runs that finished agree on one effect:
       the effect is wrong (an unverified add, a stale or missing delete).
       Take the observed effect.
@@ -122,7 +123,9 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
                 break
             chosen.add(best)
             left = [s for s in left if best in s]
-        if chosen and not left:
+        # flaky runs may remain among the starts the new preconditions allow; what matters is
+        # that the refined model would have been consistent in most of them
+        if chosen and len(good) >= 3 * len(left):
             return replace(model, pre=model.pre | chosen)
         return None
     if not good and effects:

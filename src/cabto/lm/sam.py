@@ -39,6 +39,9 @@ from cabto.plugins.interfaces import Probe, Skill, Transition
 
 Explore = Callable[[Sequence[Probe]], list[Transition]]
 
+#: Informative transitions without an atom that it takes to drop it from the preconditions.
+SLACK = 2
+
 
 def camel(name: str) -> str:
     """``put_in`` -> ``PutIn``."""
@@ -65,11 +68,23 @@ class Group:
     typing: tuple[str, ...]
     add: frozenset[Atom]
     delete: frozenset[Atom]
-    pre: frozenset[Atom]
-    support: int = 1
+    counts: dict = field(default_factory=dict)  # lifted start atom -> transitions whose start had it
+    support: int = 0
     aimed: int = 0  # generalization probes aimed at this group
     hits: int = 0  # ... that reproduced its effect
-    tested: set = field(default_factory=set)  # precondition atoms whose necessity was probed
+    tested: dict = field(default_factory=dict)  # precondition atom -> times its necessity was probed
+
+    def add_start(self, start: frozenset[Atom]) -> None:
+        self.support += 1
+        for a in start:
+            self.counts[a] = self.counts.get(a, 0) + 1
+
+    @property
+    def pre(self) -> frozenset[Atom]:
+        """The start atoms that at most ``SLACK - 1`` informative transitions lacked. SAM's
+        intersection is ``SLACK == 1``; in physics one lucky success without an atom (a cup poured
+        into from the edge of the other table) does not make it unnecessary, so it takes two."""
+        return frozenset(a for a, c in self.counts.items() if self.support - c < SLACK)
 
     @property
     def key(self) -> tuple:
@@ -161,10 +176,8 @@ class Learner:
             key = (t.probe.skill, typing, add, delete)
             g = self.groups.get(key)
             if g is None:
-                self.groups[key] = Group(t.probe.policy_type, t.probe.skill, typing, add, delete, pre)
-            else:
-                g.pre &= pre
-                g.support += 1
+                g = self.groups[key] = Group(t.probe.policy_type, t.probe.skill, typing, add, delete)
+            g.add_start(pre)
             if target in self.groups:
                 self.groups[target].aimed += 1
                 self.groups[target].hits += target == key
@@ -211,10 +224,35 @@ class Learner:
                     out.append(req)
         return out
 
+    def walk_states(self, n: int, max_len: int = 3) -> list[frozenset[Atom]]:
+        """``n`` states reached from the initial state by short random walks with the models learned so
+        far: where the task set's objects plausibly are (the initial state is realizable by definition)."""
+        from cabto.planning.grounding import ground as ground_problem
+
+        actions = []
+        models = self.models()
+        if models:
+            try:
+                actions = list(ground_problem(self.ts.domain(models), self.ts.tasks()[0]).actions)
+            except CabtoError:
+                actions = []
+        out = []
+        for _ in range(n):
+            state = self.ts.init
+            for _ in range(self.rng.randint(0, max_len)):
+                ok = [a for a in actions if a.applicable(state)]
+                if not ok:
+                    break
+                state = self.rng.choice(ok).apply(state)
+            out.append(state)
+        return out
+
     def discover(self, explore: Explore, per_typing: int = 6) -> int:
-        """Every skill typing that has no group yet, from three kinds of start in turn: random, the
-        preconditions of the skill's groups for other typings, and states other skills produce."""
+        """Every skill typing that has no group yet, from four kinds of start in turn: the initial
+        state or one a short walk with the learned models reaches from it, random, the preconditions
+        of the skill's groups for other typings, and states other skills produce."""
         probes = []
+        walks = self.walk_states(8)
         for skill in sorted(self.skills):
             for typing in self.typings(skill):
                 if any(g.skill == skill and g.typing == typing for g in self.groups.values()):
@@ -223,7 +261,9 @@ class Learner:
                         if g.skill == skill and g.reliable]
                 for i in range(per_typing):
                     req: frozenset[Atom] = frozenset()
-                    if i % 3 == 1 and same:
+                    if i % 4 == 0:
+                        args, req = self._args(skill, typing), self.rng.choice(walks)
+                    elif i % 4 == 1 and same:
                         g = self.rng.choice(same)
                         args = self._args(skill, typing, g.pre)
                         if args is None:
@@ -231,7 +271,7 @@ class Learner:
                         req = ground(g.pre, self.params(skill), args)
                     else:
                         args = self._args(skill, typing)
-                        borrowed = self._requirements(skill, args) if i % 3 == 2 else []
+                        borrowed = self._requirements(skill, args) if i % 4 == 3 else []
                         req = self.rng.choice(borrowed) if borrowed else frozenset()
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
@@ -258,15 +298,16 @@ class Learner:
         for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
             if not g.reliable:
                 continue
-            for q in sorted(g.pre):
+            pre = g.pre
+            for q in sorted(pre):
                 if q.predicate not in self.changed_predicates or (q in g.tested and not (atoms and atoms(q))):
                     continue
-                args = self._args(g.skill, g.typing, g.pre)
-                if args is None:
-                    continue
-                g.tested.add(q)
+                g.tested[q] = g.tested.get(q, 0) + 1
                 ps = self.params(g.skill)
-                probes.append(self._probe(g.skill, args, ground(g.pre - {q}, ps, args), ground({q}, ps, args)))
+                for _ in range(SLACK):
+                    args = self._args(g.skill, g.typing, pre)
+                    if args is not None:
+                        probes.append(self._probe(g.skill, args, ground(pre - {q}, ps, args), ground({q}, ps, args)))
         return self.run(explore, probes)
 
     def targeted(self, explore: Explore, wanted: Iterable[Atom], per_atom: int = 4) -> int:
