@@ -49,9 +49,11 @@ class PyBulletSimulator(Simulator):
         self.ts = taskset
         self.spec: SceneSpec = build_spec(taskset)
         self.kinds = {n: k.value for n, k in classify(taskset).items()}
+        self._seed = seed
         self.rng = random.Random(seed)
         self._spots: dict[str, tuple[float, float]] = {}
         self._spots_for: frozenset[Atom] | None = None
+        self._sampled = False
         self.world = w = World()
         p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
                                           physicsClientId=w.cid)
@@ -366,8 +368,18 @@ class PyBulletSimulator(Simulator):
             rel[x] = new
         return rel, bad
 
+    def _reseed(self, seed: object) -> None:
+        """Make what follows a function of ``seed`` only, not of the calls before it: the random
+        spots ``arrange`` draws, and the layout it remembers. Without this, the same start arranged
+        after a different history lands elsewhere, and runs differ with the number of workers."""
+        self.rng = random.Random(f"{self._seed}:{seed}")
+        self._spots, self._spots_for = {}, None
+
     def reset(self, state: frozenset[Atom]) -> None:
         state = frozenset(state)
+        if not self._sampled:  # a reset on its own: its layout depends on the state alone
+            self._reseed(",".join(sorted(map(str, state))))
+        self._sampled = False
         for attempt in range(6):  # free spots are drawn at random; a crowded table may need a redraw
             try:
                 self.arrange(state)
@@ -647,4 +659,7 @@ class PyBulletSimulator(Simulator):
     def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
         from cabto.sim.pybullet.sampling import sample_state
 
-        return sample_state(self, frozenset(required), rng)
+        self._reseed(rng.getrandbits(64))  # the reset that follows arranges with this seed
+        out = sample_state(self, frozenset(required), rng)
+        self._sampled = True
+        return out
