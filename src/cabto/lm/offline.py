@@ -94,9 +94,10 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     """Cross-level refinement from execution contexts (the paper's Eq. 5, without a VLM).
 
     - Some starts consistent, others not: a precondition is missing. Add
-      lifted atoms that held in every consistent start, chosen greedily to
-      exclude the most inconsistent starts, until at most a quarter of the
-      remaining starts are inconsistent (flaky runs).
+      start atoms greedily, each the one that most raises the share of
+      consistent starts among those that satisfy it (keeping at least half of
+      the consistent ones), until at least 80% of the remaining starts are
+      consistent (a few flaky runs may stay).
     - No start consistent, but the runs that finished agree on one effect:
       the effect is wrong (an unverified add, a stale or missing delete).
       Take the observed effect.
@@ -114,18 +115,29 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
             if o.error is None and all(x in binding for a in up | down for x in a.args):
                 effects.append((lift(up, binding), lift(down, binding)))
     if good and bad:
-        common = frozenset.intersection(*good) - model.pre
+        # Tighten the preconditions to where the policy is reliable: add, one at a time, the start
+        # atom that most raises the share of consistent starts among those that keep it (it may give
+        # up a few lucky successes: a right arm that sometimes reaches the left table).
+        cands = sorted(frozenset().union(*good) - model.pre)
         chosen: set[Atom] = set()
-        left = list(bad)
-        while left:
-            best = max(sorted(common - chosen), key=lambda a: sum(a not in s for s in left), default=None)
-            if best is None or not any(best not in s for s in left):
+        g, b = list(good), list(bad)
+        for _ in range(3):
+            best, best_key = None, (len(g) / (len(g) + len(b)), len(g))
+            for a in cands:
+                g2 = [x for x in g if a in x]
+                b2 = [x for x in b if a in x]
+                if len(g2) * 2 < len(good) or a in chosen:
+                    continue
+                key = (len(g2) / (len(g2) + len(b2)), len(g2))
+                if key > best_key:
+                    best, best_key = a, key
+            if best is None:
                 break
             chosen.add(best)
-            left = [s for s in left if best in s]
-        # flaky runs may remain among the starts the new preconditions allow; what matters is
-        # that the refined model would have been consistent in most of them
-        if chosen and len(good) >= 3 * len(left):
+            g, b = [x for x in g if best in x], [x for x in b if best in x]
+            if len(g) >= 9 * len(b):
+                break
+        if chosen and len(g) >= 4 * len(b):
             return replace(model, pre=model.pre | chosen)
         return None
     if not good and effects:
