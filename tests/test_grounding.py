@@ -250,3 +250,17 @@ def test_naive_algorithm_1_is_exhaustive_and_honest_about_its_cost():
     for name, ref in truth.items():
         assert (name, ref.pre, ref.add, ref.delete - ref.add) in found, name
     assert cut.checked == 100 and not cut.exhausted
+
+
+def test_same_seed_gives_the_same_domain_in_processes_with_different_string_hashing(tmp_path):
+    outs = []
+    for h in ("1", "2"):
+        out = tmp_path / h
+        env = {**os.environ, "PYTHONHASHSEED": h}
+        subprocess.run([sys.executable, "-m", "cabto", "ground", "blocks", "--sim", "symbolic", "--policy",
+                        "domain-action", "--out", str(out), "-q", "--lm-option", "per_typing=2"],
+                       check=True, env=env, capture_output=True)
+        outs.append(out)
+    assert (outs[0] / "domain.pddl").read_bytes() == (outs[1] / "domain.pddl").read_bytes()
+    ra, rb = (json.loads((o / "report.json").read_text()) for o in outs)
+    assert ra["metrics"] == rb["metrics"] and ra["attempts"] == rb["attempts"]

@@ -25,7 +25,7 @@ from dataclasses import replace
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom, parse_atom, parse_atoms
 from cabto.errors import CabtoError
-from cabto.lm.sam import Learner, lift
+from cabto.lm.sam import Learner, _canon, lift
 from cabto.plugins.interfaces import LMBackend, ProposalRequest, RefinementRequest
 
 
@@ -144,7 +144,8 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
         votes: dict[tuple, int] = {}
         for e in effects:
             votes[e] = votes.get(e, 0) + 1
-        (add, delete), n = max(sorted(votes.items(), key=repr), key=lambda kv: kv[1])
+        (add, delete), n = max(sorted(votes.items(), key=lambda kv: (_canon(kv[0][0]), _canon(kv[0][1]))),
+                               key=lambda kv: kv[1])
         if n * 2 > len(effects) and (add, delete - add) != (model.add, model.delete - model.add):
             return replace(model, add=add, delete=delete - add)
     return None

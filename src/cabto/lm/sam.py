@@ -43,6 +43,16 @@ Explore = Callable[[Sequence[Probe]], list[Transition]]
 SLACK = 2
 
 
+def _canon(atoms: Iterable[Atom]) -> tuple[str, ...]:
+    """A set of atoms in a fixed order. (A frozenset's repr follows string hashing, which differs
+    between processes: sorting by it made runs depend on PYTHONHASHSEED.)"""
+    return tuple(sorted(map(str, atoms)))
+
+
+def _order(g: "Group") -> tuple:
+    return (g.skill, g.typing, _canon(g.add), _canon(g.delete))
+
+
 def camel(name: str) -> str:
     """``put_in`` -> ``PutIn``."""
     return "".join(p[:1].upper() + p[1:] for p in re.split(r"[_\-\s]+", name) if p)
@@ -208,7 +218,7 @@ class Learner:
         groups produce on overlapping objects (holding something is what a pick leaves behind)."""
         out = []
         ps = self.params(skill)
-        for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
+        for g in sorted(self.groups.values(), key=_order):
             if not g.reliable:
                 continue
             if g.skill == skill:
@@ -257,7 +267,7 @@ class Learner:
             for typing in self.typings(skill):
                 if any(g.skill == skill and g.typing == typing for g in self.groups.values()):
                     continue
-                same = [g for g in sorted(self.groups.values(), key=lambda g: repr(g.key))
+                same = [g for g in sorted(self.groups.values(), key=_order)
                         if g.skill == skill and g.reliable]
                 for i in range(per_typing):
                     req: frozenset[Atom] = frozenset()
@@ -279,7 +289,7 @@ class Learner:
     def generalize(self, explore: Explore, target_support: int = 3, per_group: int = 3) -> int:
         """More starts satisfying a group's preconditions, with fresh arguments of its typing."""
         probes, aimed = [], {}
-        for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
+        for g in sorted(self.groups.values(), key=_order):
             if g.support >= target_support and g.aimed:
                 continue
             for _ in range(per_group):
@@ -295,7 +305,7 @@ class Learner:
         """For each precondition that could change, try the skill from a start where it does not hold:
         if the effect is the same, intersection removes it."""
         probes = []
-        for g in sorted(self.groups.values(), key=lambda g: repr(g.key)):
+        for g in sorted(self.groups.values(), key=_order):
             if not g.reliable:
                 continue
             pre = g.pre
@@ -357,7 +367,7 @@ class Learner:
             for g in groups:
                 structs.setdefault((g.pre, g.add, g.delete), []).append(g.typing)
             chosen: list[tuple[tuple, tuple[str, ...]]] = []
-            for struct, typings in sorted(structs.items(), key=lambda kv: repr(kv)):
+            for struct, typings in sorted(structs.items(), key=lambda kv: tuple(map(_canon, kv[0]))):
                 merged = tuple(self._lca(col) for col in zip(*typings))
                 covered = [(s, t) for s, ts in structs.items() if s != struct for t in ts
                            if all(self.ts.types.is_subtype(a, b) for a, b in zip(t, merged))]
