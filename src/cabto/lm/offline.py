@@ -14,7 +14,8 @@ types in the simulator and learning from what they do (:mod:`cabto.lm.sam`):
    same effect without it.
 
 With planning-context feedback it targets the unsupported atoms and retests
-the preconditions that mention them; with execution-context feedback it
+the preconditions that mention them (all preconditions when no atom is
+unsupported: the goal's atoms are reachable, only not together); with execution-context feedback it
 refines a model (:func:`refine`). It never reads a reference domain.
 """
 
@@ -68,8 +69,10 @@ class OfflineBackend(LMBackend):
             lr.targeted(explore, unsupported)
             lr.discover(explore, 2 * self.per_typing)
             lr.generalize(explore)
+            # retest the preconditions that mention what the planner lacks; when it lacks no atom
+            # (every atom is reachable, but not together), any precondition may be the obstacle
             preds = {a.predicate for a in unsupported}
-            lr.drop_one(explore, atoms=lambda q: q.predicate in preds)
+            lr.drop_one(explore, atoms=(lambda q: q.predicate in preds) if preds else (lambda q: True))
             lr.generalize(explore)
         return lr.models()
 
