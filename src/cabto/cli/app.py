@@ -353,7 +353,14 @@ def ground_cmd(
                                                       help="Option for every chosen policy type (repeatable)."),
     seed: int = typer.Option(0, "--seed", help="Seed: the same seed gives the same result."),
     export: str = typer.Option("pddl,bt", "--export", help="What to write besides the report: pddl, bt."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Simulator worker processes."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Simulator workers (processes or Ray actors)."),
+    executor: str = typer.Option("auto", "--executor", help="Where simulator work runs: auto (in-process for "
+                                 "one job, else a process pool), in-process, pool, or ray (pip install 'cabto[ray]')."),
+    ray_address: Optional[str] = typer.Option(None, "--ray-address", help="An existing Ray cluster "
+                                              "(default: start Ray locally with --jobs CPUs)."),
+    unit_timeout: Optional[float] = typer.Option(None, "--unit-timeout", min=0.1, help="Seconds one unit may "
+                                                 "run before its worker is replaced and the unit retried."),
+    retries: int = typer.Option(2, "--retries", min=0, help="Retries of a unit whose worker crashed or hung."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted run from its journal."),
     n_max: int = typer.Option(3, "--n-max", min=1, help="Policy attempts per action model (N_max)."),
     starts: int = typer.Option(5, "--starts", min=1, help="Sampled starts per consistency check."),
@@ -368,6 +375,10 @@ def ground_cmd(
     from cabto.grounding.run import ground_taskset
     from cabto.io.taskset import resolve_taskset_path
 
+    from cabto.grounding.executor import EXECUTORS
+
+    if executor not in EXECUTORS:
+        raise typer.BadParameter(f"expected one of {', '.join(EXECUTORS)}", param_hint="--executor")
     exports = [e.strip() for e in export.split(",") if e.strip()]
     bad = [e for e in exports if e not in EXPORTS]
     if bad:
@@ -391,7 +402,8 @@ def ground_cmd(
             simulator_options=_options(sim_option, "--sim-option"), policy_types=names,
             policy_options={n: popts for n in (names or reg.names("policy"))} if popts else None,
             config=config, jobs=jobs, exports=exports, resume=resume,
-            disabled=tuple(reg.disabled), progress=progress)
+            disabled=tuple(reg.disabled), progress=progress, executor=executor, ray_address=ray_address,
+            unit_timeout=unit_timeout, retries=retries)
     except KeyboardInterrupt:
         console.print(f"interrupted: what was verified is in {out / 'journal.jsonl'}; "
                       "rerun the same command with --resume to continue", markup=False)

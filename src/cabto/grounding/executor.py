@@ -1,24 +1,54 @@
 """Executors: where the independent units of grounding run.
 
-:class:`InProcessExecutor` runs units one after another in this process
-(debugging, ``--jobs 1``); :class:`PoolExecutor` runs them on a local pool of
-worker processes, each holding one :class:`~cabto.grounding.work.World`
-(``--jobs N``). Both return results in the order of the units, whatever order
-they finished in, so a run's outputs do not depend on the executor or the
-number of workers. Results stream to ``on_result`` as they complete (the
-journal records each one at once).
+- :class:`InProcessExecutor`: one world in this process, units one after
+  another (debugging, ``--jobs 1``).
+- :class:`PoolExecutor`: a local pool of worker processes, one world each
+  (``--jobs N``, the default for N > 1).
+- :class:`RayExecutor`: one Ray actor per worker, each holding one world, on a
+  local Ray instance or an existing cluster (``--executor ray [--ray-address
+  ADDR]``; ``pip install cabto[ray]``; Ray is imported only when chosen).
+
+Every executor returns results in the order of the units, whatever order they
+finished in, and each unit's result depends on the unit alone (see
+:mod:`cabto.grounding.work`), so a run's outputs are byte-identical whichever
+executor ran it with however many workers. Results stream to ``on_result`` as
+they complete (the journal records each at once).
+
+Faults: a worker process that dies (killed, segfault, out of memory) or runs
+one unit past ``unit_timeout`` seconds is replaced and the unit retried, at
+most ``retries`` times; after that the unit's result is a :class:`UnitFailure`
+and the run goes on (the runner turns it into a failed probe or check). An
+exception raised by plugin code inside a unit is a failure at once: retrying a
+deterministic error would only repeat it.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
+import signal
+import time
 from abc import ABC, abstractmethod
+from collections import deque
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
+from cabto.errors import CabtoError
 from cabto.grounding.work import World, WorldSpec
 
 OnResult = Callable[[int, Any], None]
+POLL_S = 0.2  # how often a pool with a unit timeout looks for hung workers
+
+EXECUTORS = ("auto", "in-process", "pool", "ray")
+
+
+@dataclass(frozen=True)
+class UnitFailure:
+    """A unit that could not be run (the reason goes into its execution context)."""
+
+    reason: str
 
 
 class Executor(ABC):
@@ -27,12 +57,20 @@ class Executor(ABC):
     name: str = ""
     workers: int = 1
 
+    def __init__(self) -> None:
+        self.retried = 0  # units rerun after a worker crashed or hung
+        self.failed = 0  # units given up on
+
     @abstractmethod
     def map(self, units: Sequence[Any], on_result: OnResult | None = None) -> list[Any]:
         """Run ``units``; call ``on_result(index, result)`` as each completes."""
 
     def close(self) -> None:
         """Free the workers."""
+
+    def stats(self) -> dict:
+        return {"executor": self.name, "workers": self.workers, "retried_units": self.retried,
+                "failed_units": self.failed}
 
     def __enter__(self):
         return self
@@ -47,6 +85,7 @@ class InProcessExecutor(Executor):
     name = "in-process"
 
     def __init__(self, spec: WorldSpec):
+        super().__init__()
         self.spec = spec
         self._world: World | None = None
 
@@ -76,6 +115,7 @@ _WORLD: World | None = None
 
 def _init_worker(spec: WorldSpec) -> None:
     global _WORLD
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     _WORLD = World(spec)
 
 
@@ -89,9 +129,12 @@ class PoolExecutor(Executor):
 
     name = "process-pool"
 
-    def __init__(self, spec: WorldSpec, workers: int):
+    def __init__(self, spec: WorldSpec, workers: int, *, unit_timeout: float | None = None, retries: int = 2):
+        super().__init__()
         self.spec = spec
         self.workers = max(1, int(workers))
+        self.unit_timeout = unit_timeout
+        self.retries = retries
         self._pool: ProcessPoolExecutor | None = None
 
     def _ensure(self) -> ProcessPoolExecutor:
@@ -100,20 +143,73 @@ class PoolExecutor(Executor):
                                              initializer=_init_worker, initargs=(self.spec,))
         return self._pool
 
+    def worker_pids(self) -> list[int]:
+        """The worker processes' ids (for tests and monitoring)."""
+        procs = getattr(self._pool, "_processes", None) or {}
+        return sorted(procs)
+
+    def _discard(self) -> None:
+        """Kill every worker of a broken or hung pool; the next round starts a fresh one."""
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        for pid in list(getattr(pool, "_processes", None) or {}):
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        pool.shutdown(wait=True, cancel_futures=True)
+
     def map(self, units, on_result=None):
-        if not units:
-            return []
-        pool = self._ensure()
-        futures = {pool.submit(_run_unit, u): i for i, u in enumerate(units)}
         out: list[Any] = [None] * len(units)
-        pending = set(futures)
+        attempts = [0] * len(units)
+        pending = set(range(len(units)))
         while pending:
-            done, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for f in sorted(done, key=futures.__getitem__):
-                i = futures[f]
-                out[i] = f.result()
-                if on_result:
-                    on_result(i, out[i])
+            try:
+                pool = self._ensure()
+                futures = {pool.submit(_run_unit, units[i]): i for i in sorted(pending)}
+            except BrokenProcessPool:  # a worker died while idle: start afresh, nothing was lost
+                self._discard()
+                continue
+            started: dict[Any, float] = {}
+            waiting = set(futures)
+            trouble: set[int] = set()  # units running when a worker died or hung
+            while waiting and not trouble:
+                done, waiting = wait(waiting, timeout=POLL_S, return_when=FIRST_COMPLETED)
+                broken = False
+                for f in sorted(done, key=futures.__getitem__):
+                    i = futures[f]
+                    try:
+                        out[i] = f.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        continue
+                    except Exception as e:  # plugin code raised inside the unit: deterministic, no retry
+                        out[i] = UnitFailure(f"{type(e).__name__}: {e}")
+                        self.failed += 1
+                    pending.discard(i)
+                    if on_result and not isinstance(out[i], UnitFailure):
+                        on_result(i, out[i])
+                now = time.monotonic()
+                for f in waiting:
+                    if f.running():
+                        started.setdefault(f, now)
+                if broken:  # the units in flight when a worker died; all broken ones if none was seen
+                    lost = {futures[f] for f in futures if futures[f] in pending}
+                    trouble = {futures[f] for f in started if futures[f] in lost} or lost
+                elif self.unit_timeout:
+                    trouble = {futures[f] for f, t in started.items()
+                               if f in waiting and now - t > self.unit_timeout}
+            if trouble:
+                self._discard()
+                for i in sorted(trouble):
+                    attempts[i] += 1
+                    if attempts[i] > self.retries:
+                        out[i] = UnitFailure(f"its worker crashed or hung {attempts[i]} times")
+                        pending.discard(i)
+                        self.failed += 1
+                    else:
+                        self.retried += 1
         return out
 
     def close(self) -> None:
@@ -122,6 +218,124 @@ class PoolExecutor(Executor):
             self._pool = None
 
 
-def make_executor(spec: WorldSpec, jobs: int = 1) -> Executor:
-    """In-process for one job, a process pool for more."""
-    return InProcessExecutor(spec) if jobs <= 1 else PoolExecutor(spec, jobs)
+class _RayWorker:
+    """A Ray actor's state: one world, reused across units."""
+
+    def __init__(self, spec: WorldSpec):
+        self.world = World(spec)
+
+    def pid(self) -> int:
+        return os.getpid()
+
+    def run(self, unit):
+        return self.world.run(unit)
+
+
+class RayExecutor(Executor):
+    """``workers`` Ray actors, each holding one world (one CPU each)."""
+
+    name = "ray"
+
+    def __init__(self, spec: WorldSpec, workers: int, *, address: str | None = None,
+                 unit_timeout: float | None = None, retries: int = 2):
+        super().__init__()
+        try:
+            import ray
+        except ImportError:
+            raise CabtoError("the Ray executor needs Ray: pip install 'cabto[ray]'", field="--executor") from None
+        self.ray = ray
+        self.spec = spec
+        self.workers = max(1, int(workers))
+        self.unit_timeout = unit_timeout
+        self.retries = retries
+        self._started_ray = False
+        if not ray.is_initialized():
+            kw: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False, "logging_level": "ERROR"}
+            if address:
+                kw["address"] = address
+            else:
+                kw["num_cpus"] = self.workers
+            ray.init(**kw)
+            self._started_ray = True
+        self._actor_class = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayWorker)
+        self.actors = [self._new_actor() for _ in range(self.workers)]
+
+    def _new_actor(self):
+        return self._actor_class.remote(self.spec)
+
+    def worker_pids(self) -> list[int]:
+        return sorted(self.ray.get([a.pid.remote() for a in self.actors]))
+
+    def _replace(self, actor) -> Any:
+        try:
+            self.ray.kill(actor, no_restart=True)
+        except Exception:  # already gone
+            pass
+        new = self._new_actor()
+        self.actors = [new if a is actor else a for a in self.actors]
+        return new
+
+    def map(self, units, on_result=None):
+        ray = self.ray
+        out: list[Any] = [None] * len(units)
+        attempts = [0] * len(units)
+        queue = deque(range(len(units)))
+        idle = list(self.actors)
+        inflight: dict[Any, tuple[int, Any, float]] = {}
+        while queue or inflight:
+            while queue and idle:
+                i, actor = queue.popleft(), idle.pop(0)
+                inflight[actor.run.remote(units[i])] = (i, actor, time.monotonic())
+            ready, _ = ray.wait(list(inflight), num_returns=1, timeout=POLL_S)
+            now = time.monotonic()
+            lost: list[tuple[int, Any]] = []
+            for ref in ready:
+                i, actor, _t = inflight.pop(ref)
+                try:
+                    out[i] = ray.get(ref)
+                except (ray.exceptions.RayActorError, ray.exceptions.WorkerCrashedError):
+                    lost.append((i, actor))
+                    continue
+                except ray.exceptions.RayTaskError as e:  # plugin code raised: no retry
+                    out[i] = UnitFailure(str(e.cause) if e.cause is not None else str(e))
+                    self.failed += 1
+                idle.append(actor)
+                if on_result and not isinstance(out[i], UnitFailure):
+                    on_result(i, out[i])
+            if self.unit_timeout:
+                for ref, (i, actor, t) in list(inflight.items()):
+                    if now - t > self.unit_timeout:
+                        del inflight[ref]
+                        lost.append((i, actor))
+            for i, actor in lost:
+                idle.append(self._replace(actor))
+                attempts[i] += 1
+                if attempts[i] > self.retries:
+                    out[i] = UnitFailure(f"its worker crashed or hung {attempts[i]} times")
+                    self.failed += 1
+                else:
+                    self.retried += 1
+                    queue.appendleft(i)
+        return out
+
+    def close(self) -> None:
+        for a in self.actors:
+            try:
+                self.ray.kill(a, no_restart=True)
+            except Exception:
+                pass
+        self.actors = []
+        if self._started_ray:
+            self.ray.shutdown()
+
+
+def make_executor(spec: WorldSpec, jobs: int = 1, executor: str = "auto", *, ray_address: str | None = None,
+                  unit_timeout: float | None = None, retries: int = 2) -> Executor:
+    """``auto``: in-process for one job, a process pool for more."""
+    if executor not in EXECUTORS:
+        raise CabtoError(f"unknown executor {executor!r}; expected one of {', '.join(EXECUTORS)}", field="--executor")
+    if executor == "ray":
+        return RayExecutor(spec, jobs, address=ray_address, unit_timeout=unit_timeout, retries=retries)
+    if executor == "in-process" or (executor == "auto" and jobs <= 1 and not unit_timeout):
+        return InProcessExecutor(spec)
+    return PoolExecutor(spec, jobs, unit_timeout=unit_timeout, retries=retries)

@@ -36,8 +36,12 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
                    policy_types: Sequence[str] | None = None, policy_options: dict[str, dict] | None = None,
                    config: GroundingConfig = GroundingConfig(), jobs: int = 1, exports: Sequence[str] = EXPORTS,
                    resume: bool = False, disabled: Sequence[str] = (), entry_points: bool = True,
-                   progress: Progress | None = None) -> GroundingRun:
-    """Ground the task set in file ``taskset`` and write the run directory ``out``."""
+                   progress: Progress | None = None, executor: str = "auto", ray_address: str | None = None,
+                   unit_timeout: float | None = None, retries: int = 2) -> GroundingRun:
+    """Ground the task set in file ``taskset`` and write the run directory ``out``.
+
+    ``executor`` (auto, in-process, pool, ray), ``jobs``, ``ray_address``, ``unit_timeout`` and
+    ``retries`` choose where simulator work runs; they never change the result."""
     from cabto.io.taskset import load_taskset
     from cabto.plugins.registry import PluginRegistry
 
@@ -73,7 +77,8 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
     out = Path(out)
     journal = Journal(out / JOURNAL, fingerprint, resume=resume)
     try:
-        with make_executor(spec, jobs) as ex:
+        with make_executor(spec, jobs, executor, ray_address=ray_address, unit_timeout=unit_timeout,
+                           retries=retries) as ex:
             runner = Runner(ex, journal)
             res = Cabto(ts, lm=backend, policy_types=pts, runner=runner, config=config, progress=progress).run()
         stats = getattr(backend, "stats", lambda: {})()

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from typing import Any, Sequence
 
-from cabto.grounding.executor import Executor
+from cabto.grounding.executor import Executor, UnitFailure
 from cabto.grounding.journal import Journal
-from cabto.grounding.work import result_from_json, result_to_json, unit_key
+from cabto.grounding.work import failed_result, result_from_json, result_to_json, unit_key
 
 
 class Runner:
@@ -41,6 +41,8 @@ class Runner:
 
         results = self.executor.map([units[i] for i in todo], done)
         for j, r in zip(todo, results):
+            if isinstance(r, UnitFailure):  # not journaled: a resumed run tries it again
+                r = failed_result(units[j], r.reason)
             out[j] = r
             kind = "check" if hasattr(r, "outcomes") else "probe"
             self.executed[kind] += 1
@@ -49,6 +51,5 @@ class Runner:
         return out
 
     def stats(self) -> dict:
-        return {"executor": self.executor.name, "workers": self.executor.workers,
-                "probes_run": self.executed["probe"], "checks_run": self.executed["check"],
+        return {**self.executor.stats(), "probes_run": self.executed["probe"], "checks_run": self.executed["check"],
                 "replayed_from_journal": self.replayed, "policy_executions": self.sim_runs}

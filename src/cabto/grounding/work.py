@@ -19,7 +19,6 @@ import hashlib
 import json
 import random
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from cabto.core.actions import ActionSchema
@@ -34,9 +33,13 @@ REDRAWS = 8
 
 @dataclass(frozen=True)
 class WorldSpec:
-    """Everything a worker process needs to build the same world as every other worker."""
+    """Everything a worker process needs to build the same world as every other worker.
 
-    taskset: str
+    It carries the task set's text, not only its path, so that workers on other
+    machines (a Ray cluster) need no shared file system.
+    """
+
+    taskset: str  # the file it came from (for messages)
     simulator: str = "pybullet"
     simulator_options: tuple[tuple[str, Any], ...] = ()
     policy_options: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = ()
@@ -44,10 +47,17 @@ class WorldSpec:
     disabled: tuple[str, ...] = ()
     entry_points: bool = True
     max_steps: int = 6000
+    taskset_text: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.taskset_text:
+            from cabto.io.files import read_text
+
+            object.__setattr__(self, "taskset_text", read_text(self.taskset, "task set"))
 
     def digest(self) -> str:
         """A fingerprint of the world (task-set content included), for the journal's header."""
-        text = Path(self.taskset).read_bytes() if Path(self.taskset).is_file() else self.taskset.encode()
+        text = self.taskset_text.encode()
         blob = json.dumps([self.simulator, [list(o) for o in self.simulator_options], repr(self.policy_options),
                            self.seed, self.max_steps], sort_keys=True, default=str).encode()
         return hashlib.sha256(text + b"\0" + blob).hexdigest()[:16]
@@ -75,6 +85,18 @@ def unit_key(unit: Probe | CheckUnit) -> str:
     return hashlib.sha256(json.dumps(body, sort_keys=True, default=str).encode()).hexdigest()
 
 
+def failed_result(unit: Probe | CheckUnit, reason: str) -> Transition | ExecutionContext:
+    """The result of a unit no worker could run: a probe without a start, a check without outcomes."""
+    if isinstance(unit, Probe):
+        return Transition(unit, None, None, f"not run: {reason}")
+    from cabto.sim.check import model_dict
+
+    return ExecutionContext(action=unit.model.name, model=model_dict(unit.model),
+                            policy={"type": unit.policy.type, "skill": unit.policy.skill,
+                                    "params": dict(unit.policy.params)},
+                            n_starts=unit.n_starts, failure=reason)
+
+
 def result_to_json(result: Transition | ExecutionContext) -> dict:
     if isinstance(result, Transition):
         return {"kind": "transition",
@@ -99,11 +121,11 @@ class World:
     _skills: dict[tuple[str, str], Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        from cabto.io.taskset import load_taskset
+        from cabto.io.taskset import parse_taskset
         from cabto.plugins.registry import PluginRegistry
 
         self.registry = PluginRegistry(disabled=self.spec.disabled, entry_points=self.spec.entry_points)
-        self.taskset = load_taskset(self.spec.taskset)
+        self.taskset = parse_taskset(self.spec.taskset_text, self.spec.taskset)
         self.sim = self.registry.create("simulator", self.spec.simulator, **dict(self.spec.simulator_options))
         self.sim.load(self.taskset, seed=self.spec.seed)
 

@@ -58,6 +58,8 @@ class ExecutionContext(BaseModel):
                                     description="bindings whose preconditions no sampled state could satisfy")
     outcomes: list[StartOutcome] = Field(default_factory=list)
     time_s: float = 0.0
+    failure: str | None = Field(None, description="why the check itself could not run (a worker that "
+                                                  "crashed or hung on every retry)")
 
     @property
     def rate(self) -> float:
@@ -81,6 +83,8 @@ class ExecutionContext(BaseModel):
                 lines.append(f"  should have become false but still hold: {', '.join(o.remaining_deletes)}")
             if o.unexpected:
                 lines.append(f"  changed without the model saying so: {', '.join(o.unexpected)}")
+        if self.failure:
+            lines.append(f"the check could not run: {self.failure}")
         if self.unrealizable:
             lines.append(f"no start satisfies the preconditions for: {'; '.join(self.unrealizable[:3])}")
         return "\n".join(lines)
