@@ -264,3 +264,25 @@ def test_same_seed_gives_the_same_domain_in_processes_with_different_string_hash
     assert (outs[0] / "domain.pddl").read_bytes() == (outs[1] / "domain.pddl").read_bytes()
     ra, rb = (json.loads((o / "report.json").read_text()) for o in outs)
     assert ra["metrics"] == rb["metrics"] and ra["attempts"] == rb["attempts"]
+
+
+def test_refinement_specializes_an_argument_when_no_atom_explains_the_failures():
+    from cabto.sim.check import ExecutionContext, StartOutcome, policy_args, policy_call
+
+    model = reference_models("cover")["PlaceOnSurface"].__class__(
+        name="Place", parameters=reference_models("cover")["PickFromPlace"].parameters,
+        pre=frozenset({parse_atom("IsHolding(?x)")}), add=frozenset({parse_atom("On(?x, ?p)")}),
+        delete=frozenset({parse_atom("IsHolding(?x)")}), description="skill: place [policy type scripted]")
+    start = ["IsHolding(a)", "IsEmpty(place_a)", "IsEmpty(place_b)"]
+    outcomes = [StartOutcome(args=["a", p], start=start, final=start, consistent=ok)
+                for p, ok in [("place_a", True), ("place_b", False), ("place_a", True), ("place_b", False),
+                              ("place_a", True), ("place_c", True)]]
+    ctx = ExecutionContext(action="Place", model={}, policy={}, n_starts=6, outcomes=outcomes)
+    out = refine(model, [ctx])
+    assert isinstance(out, list) and [m.name for m in out] == ["Place_place_a"]  # place_c: one start only
+    (m,) = out
+    assert [p.name for p in m.parameters] == ["?x"] and parse_atom("On(?x, place_a)") in m.add
+    assert policy_call(m) == ("place", ("?x", "place_a")) and policy_args(m, ("b",)) == ("b", "place_a")
+    # the domain declares the constant once and Fast Downward-ready PDDL comes out
+    ts = load_taskset(_path("cover"))
+    assert [o.name for o in ts.domain([m]).constants] == ["place_a"]

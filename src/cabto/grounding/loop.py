@@ -42,6 +42,7 @@ from cabto.core.system import BTSystem, GroundedAction, PolicyRef
 from cabto.errors import CabtoError
 from cabto.grounding.runner import Runner
 from cabto.grounding.work import CheckUnit
+from cabto.sim.check import policy_call
 from cabto.planning.expansion import ExpansionResult, bt_expansion
 from cabto.planning.grounding import ground as ground_problem
 from cabto.plugins.interfaces import PolicyRequest, ProposalRequest, RefinementRequest, Skill
@@ -130,13 +131,11 @@ def derive_seed(*parts: Any) -> int:
 
 
 def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple[str, Skill] | None:
-    """The (policy type, skill) that realizes ``model``: named in its description as ``skill: NAME``,
-    or else the skill whose name is the longest prefix of the model's name (``PickFromPlace`` -> pick)."""
-    desc = model.description or ""
-    if desc.startswith("skill: "):
-        name = desc[len("skill: "):].split()[0]
-        if name in skills:
-            return skills[name]
+    """The (policy type, skill) that realizes ``model``: named in its description as ``skill: NAME``
+    (see :func:`cabto.sim.check.policy_call`), or else the skill whose name is the longest prefix of the model's name (``PickFromPlace`` -> pick)."""
+    name, _ = policy_call(model)
+    if name in skills:
+        return skills[name]
     flat = model.name.replace("_", "").lower()
     best = max((s for s in skills if flat.startswith(s.replace("_", "").lower())), key=len, default=None)
     return skills[best] if best else None
@@ -189,6 +188,7 @@ class Cabto:
         """Add proposed models to ``pool`` (replacing same-named ones, or all of them when the backend
         makes complete proposals); ``True`` if anything changed."""
         changed = False
+        self.proposed = {m.name for m in models}
         if getattr(self.lm, "complete_proposals", False):
             names = {m.name for m in models}
             for n in [n for n in pool if n not in names]:
@@ -255,32 +255,38 @@ class Cabto:
                     failed[key] = "no start satisfies its preconditions" if not ctx.outcomes else \
                         f"no policy consistent in {self.cfg.n_max} attempts"
                     if depth < self.cfg.max_refinements and ctx.outcomes:
-                        refined = self._refine(m, history[key], plans, res)
-                        if refined is not None and model_key(refined) not in failed \
-                                and model_key(refined) not in history:
-                            queue.append((refined, depth + 1))
+                        for refined in self._refine(m, history[key], plans, res):
+                            if model_key(refined) not in failed and model_key(refined) not in history:
+                                self.origin[refined.name] = self.origin.get(m.name, m.name)
+                                queue.append((refined, depth + 1))
 
-    def _refine(self, m: ActionSchema, ctxs, plans, res: GroundingResult) -> ActionSchema | None:
+    def _refine(self, m: ActionSchema, ctxs, plans, res: GroundingResult) -> list[ActionSchema]:
         pt_name, skill = skill_of(m, self.skills)
         relevant = {g: r.context for g, r in plans.items() if m.name in _actions_in(r)} or \
                    {g: r.context for g, r in plans.items()}
         req = RefinementRequest(self.ts, m, tuple(self.pool.values()), tuple(ctxs), relevant, skill, self.runner.run)
-        refined = self._timed("refinement", self.lm.refine_model, req)
+        reply = self._timed("refinement", self.lm.refine_model, req)
         res.refinement_cycles += 1
-        if refined is None:
+        if reply is None or (isinstance(reply, (list, tuple)) and not reply):
             self.say("refinement", f"{m.name}: no refinement found")
-            return None
-        refined = replace(refined, name=m.name, description=refined.description or m.description)
-        try:
-            refined.validate(self.ts.vocabulary)
-        except CabtoError as e:
-            res.rejected.append({"model": m.name, "why": f"refinement: {e.message}"})
-            return None
-        why = _diff(m, refined)
-        res.refinements.append(Refinement(m.name, m.to_dict(), refined.to_dict(), why,
-                                          ctxs[-1].to_text(max_starts=2) if ctxs else ""))
-        self.say("refinement", f"{m.name}: {why}")
-        return refined
+            return []
+        # One corrected model keeps the name; several (specializations) keep theirs.
+        several = isinstance(reply, (list, tuple))
+        out = []
+        for refined in (reply if several else [reply]):
+            refined = replace(refined, name=refined.name if several else m.name,
+                              description=refined.description or m.description)
+            try:
+                refined.validate(self.ts.vocabulary)
+            except CabtoError as e:
+                res.rejected.append({"model": m.name, "why": f"refinement: {e.message}"})
+                continue
+            why = _diff(m, refined) if refined.name == m.name else f"specialized as {refined.name}: {_diff(m, refined)}"
+            res.refinements.append(Refinement(m.name, m.to_dict(), refined.to_dict(), why,
+                                              ctxs[-1].to_text(max_starts=2) if ctxs else ""))
+            self.say("refinement", f"{m.name}: {why}")
+            out.append(refined)
+        return out
 
     # -- the loop ------------------------------------------------------------------------
 
@@ -288,6 +294,8 @@ class Cabto:
         t0 = time.perf_counter()
         res = GroundingResult(self.ts, BTSystem(), {})
         self.pool: dict[str, ActionSchema] = {}  # H_E
+        self.origin: dict[str, str] = {}  # refined model -> the proposed model it came from
+        self.proposed: set[str] = set()  # names in the latest proposal
         failed: dict[str, str] = {}  # explored and inconsistent: removed from H_U
         actions: dict[str, GroundedAction] = {}  # A
         self.say("proposal", f"proposing models from {len(self.skills)} skills")
@@ -309,7 +317,8 @@ class Cabto:
                     self.say("proposal", "no new model: the reachable model space is exhausted")
                     break
             if getattr(self.lm, "complete_proposals", False):  # actions whose model is no longer proposed go
-                actions = {n: a for n, a in actions.items() if n in self.pool}
+                actions = {n: a for n, a in actions.items()
+                           if n in self.proposed or self.origin.get(n) in self.proposed}
             todo = [m for m in self.pool.values() if m.name not in actions or actions[m.name].model != m]
             todo = [m for m in todo if model_key(m) not in failed]
             before = set(actions)

@@ -98,7 +98,7 @@ def naive_grounding(taskset, *, policy_types: dict, runner: Runner, config: Grou
             if ctx.outcomes and ctx.rate >= config.min_rate:
                 consistent += 1
                 named = ActionSchema(f"{m.name}_{consistent}", m.parameters, m.pre, m.add, m.delete,
-                                     description=f"skill: {skill.name} (policy type {pt_name})")
+                                     description=f"skill: {skill.name} [policy type {pt_name}]")
                 actions[named.name] = GroundedAction(named, u.policy, ctx.rate)
     exhausted = next(streams, None) is None
     system = BTSystem(tuple(actions[n] for n in sorted(actions)))

@@ -629,6 +629,8 @@ def to_up_problem(domain: Domain, task: Task | None = None) -> "upm.Problem":
         pb.add_fluent(f, default_initial_value=False)
     objects: dict[str, Any] = {}
     for o in domain.constants + (task.objects if task else ()):
+        if o.name in objects:  # a task object that is also a domain constant is declared once
+            continue
         objects[o.name] = UPObject(o.name, param_type(o.type), env)
         pb.add_object(objects[o.name])
 

@@ -28,6 +28,7 @@ from cabto.core.atoms import Atom, parse_atom, parse_atoms
 from cabto.errors import CabtoError
 from cabto.lm.sam import Learner, _canon, lift
 from cabto.plugins.interfaces import LMBackend, ProposalRequest, RefinementRequest
+from cabto.sim.check import policy_call
 
 
 class OfflineBackend(LMBackend):
@@ -104,7 +105,10 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     - No start consistent, but the runs that finished agree on one effect:
       the effect is wrong (an unverified add, a stale or missing delete).
       Take the observed effect.
-    Returns ``None`` when neither explains the failures (a flaky policy).
+    - Neither, but one argument's objects split the starts into reliably
+      consistent and mostly not: one specialization per reliable object,
+      with the object as a constant (:func:`_specialize`).
+    Returns ``None`` when nothing explains the failures (a flaky policy).
     """
     params = [p.name for p in model.parameters]
     good, bad, effects = [], [], []
@@ -142,7 +146,7 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
                 break
         if chosen and len(g) >= 4 * len(b):
             return replace(model, pre=model.pre | chosen)
-        return None
+        return _specialize(model, contexts)
     if not good and effects:
         votes: dict[tuple, int] = {}
         for e in effects:
@@ -152,3 +156,40 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
         if n * 2 > len(effects) and (add, delete - add) != (model.add, model.delete - model.add):
             return replace(model, add=add, delete=delete - add)
     return None
+
+
+def _specialize(model: ActionSchema, contexts) -> list[ActionSchema] | None:
+    """When no atom tells the consistent starts from the others but an argument does (two arms can
+    put the big box down only where both reach, and no predicate says where that is), specialize
+    the model to the objects with which that argument was consistent (at least 80% of at least two
+    starts), given some object with which it mostly failed: one model per object, the object a
+    constant."""
+    runs = [o for ctx in contexts for o in ctx.outcomes]
+    best = None
+    for i, p in enumerate(model.parameters):
+        by_obj: dict[str, list[bool]] = {}
+        for o in runs:
+            by_obj.setdefault(o.args[i], []).append(o.consistent)
+        rate = {x: sum(oks) / len(oks) for x, oks in by_obj.items()}
+        good = sorted(x for x, oks in by_obj.items() if rate[x] >= 0.8 and len(oks) >= 2)
+        bad = [x for x in by_obj if rate[x] < 0.5]
+        if good and bad:
+            score = (sum(len(by_obj[x]) for x in good), -len(good))
+            if best is None or score > best[0]:
+                best = (score, i, good)
+    if best is None:
+        return None
+    _, i, good = best
+    name = model.parameters[i].name
+    skill, call = policy_call(model)
+    out = []
+    for obj in good:
+        binding = {name: obj}
+        sub = lambda atoms: frozenset(a.substitute(binding) for a in atoms)  # noqa: E731
+        params = tuple(q for q in model.parameters if q.name != name)
+        desc = f"skill: {skill}({', '.join(binding.get(a, a) for a in call)})" if skill else model.description
+        out.append(replace(model, name=f"{model.name}_{obj}", parameters=params, pre=sub(model.pre),
+                           add=sub(model.add), delete=sub(model.delete), neg_pre=sub(model.neg_pre),
+                           description=desc))
+    return out
+

@@ -342,7 +342,7 @@ class Learner:
         pt = self.skills[g_skill][0]
         params = tuple(Parameter(p, t) for p, t in zip(self.params(g_skill), types))
         return ActionSchema(name, params, frozenset(pre), frozenset(add), frozenset(delete - add),
-                            description=f"skill: {g_skill} (policy type {pt})")
+                            description=f"skill: {g_skill} [policy type {pt}]")
 
     def _lca(self, types: Iterable[str]) -> str:
         common = None

@@ -278,8 +278,9 @@ class LMBackend(ABC):
         """A policy for the model, or ``None`` to let the policy type sample one."""
 
     @abstractmethod
-    def refine_model(self, request: RefinementRequest) -> ActionSchema | None:
-        """A corrected model, or ``None`` when the backend has no better one."""
+    def refine_model(self, request: RefinementRequest) -> "ActionSchema | list[ActionSchema] | None":
+        """A corrected model (it keeps the model's name), a list of specializations (each with its own
+        name, e.g. one per object a parameter may take), or ``None`` when the backend has no better one."""
 
     def usage(self) -> Usage:
         """Calls, tokens and cost so far."""

@@ -8,14 +8,16 @@ compares. The result lists, per start, the adds that did not happen, the
 deletes that did not happen, the changes the model does not mention, and the
 policy's error — what a model refiner or policy sampler needs to hear.
 
-The policy's arguments are the model's parameters in order (a model is named
-after, and parameterised like, the skill that realizes it).
+The policy's arguments are the model's parameters in order, unless the model's
+description gives the call (``skill: NAME(?x, table)``: parameters and
+constants, see :func:`policy_call`).
 """
 
 from __future__ import annotations
 
 import base64
 import random
+import re
 import time
 
 from pydantic import BaseModel, Field
@@ -146,12 +148,34 @@ def check(model: ActionSchema, policy_type: PolicyType, policy: PolicyRef, sim: 
     return ctx
 
 
+_CALL_RE = re.compile(r"skill:\s*([A-Za-z][\w\-]*)\s*(?:\(([^)]*)\))?")
+
+
+def policy_call(model: ActionSchema) -> tuple[str | None, tuple[str, ...]]:
+    """The skill that realizes ``model`` and the arguments its policy takes, from the model's
+    description ``skill: NAME`` or ``skill: NAME(?x, table, ?y)`` (parameters and constants); without
+    an argument list the policy takes the model's parameters in order."""
+    m = _CALL_RE.search(model.description or "")
+    params = tuple(p.name for p in model.parameters)
+    if not m:
+        return None, params
+    if m.group(2) is None:
+        return m.group(1), params
+    return m.group(1), tuple(a.strip() for a in m.group(2).split(",") if a.strip())
+
+
+def policy_args(model: ActionSchema, args) -> tuple[str, ...]:
+    """The policy's arguments for the model's parameters bound to ``args``."""
+    binding = {p.name: a for p, a in zip(model.parameters, args)}
+    return tuple(binding.get(a, a) for a in policy_call(model)[1])
+
+
 def _run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images) -> StartOutcome:
     before_png = base64.b64encode(sim.render()).decode() if images else None
     steps0 = sim.steps
     error = None
     try:
-        for _ in policy_type.execute(sim, policy, tuple(args), max_steps):
+        for _ in policy_type.execute(sim, policy, policy_args(model, args), max_steps):
             pass
     except PolicyFailure as e:
         error = e.reason
