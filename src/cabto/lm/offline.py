@@ -14,8 +14,9 @@ types in the simulator and learning from what they do (:mod:`cabto.lm.sam`):
    same effect without it.
 
 With planning-context feedback it targets the unsupported atoms and retests
-the preconditions that mention them (all preconditions when no atom is
-unsupported: the goal's atoms are reachable, only not together); with execution-context feedback it
+the preconditions that block them under delete relaxation (all preconditions
+when no atom is unsupported: the goal's atoms are reachable, only not
+together); with execution-context feedback it
 refines a model (:func:`refine`). It never reads a reference domain.
 """
 
@@ -70,10 +71,10 @@ class OfflineBackend(LMBackend):
             lr.targeted(explore, unsupported)
             lr.discover(explore, 2 * self.per_typing)
             lr.generalize(explore)
-            # retest the preconditions that mention what the planner lacks; when it lacks no atom
-            # (every atom is reachable, but not together), any precondition may be the obstacle
-            preds = {a.predicate for a in unsupported}
-            lr.drop_one(explore, atoms=(lambda q: q.predicate in preds) if preds else (lambda q: True))
+            # retest the preconditions that stand between the initial state and what the planner
+            # lacks; when it lacks no atom (each is reachable, only not together), any may be
+            lr.drop_one(explore, pairs=lr.blocking(unsupported)) if unsupported else \
+                lr.drop_one(explore, atoms=lambda q: True)
             lr.generalize(explore)
         return lr.models()
 
@@ -112,12 +113,16 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     """
     params = [p.name for p in model.parameters]
     good, bad, effects = [], [], []
+    # Preconditions are judged on the best policy's runs: a badly tuned policy fails everywhere and
+    # would hide where the model's preconditions are too weak.
+    top = max(contexts, key=lambda c: (c.rate, len(c.outcomes)), default=None)
     for ctx in contexts:
         for o in ctx.outcomes:
             binding = dict(zip(o.args, params))
             start, final = parse_atoms(o.start), parse_atoms(o.final)
             lifted_start = lift(start, binding)
-            (good if o.consistent else bad).append(lifted_start)
+            if ctx is top:
+                (good if o.consistent else bad).append(lifted_start)
             up, down = final - start, start - final
             if o.error is None and all(x in binding for a in up | down for x in a.args):
                 effects.append((lift(up, binding), lift(down, binding)))
@@ -146,7 +151,7 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
                 break
         if chosen and len(g) >= 4 * len(b):
             return replace(model, pre=model.pre | chosen)
-        return _specialize(model, contexts)
+        return _specialize(model, [top])
     if not good and effects:
         votes: dict[tuple, int] = {}
         for e in effects:

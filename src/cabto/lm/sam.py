@@ -301,16 +301,55 @@ class Learner:
                 probes.append(pr)
         return self.run(explore, probes, aimed)
 
-    def drop_one(self, explore: Explore, atoms: Callable[[Atom], bool] | None = None) -> int:
+    def blocking(self, wanted: Iterable[Atom]) -> set[tuple[tuple, Atom]]:
+        """The (group, lifted precondition) pairs that stand between the initial state and ``wanted``
+        under delete relaxation: walking back from each wanted atom through the groups that add it,
+        the preconditions that cannot become true. A spurious precondition (a bottle that must be
+        empty to be picked up) shows up here, as do the real ones on the way."""
+        ground_actions = []  # (group, [(lifted, ground) precondition], ground adds)
+        for g in sorted(self.groups.values(), key=_order):
+            if not g.reliable:
+                continue
+            ps = self.params(g.skill)
+            for b in self.bindings(g.skill, g.typing, limit=400):
+                m = dict(zip(ps, b))
+                ground_actions.append((g, [(q, q.substitute(m)) for q in sorted(g.pre)], ground(g.add, ps, b)))
+        reach = set(self.ts.init)
+        grew = True
+        while grew:
+            grew = False
+            for _, pre, add in ground_actions:
+                if all(q in reach for _, q in pre) and not add <= reach:
+                    reach |= add
+                    grew = True
+        out: set[tuple[tuple, Atom]] = set()
+        todo, seen = [a for a in wanted if a not in reach], set()
+        while todo:
+            u = todo.pop()
+            if u in seen:
+                continue
+            seen.add(u)
+            for g, pre, add in ground_actions:
+                if u in add:
+                    for lifted, q in pre:
+                        if q not in reach:
+                            out.add((g.key, lifted))
+                            todo.append(q)
+        return out
+
+    def drop_one(self, explore: Explore, atoms: Callable[[Atom], bool] | None = None,
+                 pairs: set[tuple[tuple, Atom]] = frozenset()) -> int:
         """For each precondition that could change, try the skill from a start where it does not hold:
-        if the effect is the same, intersection removes it."""
+        if the effect is the same, it stops being a precondition. An atom already tested is tested
+        again only when ``atoms`` says so or ``pairs`` names it for its group."""
         probes = []
         for g in sorted(self.groups.values(), key=_order):
             if not g.reliable:
                 continue
             pre = g.pre
             for q in sorted(pre):
-                if q.predicate not in self.changed_predicates or (q in g.tested and not (atoms and atoms(q))):
+                again = (atoms is not None and atoms(q)) or (g.key, q) in pairs
+                if q.predicate not in self.changed_predicates or (q in g.tested and not again):
                     continue
                 g.tested[q] = g.tested.get(q, 0) + 1
                 ps = self.params(g.skill)

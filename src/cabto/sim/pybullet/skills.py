@@ -155,10 +155,14 @@ class ScriptedPolicyType(PolicyType):
     def sample(self, skill: Skill, rng: random.Random, feedback=()) -> PolicyRef:
         if not feedback:
             return PolicyRef("scripted", skill.name, skill.defaults())
+        # Near the defaults, further out with every failed attempt: the defaults are tuned, and a
+        # draw from the whole range mostly lands where the skill works worse.
+        spread = min(1.0, len(feedback) / 4)
         params = []
         for h in skill.hyperparameters:
             lo, hi = (h.low if h.low is not None else h.default), (h.high if h.high is not None else h.default)
-            params.append((h.name, round(rng.uniform(lo, hi), 4)))
+            x = rng.gauss(h.default, spread * (hi - lo) / 2)
+            params.append((h.name, round(min(hi, max(lo, x)), 4)))
         return PolicyRef("scripted", skill.name, tuple(params))
 
     def execute(self, sim, policy: PolicyRef, args: tuple[str, ...], max_steps: int) -> Iterator[int]:
