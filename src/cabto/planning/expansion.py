@@ -217,6 +217,18 @@ class _Index:
         return frozenset(out)
 
 
+def _atoms_of(problem: GroundProblem) -> tuple[Atom, ...]:
+    """Every atom of the problem, in order of first appearance (no sort: the bit order changes
+    no result, and on small problems sorting was a tenth of the time)."""
+    seen: dict[Atom, None] = dict.fromkeys(problem.task.goal)
+    seen.update(dict.fromkeys(problem.task.init))
+    for a in problem.actions:
+        seen.update(dict.fromkeys(a.pre))
+        seen.update(dict.fromkeys(a.add))
+        seen.update(dict.fromkeys(a.delete))
+    return tuple(seen)
+
+
 def bt_expansion(
     problem: GroundProblem,
     *,
@@ -244,7 +256,7 @@ def bt_expansion(
         if a.neg_pre:
             raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
-    idx = _Index(problem.atoms)
+    idx = _Index(_atoms_of(problem))
     pre = [idx.mask(a.pre) for a in actions]
     add = [idx.mask(a.add) for a in actions]
     dele = [idx.mask(a.delete) for a in actions]
@@ -294,7 +306,7 @@ def bt_expansion(
             break
         n_expanded += 1
         if mutex_after is not None and n_expanded == max(1, mutex_after):
-            compat = h2_compatible(len(problem.atoms), pre, add, dele, s0)
+            compat = h2_compatible(len(idx.atoms), pre, add, dele, s0)
         expanded_flags[ci] = True
         c = masks[ci]
         cand: set[int] = set()
