@@ -97,6 +97,7 @@ def _produced(lr: Learner, atom: Atom) -> bool:
 
 def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     """Cross-level refinement from execution contexts (the paper's Eq. 5, without a VLM).
+    Preconditions are judged on the runs of the policies that did about as well as the best.
 
     - Some starts consistent, others not: a precondition is missing. Add
       start atoms greedily, each the one that most raises the share of
@@ -113,15 +114,16 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     """
     params = [p.name for p in model.parameters]
     good, bad, effects = [], [], []
-    # Preconditions are judged on the best policy's runs: a badly tuned policy fails everywhere and
-    # would hide where the model's preconditions are too weak.
-    top = max(contexts, key=lambda c: (c.rate, len(c.outcomes)), default=None)
+    # Preconditions are judged on the runs of the policies that did about as well as the best: a
+    # badly tuned policy fails everywhere and would hide where the preconditions are too weak.
+    top_rate = max((c.rate for c in contexts), default=0.0)
+    judged = [c for c in contexts if c.rate >= top_rate - 0.25]
     for ctx in contexts:
         for o in ctx.outcomes:
             binding = dict(zip(o.args, params))
             start, final = parse_atoms(o.start), parse_atoms(o.final)
             lifted_start = lift(start, binding)
-            if ctx is top:
+            if any(ctx is c for c in judged):
                 (good if o.consistent else bad).append(lifted_start)
             up, down = final - start, start - final
             if o.error is None and all(x in binding for a in up | down for x in a.args):
@@ -151,7 +153,7 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
                 break
         if chosen and len(g) >= 4 * len(b):
             return replace(model, pre=model.pre | chosen)
-        return _specialize(model, [top])
+        return _specialize(model, judged)
     if not good and effects:
         votes: dict[tuple, int] = {}
         for e in effects:
