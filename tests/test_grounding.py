@@ -286,3 +286,18 @@ def test_refinement_specializes_an_argument_when_no_atom_explains_the_failures()
     # the domain declares the constant once and Fast Downward-ready PDDL comes out
     ts = load_taskset(_path("cover"))
     assert [o.name for o in ts.domain([m]).constants] == ["place_a"]
+
+
+def test_a_task_set_with_an_unseen_vocabulary_grounds_on_pybullet(cli, tmp_path):
+    """Names the simulator has never seen (At, Grasped, GripperFree, Vacant; fruit on mats): the
+    scene and the predicates' physical roles come from types, names and meanings, and the offline
+    proposer learns the models from scratch."""
+    from conftest import DATA
+
+    code, _, err = cli("ground", DATA / "unseen_sorting.yaml", "--out", tmp_path, "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0
+    models = {a["model"]["name"]: a["model"] for a in json.loads((tmp_path / "system.json").read_text())["actions"]}
+    place = next(m for n, m in models.items() if n.startswith("Place") and "Vacant(?s)" in m["pre"])
+    assert "At(?x, ?s)" in place["add"] and "Vacant(?s)" in place["del"]

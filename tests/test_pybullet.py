@@ -382,3 +382,21 @@ def test_builtins_are_plugins(registry):
     skills = {s.name: [str(x) for x in s.parameters] for s in registry.create("policy", "scripted").skills(ts)}
     assert skills == {"pick": ["x - block", "s - support"], "place": ["x - block", "s - surface"],
                       "stack": ["x - block", "s - block"]}
+
+
+def test_predicate_roles_come_from_names_or_else_meanings():
+    from cabto.core.types import Parameter, Predicate
+    from cabto.sim.pybullet.semantics import role_of
+
+    def pred(name, arity, meaning=""):
+        return Predicate(name, tuple(Parameter(f"?x{i}", "object") for i in range(arity)), meaning)
+
+    assert role_of(pred("IsHolding", 1)) == "holding" and role_of(pred("At", 2)) == "on"
+    assert role_of(pred("GripperFree", 0)) == "handempty" and role_of(pred("Vacant", 1)) == "empty"
+    assert role_of(pred("Q", 0, "the gripper holds nothing")) == "handempty"
+    assert role_of(pred("Q", 1, "the robot holds the item")) == "holding"
+    assert role_of(pred("Q", 1, "nothing lies on the tray")) == "empty"
+    assert role_of(pred("Q", 2, "the item rests on the shelf")) == "on"
+    assert role_of(pred("Q", 2, "the toy lies inside the basket")) == "in"
+    assert role_of(pred("Q", 1, "the drawer is open")) == "open"
+    assert role_of(pred("Q", 1, "a colour")) is None

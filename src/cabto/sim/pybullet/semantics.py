@@ -1,7 +1,8 @@
 """What a task set's predicates mean physically.
 
 A predicate is recognized by its name (case and underscores ignored, an
-``Is`` prefix optional) and decided from the scene's *facts*: what each
+``Is`` prefix optional, common synonyms such as ``At`` or ``GripperFree``),
+else by keywords of its one-line meaning, and decided from the scene's *facts*: what each
 movable object rests on or lies in, and what each gripper holds. Unrecognized
 predicates that appear only in the initial state are *static* (scene
 constants such as ``CanGrasp`` or ``BigBoxNeedTwoFrankaHoldTogether``: they
@@ -47,11 +48,45 @@ ROLES = {
 }
 
 
+# Synonyms seen in task sets written by others (names compared without case, "_" and an "Is").
+ROLES.update({
+    "at": "on", "atop": "on", "standson": "on", "lieson": "on", "restson": "on",
+    "within": "in", "containedin": "in",
+    "grasped": "holding", "held": "holding", "carrying": "holding", "carries": "holding",
+    "gripperfree": "handempty", "handfree": "handempty", "armfree": "handempty", "freehand": "handempty",
+    "vacant": "empty", "unoccupied": "empty", "free": "empty",
+})
+
+# When the name says nothing, the predicate's meaning may: first match wins, so "holds nothing"
+# is tested before "holds", and "nothing ... on" before "on".
+_MEANING_RULES = [
+    (0, r"\b(holds|holding|carries|grasps) nothing\b|\b(gripper|hand|arm)s? (is|are) (empty|free)\b", "handempty"),
+    (1, r"\bnothing (lies|stands|rests|sits|is) (on|in)\b|\b(vacant|unoccupied)\b", "empty"),
+    (None, r"\b(holds|holding|is holding|grasps|carries)\b", "holding"),
+    (2, r"\b(lies|stands|rests|sits|is placed|is) (on|upon|at|atop)\b", "on"),
+    (2, r"\b(inside|lies in|is in|contained in)\b", "in"),
+    (1, r"\bswitched on|turned on|powered on\b", "switchedon"),
+    (1, r"\bswitched off|turned off|powered off\b", "switchedoff"),
+    (1, r"\bhalf[ -]full\b", "halffull"),
+    (1, r"\b(is )?open(ed)?\b", "open"),
+    (1, r"\b(is )?(closed|shut)\b", "closed"),
+]
+
+
 def role_of(pred: Predicate) -> str | None:
-    n = pred.name.lower().replace("_", "")
+    """The physical role of a predicate, from its name, else from its one-line meaning."""
+    import re
+
+    n = pred.name.lower().replace("_", "").replace("-", "")
     if n.startswith("is") and n[2:] in ROLES:
         n = n[2:]
-    return ROLES.get(n)
+    if n in ROLES:
+        return ROLES[n]
+    meaning = (pred.meaning or "").lower()
+    for arity, pattern, role in _MEANING_RULES:
+        if (arity is None or pred.arity == arity) and re.search(pattern, meaning):
+            return role
+    return None
 
 
 @dataclass
