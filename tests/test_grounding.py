@@ -301,3 +301,13 @@ def test_a_task_set_with_an_unseen_vocabulary_grounds_on_pybullet(cli, tmp_path)
     models = {a["model"]["name"]: a["model"] for a in json.loads((tmp_path / "system.json").read_text())["actions"]}
     place = next(m for n, m in models.items() if n.startswith("Place") and "Vacant(?s)" in m["pre"])
     assert "At(?x, ?s)" in place["add"] and "Vacant(?s)" in place["del"]
+
+
+def test_an_unseen_dual_arm_task_set_needs_and_learns_a_handover(cli, tmp_path):
+    from conftest import DATA
+
+    code, _, err = cli("ground", DATA / "unseen_transfer.yaml", "--out", tmp_path, "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0
+    assert any(step.startswith("Handover(") for step in rep["metrics"]["goals"]["across"]["plan"])

@@ -89,21 +89,29 @@ COLOURS = {
 PALETTE = list(COLOURS.values())
 
 
+def predicate_roles(ts: TaskSet) -> dict[str, str]:
+    """Each recognized predicate's physical role ("on", "in", "holding", ...), by name or meaning."""
+    from cabto.sim.pybullet.semantics import role_of
+
+    return {p.name: r for p in ts.predicates if (r := role_of(p)) is not None}
+
+
 def _roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
     """Objects that move (first argument of On/In/Holding), support things, contain things."""
     movers, supports, containers = set(), set(), set()
     atoms = set(ts.init)
     for _, g in ts.goals:
         atoms |= g
+    roles = predicate_roles(ts)
     for a in atoms:
-        key = a.predicate.lower()
+        key = roles.get(a.predicate)
         if key == "on" and len(a.args) == 2:
             movers.add(a.args[0])
             supports.add(a.args[1])
-        elif key in ("in", "inside") and len(a.args) == 2:
+        elif key == "in" and len(a.args) == 2:
             movers.add(a.args[0])
             containers.add(a.args[1])
-        elif key in ("holding", "isholding") and a.args:
+        elif key == "holding" and a.args:
             movers.add(a.args[-1])
     return movers, supports, containers
 
@@ -118,14 +126,14 @@ def classify(ts: TaskSet) -> dict[str, Kind]:
         w = tw | _words(o.description)  # descriptions mention other things too ("on the left table")
         if tw & {"robot", "arm", "franka", "panda", "gripper"}:
             kind = Kind.ARM
-        elif o.name in movers and not (o.name in supports and tw & {"board", "table", "surface", "shelf"}):
+        elif o.name in movers and not (o.name in supports and tw & {"board", "table", "surface", "shelf", "bench"}):
             if w & {"cup", "bottle", "glass", "mug", "jug", "vessel", "milk"} or "vessel" in types:
                 kind = Kind.VESSEL
             elif o.name in containers:
                 kind = Kind.BOX
             else:
                 kind = Kind.ITEM
-        elif tw & {"board", "table", "surface", "shelf", "counter", "desk"}:
+        elif tw & {"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench"}:
             kind = Kind.SURFACE
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
             kind = Kind.APPLIANCE
@@ -138,7 +146,7 @@ def classify(ts: TaskSet) -> dict[str, Kind]:
         elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
                 (w & {"marked", "square"} and o.name not in supports):
             kind = Kind.PLACE
-        elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk"}:
+        elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk", "bench"}:
             kind = Kind.SURFACE
         elif "location" in types:
             kind = Kind.SURFACE
@@ -201,8 +209,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
 
     # Supports of the initial layout: On(x, s) / In(x, c) in init.
     init_support: dict[str, str] = {}
+    roles = predicate_roles(ts)
     for a in sorted(ts.init):
-        if a.predicate.lower() in ("on", "in", "inside") and len(a.args) == 2 and kinds.get(a.args[0]) != Kind.ARM:
+        if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2 and kinds.get(a.args[0]) != Kind.ARM:
             init_support.setdefault(a.args[0], a.args[1])
 
     # Surfaces: tables side by side (left/centre/right), boards on a table.
@@ -283,13 +292,12 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     # Liquid: particles per full vessel, and as many in the world as the initial state holds.
     spec.capacity = int(scene.get("particles_per_bottle", 12) or 12)
     vessels = [n for n, k in kinds.items() if k == Kind.VESSEL]
-    level = {"isfull": spec.capacity, "full": spec.capacity, "ishalffull": spec.capacity // 2,
-             "halffull": spec.capacity // 2}
-    spec.particles = sum(level.get(a.predicate.lower(), 0) for a in ts.init if a.args and a.args[0] in vessels)
+    level = {"full": spec.capacity, "halffull": spec.capacity // 2}
+    spec.particles = sum(level.get(roles.get(a.predicate, ""), 0) for a in ts.init if a.args and a.args[0] in vessels)
     if vessels and not spec.particles:
         spec.particles = spec.capacity
     for name in arms:
-        on = {a.args[1] for a in ts.init if a.predicate.lower() == "on" and a.args[:1] == (name,)}
+        on = {a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (name,)}
         hint = (scene.get("reach", {}) or {}).get(name)
         spec.reach[name] = frozenset(hint) if hint else frozenset(on) or frozenset(surfaces)
         # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
