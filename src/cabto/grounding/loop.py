@@ -317,8 +317,8 @@ class Cabto:
                     self.say("proposal", "no new model: the reachable model space is exhausted")
                     break
             if getattr(self.lm, "complete_proposals", False):  # actions whose model is no longer proposed go
-                actions = {n: a for n, a in actions.items()
-                           if n in self.proposed or self.origin.get(n) in self.proposed}
+                # (refined actions stay: their origin's name may change between proposals)
+                actions = {n: a for n, a in actions.items() if n in self.proposed or n in self.origin}
             todo = [m for m in self.pool.values() if m.name not in actions or actions[m.name].model != m]
             todo = [m for m in todo if model_key(m) not in failed]
             before = set(actions)

@@ -102,7 +102,7 @@ class Group:
 
     @property
     def reliable(self) -> bool:
-        return self.aimed == 0 or self.hits * 2 >= self.aimed
+        return self.aimed == 0 or self.hits * 3 >= self.aimed
 
 
 class Learner:
