@@ -123,17 +123,3 @@ def test_taskset_validation_and_tasks(vocab):
     domain = ts.domain([stack(add=frozenset({parse_atom("On(?x, table)")}), delete=frozenset())])
     assert [o.name for o in domain.constants] == ["table"]
 
-
-def test_atoms_unpickled_in_a_process_with_other_string_hashing_still_match():
-    import pickle
-    import subprocess
-    import sys
-
-    from cabto.core.atoms import Atom
-
-    data = pickle.dumps({Atom("On", ("a", "b")), Atom("IsHandEmpty")})
-    code = ("import pickle, sys; from cabto.core.atoms import Atom; s = pickle.loads(sys.stdin.buffer.read()); "
-            "print(Atom('On', ('a', 'b')) in s and Atom('IsHandEmpty') in s)")
-    out = subprocess.run([sys.executable, "-c", code], input=data, capture_output=True, check=True,
-                         env={"PYTHONHASHSEED": "7", "PATH": "/usr/bin:/bin"}).stdout
-    assert out.strip() == b"True"

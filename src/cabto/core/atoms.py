@@ -8,7 +8,7 @@ Atoms are immutable and hashable; states and conditions are frozensets of them.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Mapping
 
 from cabto.errors import ModelError
@@ -24,19 +24,6 @@ class Atom:
 
     predicate: str
     args: tuple[str, ...] = ()
-    # Atoms live in sets and dict keys in every hot loop (BT Expansion's index, grounding, state
-    # differences): hashing once, not per lookup, is worth a slot.
-    _hash: int = field(init=False, repr=False, compare=False, hash=False, default=0)
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "_hash", hash((self.predicate, self.args)))
-
-    def __hash__(self) -> int:
-        return self._hash
-
-    def __reduce__(self):
-        # Never ship the cached hash: another process hashes strings differently.
-        return (Atom, (self.predicate, self.args))
 
     def __str__(self) -> str:
         return f"{self.predicate}({', '.join(self.args)})"

@@ -217,18 +217,6 @@ class _Index:
         return frozenset(out)
 
 
-def _atoms_of(problem: GroundProblem) -> tuple[Atom, ...]:
-    """Every atom of the problem, in order of first appearance (no sort: the bit order changes
-    no result, and on small problems sorting was a tenth of the time)."""
-    seen: dict[Atom, None] = dict.fromkeys(problem.task.goal)
-    seen.update(dict.fromkeys(problem.task.init))
-    for a in problem.actions:
-        seen.update(dict.fromkeys(a.pre))
-        seen.update(dict.fromkeys(a.add))
-        seen.update(dict.fromkeys(a.delete))
-    return tuple(seen)
-
-
 def bt_expansion(
     problem: GroundProblem,
     *,
@@ -256,7 +244,7 @@ def bt_expansion(
         if a.neg_pre:
             raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
-    idx = _Index(_atoms_of(problem))
+    idx = _Index(problem.atoms)
     pre = [idx.mask(a.pre) for a in actions]
     add = [idx.mask(a.add) for a in actions]
     dele = [idx.mask(a.delete) for a in actions]
