@@ -214,6 +214,17 @@ def test_resume_refuses_a_journal_of_another_run(cli, tmp_path):
     assert code == 1 and "different run" in err and "Traceback" not in err
 
 
+def test_a_second_run_writing_to_the_same_directory_is_refused(tmp_path):
+    from cabto.errors import InputError
+    from cabto.grounding.journal import Journal
+
+    first = Journal(tmp_path / "journal.jsonl", {"run": 1})
+    with pytest.raises(InputError, match="another cabto run is writing to this directory"):
+        Journal(tmp_path / "journal.jsonl", {"run": 1})
+    first.close()
+    Journal(tmp_path / "journal.jsonl", {"run": 1}, resume=True).close()  # free again once closed
+
+
 def test_ground_on_the_symbolic_simulator_through_the_cli(cli, tmp_path):
     code, _, err = cli("ground", "cover", "--sim", "symbolic", "--policy", "domain-action", "--out", tmp_path, "-q")
     assert code == 0, err
@@ -226,6 +237,7 @@ def test_ground_on_the_symbolic_simulator_through_the_cli(cli, tmp_path):
     (["--export", "pdf"], "unknown export 'pdf'"),
     (["--sim", "nope"], "no simulator named 'nope'"),
     (["--policy", "domain-action"], "cannot run in simulator 'pybullet'"),
+    (["--executor", "spark"], "expected one of auto, in-process, pool, ray"),
 ])
 def test_ground_bad_options_are_clear_errors(cli, tmp_path, args, message):
     code, _, err = cli("ground", "cover", "--out", tmp_path, *args)

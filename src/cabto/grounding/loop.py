@@ -290,6 +290,18 @@ class Cabto:
 
     # -- the loop ------------------------------------------------------------------------
 
+    def _feedback(self, failing: dict, failed: dict[str, str], res: GroundingResult) -> bool:
+        """One feedback cycle (Eq. 3): the failing goals' planning contexts back to the proposer.
+        ``False`` when nothing new came back (the reachable model space is exhausted)."""
+        res.fc += 1
+        self.say("proposal", f"feedback cycle {res.fc}: planning contexts of {', '.join(failing)}")
+        new = self._timed("proposal", self.lm.propose_models, self._request(failing, self.pool.values()))
+        if self._admit(new, self.pool, failed, res):
+            return True
+        res.exhausted = True
+        self.say("proposal", "no new model: the reachable model space is exhausted")
+        return False
+
     def run(self) -> GroundingResult:
         t0 = time.perf_counter()
         res = GroundingResult(self.ts, BTSystem(), {})
@@ -309,12 +321,7 @@ class Cabto:
                 failing = {g: r.context for g, r in plans.items() if not r.solved}
                 if not failing or res.fc >= self.cfg.max_fc:
                     break
-                res.fc += 1
-                self.say("proposal", f"feedback cycle {res.fc}: planning contexts of {', '.join(failing)}")
-                new = self._timed("proposal", self.lm.propose_models, self._request(failing, self.pool.values()))
-                if not self._admit(new, self.pool, failed, res):
-                    res.exhausted = True
-                    self.say("proposal", "no new model: the reachable model space is exhausted")
+                if not self._feedback(failing, failed, res):
                     break
             if getattr(self.lm, "complete_proposals", False):  # actions whose model is no longer proposed go
                 # (refined actions stay: their origin's name may change between proposals)
@@ -330,12 +337,7 @@ class Cabto:
                 break
             if set(actions) == before and not todo:
                 break
-            failing = {g: r.context for g, r in plans.items() if not r.solved}
-            res.fc += 1
-            self.say("proposal", f"feedback cycle {res.fc}: planning contexts of {', '.join(failing)}")
-            new = self._timed("proposal", self.lm.propose_models, self._request(failing, self.pool.values()))
-            if not self._admit(new, self.pool, failed, res):
-                res.exhausted = True
+            if not self._feedback({g: r.context for g, r in plans.items() if not r.solved}, failed, res):
                 break
         res.plans = plans
         res.system = BTSystem(tuple(actions[n] for n in sorted(actions)))

@@ -15,7 +15,6 @@ was exhausted or cut off. Consistency is checked exactly as in CABTO
 from __future__ import annotations
 
 import itertools
-import math
 import random
 import time
 from dataclasses import dataclass, field
@@ -79,7 +78,7 @@ def naive_grounding(taskset, *, policy_types: dict, runner: Runner, config: Grou
         for typing in learner.typings(skill.name):
             params = tuple(Parameter(p, t) for p, t in zip(learner.params(skill.name), typing))
             atoms = condition_atoms(taskset, params)
-            space += 6 ** len(atoms) - 2 ** len(atoms)
+            space += space_size(len(atoms))
             name = camel(skill.name) + "".join("_" + t for t in typing)
             jobs.append((pt_name, skill, _models(name, params, atoms)))
     actions: dict[str, GroundedAction] = {}
@@ -109,4 +108,4 @@ def naive_grounding(taskset, *, policy_types: dict, runner: Runner, config: Grou
 
 def space_size(n_atoms: int) -> int:
     """Valid models over n condition atoms: 6^n minus the 2^n that change nothing."""
-    return int(math.pow(6, n_atoms)) - 2 ** n_atoms
+    return 6 ** n_atoms - 2 ** n_atoms

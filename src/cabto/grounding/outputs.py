@@ -13,7 +13,7 @@ from typing import Any
 
 from cabto.bt.export import to_btcpp_xml, to_dot
 from cabto.bt.nodes import execute
-from cabto.grounding.loop import GroundingResult, skill_of
+from cabto.grounding.loop import GroundingResult
 from cabto.io.files import write_atomic
 
 EXPORTS = ("pddl", "bt")
@@ -47,11 +47,10 @@ def metrics(res: GroundingResult) -> dict:
             "refinement_cycles": res.refinement_cycles, "acts": len(res.system.actions),
             "conds": len(res.system.conditions),
             "steps": round(sum(steps) / len(steps), 2) if steps else 0.0,
-            "consistent": all((a.consistency or 0) > 0 for a in res.system.actions), "goals": goals}
+            "goals": goals}
 
 
-def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage: dict, lm_stats: dict,
-                skills: dict) -> dict:
+def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage: dict, lm_stats: dict) -> dict:
     per_action = []
     for a in res.system.actions:
         tried = [t for t in res.attempts if t.model == a.model.name]
@@ -112,8 +111,8 @@ def report_md(rep: dict) -> str:
     return "\n".join(lines)
 
 
-def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> list[Path]:
-    """Write the run directory; the report last."""
+def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:
+    """Write the run directory, the report last; return the files written and the report."""
     from cabto.io.pddl import write_pddl
 
     out = Path(out)
@@ -130,8 +129,7 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
     written.append(write_atomic(out / "system.json", json.dumps(system_dict(res), indent=2) + "\n"))
     rep = report_dict(res, **report_parts)
     written.append(write_atomic(out / "report.md", report_md(rep)))
-    written.append(write_atomic(out / "report.json", json.dumps(rep, indent=2, sort_keys=True) + "\n"))
-    return written
+    text = json.dumps(rep, indent=2, sort_keys=True) + "\n"
+    written.append(write_atomic(out / "report.json", text))
+    return written, json.loads(text)  # the report as a reader of report.json sees it
 
-
-__all__ = ["EXPORTS", "metrics", "report_dict", "report_md", "skill_of", "system_dict", "write_outputs"]

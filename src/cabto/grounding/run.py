@@ -83,9 +83,8 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
             res = Cabto(ts, lm=backend, policy_types=pts, runner=runner, config=config, progress=progress).run()
         stats = getattr(backend, "stats", lambda: {})()
         usage = backend.usage().__dict__
-        rep_parts = dict(settings=settings, runner=runner.stats(), lm_usage=usage, lm_stats=stats, skills={})
-        written = write_outputs(res, out, exports, **rep_parts)
+        written, report = write_outputs(res, out, exports, settings=settings, runner=runner.stats(),
+                                        lm_usage=usage, lm_stats=stats)
     finally:
         journal.close()
-    report = json.loads((out / "report.json").read_text())
     return GroundingRun(res, report, written)

@@ -12,6 +12,7 @@ from typing import Any, Sequence
 from cabto.grounding.executor import Executor, UnitFailure
 from cabto.grounding.journal import Journal
 from cabto.grounding.work import failed_result, result_from_json, result_to_json, unit_key
+from cabto.sim.check import ExecutionContext
 
 
 class Runner:
@@ -44,10 +45,9 @@ class Runner:
             if isinstance(r, UnitFailure):  # not journaled: a resumed run tries it again
                 r = failed_result(units[j], r.reason)
             out[j] = r
-            kind = "check" if hasattr(r, "outcomes") else "probe"
-            self.executed[kind] += 1
+            self.executed["check" if isinstance(r, ExecutionContext) else "probe"] += 1
         for r in out:
-            self.sim_runs += len(r.outcomes) if hasattr(r, "outcomes") else int(getattr(r, "before", None) is not None)
+            self.sim_runs += len(r.outcomes) if isinstance(r, ExecutionContext) else int(r.before is not None)
         return out
 
     def stats(self) -> dict:

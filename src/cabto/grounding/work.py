@@ -25,7 +25,7 @@ from cabto.core.actions import ActionSchema
 from cabto.core.atoms import format_atoms, parse_atoms
 from cabto.core.system import PolicyRef
 from cabto.plugins.interfaces import PolicyFailure, Probe, Transition, UnrealizableState
-from cabto.sim.check import ExecutionContext, check
+from cabto.sim.check import ExecutionContext, check, model_dict
 
 #: How often a probe redraws its start while a forbidden atom holds.
 REDRAWS = 8
@@ -89,8 +89,6 @@ def failed_result(unit: Probe | CheckUnit, reason: str) -> Transition | Executio
     """The result of a unit no worker could run: a probe without a start, a check without outcomes."""
     if isinstance(unit, Probe):
         return Transition(unit, None, None, f"not run: {reason}")
-    from cabto.sim.check import model_dict
-
     return ExecutionContext(action=unit.model.name, model=model_dict(unit.model),
                             policy={"type": unit.policy.type, "skill": unit.policy.skill,
                                     "params": dict(unit.policy.params)},

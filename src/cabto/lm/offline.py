@@ -73,7 +73,9 @@ class OfflineBackend(LMBackend):
             lr.generalize(explore)
             # retest the preconditions that stand between the initial state and what the planner
             # lacks; when it lacks no atom (each is reachable, only not together), any may be
-            lr.drop_one(explore, pairs=lr.blocking(unsupported)) if unsupported else \
+            if unsupported:
+                lr.drop_one(explore, pairs=lr.blocking(unsupported))
+            else:
                 lr.drop_one(explore, atoms=lambda q: True)
             lr.generalize(explore)
         return lr.models()

@@ -41,6 +41,8 @@ Explore = Callable[[Sequence[Probe]], list[Transition]]
 
 #: Informative transitions without an atom that it takes to drop it from the preconditions.
 SLACK = 2
+#: Argument tuples a typing offers probes at most (the first ones in a fixed order).
+MAX_BINDINGS = 400
 
 
 def _canon(atoms: Iterable[Atom]) -> tuple[str, ...]:
@@ -117,6 +119,8 @@ class Learner:
         self.groups: dict[tuple, Group] = {}
         self.changed_predicates: set[str] = set()
         self.seen: set[Atom] = set(taskset.init)  # atoms observed true in some state
+        self._typings: dict[str, list[tuple[str, ...]]] = {}
+        self._bindings: dict[tuple, list[tuple[str, ...]]] = {}
         self.probes = 0
         self.informative = 0
         self.uninformative = 0
@@ -128,26 +132,34 @@ class Learner:
 
     def typings(self, skill: str) -> list[tuple[str, ...]]:
         """Tuples of declared object types the skill's parameters can take (distinct objects)."""
+        if skill in self._typings:
+            return self._typings[skill]
         cols = []
         for p in self.skills[skill][1].parameters:
             cols.append(sorted({o.type for o in self.ts.objects if self.ts.types.is_subtype(o.type, p.type)}))
         out = []
         for combo in itertools.product(*cols):
-            if self.bindings(skill, combo, limit=1):
+            if self.bindings(combo, limit=1):
                 out.append(combo)
+        self._typings[skill] = out
         return out
 
-    def bindings(self, skill: str, typing: tuple[str, ...], limit: int | None = None,
+    def bindings(self, typing: tuple[str, ...], limit: int = MAX_BINDINGS,
                  containing: Iterable[str] = ()) -> list[tuple[str, ...]]:
-        pools = [sorted(o for o, t in self.type_of.items() if t == ty) for ty in typing]
-        need = set(containing)
-        out = []
-        for combo in itertools.product(*pools):
-            if len(set(combo)) == len(combo) and need <= set(combo):
-                out.append(combo)
-                if limit and len(out) >= limit:
-                    break
-        return out
+        """Up to ``limit`` tuples of distinct objects of ``typing`` (that include ``containing``), in a
+        fixed order. Cached: every probe draws its arguments from these lists."""
+        key = (typing, min(limit, MAX_BINDINGS), tuple(sorted(set(containing))))
+        if key not in self._bindings:
+            pools = [sorted(o for o, t in self.type_of.items() if t == ty) for ty in typing]
+            need = set(containing)
+            out = []
+            for combo in itertools.product(*pools):
+                if len(set(combo)) == len(combo) and need <= set(combo):
+                    out.append(combo)
+                    if len(out) >= key[1]:
+                        break
+            self._bindings[key] = out
+        return self._bindings[key]
 
     # -- observing ------------------------------------------------------------------
 
@@ -206,7 +218,7 @@ class Learner:
     def _args(self, skill: str, typing, pre=frozenset(), containing: Iterable[str] = ()) -> tuple[str, ...] | None:
         """Random arguments of ``typing`` under which the static atoms of ``pre`` hold, preferring
         arguments under which every atom of ``pre`` has been seen true in some state."""
-        pool = self.bindings(skill, typing, limit=400, containing=containing)
+        pool = self.bindings(typing, containing=containing)
         ps = self.params(skill)
         ok = [b for b in pool if self._static_ok(ground(pre, ps, b))]
         seen = [b for b in ok if ground(pre, ps, b) <= self.seen]
@@ -225,7 +237,7 @@ class Learner:
                 cands = [ground(g.pre, ps, args)]
             else:
                 gps = self.params(g.skill)
-                pool = [b for b in self.bindings(g.skill, g.typing, limit=400) if set(b) & set(args)]
+                pool = [b for b in self.bindings(g.typing) if set(b) & set(args)]
                 self.rng.shuffle(pool)
                 post = (g.pre - g.delete) | g.add
                 cands = [ground(post, gps, b) for b in pool[:3]]
@@ -311,7 +323,7 @@ class Learner:
             if not g.reliable:
                 continue
             ps = self.params(g.skill)
-            for b in self.bindings(g.skill, g.typing, limit=400):
+            for b in self.bindings(g.typing):
                 m = dict(zip(ps, b))
                 ground_actions.append((g, [(q, q.substitute(m)) for q in sorted(g.pre)], ground(g.add, ps, b)))
         reach = set(self.ts.init)
@@ -366,7 +378,7 @@ class Learner:
         for u in sorted(set(wanted)):
             for skill in sorted(self.skills):
                 for typing in self.typings(skill):
-                    if not self.bindings(skill, typing, limit=1, containing=u.args):
+                    if not self.bindings(typing, limit=1, containing=u.args):
                         continue
                     for i in range(per_atom):
                         args = self._args(skill, typing, containing=u.args)

@@ -26,6 +26,7 @@ Decisions, documented because a model must agree with them:
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from cabto.core.atoms import Atom
@@ -73,10 +74,11 @@ _MEANING_RULES = [
 ]
 
 
+_MEANING_RULES = [(arity, re.compile(pattern), role) for arity, pattern, role in _MEANING_RULES]
+
+
 def role_of(pred: Predicate) -> str | None:
     """The physical role of a predicate, from its name, else from its one-line meaning."""
-    import re
-
     n = pred.name.lower().replace("_", "").replace("-", "")
     if n.startswith("is") and n[2:] in ROLES:
         n = n[2:]
@@ -84,7 +86,7 @@ def role_of(pred: Predicate) -> str | None:
         return ROLES[n]
     meaning = (pred.meaning or "").lower()
     for arity, pattern, role in _MEANING_RULES:
-        if (arity is None or pred.arity == arity) and re.search(pattern, meaning):
+        if (arity is None or pred.arity == arity) and pattern.search(meaning):
             return role
     return None
 
