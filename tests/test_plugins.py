@@ -142,7 +142,8 @@ def test_cli_lists_plugins_with_providers(cli):
     code, out, _ = cli("plugins", "--json", "--kind", "lm")
     rows = json.loads(out)["registrations"]
     assert [(r["kind"], r["name"], r["provider"]) for r in rows] == [
-        ("lm", "offline", "built-in"), ("lm", "pddl-oracle", f"cabto-example {dist.version}")]
+        ("lm", "litellm", "built-in"), ("lm", "offline", "built-in"),
+        ("lm", "pddl-oracle", f"cabto-example {dist.version}")]
     code, out, err = cli("plugins", "--kind", "robots")
     assert code == 2 and "unknown kind" in err
 

@@ -341,14 +341,20 @@ def ground_cmd(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
     out: Path = typer.Option(..., "--out", help="Run directory: domain.pddl, problems/, bt/, system.json, "
                                                 "report.json, report.md and the journal."),
-    lm: str = typer.Option("offline", "--lm", help="LM backend: offline (no network) or a plugin's backend."),
+    lm: str = typer.Option("offline", "--lm", help="LM backend: offline (no network), a plugin's backend, or "
+                           "any litellm model string (openai/gpt-4o, anthropic/..., ollama/llama3)."),
     lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
                                                   help="Option for the LM backend (repeatable)."),
+    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server for "
+                                              "the litellm backend (e.g. http://localhost:8000/v1)."),
+    lm_cache_only: bool = typer.Option(False, "--lm-cache-only", help="Answer LM requests from the cache "
+                                       "only; fail fast instead of calling out."),
     sim: str = typer.Option("pybullet", "--sim", help="Simulator: pybullet or a plugin's simulator."),
     sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE",
                                                    help="Option for the simulator (repeatable)."),
     policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy type (repeatable; default: "
-                                               "every installed one that runs in the simulator)."),
+                                               "every installed one that runs in the simulator, except the "
+                                               "opt-in keypoint and vla types)."),
     policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
                                                       help="Option for every chosen policy type (repeatable)."),
     seed: int = typer.Option(0, "--seed", help="Seed: the same seed gives the same result."),
@@ -385,8 +391,16 @@ def ground_cmd(
         raise typer.BadParameter(f"unknown export {bad[0]!r}; expected {', '.join(EXPORTS)}", param_hint="--export")
     path = resolve_taskset_path(taskset)
     reg = registry()  # warnings about broken plugins, once
+    lm_options = _options(lm_option, "--lm-option")
     if lm not in reg.names("lm"):
-        raise InputError(f"no LM backend named {lm!r} (available: {', '.join(reg.names('lm'))})", field="--lm")
+        if "/" not in lm:
+            raise InputError(f"no LM backend named {lm!r} (available: {', '.join(reg.names('lm'))}; or a "
+                             "litellm model string such as openai/gpt-4o)", field="--lm")
+        lm, lm_options = "litellm", {**lm_options, "model": lm}
+    if lm_base_url:
+        lm_options["base_url"] = lm_base_url
+    if lm_cache_only:
+        lm_options["cache_only"] = True
     console = _err()
 
     def progress(phase: str, msg: str) -> None:
@@ -398,7 +412,7 @@ def ground_cmd(
     names = list(dict.fromkeys(policy or ())) or None
     try:
         run = ground_taskset(
-            path, out, lm=lm, lm_options=_options(lm_option, "--lm-option"), simulator=sim,
+            path, out, lm=lm, lm_options=lm_options, simulator=sim,
             simulator_options=_options(sim_option, "--sim-option"), policy_types=names,
             policy_options={n: popts for n in (names or reg.names("policy"))} if popts else None,
             config=config, jobs=jobs, exports=exports, resume=resume,

@@ -236,7 +236,8 @@ class Cabto:
                 if policy is None:
                     rng = random.Random(derive_seed(self.cfg.seed, key, n))
                     policy = self.policy_types[pt_name].sample(skill, rng, tuple(ctxs))
-                units.append(CheckUnit(m, policy, self.cfg.n_starts, derive_seed(self.cfg.seed, "check", key, n)))
+                units.append(CheckUnit(m, policy, self.cfg.n_starts, derive_seed(self.cfg.seed, "check", key, n),
+                                       bool(getattr(self.lm, "wants_images", False))))
                 meta.append((m, depth, key, n, policy))
             results = self._timed("sampling", self.runner.run, units)
             queue = []

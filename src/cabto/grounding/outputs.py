@@ -71,7 +71,7 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
         "rejected": res.rejected,
         "proposals": res.proposals,
         "exhausted": res.exhausted,
-        "lm": {"usage": lm_usage, **({"offline": lm_stats} if lm_stats else {})},
+        "lm": {"usage": lm_usage, **({"stats": lm_stats} if lm_stats else {})},
         "simulator": runner,
         "time_s": res.phase_s,
     }
@@ -103,12 +103,18 @@ def report_md(rep: dict) -> str:
         lines += ["", "## Rejected proposals", ""] + [f"- {r['model']}: {r['why']}" for r in rep["rejected"]]
     u, sim, t = rep["lm"]["usage"], rep["simulator"], rep["time_s"]
     lines += ["", "## Cost", "",
-              f"- LM: {u['calls']} calls, {u['prompt_tokens'] + u['completion_tokens']} tokens, ${u['cost_usd']:.4f}",
+              f"- LM: {u['calls']} calls, {u['prompt_tokens']} prompt + {u['completion_tokens']} completion "
+              f"tokens, ${u['cost_usd']:.4f}" + _lm_extra(rep["lm"].get("stats") or {}),
               f"- simulator: {sim['policy_executions']} policy executions ({sim['probes_run']} probes and "
               f"{sim['checks_run']} checks run, {sim['replayed_from_journal']} replayed from the journal) on "
               f"{sim['executor']} with {sim['workers']} worker(s)",
               "- wall time: " + ", ".join(f"{k} {v:.1f} s" for k, v in t.items()), ""]
     return "\n".join(lines)
+
+
+def _lm_extra(stats: dict) -> str:
+    parts = [f"{stats[k]} {k.replace('_', ' ')}" for k in ("cache_hits", "invalid_replies", "retries") if k in stats]
+    return f" ({', '.join(parts)})" if parts else ""
 
 
 def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:

@@ -50,7 +50,8 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
     reg = PluginRegistry(disabled, entry_points=entry_points)
     sim_options = dict(simulator_options or {})
     probe_sim = reg.create("simulator", simulator, **sim_options)  # capabilities only; never loaded
-    names = list(policy_types) if policy_types else reg.names("policy")
+    names = list(policy_types) if policy_types else [
+        e.name for e in reg.entries("policy") if "opt-in" not in e.registration.capabilities]
     pol_options = {k: dict(v) for k, v in (policy_options or {}).items()}
     pts = {}
     for n in names:
@@ -63,7 +64,7 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
     if not pts:
         raise CabtoError(f"no installed policy type runs in simulator {simulator!r}", field="--sim")
     options = dict(lm_options or {})
-    if lm == "offline":
+    if lm in ("offline", "litellm"):
         options.setdefault("seed", config.seed)
     backend = reg.create("lm", lm, **options)
     spec = WorldSpec(path, simulator, tuple(sorted(sim_options.items())),
@@ -71,9 +72,12 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
                      config.seed, tuple(disabled), entry_points)
     settings = {"lm": lm, "simulator": simulator, "policy_types": list(pts), "seed": config.seed,
                 **{k: v for k, v in config.as_dict().items() if k != "seed"}}
+    # How replies are fetched (from the cache only, or from a recording) does not change what they are.
+    fetch = {"cache_only", "cache", "record", "retries", "backoff", "timeout"}
     fingerprint = {"cabto": cabto.__version__, "world": spec.digest(),
                    "settings": json.loads(json.dumps(settings, default=str)),
-                   "lm_options": json.loads(json.dumps(options, sort_keys=True, default=str))}
+                   "lm_options": json.loads(json.dumps({k: v for k, v in options.items() if k not in fetch},
+                                                         sort_keys=True, default=str))}
     out = Path(out)
     journal = Journal(out / JOURNAL, fingerprint, resume=resume)
     try:

@@ -71,6 +71,7 @@ class CheckUnit:
     policy: PolicyRef
     n_starts: int = 5
     seed: int = 0
+    images: bool = False  # before/after PNGs in the outcomes (for vision LMs)
 
 
 def unit_key(unit: Probe | CheckUnit) -> str:
@@ -82,6 +83,8 @@ def unit_key(unit: Probe | CheckUnit) -> str:
     else:
         body = {"kind": "check", "model": unit.model.to_dict(), "n": unit.n_starts, "seed": unit.seed,
                 "policy": [unit.policy.type, unit.policy.skill, [list(p) for p in unit.policy.params]]}
+        if unit.images:
+            body["images"] = True
     return hashlib.sha256(json.dumps(body, sort_keys=True, default=str).encode()).hexdigest()
 
 
@@ -144,7 +147,7 @@ class World:
         if isinstance(unit, Probe):
             return self.probe(unit)
         return check(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,
-                     n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps)
+                     n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps, images=unit.images)
 
     def probe(self, probe: Probe) -> Transition:
         pt = self.policy_type(probe.policy_type)

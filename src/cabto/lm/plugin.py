@@ -20,4 +20,18 @@ def _lm_backends() -> list[Registration]:
                          frozenset({"explore"}))]
 
 
+def _litellm(**options):
+    from cabto.lm.llm import LiteLLMBackend
+
+    return LiteLLMBackend(**options)
+
+
+@hookimpl(trylast=True)
+def _litellm_backends() -> list[Registration]:
+    return [Registration("lm", "litellm", _litellm,
+                         "any model litellm reaches (--lm openai/gpt-4o, anthropic/..., ollama/...); "
+                         "keys from the environment", frozenset({"network", "vision"}))]
+
+
 offline = SimpleNamespace(cabto_lm_backends=_lm_backends)
+litellm = SimpleNamespace(cabto_lm_backends=_litellm_backends)

@@ -63,6 +63,8 @@ BUILTIN_PLUGINS: dict[str, str] = {
     "cabto.pybullet": "cabto.sim.pybullet.plugin:pybullet",
     "cabto.scripted": "cabto.sim.pybullet.plugin:scripted",
     "cabto.offline": "cabto.lm.plugin:offline",
+    "cabto.litellm": "cabto.lm.plugin:litellm",
+    "cabto.policies": "cabto.policies.plugin:policies",
 }
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_.:/-]*$")
