@@ -1,6 +1,5 @@
 """Code-generated keypoint policies in the sandbox, and the VLA policy interface, in real PyBullet scenes."""
 
-import os
 import random
 import re
 from pathlib import Path

@@ -452,7 +452,7 @@ class LiteLLMBackend(LMBackend):
         lm = litellm()
         kwargs: dict[str, Any] = {"model": self.model, "messages": messages, "temperature": self.temperature,
                                   "seed": self.seed, "max_tokens": self.max_tokens, "timeout": self.timeout,
-                                  "drop_params": True}
+                                  "drop_params": True, "response_format": {"type": "json_object"}}
         if self.base_url:
             kwargs["api_base"] = self.base_url
         for attempt in range(self.retries + 1):
