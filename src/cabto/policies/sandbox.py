@@ -164,10 +164,7 @@ def run_program(source: str, api: Mapping[str, ApiFunction], variables: Mapping[
         json.dumps(v)  # plain data only
     start = {"program": source, "api": sorted(api), "variables": dict(variables), "builtins": list(BUILTINS),
              "cpu_s": limits.cpu_s, "memory_mb": limits.memory_mb}
-    proc = subprocess.Popen([sys.executable, "-I", "-S", str(WORKER)], stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env={}, cwd="/",
-                            close_fds=True, start_new_session=True)
-    channel = _Channel(proc, limits)
+    channel = _Channel(_take_worker(), limits)
     steps = calls = 0
     try:
         channel.send(start)
@@ -210,6 +207,29 @@ def run_program(source: str, api: Mapping[str, ApiFunction], variables: Mapping[
             channel.send({"value": value})
     finally:
         channel.close()
+
+
+_spare: subprocess.Popen | None = None
+
+
+def _spawn() -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-I", "-S", str(WORKER)], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env={}, cwd="/",
+                            close_fds=True, start_new_session=True)
+
+
+def _take_worker() -> subprocess.Popen:
+    """A fresh worker: the spare one started after the previous program (it has run nothing yet, so
+    programs share nothing), or a new one; then start the next spare, so that the interpreter's
+    start-up overlaps with this program instead of preceding it. A spare that is never used exits
+    when this process does (its stdin closes)."""
+    global _spare
+    proc, _spare = _spare, None
+    if proc is None or proc.poll() is not None or getattr(proc, "_cabto_pid", None) != os.getpid():
+        proc = _spawn()
+    _spare = _spawn()
+    _spare._cabto_pid = os.getpid()  # a forked child must not use its parent's spare
+    return proc
 
 
 class _Channel:
