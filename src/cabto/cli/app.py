@@ -336,6 +336,21 @@ def _options(pairs: Optional[List[str]], flag: str) -> dict:
     return out
 
 
+def _lm_choice(reg, lm: str, lm_option, base_url, cache_only) -> tuple[str, dict]:
+    """``--lm`` names a registered backend or is a litellm model string (then the litellm backend)."""
+    options = _options(lm_option, "--lm-option")
+    if lm not in reg.names("lm"):
+        if "/" not in lm:
+            raise InputError(f"no LM backend named {lm!r} (available: {', '.join(reg.names('lm'))}; or a "
+                             "litellm model string such as openai/gpt-4o)", field="--lm")
+        lm, options = "litellm", {**options, "model": lm}
+    if base_url:
+        options["base_url"] = base_url
+    if cache_only:
+        options["cache_only"] = True
+    return lm, options
+
+
 @app.command("ground")
 def ground_cmd(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
@@ -391,16 +406,7 @@ def ground_cmd(
         raise typer.BadParameter(f"unknown export {bad[0]!r}; expected {', '.join(EXPORTS)}", param_hint="--export")
     path = resolve_taskset_path(taskset)
     reg = registry()  # warnings about broken plugins, once
-    lm_options = _options(lm_option, "--lm-option")
-    if lm not in reg.names("lm"):
-        if "/" not in lm:
-            raise InputError(f"no LM backend named {lm!r} (available: {', '.join(reg.names('lm'))}; or a "
-                             "litellm model string such as openai/gpt-4o)", field="--lm")
-        lm, lm_options = "litellm", {**lm_options, "model": lm}
-    if lm_base_url:
-        lm_options["base_url"] = lm_base_url
-    if lm_cache_only:
-        lm_options["cache_only"] = True
+    lm, lm_options = _lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
     console = _err()
 
     def progress(phase: str, msg: str) -> None:
@@ -432,6 +438,106 @@ def ground_cmd(
 
 
 # -- plugins -------------------------------------------------------------------
+
+@app.command("run")
+def run_cmd(
+    taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
+    system: Path = typer.Option(..., "--system", help="The system.json that cabto ground wrote."),
+    goal: Optional[List[str]] = typer.Option(None, "--goal", help="Goal to run (repeatable; default: all)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the scene layout and of the disturbance."),
+    disturb: bool = typer.Option(False, "--disturb", help="Undo an effect or move an object once, mid-run, "
+                                 "at a seeded moment, to show the reactive BT recovering."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Where run.json and the images go (default: "
+                                       "SYSTEM_DIR/run/seed-N[-disturb])."),
+    sim: str = typer.Option("pybullet", "--sim", help="Simulator."),
+    sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE"),
+    policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
+                                                      help="Option for the system's policy types (repeatable)."),
+    frames: bool = typer.Option(True, "--frames/--no-frames", help="An image at the start of each action."),
+) -> None:
+    """Deploy a grounded system: tick each goal's BT on the robot in simulation and report."""
+    from cabto.deploy import load_system, run_goals
+    from cabto.io.taskset import resolve_taskset_path
+
+    path = resolve_taskset_path(taskset)
+    registry()
+    out = out or Path(system).parent / "run" / (f"seed-{seed}" + ("-disturb" if disturb else ""))
+    popts = _options(policy_option, "--policy-option")
+    _, sysobj = load_system(system)
+    rep = run_goals(path, system, goals=list(dict.fromkeys(goal or ())) or None, seed=seed, disturb=disturb,
+                    out=out, simulator=sim, simulator_options=_options(sim_option, "--sim-option"),
+                    policy_options={t: popts for t in {a.policy.type for a in sysobj.actions}} if popts else None,
+                    frames=frames)
+    console = _err()
+    for g in rep["goals"]:
+        extra = f", {len(g['disturbances'])} disturbance(s), {g['recoveries']} recovered" if g["disturbances"] else ""
+        console.print(f"{g['goal']}: {'reached' if g['success'] else 'FAILED'} in {g['ticks']} ticks, "
+                      f"{g['sim_seconds']:.1f} s simulated, {g['wall_s']:.1f} s wall, {len(g['actions'])} actions"
+                      + extra + ("" if g["success"] else f" ({g['reason']})"), markup=False, soft_wrap=True)
+    typer.echo(str(out / "run.json"))
+    if rep["success_rate"] < 1.0:
+        raise typer.Exit(2)
+
+
+@app.command("bench")
+def bench_cmd(
+    tasksets: Optional[List[str]] = typer.Argument(None, help="Task sets (files or built-in names; default: "
+                                                   "the paper's seven)."),
+    out: Path = typer.Option(..., "--out", help="Directory for report.md, report.json, report.html and the runs."),
+    lm: str = typer.Option("offline", "--lm", help="LM backend or litellm model string (as for ground)."),
+    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE"),
+    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url"),
+    lm_cache_only: bool = typer.Option(False, "--lm-cache-only"),
+    trials: int = typer.Option(1, "--trials", "-k", min=1, help="Trials (seeds) per task set and setting."),
+    seed: int = typer.Option(0, "--seed", help="First seed; trial k uses seed+k."),
+    tables: str = typer.Option(",".join(("proposal", "policies", "refinement", "domains", "deploy")), "--tables",
+                               help="Which tables: proposal, policies, refinement, domains, deploy."),
+    policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy types compared in Table 2 "
+                                               "(default: every installed one)."),
+    defects: int = typer.Option(2, "--defects", min=0, help="Injected defects per kind and task set (Table 3)."),
+    starts: int = typer.Option(5, "--starts", min=1, help="Sampled starts per consistency check."),
+    jobs: int = typer.Option(1, "--jobs", min=1),
+    executor: str = typer.Option("auto", "--executor", help="auto, in-process, pool or ray."),
+    ray_address: Optional[str] = typer.Option(None, "--ray-address"),
+    unit_timeout: Optional[float] = typer.Option(None, "--unit-timeout", min=0.1),
+    retries: int = typer.Option(2, "--retries", min=0),
+    resume: bool = typer.Option(False, "--resume", help="Continue an interrupted bench from its journals."),
+    images: bool = typer.Option(True, "--images/--no-images", help="Check images and deployment frames in "
+                                "report.html."),
+    quiet: bool = typer.Option(False, "--quiet", "-q"),
+) -> None:
+    """Evaluate grounding the way the paper does (Tables 1-3), compare with the reference domains, deploy."""
+    from cabto.evaluation.bench import TABLES, BenchConfig, run_bench
+    from cabto.grounding.executor import EXECUTORS
+    from cabto.io.taskset import resolve_taskset_path
+
+    if executor not in EXECUTORS:
+        raise typer.BadParameter(f"expected one of {', '.join(EXECUTORS)}", param_hint="--executor")
+    chosen = tuple(t.strip() for t in tables.split(",") if t.strip())
+    bad = [t for t in chosen if t not in TABLES]
+    if bad:
+        raise typer.BadParameter(f"unknown table {bad[0]!r}; expected {', '.join(TABLES)}", param_hint="--tables")
+    names = list(tasksets or ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"])
+    paths = [str(resolve_taskset_path(t)) for t in names]
+    reg = registry()
+    lm, lm_options = _lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
+    console = _err()
+
+    def progress(phase: str, msg: str) -> None:
+        if not quiet:
+            console.print(f"[{phase}] {msg}", markup=False, soft_wrap=True)
+
+    cfg = BenchConfig(tasksets=paths, trials=trials, seed=seed, lm=lm, lm_options=lm_options, tables=chosen,
+                      policy_types=list(dict.fromkeys(policy or ())) or None, defects=defects, n_starts=starts,
+                      jobs=jobs, executor=executor, ray_address=ray_address, unit_timeout=unit_timeout,
+                      retries=retries, resume=resume, entry_points=True, images=images)
+    rep = run_bench(cfg, out, progress)
+    s = rep["summary"]
+    if "feedback" in s:
+        console.print(f"Table 1: ASR {s['feedback']['asr']:.0%}, CSR {s['feedback']['csr']:.0%} with feedback; "
+                      f"{s.get('no_feedback', {}).get('csr', 0):.0%} CSR without", markup=False, soft_wrap=True)
+    typer.echo(str(Path(out) / "report.json"))
+
 
 @app.command("plugins")
 def plugins_cmd(

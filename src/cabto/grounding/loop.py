@@ -303,6 +303,19 @@ class Cabto:
         self.say("proposal", "no new model: the reachable model space is exhausted")
         return False
 
+    def validate(self, models: list[ActionSchema], others: tuple[ActionSchema, ...] = ()) -> GroundingResult:
+        """Phases 2 and 3 alone (policy sampling with cross-level refinement) on ``models``, planned
+        together with ``others``: what ``cabto bench`` uses to measure policy sampling and refinement."""
+        res = GroundingResult(self.ts, BTSystem(), {})
+        self.pool = {m.name: m for m in (*others, *models)}
+        self.origin, self.proposed = {}, set(self.pool)
+        actions: dict[str, GroundedAction] = {}
+        plans = self._plan(self.pool)
+        self._sample(list(models), res, actions, {}, plans)
+        res.system = BTSystem(tuple(actions[n] for n in sorted(actions)))
+        res.plans = plans
+        return res
+
     def run(self) -> GroundingResult:
         t0 = time.perf_counter()
         res = GroundingResult(self.ts, BTSystem(), {})

@@ -130,6 +130,14 @@ class VLAPolicyType(PolicyType):
         return PolicyRef("vla", skill.name, (("model", self.model_name or ""), ("temperature", temp),
                                              ("seed", rng.randrange(2**31))))
 
+    def available(self) -> bool:
+        """Whether a model can be loaded (``False``: every execution would fail saying none is installed)."""
+        try:
+            self.model()
+            return True
+        except PolicyFailure:
+            return False
+
     def model(self) -> VLAModel:
         if self._model is None:
             if self._error is None:

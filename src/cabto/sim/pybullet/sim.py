@@ -245,6 +245,35 @@ class PyBulletSimulator(Simulator):
         eye, target = self.spec.camera
         return self.world.render(eye, target, width, height)
 
+    def jitter(self, rng: random.Random, xy: float = 0.012, yaw: float = 0.25) -> bool:
+        """Nudge every resting movable object by up to ``xy`` metres and ``yaw`` radians, settle, and keep
+        the nudge only if the observed atoms stay the same (a varied layout of the same state, for
+        deployment runs). ``True`` when kept."""
+        from cabto.sim.pybullet.scene import yaw_of
+
+        cid = self.world.cid
+        before = self.observe()
+        held = {r.held for r in self.arms.values() if r.held is not None}
+        saved = {}
+        for o in self.movables():
+            b = self.body(o.name)
+            if b in held:
+                continue
+            pos, orn = p.getBasePositionAndOrientation(b, physicsClientId=cid)
+            saved[b] = (pos, orn)
+            new = (pos[0] + rng.uniform(-xy, xy), pos[1] + rng.uniform(-xy, xy), pos[2] + 0.002)
+            turn = 0.0 if o.kind == Kind.VESSEL else rng.uniform(-yaw, yaw)
+            p.resetBasePositionAndOrientation(b, new, p.getQuaternionFromEuler((0, 0, yaw_of(orn) + turn)),
+                                              physicsClientId=cid)
+        self.world.step(self.settle_steps)
+        if self.observe() == before:
+            return True
+        for b, (pos, orn) in saved.items():
+            p.resetBasePositionAndOrientation(b, pos, orn, physicsClientId=cid)
+            p.resetBaseVelocity(b, (0, 0, 0), (0, 0, 0), physicsClientId=cid)
+        self.world.step(self.settle_steps)
+        return False
+
     def body(self, name: str) -> int:
         return self.world.bodies[name]
 

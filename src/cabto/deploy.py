@@ -1,0 +1,363 @@
+"""Deployment: tick a grounded system's BTs on the robot in simulation (the paper's Figure 4).
+
+``deploy(taskset, system, goal)`` plans the goal's BT with BT Expansion over the grounded models,
+builds the scene, and ticks the BT with py_trees (composites with ``memory=False``: reactive). Each
+tick observes the world and advances the running action's policy by one step (one chunk the
+policy yields). Conditions are read from what the simulator observes, so a change in the world
+shows at the next tick and pre-empts the running action cleanly (its policy generator is closed:
+a sandboxed program's worker is killed, budgets are restored).
+
+While an action runs, its own declared effects are in progress: the atoms its model adds or
+deletes keep their values from the action's start until it finishes, so an action is not
+pre-empted by its own progress (a pick whose object is already grasped but not yet lifted). Any
+other change is a condition change.
+
+``disturb=True`` perturbs the world once, at a seeded moment between two actions: it undoes the
+last action's effect (the robot holds again what it had just put down, an item is back where it
+was picked from) or moves an object elsewhere, by resetting the simulator to the changed state.
+The reactive BT then recovers; when no branch of the BT covers the state, the goal is replanned
+from the observed state (at most ``max_replans`` times). The report counts both.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import re
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from cabto.bt.nodes import Status
+from cabto.core.actions import ActionSchema, GroundAction
+from cabto.core.atoms import Atom, format_atoms
+from cabto.core.system import BTSystem, GroundedAction, PolicyRef
+from cabto.errors import CabtoError, InputError
+from cabto.plugins.interfaces import PolicyFailure, UnrealizableState
+from cabto.sim.check import policy_args
+
+
+def load_system(path: str | Path, taskset=None) -> tuple[str, BTSystem]:
+    """A ``system.json`` written by ``cabto ground``: its task-set name and the BT system."""
+    from cabto.io.files import read_text
+
+    text = read_text(path, "system file")
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise InputError(f"not JSON: {e.msg}", file=str(path), line=e.lineno) from None
+    if not isinstance(data, dict) or not isinstance(data.get("actions"), list):
+        raise InputError("expected a system.json written by cabto ground (an object with 'actions')",
+                         file=str(path))
+    actions = []
+    for i, a in enumerate(data["actions"]):
+        try:
+            model = ActionSchema.from_dict(a["model"])
+            pol = a["policy"]
+            policy = PolicyRef(pol["type"], pol["skill"], tuple(dict(pol.get("params", {})).items()))
+        except (KeyError, TypeError, ValueError, CabtoError) as e:
+            why = e.message if isinstance(e, CabtoError) else f"missing or malformed {e}"
+            raise InputError(f"actions[{i}]: {why}", file=str(path)) from None
+        if taskset is not None:
+            try:
+                model.validate(taskset.vocabulary)
+            except CabtoError as e:
+                raise InputError(f"actions[{i}]: {e.message} (is this system for task set {taskset.name}?)",
+                                 file=str(path)) from None
+        actions.append(GroundedAction(model, policy, a.get("consistency")))
+    name = data.get("taskset", "")
+    if taskset is not None and name and name != taskset.name:
+        raise InputError(f"the system was grounded for task set {name!r}, not {taskset.name!r}", file=str(path),
+                         field="taskset")
+    return name, BTSystem(tuple(actions))
+
+
+@dataclass
+class Disturbance:
+    tick: int
+    kind: str  # "undo" or "move"
+    what: str
+    recovered: bool = False
+
+
+@dataclass
+class GoalRun:
+    """What happened when one goal's BT ran on the robot."""
+
+    goal: str
+    success: bool
+    reason: str = ""
+    ticks: int = 0
+    sim_seconds: float = 0.0
+    wall_s: float = 0.0
+    actions: list[str] = field(default_factory=list)  # completed, in order
+    preempted: list[str] = field(default_factory=list)
+    failures: list[str] = field(default_factory=list)
+    replans: int = 0
+    disturbances: list[Disturbance] = field(default_factory=list)
+    final_state: list[str] = field(default_factory=list)
+    images: dict[str, bytes] = field(default_factory=dict, repr=False)  # name -> PNG
+
+    @property
+    def recoveries(self) -> int:
+        return sum(d.recovered for d in self.disturbances)
+
+    def to_dict(self, image_paths: dict[str, str] | None = None) -> dict:
+        return {"goal": self.goal, "success": self.success, "reason": self.reason, "ticks": self.ticks,
+                "sim_seconds": round(self.sim_seconds, 3), "wall_s": round(self.wall_s, 3),
+                "actions": self.actions, "preempted": self.preempted, "failures": self.failures,
+                "replans": self.replans, "recoveries": self.recoveries,
+                "disturbances": [d.__dict__ for d in self.disturbances], "final_state": self.final_state,
+                "images": image_paths or {}}
+
+
+class SimWorld:
+    """The py_trees runtime's world (:class:`cabto.bt.runtime.World`) backed by a simulator."""
+
+    def __init__(self, sim, policy_types: dict[str, Any], actions: dict[str, GroundedAction], max_steps: int,
+                 run: GoalRun, frames: bool = True):
+        self.sim, self.pts, self.actions, self.max_steps, self.run = sim, policy_types, actions, max_steps, run
+        self.frames = frames
+        self.observed = sim.observe()
+        self.running: GroundAction | None = None
+        self._gen = None
+        self._held: frozenset[Atom] = frozenset()  # the running action's effect atoms, frozen
+        self._frozen: frozenset[Atom] = frozenset()
+
+    @property
+    def state(self) -> frozenset[Atom]:
+        if self.running is None:
+            return self.observed
+        return (self.observed - self._held) | self._frozen
+
+    def refresh(self) -> None:
+        self.observed = self.sim.observe()
+
+    def step(self, action: GroundAction) -> Status:
+        if self.running is not None and self.running != action:
+            self.preempt(self.running)
+        if self.running is None:
+            ga = self.actions[action.schema]
+            pt = self.pts[ga.policy.type]
+            self._gen = pt.execute(self.sim, ga.policy, policy_args(ga.model, action.args), self.max_steps)
+            self.running = action
+            self._held = action.add | action.delete
+            self._frozen = self.observed & self._held
+            if self.frames:
+                safe = re.sub(r"[^A-Za-z0-9_]+", "-", action.name).strip("-")
+                self.run.images[f"{len(self.run.images):02d}-{safe}"] = self.sim.render()
+        try:
+            next(self._gen)
+        except StopIteration:
+            self.run.actions.append(action.name)
+            self._finish()
+            return Status.SUCCESS
+        except PolicyFailure as e:
+            self.run.failures.append(f"{action.name}: {e.reason}")
+            self._finish()
+            return Status.FAILURE
+        self.refresh()
+        return Status.RUNNING
+
+    def _finish(self) -> None:
+        self.running, self._gen = None, None
+        self._held = self._frozen = frozenset()
+        self.refresh()
+
+    def preempt(self, action: GroundAction) -> None:
+        if self.running is None or self.running != action:
+            return
+        self._gen.close()  # GeneratorExit in the policy: its finally clauses clean up
+        self.run.preempted.append(action.name)
+        self._finish()
+
+
+def _plan(domain, task, full: bool = True):
+    from cabto.planning.expansion import bt_expansion
+    from cabto.planning.grounding import ground
+
+    return bt_expansion(ground(domain, task), output="full" if full else "chain", max_expanded=200_000,
+                        time_limit=60)
+
+
+def _disturb(sim, world: SimWorld, last: GroundAction, rng: random.Random, movable: list[str]) -> tuple[str, str]:
+    """Perturb the world; return (kind, description)."""
+    state = world.observed
+    kinds = ["undo", "move"]
+    rng.shuffle(kinds)
+    for kind in kinds:
+        if kind == "undo":
+            target = (state - last.add) | (last.delete - last.add)
+            if target == state:
+                continue
+            try:
+                sim.reset(target)
+                return "undo", f"undid {last.name}: " + ", ".join(
+                    [f"+{a}" for a in sorted(target - state)] + [f"-{a}" for a in sorted(state - target)])
+            except UnrealizableState:
+                continue
+        else:
+            objs = [o for o in movable if any(o in a.args for a in state)]
+            rng.shuffle(objs)
+            for o in objs[:3]:
+                mentions = {a for a in state if o in a.args}
+                required = state - mentions
+                for _ in range(4):
+                    try:
+                        new = sim.sample_state(frozenset(a for a in required if not _derived(a, o)), rng)
+                        if new & mentions == mentions or not new:
+                            continue
+                        sim.reset(new)
+                        moved = sorted(a for a in new if o in a.args)
+                        return "move", f"moved {o}: now {', '.join(map(str, moved)) or 'elsewhere'}"
+                    except UnrealizableState:
+                        continue
+    return "none", "no disturbance could be realized here"
+
+
+def _derived(atom: Atom, obj: str) -> bool:
+    """Unary atoms about other objects that where ``obj`` goes may change (a place's emptiness, a
+    block's clearness) are left to the sampler."""
+    return len(atom.args) == 1 and atom.args[0] != obj and atom.predicate.lower().startswith(("isempty", "clear"))
+
+
+def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str, Any], seed: int = 0,
+           disturb: bool = False, max_ticks: int = 20_000, max_steps: int = 6000, max_replans: int = 3,
+           frames: bool = True, full_tree: bool = True) -> GoalRun:
+    """Run ``goal``'s BT in ``sim`` (loaded with ``taskset`` and ``seed``) from the initial state."""
+    from cabto.bt.runtime import to_py_trees
+    from py_trees.common import Status as S
+
+    t0 = time.perf_counter()
+    run = GoalRun(goal, False)
+    domain = taskset.domain(system.schemas)
+    goal_atoms = taskset.goal(goal)
+    missing = sorted({a.policy.type for a in system.actions} - set(policy_types))
+    if missing:
+        raise CabtoError(f"the system uses policy type(s) {', '.join(missing)}, which are not installed",
+                         field="--system")
+    try:
+        _start(sim, taskset.init, seed)
+    except UnrealizableState as e:
+        run.reason = f"the initial state cannot be realized: {e.reason}"
+        return run
+    steps0 = sim.steps
+    run.images["before"] = sim.render()
+    plan = _plan(domain, taskset.task(goal), full_tree)
+    if not plan.solved:
+        run.reason = f"no BT: planning {plan.status.value}"
+        return run
+    actions = {a.model.name: a for a in system.actions}
+    world = SimWorld(sim, policy_types, actions, max_steps, run, frames)
+    root = to_py_trees(plan.tree, world)
+    rng = random.Random(f"disturb:{seed}:{goal}")
+    n_plan = _plan_length(plan.tree, taskset.init)
+    disturb_after = rng.randint(1, max(1, n_plan - 1)) if disturb and n_plan >= 1 else None
+    movable = sorted({x for a in goal_atoms for x in a.args})
+    pending: Disturbance | None = None
+    for tick in range(1, max_ticks + 1):
+        run.ticks = tick
+        if disturb_after is not None and not run.disturbances and len(run.actions) >= disturb_after:
+            if world.running is not None:  # the next action has just started: stop it first
+                world.preempt(world.running)
+            last = next(ga for ga in _ground_actions(plan.tree) if ga.name == run.actions[-1])
+            kind, what = _disturb(sim, world, last, rng, movable)
+            world.refresh()
+            pending = Disturbance(tick, kind, what)
+            run.disturbances.append(pending)
+        root.tick_once()
+        if root.status == S.SUCCESS and goal_atoms <= world.observed:
+            run.success = True
+            break
+        if root.status in (S.FAILURE, S.SUCCESS):
+            # No branch covers the observed state (or the BT's idea of success is not the goal's):
+            # plan again from here.
+            if run.replans >= max_replans:
+                run.reason = f"the BT failed in state {', '.join(format_atoms(world.observed))}"
+                break
+            run.replans += 1
+            task = taskset.task(goal)
+            from cabto.core.tasks import Task
+
+            plan = _plan(domain, Task(task.name, task.objects, world.observed, task.goal), full_tree)
+            if not plan.solved:
+                run.reason = f"replanning from the observed state: {plan.status.value}"
+                break
+            root = to_py_trees(plan.tree, world)
+    else:
+        run.reason = f"not done after {max_ticks} ticks"
+    if world.running is not None:
+        world.preempt(world.running)
+    if pending is not None:
+        pending.recovered = run.success
+    run.sim_seconds = (sim.steps - steps0) / getattr(getattr(sim, "world", None), "hz", 240)
+    run.final_state = format_atoms(world.observed)
+    run.images["after"] = sim.render()
+    run.wall_s = time.perf_counter() - t0
+    return run
+
+
+def _start(sim, init: frozenset[Atom], seed: int) -> None:
+    """The initial state, in a layout varied by ``seed`` where the simulator can vary it (objects
+    nudged a little, the observed atoms unchanged)."""
+    sim.reset(init)
+    jitter = getattr(sim, "jitter", None)
+    if jitter is not None:
+        jitter(random.Random(f"start:{seed}"))
+
+
+def _ground_actions(tree):
+    from cabto.bt.nodes import Action, walk
+
+    return [n.action for n in walk(tree) if isinstance(n, Action)]
+
+
+def _plan_length(tree, init) -> int:
+    from cabto.bt.nodes import execute
+
+    return len(execute(tree, init).actions)
+
+
+def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[str] | None = None, seed: int = 0,
+              disturb: bool = False, out: str | Path | None = None, simulator: str = "pybullet",
+              simulator_options: dict | None = None, policy_options: dict | None = None,
+              entry_points: bool = True, frames: bool = True) -> dict:
+    """``cabto run``: deploy each goal; write ``run.json`` and the images to ``out``; return the report."""
+    from cabto.io.files import write_atomic
+    from cabto.io.taskset import load_taskset
+    from cabto.plugins.registry import PluginRegistry
+
+    ts = load_taskset(taskset_path)
+    _, system = load_system(system_path, ts)
+    if not system.actions:
+        raise InputError("the system has no actions (was the grounding incomplete?)", file=str(system_path))
+    for g in goals or []:
+        ts.goal(g)  # an unknown goal is a clear error before anything runs
+    reg = PluginRegistry(entry_points=entry_points)
+    types = {}
+    for t in sorted({a.policy.type for a in system.actions}):
+        types[t] = reg.create("policy", t, **dict((policy_options or {}).get(t, {})))
+    sim = reg.create("simulator", simulator, **dict(simulator_options or {}))
+    results = []
+    try:
+        for g in goals or list(ts.goal_names):
+            sim.load(ts, seed=seed)
+            results.append(deploy(ts, system, g, sim=sim, policy_types=types, seed=seed, disturb=disturb,
+                                  frames=frames))
+    finally:
+        sim.close()
+    report = {"taskset": ts.name, "system": str(system_path), "seed": seed, "disturb": disturb, "goals": []}
+    for r in results:
+        paths = {}
+        if out is not None:
+            for name, png in r.images.items():
+                if png:
+                    rel = f"{r.goal}/{name}.png"
+                    write_atomic(Path(out) / rel, png)
+                    paths[name] = rel
+        report["goals"].append(r.to_dict(paths))
+    report["success_rate"] = round(sum(r.success for r in results) / len(results), 4) if results else 0.0
+    if out is not None:
+        write_atomic(Path(out) / "run.json", json.dumps(report, indent=2) + "\n")
+    return report

@@ -1,0 +1,117 @@
+"""Deployment (`cabto run`): grounded BTs ticked on the robot in PyBullet, with and without a disturbance."""
+
+import json
+
+import pytest
+
+from cabto.core import parse_atom
+from cabto.deploy import SimWorld, GoalRun, deploy, load_system
+from cabto.io.taskset import load_taskset, resolve_taskset_path
+from cabto.plugins import PluginRegistry
+
+
+@pytest.fixture(scope="module")
+def grounded(tmp_path_factory):
+    from cabto.grounding.run import ground_taskset
+
+    out = tmp_path_factory.mktemp("cover")
+    run = ground_taskset(resolve_taskset_path("cover"), out, entry_points=False)
+    assert run.result.complete
+    return out / "system.json"
+
+
+def _replay(ts, system, names):
+    """Apply the executed actions' models symbolically from the initial state."""
+    models = {a.model.name: a.model for a in system.actions}
+    state = ts.init
+    for n in names:
+        schema, args = n.split("(")
+        g = models[schema].ground([x.strip() for x in args.rstrip(")").split(",")])
+        assert g.applicable(state), n
+        state = g.apply(state)
+    return state
+
+
+def test_every_goal_is_reached_and_the_executed_sequence_is_a_plan(grounded, cli, tmp_path):
+    code, out, err = cli("run", "cover", "--system", grounded, "--seed", "3", "--out", tmp_path / "run")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "run" / "run.json").read_text())
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    assert rep["success_rate"] == 1.0 and [g["goal"] for g in rep["goals"]] == ["easy", "medium", "hard"]
+    for g in rep["goals"]:
+        assert g["success"] and g["ticks"] > 0 and g["sim_seconds"] > 0 and not g["failures"]
+        assert ts.goal(g["goal"]) <= _replay(ts, system, g["actions"])
+        assert ts.goal(g["goal"]) <= {parse_atom(a) for a in g["final_state"]}
+        for name in ("before", "after"):
+            assert (tmp_path / "run" / g["images"][name]).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert len(g["images"]) == len(g["actions"]) + 2  # a frame at the start of each action
+    assert "hard: reached in" in err
+
+
+def test_a_disturbance_is_recovered_from(grounded, cli, tmp_path):
+    code, out, err = cli("run", "cover", "--system", grounded, "--goal", "medium", "--disturb", "--seed", "1",
+                         "--out", tmp_path / "d", "--no-frames")
+    assert code == 0, err
+    g = json.loads((tmp_path / "d" / "run.json").read_text())["goals"][0]
+    assert g["success"] and len(g["disturbances"]) == 1 and g["recoveries"] == 1
+    d = g["disturbances"][0]
+    assert d["kind"] in ("undo", "move") and d["what"]
+    # The robot did more than the undisturbed plan: it redid what the disturbance undid.
+    assert len(g["actions"]) > 4
+
+
+def test_the_running_action_is_preempted_when_a_condition_changes(grounded):
+    """Mid-pick, the item is moved away by hand: the BT halts the pick (its policy generator is closed)
+    and carries on from what it observes."""
+    import pybullet as p
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    sim.reset(ts.init)
+    types = {"scripted": reg.create("policy", "scripted")}
+    run = GoalRun("easy", False)
+    world = SimWorld(sim, types, {a.model.name: a for a in system.actions}, 6000, run, frames=False)
+    pick = next(a for a in system.actions if "On(?x, ?s)" in map(str, a.model.pre) and
+                any(prm.type == "surface" for prm in a.model.parameters))
+    g = pick.model.ground(["a", "table"])
+    for _ in range(5):
+        assert world.step(g).value == "RUNNING"
+    assert world.running == g
+    # Its own effects are in progress, so they do not change what the BT sees yet.
+    assert parse_atom("On(a, table)") in world.state
+    p.resetBasePositionAndOrientation(sim.body("a"), (0.55, 0.0, 0.021), (0, 0, 0, 1), physicsClientId=sim.world.cid)
+    world.refresh()
+    world.preempt(g)
+    assert world.running is None and run.preempted == [g.name]
+    assert parse_atom("On(a, place_b)") in world.state
+    sim.close()
+
+
+def test_bad_system_files_are_clear_errors(grounded, cli, tmp_path):
+    bad = tmp_path / "system.json"
+    bad.write_text("{not json")
+    code, _, err = cli("run", "cover", "--system", bad)
+    assert code == 1 and "system.json:1: not JSON" in err and "Traceback" not in err
+    code, _, err = cli("run", "blocks", "--system", grounded)
+    assert code == 1 and "is this system for task set blocks?" in err
+    code, _, err = cli("run", "cover", "--system", grounded, "--goal", "nope")
+    assert code == 1 and "has no goal 'nope'" in err
+
+
+def test_deploy_reports_an_unreachable_goal(grounded):
+    """A system without the actions a goal needs: the run says why instead of ticking forever."""
+    from cabto.core.system import BTSystem
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    picks_only = BTSystem(tuple(a for a in system.actions if a.policy.skill == "pick"))
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    r = deploy(ts, picks_only, "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")})
+    sim.close()
+    assert not r.success and r.reason.startswith("no BT: planning unsolvable")
