@@ -177,49 +177,48 @@ def _plan(domain, task, full: bool = True):
     from cabto.planning.expansion import bt_expansion
     from cabto.planning.grounding import ground
 
-    return bt_expansion(ground(domain, task), output="full" if full else "chain", max_expanded=200_000,
+    return bt_expansion(ground(domain, task, distinct=True), output="full" if full else "chain", max_expanded=200_000,
                         time_limit=60)
 
 
-def _disturb(sim, world: SimWorld, last: GroundAction, rng: random.Random, movable: list[str]) -> tuple[str, str]:
-    """Perturb the world; return (kind, description)."""
+def _disturb(sim, world: SimWorld, last: GroundAction, rng: random.Random, movable: list[str],
+             init: frozenset[Atom], goal: frozenset[Atom]) -> tuple[str, str]:
+    """Perturb the world, without achieving the goal for the robot; return (kind, description).
+
+    *undo*: the last action's effects are reverted. *move*: an object the goal is about is put back
+    where it was in the initial state (progress undone by hand), the other atoms kept where the
+    scene allows."""
     state = world.observed
     kinds = ["undo", "move"]
     rng.shuffle(kinds)
     for kind in kinds:
+        targets: list[tuple[frozenset[Atom], str]] = []
         if kind == "undo":
             target = (state - last.add) | (last.delete - last.add)
-            if target == state:
-                continue
-            try:
-                sim.reset(target)
-                return "undo", f"undid {last.name}: " + ", ".join(
-                    [f"+{a}" for a in sorted(target - state)] + [f"-{a}" for a in sorted(state - target)])
-            except UnrealizableState:
-                continue
+            targets.append((target, f"undid {last.name}"))
         else:
-            objs = [o for o in movable if any(o in a.args for a in state)]
+            objs = list(movable)
             rng.shuffle(objs)
-            for o in objs[:3]:
-                mentions = {a for a in state if o in a.args}
-                required = state - mentions
-                for _ in range(4):
-                    try:
-                        new = sim.sample_state(frozenset(a for a in required if not _derived(a, o)), rng)
-                        if new & mentions == mentions or not new:
-                            continue
-                        sim.reset(new)
-                        moved = sorted(a for a in new if o in a.args)
-                        return "move", f"moved {o}: now {', '.join(map(str, moved)) or 'elsewhere'}"
-                    except UnrealizableState:
-                        continue
+            for o in objs:
+                now = frozenset(a for a in state if o in a.args)
+                then = frozenset(a for a in init if o in a.args)
+                if then and now != then:
+                    targets.append(((state - now) | then, f"moved {o} back: {', '.join(map(str, sorted(then)))}"))
+        for target, what in targets:
+            if target == state or goal <= target:
+                continue
+            for _ in range(2):
+                try:
+                    sim.reset(target)
+                    changes = [f"+{a}" for a in sorted(target - state)] + [f"-{a}" for a in sorted(state - target)]
+                    return kind, f"{what} ({', '.join(changes)})"
+                except UnrealizableState as e:
+                    # Atoms the change makes false (a place no longer empty) are left to the scene.
+                    drop = frozenset(e.atoms) - (target - state)
+                    if not drop:
+                        break
+                    target = target - drop
     return "none", "no disturbance could be realized here"
-
-
-def _derived(atom: Atom, obj: str) -> bool:
-    """Unary atoms about other objects that where ``obj`` goes may change (a place's emptiness, a
-    block's clearness) are left to the sampler."""
-    return len(atom.args) == 1 and atom.args[0] != obj and atom.predicate.lower().startswith(("isempty", "clear"))
 
 
 def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str, Any], seed: int = 0,
@@ -262,7 +261,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
             if world.running is not None:  # the next action has just started: stop it first
                 world.preempt(world.running)
             last = next(ga for ga in _ground_actions(plan.tree) if ga.name == run.actions[-1])
-            kind, what = _disturb(sim, world, last, rng, movable)
+            kind, what = _disturb(sim, world, last, rng, movable, taskset.init, goal_atoms)
             world.refresh()
             pending = Disturbance(tick, kind, what)
             run.disturbances.append(pending)

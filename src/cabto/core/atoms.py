@@ -8,8 +8,7 @@ Atoms are immutable and hashable; states and conditions are frozensets of them.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
-from typing import Iterable, Mapping
+from typing import Iterable, Mapping, NamedTuple
 
 from cabto.errors import ModelError
 
@@ -18,9 +17,14 @@ _ATOM_RE = re.compile(r"\s*([A-Za-z][A-Za-z0-9_\-]*)\s*(?:\((.*)\))?\s*\Z", re.S
 _ARG_RE = re.compile(r"\??[A-Za-z][A-Za-z0-9_\-]*\Z")
 
 
-@dataclass(frozen=True, slots=True, order=True)
-class Atom:
-    """``predicate(args...)``; zero-arity atoms have ``args == ()``."""
+class Atom(NamedTuple):
+    """``predicate(args...)``; zero-arity atoms have ``args == ()``.
+
+    A named tuple rather than a dataclass: hashing and comparing atoms is the inner loop of
+    grounding, planning and learning, and a tuple does both in C (a dataclass's generated
+    ``__hash__`` is a Python call: measured, BT Expansion on small random problems spent most of
+    its time there).
+    """
 
     predicate: str
     args: tuple[str, ...] = ()

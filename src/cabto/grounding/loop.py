@@ -146,7 +146,7 @@ def plan_goals(taskset, schemas, config: GroundingConfig) -> dict[str, Expansion
     domain = taskset.domain(schemas)
     out = {}
     for task in taskset.tasks():
-        out[task.name] = bt_expansion(ground_problem(domain, task), max_expanded=config.max_expanded,
+        out[task.name] = bt_expansion(ground_problem(domain, task, distinct=True), max_expanded=config.max_expanded,
                                       time_limit=config.plan_time)
     return out
 

@@ -255,7 +255,7 @@ class Learner:
         models = self.models()
         if models:
             try:
-                actions = list(ground_problem(self.ts.domain(models), self.ts.tasks()[0]).actions)
+                actions = list(ground_problem(self.ts.domain(models), self.ts.tasks()[0], distinct=True).actions)
             except CabtoError:
                 actions = []
         out = []

@@ -29,6 +29,7 @@ from cabto.errors import ModelError
 from cabto.planning.grounding import GroundProblem
 
 
+_FEW_ACTIONS = 48  # up to this many ground actions, candidates come from scanning every add mask
 MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
 
 
@@ -201,11 +202,13 @@ class _Index:
     def __init__(self, atoms: tuple[Atom, ...]):
         self.atoms = atoms
         self.bit = {a: i for i, a in enumerate(atoms)}
+        self.val = {a: 1 << i for i, a in enumerate(atoms)}
 
     def mask(self, atoms) -> int:
+        val = self.val
         m = 0
         for a in atoms:
-            m |= 1 << self.bit[a]
+            m |= val[a]
         return m
 
     def unmask(self, m: int) -> frozenset[Atom]:
@@ -245,15 +248,42 @@ def bt_expansion(
             raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
     idx = _Index(problem.atoms)
-    pre = [idx.mask(a.pre) for a in actions]
-    add = [idx.mask(a.add) for a in actions]
-    dele = [idx.mask(a.delete) for a in actions]
-    adders: dict[int, list[int]] = {}
-    for i, m in enumerate(add):
-        while m:
-            low = m & -m
-            adders.setdefault(low, []).append(i)
-            m ^= low
+    val = idx.val
+    mask = idx.mask
+    n_act = len(actions)
+    # Few actions: every mask up front, and candidates by scanning the add masks. Many: the adders of
+    # each atom in one pass, and preconditions and deletes only for the actions the search meets
+    # (on small problems building what the search never reads was most of the time).
+    adders: dict[int, list[int]] | None = None
+    add: list[int] = []
+    if n_act <= _FEW_ACTIONS:
+        add = [mask(a.add) for a in actions]
+        pre: list = [mask(a.pre) for a in actions]
+        dele: list = [mask(a.delete) for a in actions]
+    else:
+        adders = {}
+        for i, a in enumerate(actions):
+            m = 0
+            for x in a.add:
+                v = val[x]
+                m |= v
+                adders.setdefault(v, []).append(i)
+            add.append(m)
+        pre = [None] * n_act
+        dele = [None] * n_act
+
+    def pre_of(i: int) -> int:
+        m = pre[i]
+        if m is None:
+            m = pre[i] = mask(actions[i].pre)
+        return m
+
+    def dele_of(i: int) -> int:
+        m = dele[i]
+        if m is None:
+            m = dele[i] = mask(actions[i].delete)
+        return m
+
     s0 = idx.mask(problem.task.init)
     goal = idx.mask(problem.task.goal)
 
@@ -294,19 +324,30 @@ def bt_expansion(
             break
         n_expanded += 1
         if mutex_after is not None and n_expanded == max(1, mutex_after):
-            compat = h2_compatible(len(idx.atoms), pre, add, dele, s0)
+            compat = h2_compatible(len(idx.atoms), [pre_of(i) for i in range(len(actions))], add,
+                                   [dele_of(i) for i in range(len(actions))], s0)
         expanded_flags[ci] = True
         c = masks[ci]
-        cand: set[int] = set()
-        m = c
-        while m:
-            low = m & -m
-            cand.update(adders.get(low, ()))
-            m ^= low
-        for ai in sorted(cand):
-            if dele[ai] & c:
+        if adders is None:
+            cands = [ai for ai in range(n_act) if add[ai] & c]
+        else:
+            cand: set[int] = set()
+            m = c
+            while m:
+                low = m & -m
+                cand.update(adders.get(low, ()))
+                m ^= low
+            cands = sorted(cand)
+        for ai in cands:
+            d = dele[ai]
+            if d is None:
+                d = dele_of(ai)
+            if d & c:
                 continue
-            cp = pre[ai] | (c & ~add[ai])
+            p = pre[ai]
+            if p is None:
+                p = pre_of(ai)
+            cp = p | (c & ~add[ai])
             if compat is not None:
                 m = cp
                 mutex = False

@@ -88,8 +88,13 @@ def _bindings(schema: ActionSchema, facts: dict[str, set[tuple[str, ...]]],
     yield from rec(0, {})
 
 
-def ground(domain: Domain, task: Task) -> GroundProblem:
-    """All type-respecting ground actions whose preconditions are relaxed-reachable."""
+def ground(domain: Domain, task: Task, distinct: bool = False) -> GroundProblem:
+    """All type-respecting ground actions whose preconditions are relaxed-reachable.
+
+    ``distinct``: only bindings that give different parameters different objects. That is what the
+    consistency check verifies (it never binds two parameters to one object), so the grounding loop,
+    deployment and the bench plan with it: a two-arm action validated with two arms is never
+    planned with one arm twice."""
     objects = tuple({o.name: o for o in domain.constants + task.objects}.values())
     objs = _objects_by_type(domain, objects)
     obj_type = {o.name: o.type for o in objects}
@@ -105,6 +110,8 @@ def ground(domain: Domain, task: Task) -> GroundProblem:
             order = [p.name for p in schema.parameters]
             for b in list(_bindings(schema, facts, objs, obj_type, domain)):
                 key = (schema.name, tuple(b[p] for p in order))
+                if distinct and len(set(key[1])) < len(key[1]):
+                    continue
                 if key in found:
                     continue
                 g = schema.ground(key[1])
