@@ -115,3 +115,21 @@ def test_deploy_reports_an_unreachable_goal(grounded):
     r = deploy(ts, picks_only, "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")})
     sim.close()
     assert not r.success and r.reason.startswith("no BT: planning unsolvable")
+
+
+def test_seeds_vary_the_layout_but_not_the_state():
+    import random
+
+    import pybullet as p
+
+    ts = load_taskset(resolve_taskset_path("blocks"))
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    poses = []
+    for seed in (1, 2):
+        sim.reset(ts.init)
+        assert sim.jitter(random.Random(seed))
+        assert sim.observe() == ts.init
+        poses.append(p.getBasePositionAndOrientation(sim.body("a"), physicsClientId=sim.world.cid)[0])
+    sim.close()
+    assert poses[0] != poses[1]

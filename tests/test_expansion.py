@@ -190,3 +190,28 @@ def test_negative_preconditions_are_refused_with_a_pointer_to_a_classical_planne
     gp = GroundProblem(Task("t", (), frozenset(), frozenset({Atom("p")})), (a,), frozenset({Atom("p"), Atom("q")}))
     with pytest.raises(ModelError, match="fast-downward"):
         bt_expansion(gp)
+
+
+def test_distinct_grounding_never_binds_two_parameters_to_one_object():
+    """What the consistency check validates (distinct objects per parameter) is what the loop plans with:
+    a two-arm lift is not planned with one arm twice."""
+    from cabto.core import parse_atom
+    from cabto.core.actions import ActionSchema
+    from cabto.core.tasks import Domain
+    from cabto.core.types import Object, Parameter, TypeHierarchy, make_predicate
+    from cabto.planning.grounding import ground
+
+    types = TypeHierarchy.from_mapping({"arm": None, "box": None})
+    preds = (make_predicate("Free", ["arm"]), make_predicate("Up", ["box"]))
+    lift = ActionSchema("Lift", (Parameter("?r", "arm"), Parameter("?r2", "arm"), Parameter("?x", "box")),
+                        frozenset({parse_atom("Free(?r)"), parse_atom("Free(?r2)")}), frozenset({parse_atom("Up(?x)")}))
+    dom = Domain("d", types, preds, (lift,))
+    objs = (Object("left", "arm"), Object("right", "arm"), Object("big", "box"))
+    task = Task("t", objs, frozenset({parse_atom("Free(left)"), parse_atom("Free(right)")}),
+                frozenset({parse_atom("Up(big)")}))
+    loose = {a.args for a in ground(dom, task).actions}
+    strict = {a.args for a in ground(dom, task, distinct=True).actions}
+    assert ("left", "left", "big") in loose and ("left", "left", "big") not in strict
+    assert strict == {("left", "right", "big"), ("right", "left", "big")}
+    r = bt_expansion(ground(dom, task, distinct=True))
+    assert r.solved and {a.args for a in execute(r.tree, task.init).actions} <= strict
