@@ -71,6 +71,15 @@ class PyBulletSimulator(Simulator):
         if self.buttons:
             w.hooks.append(self._latch)
         self.particles = [self._particle(i) for i in range(self.spec.particles)]
+        # The liquid never touches the gripper: a grasp squeezes the pads a little into a vessel's
+        # wall, and pads touching the particles inside pinned them there (a bottle picked up for
+        # real then poured nothing, while one put in the hand by reset poured fine).
+        from cabto.sim.pybullet.robot import FINGERS
+
+        for arm in self.arms.values():
+            for q in self.particles:
+                for link in (8,) + FINGERS:
+                    p.setCollisionFilterPair(arm.body, q, link, -1, 0, physicsClientId=w.cid)
         self.semantics = Semantics(taskset, self.kinds, capacity=self.spec.capacity)
         for i, o in enumerate(self.movables()):  # parked apart, out of the way
             p.resetBasePositionAndOrientation(self.body(o.name), (5 + 0.3 * i, 5, 1), (0, 0, 0, 1),
