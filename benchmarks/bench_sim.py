@@ -85,9 +85,9 @@ def unit(job: tuple[str, str, int, int]) -> dict:
             "digest": hashlib.sha256(json.dumps(ctx.model_dump(exclude={"time_s"}), sort_keys=True).encode()).hexdigest()}
 
 
-def success_table(n: int) -> list[dict]:
+def success_table(n: int, tasksets=TASKSETS) -> list[dict]:
     rows = []
-    for name in TASKSETS:
+    for name in tasksets:
         _, _, _, _, models = _setup(name)
         for action in models:
             rows.append(unit((name, action, n, 1)))
@@ -115,14 +115,18 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--starts", type=int, default=None)
+    ap.add_argument("--tasksets", default=",".join(TASKSETS), help="for the success table only")
+    ap.add_argument("--table-only", action="store_true", help="only the skill-success table")
     args = ap.parse_args()
     n = args.starts or (10 if args.quick else 50)
     print(f"python {sys.version.split()[0]}, {os.cpu_count()} CPUs")
-    rows = success_table(n)
+    rows = success_table(n, [t for t in args.tasksets.split(",") if t])
     total = sum(r["runs"] for r in rows)
     ok = sum(r["ok"] for r in rows)
     print(f"overall: {ok}/{total} = {ok / total:.1%}; lowest action rate "
           f"{min(r['ok'] / r['runs'] for r in rows if r['runs']):.0%}")
+    if args.table_only:
+        return
 
     by_ts: dict[str, list] = {}
     for r in rows:
