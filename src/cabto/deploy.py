@@ -7,10 +7,10 @@ policy yields). Conditions are read from what the simulator observes, so a chang
 shows at the next tick and pre-empts the running action cleanly (its policy generator is closed:
 a sandboxed program's worker is killed, budgets are restored).
 
-While an action runs, its own declared effects are in progress: the atoms its model adds or
-deletes keep their values from the action's start until it finishes, so an action is not
-pre-empted by its own progress (a pick whose object is already grasped but not yet lifted). Any
-other change is a condition change.
+While an action runs, the atoms its model mentions (preconditions, adds, deletes) keep their
+values from the action's start until it finishes, so an action is not pre-empted by its own
+progress: a pick whose object is grasped but not yet lifted, an opening whose hand is on the
+handle (the hand is not empty meanwhile). Any other change is a condition change.
 
 ``disturb=True`` perturbs the world once, at a seeded moment between two actions: it undoes the
 last action's effect (the robot holds again what it had just put down, an item is back where it
@@ -142,7 +142,7 @@ class SimWorld:
             pt = self.pts[ga.policy.type]
             self._gen = pt.execute(self.sim, ga.policy, policy_args(ga.model, action.args), self.max_steps)
             self.running = action
-            self._held = action.add | action.delete
+            self._held = action.pre | action.add | action.delete
             self._frozen = self.observed & self._held
             if self.frames:
                 safe = re.sub(r"[^A-Za-z0-9_]+", "-", action.name).strip("-")
