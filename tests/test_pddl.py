@@ -96,7 +96,7 @@ def test_costs_are_read_from_a_problem_metric():
     assert model.domain.schemas[0].cost == 3.0
 
 
-@pytest.mark.parametrize("req", [":conditional-effects", ":durative-actions", ":adl", ":fluents", ":equality"])
+@pytest.mark.parametrize("req", [":conditional-effects", ":durative-actions", ":adl", ":fluents"])
 def test_unsupported_requirements_are_named(req):
     text = f"(define (domain x) (:requirements :strips {req}) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (not (p))))"
     with pytest.raises(UnsupportedError, match=f"requirement {req} is not supported"):
@@ -110,3 +110,35 @@ def test_import_into_a_task_set_needs_a_shared_initial_state(tmp_path):
         taskset_from_pddl(load_pddl(blocks, probs[:2]))
     ts = taskset_from_pddl(load_pddl(blocks, probs[:1]), name="b4")
     assert ts.name == "b4" and len(ts.goals) == 1 and len(ts.objects) == 4
+
+
+def test_parameter_inequality_round_trips_and_binds_planners(tmp_path):
+    """`(not (= ?a ?b))` is how cabto exports "these parameters name different objects" (what its
+    consistency check verifies): it reads back, grounding respects it, and Fast Downward does too."""
+    from cabto.core import parse_atom
+    from cabto.core.actions import ActionSchema
+    from cabto.core.tasks import Domain, Task
+    from cabto.core.types import Object, Parameter, TypeHierarchy, make_predicate
+    from cabto.planning.compile import solve_classical
+    from cabto.planning.grounding import ground
+
+    types = TypeHierarchy.from_mapping({"arm": None, "box": None})
+    preds = (make_predicate("Free", ["arm"]), make_predicate("Up", ["box"]))
+    lift = ActionSchema("Lift", (Parameter("?r", "arm"), Parameter("?r2", "arm"), Parameter("?x", "box")),
+                        frozenset({parse_atom("Free(?r)"), parse_atom("Free(?r2)")}),
+                        frozenset({parse_atom("Up(?x)")})).with_distinct_parameters(types)
+    assert lift.distinct == {("?r", "?r2")}
+    dom = Domain("d", types, preds, (lift,))
+    task = Task("t", (Object("left", "arm"), Object("right", "arm"), Object("big", "box")),
+                frozenset({parse_atom("Free(left)"), parse_atom("Free(right)")}), frozenset({parse_atom("Up(big)")}))
+    written = write_pddl(dom, [task], tmp_path)
+    text = (tmp_path / "domain.pddl").read_text()
+    assert "(not (= ?r ?r2))" in text and ":equality" in text
+    back = load_pddl(tmp_path / "domain.pddl", [p for p in written if p.name != "domain.pddl"])
+    assert back.domain.schemas[0].distinct == {("?r", "?r2")}
+    assert all(a.args[0] != a.args[1] for a in ground(back.domain, back.tasks[0]).actions)
+    plan = solve_classical(back.domain, back.tasks[0], "fast-downward").plan
+    assert plan and all(a.args[0] != a.args[1] for a in plan)
+    bad = text.replace("(not (= ?r ?r2))", "(= ?r ?r2)")
+    with pytest.raises(UnsupportedError, match="equality"):
+        parse_domain(bad)

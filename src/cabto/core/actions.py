@@ -6,7 +6,7 @@ over typed parameters; grounding substitutes objects for the parameters.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Mapping, Sequence
 
 from cabto.core.atoms import NAME_RE, Atom, format_atoms, parse_atoms
@@ -29,6 +29,8 @@ class ActionSchema:
     neg_pre: frozenset[Atom] = _EMPTY
     cost: float = 1.0
     description: str = field(default="", compare=False)
+    #: Pairs of parameters that must name different objects (PDDL ``(not (= ?a ?b))``).
+    distinct: frozenset[tuple[str, str]] = frozenset()
 
     def validate(self, vocab: Vocabulary) -> None:
         """Raise ModelError naming this schema and the offending atom."""
@@ -54,6 +56,9 @@ class ActionSchema:
             raise ModelError(
                 f"{where}: atom {min(both)} is both added and deleted (add and del must be disjoint)"
             )
+        for a, b in sorted(self.distinct):
+            if a not in params or b not in params or a == b:
+                raise ModelError(f"{where}: distinct parameters ({a}, {b}) must be two declared parameters")
         contradiction = self.pre & self.neg_pre
         if contradiction:
             raise ModelError(f"{where}: atom {min(contradiction)} is required both true and false")
@@ -85,14 +90,35 @@ class ActionSchema:
             out["cost"] = self.cost
         if self.description:
             out["description"] = self.description
+        if self.distinct:
+            out["distinct"] = [list(p) for p in sorted(self.distinct)]
         return out
+
+    def with_distinct_parameters(self, types) -> "ActionSchema":
+        """This schema with every pair of parameters whose types can hold the same object declared
+        distinct: the semantics cabto's consistency check verifies a model under."""
+        pairs = set(self.distinct)
+        ps = self.parameters
+        for i, a in enumerate(ps):
+            for b in ps[i + 1:]:
+                if types.is_subtype(a.type, b.type) or types.is_subtype(b.type, a.type):
+                    pairs.add((a.name, b.name))
+        return replace(self, distinct=frozenset(pairs))
+
+    def binding_allowed(self, args: Sequence[str]) -> bool:
+        """Whether ``args`` (in parameter order) respect the distinct pairs."""
+        if not self.distinct:
+            return True
+        b = {p.name: a for p, a in zip(self.parameters, args)}
+        return all(b[x] != b[y] for x, y in self.distinct)
 
     @classmethod
     def from_dict(cls, d: Mapping) -> "ActionSchema":
         """The inverse of :meth:`to_dict`."""
         return cls(d["name"], tuple(Parameter(n, t) for n, t in d.get("parameters", ())),
                    parse_atoms(d.get("pre", ())), parse_atoms(d.get("add", ())), parse_atoms(d.get("del", ())),
-                   parse_atoms(d.get("neg_pre", ())), float(d.get("cost", 1.0)), d.get("description", ""))
+                   parse_atoms(d.get("neg_pre", ())), float(d.get("cost", 1.0)), d.get("description", ""),
+                   frozenset(tuple(p) for p in d.get("distinct", ())))
 
 
 @dataclass(frozen=True)

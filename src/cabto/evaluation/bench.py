@@ -257,7 +257,8 @@ class Bench:
                     outcome = "benign" if first and first[0].consistent else "missed"
                 else:
                     outcome = "repaired" if accepted else "failed"
-                restored = any(model_key(a.model) == model_key(good) for a in res.system.actions)
+                plain = model_key(replace(good, distinct=frozenset()))
+                restored = any(model_key(replace(a.model, distinct=frozenset())) == plain for a in res.system.actions)
                 rows.append({"defect": kind, "action": good.name, "injected": what, "outcome": outcome,
                              "benign": outcome == "benign", "repaired": outcome == "repaired",
                              "restored": restored and outcome == "repaired", "cycles": res.refinement_cycles,

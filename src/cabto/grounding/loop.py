@@ -354,7 +354,10 @@ class Cabto:
             if not self._feedback({g: r.context for g, r in plans.items() if not r.solved}, failed, res):
                 break
         res.plans = plans
-        res.system = BTSystem(tuple(actions[n] for n in sorted(actions)))
+        # The models were checked with distinct objects for distinct parameters, and planned so:
+        # say it in the models themselves, so that exported PDDL means the same to any planner.
+        res.system = BTSystem(tuple(replace(actions[n], model=actions[n].model.with_distinct_parameters(self.ts.types))
+                                    for n in sorted(actions)))
         res.phase_s = {k: round(v, 3) for k, v in self.timers.items()}
         res.phase_s["total"] = round(time.perf_counter() - t0, 3)
         return res

@@ -39,7 +39,7 @@ if TYPE_CHECKING:  # pragma: no cover
     import unified_planning.model as upm
 
 SUPPORTED_REQUIREMENTS = frozenset(
-    {":strips", ":typing", ":negative-preconditions", ":action-costs"}
+    {":strips", ":typing", ":negative-preconditions", ":action-costs", ":equality"}
 )
 _REQ_RE = re.compile(r"\(\s*:requirements\b([^)]*)\)", re.I)
 _COMMENT_RE = re.compile(r";[^\n]*")
@@ -274,9 +274,16 @@ def _schemas_of(pb: "upm.Problem", reqs: set[str], file: str) -> tuple[ActionSch
                        for p in a.parameters)
         pre: set[Atom] = set()
         neg: set[Atom] = set()
+        distinct: set[tuple[str, str]] = set()
         for c in a.preconditions:
             for lit in _conjuncts(c):
-                if lit.is_not():
+                if lit.is_not() and lit.arg(0).is_equals():
+                    x, y = lit.arg(0).args
+                    if not (x.is_parameter_exp() and y.is_parameter_exp()):
+                        raise UnsupportedError(f"{where}: {lit}: only two parameters may be required to differ",
+                                               file=file)
+                    distinct.add(tuple(sorted(("?" + x.parameter().name, "?" + y.parameter().name))))
+                elif lit.is_not():
                     if ":negative-preconditions" not in reqs:
                         raise UnsupportedError(
                             f"{where}: negative precondition {lit} needs the :negative-preconditions requirement",
@@ -306,7 +313,7 @@ def _schemas_of(pb: "upm.Problem", reqs: set[str], file: str) -> tuple[ActionSch
         # PDDL semantics: an atom both added and deleted ends up true.
         delete -= add
         schemas.append(ActionSchema(a.name, params, frozenset(pre), frozenset(add), frozenset(delete),
-                                    frozenset(neg), costs.get(a.name, 1.0)))
+                                    frozenset(neg), costs.get(a.name, 1.0), distinct=frozenset(distinct)))
     return tuple(schemas)
 
 
@@ -554,6 +561,7 @@ def bind_to_taskset(domain: Domain, ts: TaskSet, file: str | None = None) -> Dom
             frozenset(atom(a, w) for a in s.neg_pre),
             s.cost,
             s.description,
+            s.distinct,
         ))
     bound = ts.domain(schemas, name=domain.name)
     try:
@@ -646,6 +654,8 @@ def to_up_problem(domain: Domain, task: Task | None = None) -> "upm.Problem":
             act.add_precondition(fx(a))
         for a in sorted(s.neg_pre):
             act.add_precondition(em.Not(fx(a)))
+        for x, y in sorted(s.distinct):
+            act.add_precondition(em.Not(em.Equals(params[x], params[y])))
         for a in sorted(s.add):
             act.add_effect(fx(a), True)
         for a in sorted(s.delete):

@@ -110,7 +110,7 @@ def ground(domain: Domain, task: Task, distinct: bool = False) -> GroundProblem:
             order = [p.name for p in schema.parameters]
             for b in list(_bindings(schema, facts, objs, obj_type, domain)):
                 key = (schema.name, tuple(b[p] for p in order))
-                if distinct and len(set(key[1])) < len(key[1]):
+                if (distinct and len(set(key[1])) < len(key[1])) or not schema.binding_allowed(key[1]):
                     continue
                 if key in found:
                     continue
