@@ -199,25 +199,8 @@ class PyBulletSimulator(Simulator):
 
     def fill_counts(self) -> dict[str, int]:
         """Particles inside each vessel (in its frame, within its inner walls)."""
-        cid = self.world.cid
-        vessels = self.spec.of(Kind.VESSEL)
-        if not vessels:
-            return {}
-        frames = {}
-        for v in vessels:
-            pos, orn = p.getBasePositionAndOrientation(self.body(v.name), physicsClientId=cid)
-            frames[v.name] = p.invertTransform(pos, orn)
-        counts = {v.name: 0 for v in vessels}
-        for b in self.particles:
-            pos, _ = p.getBasePositionAndOrientation(b, physicsClientId=cid)
-            for v in vessels:
-                inv_p, inv_o = frames[v.name]
-                rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
-                hx, hy, hz = v.half
-                if abs(rel[0]) < hx and abs(rel[1]) < hy and -hz < rel[2] < hz + 0.005:
-                    counts[v.name] += 1
-                    break
-        return counts
+        inside = self._particles_inside()
+        return {v.name: len(inside.get(v.name, ())) for v in self.spec.of(Kind.VESSEL)}
 
     def _pour_into(self, vessel: str, n: int, bodies: list[int]) -> None:
         """Put ``n`` particles (taken from ``bodies``) in layers inside ``vessel``, upright at its pose."""
@@ -255,15 +238,16 @@ class PyBulletSimulator(Simulator):
         return self.world.render(eye, target, width, height)
 
     def jitter(self, rng: random.Random, xy: float = 0.012, yaw: float = 0.25) -> bool:
-        """Nudge every resting movable object by up to ``xy`` metres and ``yaw`` radians, settle, and keep
-        the nudge only if the observed atoms stay the same (a varied layout of the same state, for
-        deployment runs). ``True`` when kept."""
+        """Nudge every resting movable object by up to ``xy`` metres and ``yaw`` radians (a vessel's
+        liquid moves with it), settle, and keep the nudge only if the observed atoms stay the same:
+        a varied layout of the same state, for deployment runs. ``True`` when kept."""
         from cabto.sim.pybullet.scene import yaw_of
 
         cid = self.world.cid
         before = self.observe()
         held = {r.held for r in self.arms.values() if r.held is not None}
-        saved = {}
+        saved = {b: p.getBasePositionAndOrientation(b, physicsClientId=cid) for b in self.particles}
+        inside = self._particles_inside()
         for o in self.movables():
             b = self.body(o.name)
             if b in held:
@@ -272,8 +256,15 @@ class PyBulletSimulator(Simulator):
             saved[b] = (pos, orn)
             new = (pos[0] + rng.uniform(-xy, xy), pos[1] + rng.uniform(-xy, xy), pos[2] + 0.002)
             turn = 0.0 if o.kind == Kind.VESSEL else rng.uniform(-yaw, yaw)
-            p.resetBasePositionAndOrientation(b, new, p.getQuaternionFromEuler((0, 0, yaw_of(orn) + turn)),
-                                              physicsClientId=cid)
+            new_orn = p.getQuaternionFromEuler((0, 0, yaw_of(orn) + turn))
+            p.resetBasePositionAndOrientation(b, new, new_orn, physicsClientId=cid)
+            # carry the liquid along: the same rigid motion for the particles inside
+            inv_p, inv_o = p.invertTransform(pos, orn)
+            for q in inside.get(o.name, ()):
+                qp, qo = saved[q]
+                rel = p.multiplyTransforms(inv_p, inv_o, qp, qo)
+                moved = p.multiplyTransforms(new, new_orn, rel[0], rel[1])
+                p.resetBasePositionAndOrientation(q, moved[0], moved[1], physicsClientId=cid)
         self.world.step(self.settle_steps)
         if self.observe() == before:
             return True
@@ -282,6 +273,23 @@ class PyBulletSimulator(Simulator):
             p.resetBaseVelocity(b, (0, 0, 0), (0, 0, 0), physicsClientId=cid)
         self.world.step(self.settle_steps)
         return False
+
+    def _particles_inside(self) -> dict[str, list[int]]:
+        """The particles inside each vessel (as ``fill_counts`` counts them)."""
+        cid = self.world.cid
+        frames = {}
+        for v in self.spec.of(Kind.VESSEL):
+            pos, orn = p.getBasePositionAndOrientation(self.body(v.name), physicsClientId=cid)
+            frames[v.name] = (p.invertTransform(pos, orn), v.half)
+        out: dict[str, list[int]] = {}
+        for b in self.particles:
+            pos, _ = p.getBasePositionAndOrientation(b, physicsClientId=cid)
+            for name, ((inv_p, inv_o), (hx, hy, hz)) in frames.items():
+                rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
+                if abs(rel[0]) < hx and abs(rel[1]) < hy and -hz < rel[2] < hz + 0.005:
+                    out.setdefault(name, []).append(b)
+                    break
+        return out
 
     def body(self, name: str) -> int:
         return self.world.bodies[name]
