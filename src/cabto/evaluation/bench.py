@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import random
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable
@@ -110,7 +111,9 @@ class Bench:
 
     # -- the simulator work of tables 2 and 3 -------------------------------------------------------
 
-    def _world(self, path: str, name: str, pts: dict, label: str):
+    @contextmanager
+    def _runner(self, path: str, name: str, pts: dict, label: str):
+        """A journaled runner on the configured executor, for one table's simulator work."""
         from cabto.grounding.executor import make_executor
         from cabto.grounding.journal import Journal
         from cabto.grounding.runner import Runner
@@ -122,9 +125,18 @@ class Bench:
         journal = Journal(self.out / "runs" / name / f"{label}.jsonl",
                           {"cabto": cabto.__version__, "world": spec.digest(), "table": label,
                            "seed": self.cfg.seed, "lm": self.cfg.lm}, resume=self.cfg.resume)
-        ex = make_executor(spec, self.cfg.jobs, self.cfg.executor, ray_address=self.cfg.ray_address,
-                           unit_timeout=self.cfg.unit_timeout, retries=self.cfg.retries)
-        return ex, journal, Runner(ex.__enter__(), journal)
+        try:
+            with make_executor(spec, self.cfg.jobs, self.cfg.executor, ray_address=self.cfg.ray_address,
+                               unit_timeout=self.cfg.unit_timeout, retries=self.cfg.retries) as ex:
+                yield Runner(ex, journal)
+        finally:
+            journal.close()
+
+    def _lm(self, reg):
+        options = dict(self.cfg.lm_options)
+        if self.cfg.lm in ("offline", "litellm"):
+            options.setdefault("seed", self.cfg.seed)
+        return reg.create("lm", self.cfg.lm, **options)
 
     def _policy_types(self, reg, sim_caps) -> dict:
         names = self.cfg.policy_types or reg.names("policy")
@@ -140,6 +152,7 @@ class Bench:
         """Table 2 on the grounded system of the first feedback trial."""
         from cabto.grounding.loop import derive_seed, model_key, skill_of
         from cabto.grounding.work import CheckUnit
+        from cabto.plugins.interfaces import PolicyRequest
         from cabto.plugins.registry import PluginRegistry
 
         if self.best is None or not self.best.result.system.actions:
@@ -149,8 +162,8 @@ class Bench:
         pts = self._policy_types(reg, sim_caps)
         skills = {pt_name: {s.name: s for s in pt.skills(ts)} for pt_name, pt in pts.items()}
         models = [a.model for a in self.best.result.system.actions]
-        ex, journal, runner = self._world(path, name, pts, "policies")
-        try:
+        lm = self._lm(reg)
+        with self._runner(path, name, pts, "policies") as runner:
             jobs = []  # (model, policy type, skill, trial)
             for m in models:
                 for pt_name, pskills in skills.items():
@@ -170,8 +183,12 @@ class Bench:
                 units = []
                 for i in idx:
                     m, pt_name, skill, k = jobs[i]
-                    rng = random.Random(derive_seed(self.cfg.seed + k, "bench-policy", model_key(m), pt_name, attempt))
-                    pol = pts[pt_name].sample(skill, rng, tuple(history[i]))
+                    # The LM backend's policy first (Eq. 4), the policy type's sampler otherwise: as the loop does.
+                    pol = lm.sample_policy(PolicyRequest(ts, m, skill, pt_name, tuple(history[i])))
+                    if pol is None:
+                        rng = random.Random(derive_seed(self.cfg.seed + k, "bench-policy", model_key(m), pt_name,
+                                                        attempt))
+                        pol = pts[pt_name].sample(skill, rng, tuple(history[i]))
                     units.append(CheckUnit(m, pol, self.cfg.n_starts,
                                            derive_seed(self.cfg.seed + k, "bench-check", model_key(m), pt_name, attempt)))
                 for i, ctx in zip(idx, runner.run(units)):
@@ -182,9 +199,6 @@ class Bench:
                         first_ok[i] = first_ok[i] or attempt == 0
                     elif not ctx.outcomes:
                         done[i] = True  # no start: more attempts cannot help
-        finally:
-            ex.__exit__(None, None, None)
-            journal.close()
         rows: dict[tuple, dict] = {}
         for i, (m, pt_name, skill, k) in enumerate(jobs):
             r = rows.setdefault((m.name, pt_name), {"action": m.name, "policy_type": pt_name, "skill": skill.name,
@@ -238,13 +252,9 @@ class Bench:
         types = {n: reg.create("policy", n) for n in pts}
         models = [a.model for a in system.actions]
         rows = []
-        ex, journal, runner = self._world(path, name, types, "refinement")
-        try:
+        with self._runner(path, name, types, "refinement") as runner:
             for i, (kind, good, bad, what) in enumerate(self._defects(models, ts, random.Random(self.cfg.seed))):
-                options = dict(self.cfg.lm_options)
-                if self.cfg.lm == "offline":
-                    options.setdefault("seed", self.cfg.seed)
-                lm = reg.create("lm", self.cfg.lm, **options)
+                lm = self._lm(reg)
                 loop = Cabto(ts, lm=lm, policy_types=types, runner=runner,
                              config=GroundingConfig(seed=self.cfg.seed + i, n_starts=self.cfg.n_starts))
                 self.say("refinement", f"{name}: {kind} {good.name}: {what}")
@@ -263,9 +273,6 @@ class Bench:
                              "benign": outcome == "benign", "repaired": outcome == "repaired",
                              "restored": restored and outcome == "repaired", "cycles": res.refinement_cycles,
                              "refinements": [r.why for r in res.refinements]})
-        finally:
-            ex.__exit__(None, None, None)
-            journal.close()
         return rows
 
     # -- domains and deployment -------------------------------------------------------------------------

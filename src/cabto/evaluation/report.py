@@ -8,7 +8,7 @@ import base64
 import html
 from typing import Any
 
-from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
+from cabto.bt.nodes import Action, Condition, Node, Sequence
 
 
 def _pct(x) -> str:
