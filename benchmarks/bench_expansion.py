@@ -6,7 +6,9 @@ Random problems: n literals, a random start state, actions generated along
 random walks from the start (for each literal: if it holds it becomes a
 precondition with probability 1/2 and is then deleted with probability 1/2;
 otherwise it is added with probability 1/2, else deleted with probability 1/2),
-goal = the end state of a walk of depth n. The baseline, measured in the same
+goal = the end state of a walk of depth n; then n more actions from states the
+walks visited, jumping between them (as the BT Expansion authors' generator
+does), 2n actions in all. The baseline, measured in the same
 run on the same problems, is a straightforward set-based implementation of the
 same algorithm (frozensets, linear pruning scan). Then, for IPC instances, BT
 Expansion against Fast Downward plus plan compilation.
@@ -28,28 +30,49 @@ from cabto.planning.grounding import GroundProblem
 IPC = Path(__file__).resolve().parents[2] / "shared" / "ipc"
 
 
+def _random_action(name: str, state: set, atoms: list, rng: random.Random) -> GroundAction:
+    """For each literal: if it holds, it becomes a precondition with probability 1/2 (and is then
+    deleted with probability 1/2); a literal that did not become a precondition is added with
+    probability 1/2, else deleted with probability 1/2 (the BT Expansion authors' generator reads
+    the rule this way: a literal that holds but is no precondition may be deleted, or re-added)."""
+    pre, add, dele = set(), set(), set()
+    for a in atoms:
+        if a in state and rng.random() < 0.5:
+            pre.add(a)
+            if rng.random() < 0.5:
+                dele.add(a)
+            continue
+        if rng.random() < 0.5:
+            add.add(a)
+        elif rng.random() < 0.5:
+            dele.add(a)
+    return GroundAction(name, (), frozenset(pre), frozenset(add), frozenset(dele - add))
+
+
 def random_problem(n: int, rng: random.Random) -> GroundProblem:
+    """A random start; a walk of depth n from it, one new action per step, whose end state is the
+    goal; then n more actions, each generated from a state the walks visited (chosen at random), so
+    that there are actions off the solution path too (2n actions in all)."""
     atoms = [Atom(f"l{i}") for i in range(n)]
     start = frozenset(a for a in atoms if rng.random() < 0.5)
-    state = set(start)
+    states = [start]
     actions = []
-    for k in range(n):  # walk depth n, one action per step
-        pre, add, dele = set(), set(), set()
-        for a in atoms:
-            if a in state:
-                if rng.random() < 0.5:
-                    pre.add(a)
-                    if rng.random() < 0.5:
-                        dele.add(a)
-            elif rng.random() < 0.5:
-                add.add(a)
-            else:
-                dele.add(a)
-        dele -= add
-        act = GroundAction(f"a{k}", (), frozenset(pre), frozenset(add), frozenset(dele))
+    state = set(start)
+    for k in range(n):
+        act = _random_action(f"a{k}", state, atoms, rng)
         actions.append(act)
         state = set(act.apply(frozenset(state)))
+        if frozenset(state) not in states:
+            states.append(frozenset(state))
     goal = frozenset(state) or frozenset(atoms[:1])
+    state = set(start)
+    for k in range(n):
+        act = _random_action(f"b{k}", state, atoms, rng)
+        actions.append(act)
+        nxt = act.apply(frozenset(state))
+        if nxt not in states:
+            states.append(nxt)
+        state = set(rng.choice(states))
     return GroundProblem(Task("r", (), start, goal), tuple(actions), frozenset(atoms))
 
 

@@ -251,15 +251,13 @@ def bt_expansion(
     val = idx.val
     mask = idx.mask
     n_act = len(actions)
-    # Few actions: every mask up front, and candidates by scanning the add masks. Many: the adders of
-    # each atom in one pass, and preconditions and deletes only for the actions the search meets
-    # (on small problems building what the search never reads was most of the time).
+    # Few actions: candidates by scanning the add masks. Many: the adders of each atom, in one pass.
+    # Preconditions and deletes only for the actions the search meets (on small problems building
+    # masks the search never reads was most of the time).
     adders: dict[int, list[int]] | None = None
     add: list[int] = []
     if n_act <= _FEW_ACTIONS:
         add = [mask(a.add) for a in actions]
-        pre: list = [mask(a.pre) for a in actions]
-        dele: list = [mask(a.delete) for a in actions]
     else:
         adders = {}
         for i, a in enumerate(actions):
@@ -269,8 +267,8 @@ def bt_expansion(
                 m |= v
                 adders.setdefault(v, []).append(i)
             add.append(m)
-        pre = [None] * n_act
-        dele = [None] * n_act
+    pre: list[int | None] = [None] * n_act
+    dele: list[int | None] = [None] * n_act
 
     def pre_of(i: int) -> int:
         m = pre[i]
