@@ -8,9 +8,11 @@ precondition with probability 1/2 and is then deleted with probability 1/2;
 otherwise it is added with probability 1/2, else deleted with probability 1/2),
 goal = the end state of a walk of depth n; then n more actions from states the
 walks visited, jumping between them (as the BT Expansion authors' generator
-does), 2n actions in all. The baseline, measured in the same
-run on the same problems, is a straightforward set-based implementation of the
-same algorithm (frozensets, linear pruning scan). Then, for IPC instances, BT
+does), 2n actions in all. Two baselines, measured in
+the same run on the same problems: a straightforward set-based implementation
+of the same algorithm (frozensets, linear pruning scan), and the algorithm as
+the authors implement it (an explicit tree ticked from the start after every
+expansion). Then, for IPC instances, BT
 Expansion against Fast Downward plus plan compilation.
 """
 
@@ -97,10 +99,72 @@ def baseline(gp: GroundProblem) -> bool:
     return False
 
 
+class _Node:
+    """A node of the published algorithm's explicit BT: a condition leaf, an action leaf, or a
+    composite ('?' fallback, '>' sequence)."""
+
+    __slots__ = ("kind", "content", "children", "parent", "index")
+
+    def __init__(self, kind, content=None):
+        self.kind, self.content, self.children, self.parent, self.index = kind, content, [], None, 0
+
+    def add(self, *kids):
+        for k in kids:
+            k.parent, k.index = self, len(self.children)
+            self.children.append(k)
+
+    def tick(self, state):
+        if self.kind == "cond":
+            return "success" if self.content <= state else "failure"
+        if self.kind == "act":
+            return "running" if self.content.pre <= state else "failure"
+        for c in self.children:
+            v = c.tick(state)
+            if self.kind == "?" and v != "failure" or self.kind == ">" and v != "success":
+                return v
+        return "failure" if self.kind == "?" else "success"
+
+
+def published(gp: GroundProblem) -> bool:
+    """The algorithm as the BT Expansion authors implement it, in outline: an explicit tree that is
+    ticked from the start state after every expansion (the stopping test), conditions chosen as the
+    first unexpanded leaf in creation order, pruning by a scan of the expanded conditions, and the
+    expanded leaf copied into its new fallback. The second baseline: what "the authors' code" costs."""
+    import copy
+
+    s0, goal = gp.task.init, gp.task.goal
+    top = _Node(">")
+    top.add(_Node("cond", goal))
+    leaves = [top.children[0]]
+    expanded: list = []
+    while top.tick(s0) not in ("success", "running"):
+        leaf = next((x for x in leaves if x.content not in expanded), None)
+        if leaf is None:
+            return False
+        c = leaf.content
+        fb = _Node("?")
+        fb.add(copy.copy(leaf))
+        for a in gp.actions:
+            if c & ((a.pre | a.add) - a.delete) and not (c & a.delete):
+                cp = (a.pre | c) - a.add
+                if any(x <= cp for x in expanded):
+                    continue
+                seq = _Node(">")
+                cond = _Node("cond", cp)
+                seq.add(cond, _Node("act", a))
+                fb.add(seq)
+                leaves.append(cond)
+        parent, i = leaf.parent, leaf.index
+        parent.children[i] = fb
+        fb.parent, fb.index = parent, i
+        expanded.append(c)
+    return True
+
+
 def bench_random(n: int, count: int, seed: int) -> None:
     rng = random.Random(seed + n)
     problems = [random_problem(n, rng) for _ in range(count)]
-    ours, base, expanded, sizes = [], [], [], []
+    ours, base, pub, expanded, sizes = [], [], [], [], []
     from cabto.bt.nodes import size
 
     for gp in problems:
@@ -110,12 +174,15 @@ def bench_random(n: int, count: int, seed: int) -> None:
         t = time.perf_counter()
         b = baseline(gp)
         base.append((time.perf_counter() - t) * 1000)
-        assert r.solved == b, "implementations disagree"
+        t = time.perf_counter()
+        q = published(gp)
+        pub.append((time.perf_counter() - t) * 1000)
+        assert r.solved == b == q, "implementations disagree"
         expanded.append(r.expanded)
         sizes.append(size(r.tree) if r.tree is not None else 0)
-    med, bmed = statistics.median(ours), statistics.median(base)
+    med, bmed, pmed = statistics.median(ours), statistics.median(base), statistics.median(pub)
     print(f"n={n:<3} problems={count:<5} median {med:8.3f} ms  max {max(ours):9.2f} ms  "
-          f"baseline median {bmed:8.3f} ms  speed-up {bmed / med:5.2f}x  "
+          f"set-based {bmed:8.3f} ms ({bmed / med:5.2f}x)  published-style {pmed:8.3f} ms ({pmed / med:5.2f}x)  "
           f"expanded median {statistics.median(expanded):6.0f}  BT size median {statistics.median(sizes):5.0f}")
 
 
