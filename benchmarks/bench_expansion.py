@@ -167,6 +167,8 @@ def bench_random(n: int, count: int, seed: int) -> None:
     ours, base, pub, expanded, sizes = [], [], [], [], []
     from cabto.bt.nodes import size
 
+    for gp in problems[:5]:  # warm up (first-call imports and caches stay out of the figures)
+        bt_expansion(gp), baseline(gp), published(gp)
     for gp in problems:
         t = time.perf_counter()
         r = bt_expansion(gp)

@@ -76,6 +76,22 @@ def test_bt_expansion_solves_exactly_the_solvable_problems(gp):
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(strips_problems())
+def test_set_and_bitset_engines_give_the_same_result(gp):
+    """Conditions as frozensets (tiny problems) or as bitsets: the same status, expansions, BTs
+    (chain and full) and planning context."""
+    for output in ("chain", "full"):
+        a = bt_expansion(gp, engine="sets", output=output, mutex_after=None)
+        b = bt_expansion(gp, engine="bits", output=output, mutex_after=None)
+        assert (a.status, a.expanded, a.tree) == (b.status, b.expanded, b.tree)
+        ca, cb = a.context.model_dump(), b.context.model_dump()
+        ca.pop("time_s"), cb.pop("time_s")
+        assert ca == cb
+    limited = [bt_expansion(gp, engine=e, max_expanded=2, mutex_after=None) for e in ("sets", "bits")]
+    assert limited[0].status == limited[1].status and limited[0].expanded == limited[1].expanded
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(strips_problems())
 def test_mutex_pruning_keeps_soundness_and_completeness(gp):
     """h² mutex pruning from the first expansion: still exactly the solvable problems, valid BTs."""
     plan = bfs_plan(gp)

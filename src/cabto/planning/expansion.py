@@ -30,6 +30,10 @@ from cabto.planning.grounding import GroundProblem
 
 
 _FEW_ACTIONS = 48  # up to this many ground actions, candidates come from scanning every add mask
+# Tiny searches run on frozensets (measured, benchmarks/bench_expansion.py: at n = 10 literals and
+# 20 actions the bitsets' conversion was most of the time; at 40 actions the bitsets win).
+_SET_ACTIONS = 24
+_SET_CONDITIONS = 64
 MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
 
 
@@ -230,6 +234,7 @@ def bt_expansion(
     sketch_lines: int = 40,
     frontier_items: int = 10,
     mutex_after: int | None = MUTEX_AFTER,
+    engine: Literal["auto", "bits", "sets"] = "auto",
 ) -> ExpansionResult:
     """Plan a BT for ``problem.task`` with BT Expansion.
 
@@ -240,6 +245,12 @@ def bt_expansion(
     sound: every condition on the regression of a valid plan holds in a
     reachable state, so it has no mutex pair. It takes BT Expansion from
     "limit reached" to solved on IPC blocks-5/6, depot and logistics.
+
+    ``engine``: conditions as bitsets (``"bits"``: subset tests are integer operations, the hot loop
+    of large problems) or as the frozensets the actions already hold (``"sets"``: no conversion, which
+    is most of the time on tiny problems). ``"auto"`` takes sets for at most ``_SET_ACTIONS`` actions
+    and hands the search to the bitsets once it explores more than ``_SET_CONDITIONS`` conditions or
+    reaches ``mutex_after`` expansions. Both give the same result.
     """
     t0 = time.perf_counter()
     actions = problem.actions
@@ -247,6 +258,13 @@ def bt_expansion(
         if a.neg_pre:
             raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
+    if engine == "sets" or (engine == "auto" and not cost_aware and len(actions) <= _SET_ACTIONS):
+        found = _search_sets(problem, max_expanded, time_limit, t0,
+                             None if engine == "sets" else mutex_after, engine == "sets")
+        if found is not None:
+            conds, parent, flags, solved_at, status, pending, n_expanded = found
+            return _result(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
+                           n_expanded, output, t0, sketch_lines, frontier_items)
     idx = _Index(problem.atoms)
     val = idx.val
     mask = idx.mask
@@ -387,17 +405,73 @@ def bt_expansion(
             else:
                 queue.append(k)
 
+    pending = [k for _, k in sorted(heap)] if cost_aware else list(queue)
+    return _result(problem, lambda k: idx.unmask(masks[k]), len(masks), parent, expanded_flags, solved_at, status,
+                   pending, n_expanded, output, t0, sketch_lines, frontier_items)
+
+
+def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mutex_after: int | None,
+                 whole: bool = False):
+    """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``). Unless
+    ``whole``, ``None`` once it is no longer tiny (``_SET_CONDITIONS`` explored conditions: the bitset
+    search prunes by a trie from there) or reaches ``mutex_after`` expansions (it prunes by h²)."""
+    actions = problem.actions
+    s0, goal = problem.task.init, problem.task.goal
+    conds = [goal]
+    parent: list[tuple[int, int]] = [(-1, -1)]
+    flags = [False]
+    solved_at = 0 if goal <= s0 else -1
+    status = PlanningStatus.SOLVED if solved_at >= 0 else PlanningStatus.UNSOLVABLE
+    queue: deque[int] = deque([0])
+    n_expanded = 0
+    while solved_at < 0 and queue:
+        ci = queue.popleft()
+        if (max_expanded is not None and n_expanded >= max_expanded) or (
+            time_limit is not None and time.perf_counter() - t0 > time_limit
+        ):
+            status = PlanningStatus.LIMIT
+            queue.appendleft(ci)
+            break
+        n_expanded += 1
+        if (mutex_after is not None and n_expanded == max(1, mutex_after)) or (
+                not whole and len(conds) > _SET_CONDITIONS):
+            return None
+        flags[ci] = True
+        c = conds[ci]
+        for ai, a in enumerate(actions):
+            if not (a.add & c) or a.delete & c:
+                continue
+            cp = a.pre | (c - a.add)
+            if any(x <= cp for x in conds):
+                continue
+            conds.append(cp)
+            parent.append((ci, ai))
+            flags.append(False)
+            if cp <= s0:
+                solved_at = len(conds) - 1
+                status = PlanningStatus.SOLVED
+                break
+            queue.append(len(conds) - 1)
+    return conds, parent, flags, solved_at, status, list(queue), n_expanded
+
+
+def _result(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, solved_at: int,
+            status: PlanningStatus, pending: list[int], n_expanded: int, output: str, t0: float,
+            sketch_lines: int, frontier_items: int) -> ExpansionResult:
+    """The BT (chain or full) and the lazily built planning context of a finished search;
+    ``cond(k)`` is the k-th explored condition as a set of atoms."""
+    actions = problem.actions
     children: dict[int, list[tuple[int, int]]] = {}
-    for k in range(1, len(masks)):
+    for k in range(1, n_conds):
         p, a = parent[k]
         children.setdefault(p, []).append((k, a))
 
     def full(k: int) -> Node:
-        cond = Condition(idx.unmask(masks[k]))
+        c = Condition(cond(k))
         kids = children.get(k)
         if not kids:
-            return cond
-        return Fallback((cond,) + tuple(Sequence((full(ch), Action(actions[a]))) for ch, a in kids))
+            return c
+        return Fallback((c,) + tuple(Sequence((full(ch), Action(actions[a]))) for ch, a in kids))
 
     tree: Node | None = None
     if status is PlanningStatus.SOLVED:
@@ -408,37 +482,38 @@ def bt_expansion(
             while chain[-1] != 0:
                 chain.append(parent[chain[-1]][0])
             chain.reverse()  # root ... solved condition
-            node: Node = Condition(idx.unmask(masks[chain[-1]]))
+            node: Node = Condition(cond(chain[-1]))
             for j in range(len(chain) - 1, 0, -1):
                 k = chain[j]
                 act = Action(actions[parent[k][1]])
-                node = Fallback((Condition(idx.unmask(masks[chain[j - 1]])), Sequence((node, act))))
+                node = Fallback((Condition(cond(chain[j - 1])), Sequence((node, act))))
             tree = node
 
     elapsed = time.perf_counter() - t0
-    pending = [k for _, k in sorted(heap)] if cost_aware else list(queue)
 
     def make_context() -> PlanningContext:
         from cabto.bt.export import to_ascii
 
-        added_any = 0
-        for m in add:
-            added_any |= m
-        gaps = goal
+        goal = problem.task.goal
+        added_any: set[Atom] = set()
+        for a in actions:
+            added_any |= a.add
+        gaps = set(goal)
         for k, done in enumerate(expanded_flags):
             if done:
-                gaps |= masks[k]
-        gaps &= ~added_any & ~s0
-        sketch_tree = full(0) if len(masks) <= 4 * sketch_lines else tree or Condition(idx.unmask(goal))
+                gaps |= cond(k)
+        gaps -= added_any
+        gaps -= problem.task.init
+        sketch_tree = full(0) if n_conds <= 4 * sketch_lines else tree or Condition(goal)
         return PlanningContext(
-            goal=[str(a) for a in sorted(problem.task.goal)],
+            goal=[str(a) for a in sorted(goal)],
             status=status,
             expanded=n_expanded,
-            explored=len(masks),
+            explored=n_conds,
             sketch=to_ascii(sketch_tree, max_lines=sketch_lines),
-            frontier=[[str(a) for a in sorted(idx.unmask(masks[k]))] for k in pending[:frontier_items]],
+            frontier=[[str(a) for a in sorted(cond(k))] for k in pending[:frontier_items]],
             frontier_size=len(pending),
-            unsupported=[str(a) for a in sorted(idx.unmask(gaps))],
+            unsupported=[str(a) for a in sorted(gaps)],
             time_s=round(elapsed, 6),
         )
 
