@@ -251,3 +251,15 @@ def test_vision_models_get_before_and_after_images(tmp_path, cover):
     assert "changed without the model saying so: +IsEmpty(" in parts[0]["text"]
     images = [p["image_url"]["url"] for p in parts if p["type"] == "image_url"]
     assert len(images) == 2 and all(u.startswith("data:image/png;base64,iVBOR") for u in images)
+    # Policy sampling after a failed attempt sees the same images.
+    from cabto.plugins.interfaces import PolicyRequest
+
+    vis = LiteLLMBackend(MODEL, transcript=transcript(tmp_path, json.dumps({"params": {"approach": 0.12}}),
+                                                      name="p.jsonl"), cache="off", vision=True)
+    pol = vis.sample_policy(PolicyRequest(ts, defective, sk["pick"], "scripted", (ctx,)))
+    assert dict(pol.params)["approach"] == 0.12
+    assert sum(p["type"] == "image_url" for p in vis.last_messages[-1]["content"]) == 2
+    blind = LiteLLMBackend(MODEL, transcript=transcript(tmp_path, json.dumps({"params": {"approach": 0.12}}),
+                                                        name="b.jsonl"), cache="off", vision=False)
+    blind.sample_policy(PolicyRequest(ts, defective, sk["pick"], "scripted", (ctx,)))
+    assert isinstance(blind.last_messages[-1]["content"], str)

@@ -328,10 +328,10 @@ class LiteLLMBackend(LMBackend):
             names = [p.name.lstrip("?") for p in skill.parameters]
             example = program_for(skill, dict(skill.defaults())) if skill.name in TEMPLATES else "(none)"
             messages = [{"role": "system", "content": prompt("system")},
-                        {"role": "user", "content": prompt(
+                        {"role": "user", "content": self._with_images(prompt(
                             "policy_program", action=request.model.name, model=model, skill_intent=skill.intent,
                             parameters=", ".join(names) or "none", api=API_DOC, example=example,
-                            contexts=contexts)}]
+                            contexts=contexts), request.feedback)}]
 
             def parse_program(text: str) -> str:
                 reply = validated(ProgramReply, text)
@@ -347,11 +347,11 @@ class LiteLLMBackend(LMBackend):
             return None  # the first attempt runs the skill's tuned defaults
         hyper = {h.name: h for h in skill.hyperparameters}
         messages = [{"role": "system", "content": prompt("system")},
-                    {"role": "user", "content": prompt(
+                    {"role": "user", "content": self._with_images(prompt(
                         "policy_params", action=request.model.name, skill=skill.name, model=model,
                         skill_intent=skill.intent, contexts=contexts,
                         hyperparameters="\n".join(f"- {h.name}: {h.default} [{h.low}, {h.high}] {h.doc}"
-                                                  for h in skill.hyperparameters))}]
+                                                  for h in skill.hyperparameters)), request.feedback)}]
 
         def parse_params(text: str) -> tuple:
             reply = validated(ParamsReply, text)
@@ -383,10 +383,8 @@ class LiteLLMBackend(LMBackend):
                                if c is not None) or "none"
         text = prompt("refine", action=m.name, model=json.dumps(current, indent=1), others=others,
                       execution=execution, planning=planning)
-        content: Any = text
-        if self.wants_images:
-            content = [{"type": "text", "text": text}] + _images(request.execution[-1:] if request.execution else [])
-        messages = [{"role": "system", "content": prompt("system")}, {"role": "user", "content": content}]
+        messages = [{"role": "system", "content": prompt("system")},
+                    {"role": "user", "content": self._with_images(text, request.execution)}]
 
         def parse(text: str) -> ActionSchema | None:
             reply = validated(RefinementReply, text)
@@ -399,6 +397,12 @@ class LiteLLMBackend(LMBackend):
 
         refined, _ = self._ask(messages, parse, "refinement")
         return None if refined is None else refined
+
+    def _with_images(self, text: str, contexts) -> Any:
+        """The message content: ``text``, and for a vision model the before/after images of the first
+        failing start of the latest execution context."""
+        images = _images(list(contexts)[-1:]) if self.wants_images and contexts else []
+        return [{"type": "text", "text": text}] + images if images else text
 
     # -- conversation, cache, retries -------------------------------------------------------
 
