@@ -323,3 +323,24 @@ def test_an_unseen_dual_arm_task_set_needs_and_learns_a_handover(cli, tmp_path):
     rep = json.loads((tmp_path / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0
     assert any(step.startswith("Handover(") for step in rep["metrics"]["goals"]["across"]["plan"])
+
+
+def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
+    """An unverified add (the paper's Table 3): the starts that looked consistent had the atom true
+    already, the others missed it; no finished run made it true. Refinement drops it."""
+    from dataclasses import replace
+
+    from cabto.sim.check import ExecutionContext, StartOutcome
+
+    good = reference_models("cover")["PickFromPlace"]
+    bad = replace(good, add=good.add | {parse_atom("On(c, place_c)")})
+    outcomes = []
+    for i, (x, p, c_there) in enumerate([("a", "place_a", True), ("b", "place_b", False), ("a", "place_b", False),
+                                        ("b", "place_a", True), ("a", "place_a", False)]):
+        start = {"IsHandEmpty()", f"On({x}, {p})"} | ({"On(c, place_c)"} if c_there else {"IsEmpty(place_c)"})
+        final = (start - {"IsHandEmpty()", f"On({x}, {p})"}) | {f"IsHolding({x})", f"IsEmpty({p})"}
+        outcomes.append(StartOutcome(args=[x, p], start=sorted(start), final=sorted(final), consistent=c_there,
+                                     missing_adds=[] if c_there else ["On(c, place_c)"]))
+    ctx = ExecutionContext(action=good.name, model={}, policy={}, n_starts=5, outcomes=outcomes)
+    fixed = refine(bad, [ctx])
+    assert fixed is not None and fixed.add == good.add and fixed.pre == good.pre

@@ -130,6 +130,9 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
             up, down = final - start, start - final
             if o.error is None and all(x in binding for a in up | down for x in a.args):
                 effects.append((lift(up, binding), lift(down, binding)))
+    fixed = _never_happens(model, contexts)
+    if fixed is not None:
+        return fixed
     if good and bad:
         # Tighten the preconditions to where the policy is reliable: add, one at a time, the start
         # atom that most raises the share of consistent starts among those that keep it (it may give
@@ -165,6 +168,48 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
         if n * 2 > len(effects) and (add, delete - add) != (model.add, model.delete - model.add):
             return replace(model, add=add, delete=delete - add)
     return None
+
+
+def _never_happens(model: ActionSchema, contexts) -> ActionSchema | None:
+    """An add effect that no finished run ever produced, or a delete that no finished run ever made,
+    though some run missed it: an unverified add or a stale delete. Dropped. (The starts where the
+    model looked consistent had the added atom true already, or the deleted one false, so they do
+    not tell a missing precondition from a wrong effect; the runs that finished do.)"""
+    made_add: dict[Atom, int] = {a: 0 for a in model.add}
+    made_del: dict[Atom, int] = {a: 0 for a in model.delete - model.add}
+    missed_add = {a: 0 for a in made_add}
+    kept_del = {a: 0 for a in made_del}
+    finished = 0
+    for ctx in contexts:
+        for o in ctx.outcomes:
+            if o.error is not None or len(o.args) != len(model.parameters):
+                continue
+            finished += 1
+            binding = {p.name: x for p, x in zip(model.parameters, o.args)}
+            start, final = parse_atoms(o.start), parse_atoms(o.final)
+            for a in made_add:
+                g = a.substitute(binding)
+                if g in final and g not in start:
+                    made_add[a] += 1
+                elif g not in final:
+                    missed_add[a] += 1
+                    if o.consistent:  # the outcome says otherwise: no evidence to act on
+                        made_add[a] += 1
+            for a in made_del:
+                g = a.substitute(binding)
+                if g in start and g not in final:
+                    made_del[a] += 1
+                elif g in final:
+                    kept_del[a] += 1
+                    if o.consistent:
+                        made_del[a] += 1
+    if finished < 2:
+        return None
+    drop_add = {a for a in made_add if made_add[a] == 0 and missed_add[a] > 0}
+    drop_del = {a for a in made_del if made_del[a] == 0 and kept_del[a] > 0}
+    if not drop_add and not drop_del:
+        return None
+    return replace(model, add=model.add - drop_add, delete=model.delete - drop_del)
 
 
 def _specialize(model: ActionSchema, contexts) -> list[ActionSchema] | None:

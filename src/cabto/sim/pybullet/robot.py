@@ -70,6 +70,7 @@ class Panda:
                              physicsClientId=self.cid)
         self.held: int | None = None  # body id of the attached object
         self._held_link = -1
+        self._off: set[tuple[int, int]] = set()  # (body, link) pairs whose finger contacts are off
         self._grasp: int | None = None  # its fixed constraint
         self.q_target = list(HOME)
         self.finger_target = FINGER_OPEN
@@ -267,8 +268,7 @@ class Panda:
                                          (0, 0, 0), rel_orn, physicsClientId=self.cid)
         p.changeConstraint(self._grasp, maxForce=400, physicsClientId=self.cid)
         # The constraint carries the object now; finger-object contacts would only cost solver time.
-        for link in (8,) + FINGERS:
-            p.setCollisionFilterPair(self.body, body, link, -1, 0, physicsClientId=self.cid)
+        self._contacts(body, -1, False)
         self.held = body
 
     def attach_point(self, body: int, link: int) -> None:
@@ -292,8 +292,7 @@ class Panda:
         self._grasp = p.createConstraint(self.body, EE_LINK, body, link, p.JOINT_FIXED, (0, 0, 0), rel_pos,
                                          (0, 0, 0), rel_orn, physicsClientId=self.cid)
         p.changeConstraint(self._grasp, maxForce=300, physicsClientId=self.cid)
-        for f in (8,) + FINGERS:
-            p.setCollisionFilterPair(self.body, body, f, link, 0, physicsClientId=self.cid)
+        self._contacts(body, link, False)
         self.held = body
         self._held_link = link
 
@@ -307,6 +306,20 @@ class Panda:
     def _contacts(self, body: int, link: int, on: bool) -> None:
         for f in (8,) + FINGERS:
             p.setCollisionFilterPair(self.body, body, f, link, int(on), physicsClientId=self.cid)
+        # Collision filters are not part of PyBullet's saved state: remember what is off, so that a
+        # reset can turn it back on (a policy stopped between letting go and the fingers opening
+        # used to leave them passing through that object in every later unit of the worker).
+        if on:
+            self._off.discard((body, link))
+        else:
+            self._off.add((body, link))
+
+    def restore_contacts(self) -> None:
+        """Finger and hand contacts back on for everything a grasp turned them off for."""
+        for body, link in sorted(self._off):
+            for f in (8,) + FINGERS:
+                p.setCollisionFilterPair(self.body, body, f, link, 1, physicsClientId=self.cid)
+        self._off.clear()
 
     def release(self, restore_contacts: bool = True) -> None:
         if self._grasp is not None:

@@ -463,6 +463,7 @@ class PyBulletSimulator(Simulator):
         cid = self.world.cid
         for arm in self.arms.values():
             arm.release()
+            arm.restore_contacts()
         p.restoreState(self._clean, physicsClientId=cid)
         # restoreState keeps the contact pairs of the old layout; a collision pass with the
         # bodies parked apart drops them (else a stale manifold shoves the new stack apart).
