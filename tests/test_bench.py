@@ -105,3 +105,11 @@ def test_domain_comparison_finds_what_is_wrong():
     cmp = compare_domains(sloppy, ref, ts.tasks()[0])
     assert cmp["actions"]["Stack"]["pre_recall"] < 1.0 and cmp["actions"]["Stack"]["pre_precision"] == 1.0
     assert cmp["walk"]["precision"] < 1.0 and cmp["walk"]["recall"] == 1.0
+
+
+def test_bench_refuses_unknown_tables_and_executors(cli, tmp_path):
+    code, _, err = cli("bench", "cover", "--tables", "proposal,nonsense", "--out", tmp_path)
+    assert code == 2 and "unknown table 'nonsense'" in err
+    code, _, err = cli("bench", "cover", "--executor", "threads", "--out", tmp_path)
+    assert code == 2 and "--executor" in err
+    assert not (tmp_path / "report.json").exists()

@@ -93,6 +93,20 @@ def test_rate_limits_and_timeouts_are_retried_then_reported(tmp_path, cover):
         lm.propose_models(ProposalRequest(ts, skills))
 
 
+def test_transcript_errors_are_clear(tmp_path, cover):
+    ts, skills = cover
+    lm = backend(tmp_path, reply(COVER), cache="off")
+    lm.propose_models(ProposalRequest(ts, skills))
+    with pytest.raises(CabtoError, match="no reply left"):
+        lm.propose_models(ProposalRequest(ts, skills))
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(json.dumps("ok") + "\n{not json\n")
+    with pytest.raises(CabtoError, match=r"bad.jsonl: line 2: not JSON"):
+        LiteLLMBackend(MODEL, transcript=str(bad))
+    with pytest.raises(CabtoError, match="unknown option"):
+        LiteLLMBackend(MODEL, temprature=0.3)
+
+
 def test_the_cache_makes_a_rerun_offline_and_cache_only_fails_fast(tmp_path, cover):
     ts, skills = cover
     first = backend(tmp_path, reply(COVER))

@@ -121,8 +121,8 @@ def test_screen_accepts_the_templates_and_names_the_line():
 
 
 def test_worker_sees_no_environment_and_no_files(tmp_path, monkeypatch):
-    """The worker's own walls, tested without the screen: a program the screen would refuse is run
-    straight in a worker (through the worker's exec), and still cannot read the environment or write."""
+    """The worker's own walls, without the screen: a program given `__import__` and `open` (which the
+    screen would never allow) still finds no secret in the environment and cannot open a file."""
     import json
     import subprocess
     import sys
@@ -131,16 +131,34 @@ def test_worker_sees_no_environment_and_no_files(tmp_path, monkeypatch):
 
     monkeypatch.setenv("CABTO_SECRET_TEST", SECRET)
     target = tmp_path / "written"
-    src = ("import os\nprint(os.environ.get('CABTO_SECRET_TEST'))\n"
-           f"open({str(target)!r}, 'w').write('x')\n")
-    proc = subprocess.run([sys.executable, "-I", "-S", str(WORKER)], input=json.dumps(
-        {"program": src, "api": [], "variables": {}, "builtins": list(BUILTINS), "cpu_s": 2, "memory_mb": 256})
-        + "\n", capture_output=True, text=True, env={}, timeout=30)
+    src = f"import os\nprint(os.environ.get('CABTO_SECRET_TEST'))\nopen({str(target)!r}, 'w')\n"
+    start = {"program": src, "api": [], "variables": {}, "builtins": list(BUILTINS) + ["__import__", "open"],
+             "cpu_s": 2, "memory_mb": 256}
+    proc = subprocess.run([sys.executable, "-I", "-S", str(WORKER)], input=json.dumps(start) + "\n",
+                          capture_output=True, text=True, env={}, timeout=30)
     reply = json.loads(proc.stdout.splitlines()[-1])
-    # Without the screen, `import` still fails: the program's builtins have no __import__.
-    assert reply["done"] is False and "import" in reply["error"]
+    assert reply["prints"] == ["None"]  # the import worked; the environment is empty
+    assert reply["done"] is False and "OSError" in reply["error"] and "line 3" in reply["error"]
     assert not target.exists()
     assert SECRET not in proc.stdout
+
+
+def test_a_killed_worker_rebuilds_the_simulator(cover, monkeypatch):
+    """A program stopped mid-run (here by its wall clock) raises WorkerKilled, and the keypoint type
+    puts the world back in the symbolic state it observes."""
+    from cabto.policies import keypoint
+
+    ts, sim, reg, models = cover
+    rebuilt = []
+    monkeypatch.setattr(keypoint, "_rebuild", lambda s: rebuilt.append(s))
+    pt = reg.create("policy", "keypoint", wall_s=0.5)
+    check(models["PickFromSurface"], pt, PolicyRef("keypoint", "pick", (("program", "while True:\n    pass\n"),)),
+          sim, ts, n_starts=1, seed=0)
+    assert rebuilt == [sim]
+    rebuilt.clear()
+    check(models["PickFromSurface"], pt, PolicyRef("keypoint", "pick", (("program", "fail('no')\n"),)),
+          sim, ts, n_starts=1, seed=0)
+    assert rebuilt == []  # a program that fails on its own leaves the world as it is
 
 
 def test_run_program_yields_the_steps_of_each_motion():
@@ -219,6 +237,17 @@ def test_vla_without_a_model_says_so(cover):
     sk = next(s for s in pt.skills(ts) if s.name == "pick")
     ctx = check(models["PickFromSurface"], pt, pt.sample(sk, random.Random(0)), sim, ts, n_starts=1, seed=0)
     assert ctx.outcomes and "no VLA model is installed" in ctx.outcomes[0].error
+
+
+def test_vla_model_names_are_checked():
+    from cabto.policies.vla import NoModelInstalled, load_model
+
+    with pytest.raises(NoModelInstalled, match="no VLA model named 'nope' is installed"):
+        load_model("nope")
+    with pytest.raises(NoModelInstalled, match="cannot be loaded"):
+        load_model("cabto_no_such_module:Model")
+    with pytest.raises(NoModelInstalled, match="has no act"):
+        load_model("builtins:object")
 
 
 def test_vla_interface_is_driven_by_a_model(cover):

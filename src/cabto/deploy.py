@@ -320,7 +320,7 @@ def _plan_length(tree, init) -> int:
 
 def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[str] | None = None, seed: int = 0,
               disturb: bool = False, out: str | Path | None = None, simulator: str = "pybullet",
-              simulator_options: dict | None = None, policy_options: dict | None = None,
+              simulator_options: dict | None = None, policy_options: dict | None = None,  # for every policy type
               entry_points: bool = True, frames: bool = True) -> dict:
     """``cabto run``: deploy each goal; write ``run.json`` and the images to ``out``; return the report."""
     from cabto.io.files import write_atomic
@@ -336,7 +336,7 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
     reg = PluginRegistry(entry_points=entry_points)
     types = {}
     for t in sorted({a.policy.type for a in system.actions}):
-        types[t] = reg.create("policy", t, **dict((policy_options or {}).get(t, {})))
+        types[t] = reg.create("policy", t, **dict(policy_options or {}))
     sim = reg.create("simulator", simulator, **dict(simulator_options or {}))
     results = []
     try:

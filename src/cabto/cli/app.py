@@ -456,18 +456,15 @@ def run_cmd(
     frames: bool = typer.Option(True, "--frames/--no-frames", help="An image at the start of each action."),
 ) -> None:
     """Deploy a grounded system: tick each goal's BT on the robot in simulation and report."""
-    from cabto.deploy import load_system, run_goals
+    from cabto.deploy import run_goals
     from cabto.io.taskset import resolve_taskset_path
 
     path = resolve_taskset_path(taskset)
     registry()
     out = out or Path(system).parent / "run" / (f"seed-{seed}" + ("-disturb" if disturb else ""))
-    popts = _options(policy_option, "--policy-option")
-    _, sysobj = load_system(system)
     rep = run_goals(path, system, goals=list(dict.fromkeys(goal or ())) or None, seed=seed, disturb=disturb,
                     out=out, simulator=sim, simulator_options=_options(sim_option, "--sim-option"),
-                    policy_options={t: popts for t in {a.policy.type for a in sysobj.actions}} if popts else None,
-                    frames=frames)
+                    policy_options=_options(policy_option, "--policy-option"), frames=frames)
     console = _err()
     for g in rep["goals"]:
         extra = f", {len(g['disturbances'])} disturbance(s), {g['recoveries']} recovered" if g["disturbances"] else ""

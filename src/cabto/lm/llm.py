@@ -396,7 +396,7 @@ class LiteLLMBackend(LMBackend):
             return to_schema(a, request.taskset, skills)
 
         refined, _ = self._ask(messages, parse, "refinement")
-        return None if refined is None else refined
+        return refined
 
     def _with_images(self, text: str, contexts) -> Any:
         """The message content: ``text``, and for a vision model the before/after images of the first
@@ -470,8 +470,7 @@ class LiteLLMBackend(LMBackend):
                 if kind == "AuthenticationError":
                     raise CabtoError(f"{self.model}: authentication failed; set the provider's API key in the "
                                      "environment (e.g. OPENAI_API_KEY, ANTHROPIC_API_KEY)", field="--lm") from None
-                if kind not in _RETRIABLE and not any(isinstance(e, getattr(lm, k, ())) for k in _RETRIABLE
-                                                      if isinstance(getattr(lm, k, None), type)):
+                if not isinstance(e, tuple(getattr(lm, k) for k in _RETRIABLE if hasattr(lm, k))):
                     raise CabtoError(f"{self.model}: {kind}: {scrub(str(e))[:300]}", field="--lm") from None
                 if attempt == self.retries:
                     raise CabtoError(f"{self.model}: {kind} after {attempt + 1} attempts: "

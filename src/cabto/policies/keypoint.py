@@ -29,7 +29,7 @@ from typing import Any, Iterator
 
 from cabto.core.system import PolicyRef
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
-from cabto.policies.sandbox import Limits, run_program
+from cabto.policies.sandbox import Limits, WorkerKilled, run_program
 
 API_DOC = """\
 Perception (positions are [x, y, z] in metres, world frame, z up):
@@ -60,13 +60,12 @@ and args (all arguments in order). Plain Python only: no imports, no attributes 
 list/dict/str methods, no names starting with "_"; sin, cos, atan2, sqrt, hypot, pi,
 radians, degrees, floor, ceil, abs, min, max, round, len, range, ... are available."""
 
-_HYPER = {
-    "approach": HyperParameter("approach", 0.10, 0.06, 0.18, "height above the grasp or drop point (m)"),
-    "lift": HyperParameter("lift", 0.14, 0.08, 0.22, "height to lift after grasping (m)"),
-    "clearance": HyperParameter("clearance", 0.006, 0.0, 0.02, "gap under an object before letting go (m)"),
-    "speed": HyperParameter("speed", 2.5, 1.0, 3.0, "joint speed (rad/s)"),
-    "depth": HyperParameter("depth", 0.012, 0.006, 0.02, "how far to push a button down (m)"),
-}
+def _hyper() -> dict[str, HyperParameter]:
+    """The scripted skills' hyperparameters that the templates share, and the press depth."""
+    from cabto.sim.pybullet.skills import HYPER
+
+    return {**{k: HYPER[k] for k in ("approach", "lift", "clearance", "speed")},
+            "depth": HyperParameter("depth", 0.012, 0.006, 0.02, "how far to push a button down (m)")}
 
 _PICK = """\
 # pick up $x from $s
@@ -124,7 +123,8 @@ def program_for(skill: Skill, params: dict[str, float]) -> str:
     """The template of ``skill`` with its parameter names and the numbers of ``params`` filled in."""
     text, hyper = TEMPLATES[skill.name]
     names = {p.name.lstrip("?"): p.name.lstrip("?") for p in skill.parameters}
-    values = {h: repr(round(float(params.get(h, _HYPER[h].default)), 4)) for h in hyper}
+    defaults = _hyper()
+    values = {h: repr(round(float(params.get(h, defaults[h].default)), 4)) for h in hyper}
     return string.Template(text).substitute({**names, **values})
 
 
@@ -136,17 +136,18 @@ class KeypointPolicyType(PolicyType):
     def __init__(self, wall_s: float = 5.0, memory_mb: int = 256, max_calls: int = 400):
         self.limits = Limits(wall_s=float(wall_s), cpu_s=max(1, math.ceil(float(wall_s)) + 1),
                              memory_mb=int(memory_mb), max_calls=int(max_calls))
+        self._skills: tuple[object, list[Skill]] = (None, [])  # (task set, its catalogue): execute reads it every run
 
     def skills(self, taskset) -> list[Skill]:
         from cabto.sim.pybullet.skills import catalogue
 
-        out = []
-        for s in catalogue(taskset):
-            if s.name in TEMPLATES:
-                hyper = tuple(_HYPER[h] for h in TEMPLATES[s.name][1])
-                out.append(Skill(s.name, s.parameters, s.intent + " (a keypoint program)", hyper,
-                                 s.capabilities | {"program"}))
-        return out
+        if self._skills[0] is not taskset:
+            hyper = _hyper()
+            self._skills = taskset, [
+                Skill(s.name, s.parameters, s.intent + " (a keypoint program)",
+                      tuple(hyper[h] for h in TEMPLATES[s.name][1]), s.capabilities | {"program"})
+                for s in catalogue(taskset) if s.name in TEMPLATES]
+        return self._skills[1]
 
     def sample(self, skill: Skill, rng: random.Random, feedback=()) -> PolicyRef:
         if skill.name not in TEMPLATES:
@@ -180,9 +181,8 @@ class KeypointPolicyType(PolicyType):
         sim.world.budget = max_steps
         try:
             yield from run_program(source, api.functions(), variables, self.limits, max_steps)
-        except PolicyFailure as e:
-            if "wall-clock" in e.reason or "worker" in e.reason or "API calls" in e.reason:
-                _rebuild(sim)
+        except WorkerKilled:
+            _rebuild(sim)
             raise
         finally:
             sim.world.budget = None
@@ -250,6 +250,7 @@ class KeypointAPI:
 
         from cabto.sim.pybullet import fixtures as FX
         from cabto.sim.pybullet.scene import Kind
+        from cabto.sim.pybullet.skills import drop_point, grasp_height
 
         name = self._name(name)
         (x, y, z), _ = self._pose(name)
@@ -264,24 +265,9 @@ class KeypointAPI:
         if part == "grasp":
             if o is None or o.kind not in (Kind.ITEM, Kind.BOX, Kind.VESSEL):
                 raise ValueError(f"{name} is not something to grasp")
-            gz = z + (o.half[2] - 0.02 if o.kind == Kind.BOX else 0.0)
-            return [x, y, max(gz, lo[2] + 0.014)]  # fingertips off whatever it stands on
+            return [x, y, grasp_height(self.sim, name)]
         if part == "drop":
-            if name in self.sim.chests:
-                f = self.sim.facts()
-                used = [k for k, c in f.inside.items() if c == name]
-                slots = self.sim.chest_slots(name)
-                if len(used) >= len(slots):
-                    raise PolicyFailure(f"{name} is full")
-
-                def clearance(q):
-                    return min((math.dist(q[:2], self._pose(k)[0][:2]) for k in used), default=1.0)
-
-                sx, sy, sz = max(slots, key=clearance)
-                return [sx, sy, sz + 0.01]
-            if o is None or o.kind != Kind.BOX:
-                raise ValueError(f"{name} is not a container")
-            return [x, y, hi[2] + 0.01]
+            return list(drop_point(self.sim, name))
         if part == "button":
             if name not in self.sim.buttons:
                 raise ValueError(f"{name} has no button")

@@ -72,6 +72,11 @@ MAX_SOURCE = 20_000
 MAX_NODES = 4_000
 
 
+class WorkerKilled(PolicyFailure):
+    """The worker was stopped mid-program (wall clock, API calls, message size, or it died): the
+    simulator may be mid-motion, and the caller should rebuild it from its symbolic state."""
+
+
 class ProgramRejected(Exception):
     """A program the screen refuses: ``reason`` says what and where."""
 
@@ -178,16 +183,13 @@ def run_program(source: str, api: Mapping[str, ApiFunction], variables: Mapping[
             where = f"{name} (line {line})" if isinstance(line, int) else str(name)
             calls += 1
             if calls > limits.max_calls:
-                raise PolicyFailure(f"the program made more than {limits.max_calls} API calls")
+                raise WorkerKilled(f"the program made more than {limits.max_calls} API calls")
             fn = api.get(name) if isinstance(name, str) else None
             if fn is None or not isinstance(args, list):
                 raise PolicyFailure(f"the program called {name!r}, which is not in the API")
             try:
                 value = fn(*args)
-            except TypeError as e:
-                channel.send({"error": f"{where}: {e}"})
-                continue
-            except ValueError as e:
+            except (TypeError, ValueError) as e:  # bad arguments: the program hears why and stops
                 channel.send({"error": f"{where}: {e}"})
                 continue
             except PolicyFailure as e:
@@ -245,14 +247,14 @@ class _Channel:
             self.proc.stdin.write((json.dumps(msg) + "\n").encode())
             self.proc.stdin.flush()
         except (BrokenPipeError, OSError):
-            raise PolicyFailure(self._death()) from None
+            raise WorkerKilled(self._death()) from None
 
     def receive(self) -> dict:
         fd = self.proc.stdout.fileno()
         while b"\n" not in self.buf:
             left = self.limits.wall_s - self.waited
             if left <= 0:
-                raise PolicyFailure(f"the program ran longer than its {self.limits.wall_s:g} s wall-clock limit")
+                raise WorkerKilled(f"the program ran longer than its {self.limits.wall_s:g} s wall-clock limit")
             t0 = time.perf_counter()
             ready, _, _ = select.select([fd], [], [], left)
             self.waited += time.perf_counter() - t0
@@ -260,19 +262,19 @@ class _Channel:
                 continue
             chunk = os.read(fd, 65536)
             if not chunk:
-                raise PolicyFailure(self._death())
+                raise WorkerKilled(self._death())
             self.buf += chunk
             if len(self.buf) > self.limits.max_message and b"\n" not in self.buf[:self.limits.max_message]:
-                raise PolicyFailure(f"the program sent a message over {self.limits.max_message} bytes")
+                raise WorkerKilled(f"the program sent a message over {self.limits.max_message} bytes")
         line, self.buf = self.buf.split(b"\n", 1)
         if len(line) > self.limits.max_message:
-            raise PolicyFailure(f"the program sent a message over {self.limits.max_message} bytes")
+            raise WorkerKilled(f"the program sent a message over {self.limits.max_message} bytes")
         try:
             msg = json.loads(line)
         except ValueError:
-            raise PolicyFailure("the program's worker sent something that is not a message") from None
+            raise WorkerKilled("the program's worker sent something that is not a message") from None
         if not isinstance(msg, dict):
-            raise PolicyFailure("the program's worker sent something that is not a message")
+            raise WorkerKilled("the program's worker sent something that is not a message")
         return msg
 
     def _death(self) -> str:

@@ -118,12 +118,16 @@ class VLAPolicyType(PolicyType):
         self.model_options = model_options
         self._model: VLAModel | None = None
         self._error: str | None = None
+        self._skills: tuple[object, list[Skill]] = (None, [])  # (task set, its catalogue): execute reads it every run
 
     def skills(self, taskset) -> list[Skill]:
         from cabto.sim.pybullet.skills import catalogue
 
-        temp = HyperParameter("temperature", 0.0, 0.0, 1.0, "the model's sampling temperature")
-        return [Skill(s.name, s.parameters, s.intent, (temp,), s.capabilities | {"vla"}) for s in catalogue(taskset)]
+        if self._skills[0] is not taskset:
+            temp = HyperParameter("temperature", 0.0, 0.0, 1.0, "the model's sampling temperature")
+            self._skills = taskset, [Skill(s.name, s.parameters, s.intent, (temp,), s.capabilities | {"vla"})
+                                     for s in catalogue(taskset)]
+        return self._skills[1]
 
     def sample(self, skill: Skill, rng: random.Random, feedback=()) -> PolicyRef:
         temp = 0.0 if not feedback else round(min(1.0, 0.25 * len(feedback)), 2)

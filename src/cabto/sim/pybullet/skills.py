@@ -267,6 +267,35 @@ def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
     yield from arm.move_line((px, py, z + hp["lift"]), orient)
 
 
+def grasp_height(sim, x: str, offset: float = 0.0) -> float:
+    """Where a top-down grasp of ``x`` closes: its centre (a box near its top), ``offset`` higher, and
+    never so low that the fingertips touch what it stands on (flat things)."""
+    o = sim.spec.objects[x]
+    (_, _, pz), _ = _pose(sim, x)
+    z = pz + offset + (o.half[2] - 0.02 if o.kind == Kind.BOX else 0.0)
+    bottom = p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
+    return max(z, bottom + 0.014)
+
+
+def drop_point(sim, s: str) -> tuple[float, float, float]:
+    """Where something put into the container ``s`` is let go: above the free slot farthest from what
+    is already inside a chest, or above an open box's rim (x, y, the height its bottom clears)."""
+    if s in sim.chests:
+        used = [y for y, cc in sim.facts().inside.items() if cc == s]
+        slots = sim.chest_slots(s)
+        if len(used) >= len(slots):
+            raise PolicyFailure(f"{s} is full")
+
+        def clearance(xyz):
+            return min((math.dist(xyz[:2], _pose(sim, y)[0][:2]) for y in used), default=1.0)
+        sx, sy, sz = max(slots, key=clearance)
+        return sx, sy, sz + 0.01
+    if sim.spec.objects[s].kind != Kind.BOX:
+        raise PolicyFailure(f"{s} is not an open container")
+    (cx, cy, _), _ = _pose(sim, s)
+    return cx, cy, p.getAABB(sim.body(s), physicsClientId=sim.world.cid)[1][2] + 0.01
+
+
 def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if arm.held is not None:
         raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
@@ -278,10 +307,7 @@ def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
         yield from pick_vessel(sim, arm, x, hp)
         return
     orient = down(_grasp_yaw(orn))
-    grasp_z = pz + hp["grasp_offset"] + (o.half[2] - 0.02 if o.kind == Kind.BOX else 0.0)
-    # Flat things: keep the fingertips off whatever the object stands on.
-    bottom = p.getAABB(body, physicsClientId=sim.world.cid)[0][2]
-    grasp_z = max(grasp_z, bottom + 0.014)
+    grasp_z = grasp_height(sim, x, hp["grasp_offset"])
     yield from arm.open_gripper()
     yield from arm.move_to((px, py, grasp_z + hp["approach"]), orient, hp["speed"])
     yield from arm.move_line((px, py, grasp_z), orient)
@@ -447,26 +473,10 @@ def stack(sim, arm, x: str, s: str, hp) -> Iterator[int]:
 
 
 def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
-    c = sim.spec.objects[s]
     if arm.held == sim.body(x):
         yield from navigate(sim, arm, s)
-    if s in sim.chests:
-        f = sim.facts()
-        used = [y for y, cc in f.inside.items() if cc == s]
-        slots = sim.chest_slots(s)
-        if len(used) >= len(slots):
-            raise PolicyFailure(f"{s} is full")
-        # the slot farthest from what is already inside
-        def clearance(xyz):
-            return min((math.dist(xyz[:2], _pose(sim, y)[0][:2]) for y in used), default=1.0)
-        sx, sy, sz = max(slots, key=clearance)
-        yield from _drop(sim, arm, x, (sx, sy), sz + 0.01, hp)
-        return
-    if c.kind != Kind.BOX:
-        raise PolicyFailure(f"{s} is not an open container")
-    (cx, cy, _), _ = _pose(sim, s)
-    rim = p.getAABB(sim.body(s), physicsClientId=sim.world.cid)[1][2]
-    yield from _drop(sim, arm, x, (cx, cy), rim + 0.01, hp)
+    dx, dy, dz = drop_point(sim, s)
+    yield from _drop(sim, arm, x, (dx, dy), dz, hp)
 
 
 def handover(sim, arms, x: str, hp) -> Iterator[int]:
