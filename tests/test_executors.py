@@ -155,3 +155,52 @@ def test_the_same_grounding_run_under_every_executor_is_byte_identical(ray_local
         assert reports[n]["metrics"] == reports["in-process"]["metrics"]
         assert reports[n]["actions"] == reports["in-process"]["actions"]
         assert reports[n]["attempts"] == reports["in-process"]["attempts"]
+
+
+POUR = str(builtin_taskset_dir() / "pour.yaml")
+
+
+def pour_units():
+    """Pour's reference PourHalf (poured liquid amplifies the smallest difference in physics) and
+    Pick, each checked from two starts."""
+    ts = load_taskset(POUR)
+    model = {s.name: s for s in bind_to_taskset(load_domain(reference_domain_path("pour")), ts).schemas}
+    pt = PluginRegistry(entry_points=False).create("policy", "scripted")
+    skill = {s.name: s for s in pt.skills(ts)}
+    pour = CheckUnit(model["PourHalf"], pt.sample(skill["pour"], random.Random(0)), 2, 3)
+    others = [CheckUnit(model["Pick"], pt.sample(skill["pick"], random.Random(0)), 2, s) for s in (1, 2)]
+    return pour, others
+
+
+def test_a_units_result_does_not_depend_on_what_its_worker_ran_before():
+    # Bullet's contact order is not in any saved state: after other work a reset used to settle a
+    # few ulps differently, enough for poured liquid to end elsewhere (--jobs 2 grounded another
+    # system than --jobs 1). Every unit now starts from a newly built scene, so even the bodies'
+    # final poses are bitwise the same.
+    import pybullet as p
+
+    def poses(ex):
+        sim = ex.world.sim
+        return [p.getBasePositionAndOrientation(b, physicsClientId=sim.world.cid) for b in sorted(sim.world.names)]
+
+    pour, others = pour_units()
+    with InProcessExecutor(WorldSpec(POUR)) as ex:
+        alone = digest(ex.map([pour]))
+        alone_poses = poses(ex)
+    with InProcessExecutor(WorldSpec(POUR)) as ex:
+        after = digest(ex.map(others + [pour]))
+        assert poses(ex) == alone_poses
+        assert digest(ex.map([others[0], pour]))[1] == after[2] == alone[0]
+    assert json.loads(alone[0])["consistent_starts"] == 2
+
+
+def test_images_do_not_change_what_a_unit_observes():
+    # units that take no images build the arms without their visual meshes: the physics is the same
+    import dataclasses
+
+    pour, _ = pour_units()
+    with InProcessExecutor(WorldSpec(POUR)) as ex:
+        plain, seen = ex.map([pour, dataclasses.replace(pour, images=True)])
+    assert all(o.before_png for o in seen.outcomes) and not any(o.before_png for o in plain.outcomes)
+    strip = {"time_s": True, "outcomes": {"__all__": {"before_png", "after_png"}}}
+    assert plain.model_dump(exclude=strip) == seen.model_dump(exclude=strip)

@@ -336,6 +336,7 @@ class Bench:
         out = {}
         try:
             for a in system.actions:
+                sim.fresh(render=True)  # each image as its action's own check would see it
                 ctx = check(a.model, types[a.policy.type], a.policy, sim, ts, n_starts=1, seed=self.cfg.seed,
                             images=True)
                 if ctx.outcomes:

@@ -144,6 +144,13 @@ class World:
         return self._skills.get((policy_type, name))
 
     def run(self, unit: Probe | CheckUnit) -> Transition | ExecutionContext:
+        # A unit starts from a newly built scene, so that its result is a function of the unit
+        # alone: not of which worker ran it, nor of what that worker ran before (see
+        # PyBulletSimulator.fresh). Images need the robots' visual meshes, as do policies that
+        # look (their requirements name "vision").
+        kind = unit.policy_type if isinstance(unit, Probe) else unit.policy.type
+        render = (isinstance(unit, CheckUnit) and unit.images) or "vision" in self.policy_type(kind).requires
+        self.sim.fresh(render=render)
         if isinstance(unit, Probe):
             return self.probe(unit)
         return check(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,

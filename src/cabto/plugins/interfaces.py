@@ -107,6 +107,13 @@ class Simulator(ABC):
     def load(self, taskset: "TaskSet", seed: int = 0) -> None:
         """Build the scene of ``taskset``, deterministically for ``seed``."""
 
+    def fresh(self, render: bool = False) -> None:
+        """Start over from the scene :meth:`load` built, forgetting everything earlier work left
+        behind, including state a ``reset`` does not restore. Called before every unit of
+        grounding work, so that a unit's result depends on the unit alone. ``render``: the unit
+        takes images. The default does nothing, which is right for a simulator whose ``reset``
+        restores all of its state."""
+
     @abstractmethod
     def observable_predicates(self) -> frozenset[str]:
         """The predicates :meth:`observe` can decide in this scene."""

@@ -110,7 +110,7 @@ def load_model(name: str | None, options: dict | None = None) -> VLAModel:
 class VLAPolicyType(PolicyType):
     """End-to-end policies: one per skill of the scripted catalogue, run by a VLA model."""
 
-    requires = frozenset({"pybullet"})
+    requires = frozenset({"pybullet", "vision"})  # it looks at rendered images
 
     def __init__(self, model: str | None = None, max_actions: int = 400, **model_options):
         self.model_name = model

@@ -14,6 +14,7 @@ steps each chunk took, so a BT runtime can tick between chunks.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from typing import Iterator
 
 import pybullet as p
@@ -49,7 +50,8 @@ def down(yaw: float = 0.0) -> tuple[float, float, float, float]:
 class Panda:
     """One Panda arm, its gripper, and what it holds."""
 
-    def __init__(self, world, name: str, base: tuple[float, float, float], yaw: float = 0.0):
+    def __init__(self, world, name: str, base: tuple[float, float, float], yaw: float = 0.0,
+                 meshes: bool = True):
         self.world = world
         self.name = name
         self.cid = world.cid
@@ -57,7 +59,7 @@ class Panda:
         self.yaw = yaw
         self.body = p.loadURDF("franka_panda/panda.urdf", base, p.getQuaternionFromEuler((0, 0, yaw)),
                                useFixedBase=True, physicsClientId=self.cid,
-                               flags=p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES)
+                               flags=p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES if meshes else p.URDF_IGNORE_VISUAL_SHAPES)
         info = [p.getJointInfo(self.body, j, physicsClientId=self.cid) for j in ARM_JOINTS]
         self.lower = [i[8] for i in info]
         self.upper = [i[9] for i in info]
@@ -130,6 +132,20 @@ class Panda:
             self.finger_target = fingers
         self.q_target = list(q)
         self.hold_targets()
+
+    @contextmanager
+    def trial(self, q=None):
+        """Try things out in another configuration: the joints are put at ``q`` (or left where they
+        are) and restored afterwards, without stepping physics (for planning)."""
+        saved = self.joints()
+        try:
+            if q is not None:
+                for j, v in zip(ARM_JOINTS, q):
+                    p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+            yield
+        finally:
+            for j, v in zip(ARM_JOINTS, saved):
+                p.resetJointState(self.body, j, v, physicsClientId=self.cid)
 
     def hold_targets(self) -> None:
         """Send the current joint and finger targets to the motors (called every step)."""
@@ -358,6 +374,18 @@ def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
         for j, v in zip(ARM_JOINTS, saved):
             p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
     return path
+
+
+def line_paths(arm: Panda, targets) -> list[list[list[float]]]:
+    """Joint paths of consecutive Cartesian lines through ``targets`` (position, orientation), each
+    starting where the previous one ends; PolicyFailure if any of them has no continuous path."""
+    paths = []
+    with arm.trial():
+        for pos, orn in targets:
+            paths.append(line_path(arm, pos, orn))
+            for j, v in zip(ARM_JOINTS, paths[-1][-1]):
+                p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+    return paths
 
 
 def move_together(moves: list[tuple[Panda, list[list[float]]]], speed: float = 1.2,

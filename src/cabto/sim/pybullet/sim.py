@@ -43,7 +43,10 @@ class PyBulletSimulator(Simulator):
 
     # -- building ------------------------------------------------------------------------
 
-    def load(self, taskset: TaskSet, seed: int = 0) -> None:
+    def load(self, taskset: TaskSet, seed: int = 0, *, meshes: bool = True) -> None:
+        """Build the scene of ``taskset`` for ``seed`` in a new physics client and reset it to the
+        initial state. ``meshes=False`` gives the arms their collision geometry to look at instead of
+        their visual meshes (4x faster to build; physics is the same, images are plainer)."""
         if self.world is not None:
             self.world.close()
         self.ts = taskset
@@ -63,7 +66,7 @@ class PyBulletSimulator(Simulator):
         self._pressed: dict[str, bool] = {}
         self.arms: dict[str, Panda] = {}
         for name, (x, y) in self.spec.arms.items():
-            arm = Panda(w, name, (x, y, self.spec.table_z))
+            arm = Panda(w, name, (x, y, self.spec.table_z), meshes=meshes)
             self.arms[name] = arm
             w.robots.append(arm)
         for o in self.spec.objects.values():
@@ -92,6 +95,18 @@ class PyBulletSimulator(Simulator):
                                       | ({"dual-arm"} if len(self.arms) == 2 else {"single-arm"}))
         self.reset(taskset.init)
         w.steps = 0
+
+    def fresh(self, render: bool = False) -> None:
+        """Rebuild the loaded scene in a new physics client (a unit of work starts here).
+
+        Bullet keeps state that no saved state covers: the order of its contact manifolds, which
+        every removal reshuffles, decides the order its solver visits contacts in. After any
+        history a reset therefore settles a few ulps differently, and poured liquid turns such
+        differences into other outcomes, so a unit's result depended on the units its worker ran
+        before (``--jobs 2`` gave other systems than ``--jobs 1``). Nothing short of a new client
+        clears it. Units that take no images build the arms without visual meshes, which is most
+        of the cost."""
+        self.load(self.ts, self._seed, meshes=render)
 
     def _top(self, name: str) -> float:
         """The z of the top face of a surface or place (static)."""
