@@ -207,6 +207,35 @@ def test_pouring_half_a_bottle(registry, sims):
     assert A("IsHalfFull(right_cup)", "IsHalfFull(right_milk)") <= frozenset(map(parse_atom, ctx.outcomes[0].final))
 
 
+def test_pouring_the_rest_empties_the_source_into_the_cup(registry, sims):
+    # the amount (half a full bottle) is all a half-full bottle holds: it pours until nothing is left
+    ts, sim = sims("pour")
+    pt, pol = policy_for(registry, ts, "pour")
+    ctx = check(reference(ts)["PourRest"], pt, pol, sim, ts, n_starts=2, seed=3,
+                bindings=[("left_franka", "left_milk", "left_cup", "left_table")])
+    assert ctx.consistent, ctx.to_text()
+    counts = sim.fill_counts()
+    assert counts["left_milk"] == 0 and counts["left_cup"] >= sim.spec.capacity // 2 - 1
+
+
+def test_a_picked_bottle_pours_half_without_spilling(registry, sims):
+    # the chain deployment runs: a real pick (not a reset into the hand), then the pour
+    from cabto.core import PolicyRef
+
+    ts, sim = sims("pour")
+    skills = {s.name: s for s in registry.create("policy", "scripted").skills(ts)}
+    pt = registry.create("policy", "scripted")
+    sim.reset(ts.init)
+    sim.jitter(random.Random("start:3"))
+    for name, args in (("pick", ("left_franka", "left_milk", "left_table")),
+                       ("pour", ("left_franka", "left_milk", "left_cup", "left_table"))):
+        for _ in pt.execute(sim, PolicyRef("scripted", name, skills[name].defaults()), args, 6000):
+            pass
+    counts, cap = sim.fill_counts(), sim.spec.capacity
+    assert counts["left_milk"] + counts["left_cup"] == cap  # nothing spilled
+    assert cap // 4 <= counts["left_cup"] <= 3 * cap // 4 and cap // 4 <= counts["left_milk"] <= 3 * cap // 4
+
+
 def test_scenes_that_cannot_be_built_are_clear_errors(registry):
     ts = load_taskset(resolve_taskset_path("cover"))
     sim = registry.create("simulator", "pybullet")

@@ -36,7 +36,7 @@ HYPER = {
 }
 POUR_HYPER = {
     "tilt": HyperParameter("tilt", 115.0, 80.0, 150.0, "tilt angle when pouring (degrees)"),
-    "pour_height": HyperParameter("pour_height", 0.012, 0.0, 0.06, "gap between the tilted source and the rim (m)"),
+    "pour_height": HyperParameter("pour_height", 0.025, 0.0, 0.06, "gap between the tilted source and the rim (m)"),
     "amount": HyperParameter("amount", 0.5, 0.25, 1.0, "fraction of a full vessel to pour"),
 }
 
@@ -332,10 +332,23 @@ def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
     yield from arm.home()
 
 
+def _sweeps_clear(arm, waypoints, bodies, margin: float = 0.005) -> bool:
+    """Whether the arm, put at each of ``waypoints`` in turn, stays ``margin`` away from ``bodies``."""
+    from cabto.sim.pybullet.robot import ARM_JOINTS
+
+    with arm.trial():
+        for q in waypoints:
+            for j, v in zip(ARM_JOINTS, q):
+                p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+            if any(p.getClosestPoints(arm.body, b, margin, physicsClientId=arm.cid) for b in bodies):
+                return False
+    return True
+
+
 def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
     """Set a held vessel down upright at the first of ``spots`` it can be carried to, let go,
     back off sideways."""
-    from cabto.sim.pybullet.robot import line_path
+    from cabto.sim.pybullet.robot import line_paths
 
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
@@ -348,9 +361,12 @@ def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
     current = math.atan2(point[1], point[0])
     # The wrist stays as it is when the way in is clear (turning it while carrying can run into a
     # joint limit); else the clearest direction; else any clear one whose path is continuous; and
-    # if no direction works for a spot, the next spot.
+    # if no direction works for a spot, the next spot. A way along which the arm itself (forearm,
+    # hand, fingers) would sweep into something standing there is taken only if there is no other.
+    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]  # grasp above bottom
+    others = [sim.body(m.name) for m in sim.movables() if m.name != x]
     failure: PolicyFailure | None = None
-    path = None
+    chosen = fallback = None
     for xy in spots:
         best = _side_yaw(arm, xy, sim, (x,))
         candidates = [current] if _corridor_clear(sim, arm, xy, current, (x,)) else []
@@ -358,18 +374,24 @@ def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
                                 if _corridor_clear(sim, arm, xy, best + d, (x,))]
         for yaw in candidates:
             try:
-                path = line_path(arm, (xy[0], xy[1], high), side(yaw))
-                break
+                plan = line_paths(arm, [((xy[0], xy[1], high), side(yaw)),
+                                        ((xy[0], xy[1], z_bottom + hp["clearance"] + gap), side(yaw))])
             except PolicyFailure as e:
                 failure = e
-        if path is not None:
+                continue
+            if _sweeps_clear(arm, plan[0] + plan[1], others):
+                chosen = (yaw, plan)
+                break
+            fallback = fallback or (yaw, plan)
+        if chosen is not None:
             break
-    if path is None:
+    chosen = chosen or fallback
+    if chosen is None:
         raise failure or PolicyFailure(f"no way to set {x} down")
+    yaw, (path, descent) = chosen
     orient = side(yaw)
     yield from arm.move_path(path, 1.2)
-    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
-    yield from arm.move_line((xy[0], xy[1], z_bottom + hp["clearance"] + gap), orient)
+    yield from arm.move_path(descent, 1.2)
     yield from arm.open_gripper()
     for _ in range(10):  # the fingers must be clear of the vessel before the hand backs off
         if arm.finger_width() > 2 * min(o.half[0], o.half[1]) + 0.015:
@@ -383,8 +405,21 @@ def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
     yield from arm.home()
 
 
+#: How far (m) the tilted source's centre stands back from where its spout would be over the cup's
+#: centre: the liquid leaves the spout moving and lands downstream of it.
+POUR_SETBACK = 0.03
+#: Particles short of the amount at which the tilting stops: the ones in the spout still come out
+#: while it turns back.
+POUR_LEAD = 3
+#: Below this tilt (rad) nothing flows out of a half-full source: the turn back about the spout's
+#: lip goes this far.
+POUR_STOP = math.radians(85.0)
+
+
 def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     """Tilt the held vessel ``x`` over the cup ``to`` until ``to`` is half full (or ``x`` is empty)."""
+    from cabto.sim.pybullet.robot import line_paths
+
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
     src, dst = sim.spec.objects[x], sim.spec.objects[to]
@@ -394,37 +429,50 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     target = int(hp["amount"] * cap)
     (cx, cy, cz), _ = _pose(sim, to)
     rim = p.getAABB(sim.body(to), physicsClientId=sim.world.cid)[1][2]
-    ee, _ = arm.ee_pose()
+    here, here_orn = arm.ee_pose()
     (sx, sy, sz), _ = _pose(sim, x)
-    grip_above = ee[2] - sz  # the grasp point relative to the source's centre
-    # Approach from the cup's far side along the arm's pointing direction; tilt towards the cup.
-    yaw = _side_yaw(arm, (cx, cy))
-    normal = (-math.sin(yaw), math.cos(yaw))
-    sign = 1.0 if (cx - arm.base[0]) * normal[0] + (cy - arm.base[1]) * normal[1] <= 0 else -1.0
+    grip_above = here[2] - sz  # the grasp point relative to the source's centre
     tilt = math.radians(hp["tilt"])
-    # The source's centre stays put while it tilts: beside the cup, high enough that the tilted
-    # source clears the rim, the spout a little short of the cup's centre (the stream carries on).
-    reach_out = src.half[2] * math.sin(tilt) + 0.015
-    lowest = src.half[2] * abs(math.cos(tilt)) + src.half[0] * math.sin(tilt)
-    hold = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
-            rim + hp["pour_height"] + lowest + grip_above)
-    here = arm.ee_pose()[0]
-    high = max(here[2], hold[2] + 0.08)
-    yield from arm.move_line((here[0], here[1], high), arm.ee_pose()[1])
-    yield from arm.move_line((hold[0], hold[1], high), side(yaw))
-    yield from arm.move_line(hold, side(yaw))
+    first = min(math.radians(60.0), tilt)
+    # The source's centre stays put while it tilts towards the cup about the arm's pointing
+    # direction: beside the cup, high enough that the tilted source clears the rim. The whole way
+    # there is planned before moving (carried upright along Cartesian lines, then the first tilt);
+    # where a joint limit breaks it, the source goes to another side of the cup.
+    failure: PolicyFailure | None = None
+    for turn in (0.0, 0.3, -0.3, 0.6, -0.6):
+        yaw = _side_yaw(arm, (cx, cy)) + turn
+        normal = (-math.sin(yaw), math.cos(yaw))
+        sign = 1.0 if (cx - arm.base[0]) * normal[0] + (cy - arm.base[1]) * normal[1] <= 0 else -1.0
+        reach_out = src.half[2] * math.sin(tilt) + POUR_SETBACK
+        lowest = src.half[2] * abs(math.cos(tilt)) + src.half[0] * math.sin(tilt)
+        hold = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
+                rim + hp["pour_height"] + lowest + grip_above)
+        high = max(here[2], hold[2] + 0.08)
+        try:
+            paths = line_paths(arm, [((here[0], here[1], high), here_orn),
+                                     ((hold[0], hold[1], high), side(yaw)), (hold, side(yaw))])
+            with arm.trial(paths[-1][-1]):
+                first_q = arm.ik(hold, side(yaw, -sign * first))
+            break
+        except PolicyFailure as e:
+            failure = failure or e
+    else:
+        raise failure
+    for path in paths:
+        yield from arm.move_path(path, 1.2)
     before = sim.fill_counts()
     # Closed loop, like a person watching the stream: tilt quickly to where a full vessel is about
     # to flow, then a few degrees at a time, holding the angle while liquid flows, until enough left.
-    angle = min(math.radians(60.0), tilt)
-    yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.5, settle=4)
+    angle = first
+    yield from arm.move_joints(first_q, 1.5, settle=4)
     last, still, waited = before[x], 0, 0
+    drain = target >= before[x] - 1  # the amount is all there is: pour until nothing is left
     while waited < 1600:
         yield from sim.world.run(8)
         waited += 8
         now = sim.fill_counts()[x]
         rate = last - now  # particles that left in this chunk: about as many are on their way
-        if before[x] - now + rate >= target - 1 or now <= 1:
+        if now == 0 or not drain and (before[x] - now + rate >= target - POUR_LEAD or now <= 1):
             break
         if now < last:
             last, still = now, 0
@@ -434,9 +482,42 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
             angle = min(tilt, angle + math.radians(5.0))
             yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.0, settle=0)
             still = 0
+    # Turn back about the spout's lip first: it stays where it is, so what is in the spout drops
+    # into the cup instead of being flung past it (turning about the centre swung it away at
+    # speed). Then upright at the centre.
+    if angle > POUR_STOP:
+        yield from arm.move_path(_lip_turn(sim, arm, x, yaw, sign, angle, POUR_STOP), 2.0, settle=0)
+        angle = POUR_STOP
     yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle * 0.45)), 3.0, settle=0)
     yield from arm.move_joints(arm.ik(hold, side(yaw, 0.0)), 2.0, settle=0)
     yield from sim.world.run(40)  # let the last drops land
+
+
+def _lip_turn(sim, arm, x: str, yaw: float, sign: float, start: float, goal: float,
+              step: float = math.radians(4.0)) -> list[list[float]]:
+    """Joint waypoints that turn the held ``x`` from tilt ``start`` to ``goal`` about the lowest
+    edge of its mouth (the lip the liquid leaves over)."""
+    from cabto.sim.pybullet.robot import ARM_JOINTS
+
+    hx, hy, hz = sim.spec.objects[x].half
+    cid = sim.world.cid
+    hpos, horn = arm.ee_pose()
+    spos, sorn = p.getBasePositionAndOrientation(sim.body(x), physicsClientId=cid)
+    edges = [(hx, 0, hz), (-hx, 0, hz), (0, hy, hz), (0, -hy, hz)]  # the mouth's edges (midpoints)
+    lip = min((p.multiplyTransforms(spos, sorn, e, (0, 0, 0, 1))[0] for e in edges), key=lambda w: w[2])
+    inv_pos, inv_orn = p.invertTransform(hpos, horn)
+    lip_in_hand = p.multiplyTransforms(inv_pos, inv_orn, lip, (0, 0, 0, 1))[0]
+    n = max(1, int(math.ceil(abs(goal - start) / step)))
+    path: list[list[float]] = []
+    with arm.trial():
+        for k in range(1, n + 1):
+            orn = side(yaw, -sign * (start + (goal - start) * k / n))
+            off = p.multiplyTransforms((0, 0, 0), orn, lip_in_hand, (0, 0, 0, 1))[0]
+            q = arm.ik((lip[0] - off[0], lip[1] - off[1], lip[2] - off[2]), orn, near=True)
+            path.append(q)
+            for j, v in zip(ARM_JOINTS, q):
+                p.resetJointState(arm.body, j, v, physicsClientId=cid)
+    return path
 
 
 def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
@@ -455,7 +536,7 @@ def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if o.kind == Kind.VESSEL:
         spots = [xy]
         if t.kind == Kind.SURFACE:  # a few other free spots, in case the carry path to one is blocked
-            for _ in range(5):
+            for _ in range(12):
                 other = sim.free_spot(s, o)
                 if other is not None and all(math.dist(other, q) > 0.03 for q in spots):
                     spots.append(other)
