@@ -133,3 +133,30 @@ def test_seeds_vary_the_layout_but_not_the_state():
         poses.append(p.getBasePositionAndOrientation(sim.body("a"), physicsClientId=sim.world.cid)[0])
     sim.close()
     assert poses[0] != poses[1]
+
+
+def test_an_action_that_keeps_failing_from_the_same_state_is_replanned_around(grounded):
+    """A policy that fails before it moves would fail again at every tick: after two failures from
+    the same state the run replans without that action and reaches the goal another way."""
+    from dataclasses import replace
+
+    from cabto.core.system import BTSystem, GroundedAction, PolicyRef
+    from cabto.deploy import SAME_FAILURES
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    # a copy of every pick whose policy is a skill that does not exist; its name sorts first, so the
+    # planner takes it
+    broken = [GroundedAction(replace(a.model, name="A0_" + a.model.name), PolicyRef("scripted", "fly"))
+              for a in system.actions if a.policy.skill == "pick"]
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    r = deploy(ts, BTSystem(tuple(broken) + system.actions), "easy", sim=sim,
+               policy_types={"scripted": reg.create("policy", "scripted")}, frames=False)
+    sim.close()
+    assert r.success, r.reason
+    assert len(r.excluded) >= 1 and all(x.startswith("A0_") for x in r.excluded)
+    assert not any(a.startswith("A0_") for a in r.actions)
+    assert len(r.failures) == SAME_FAILURES * len(r.excluded)
+    assert all("no scripted skill named 'fly'" in f for f in r.failures) and r.ticks < 2000

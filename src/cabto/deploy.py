@@ -37,6 +37,10 @@ from cabto.errors import CabtoError, InputError
 from cabto.plugins.interfaces import PolicyFailure, UnrealizableState
 from cabto.sim.check import policy_args
 
+#: An action that failed this many times from the same observed state is not tried again from it:
+#: the run replans without it (a policy that fails before it moves would otherwise fail forever).
+SAME_FAILURES = 2
+
 
 def load_system(path: str | Path, taskset=None) -> tuple[str, BTSystem]:
     """A ``system.json`` written by ``cabto ground``: its task-set name and the BT system."""
@@ -95,6 +99,7 @@ class GoalRun:
     preempted: list[str] = field(default_factory=list)
     failures: list[str] = field(default_factory=list)
     replans: int = 0
+    excluded: list[str] = field(default_factory=list)  # ground actions given up on (they kept failing)
     disturbances: list[Disturbance] = field(default_factory=list)
     final_state: list[str] = field(default_factory=list)
     images: dict[str, bytes] = field(default_factory=dict, repr=False)  # name -> PNG
@@ -107,7 +112,7 @@ class GoalRun:
         return {"goal": self.goal, "success": self.success, "reason": self.reason, "ticks": self.ticks,
                 "sim_seconds": round(self.sim_seconds, 3), "wall_s": round(self.wall_s, 3),
                 "actions": self.actions, "preempted": self.preempted, "failures": self.failures,
-                "replans": self.replans, "recoveries": self.recoveries,
+                "replans": self.replans, "excluded": self.excluded, "recoveries": self.recoveries,
                 "disturbances": [d.__dict__ for d in self.disturbances], "final_state": self.final_state,
                 "images": image_paths or {}}
 
@@ -124,6 +129,9 @@ class SimWorld:
         self._gen = None
         self._held: frozenset[Atom] = frozenset()  # the running action's effect atoms, frozen
         self._frozen: frozenset[Atom] = frozenset()
+        self._started_in: frozenset[Atom] = frozenset()
+        self.failed: dict[tuple[str, frozenset[Atom]], int] = {}  # (action, state it started in) -> failures
+        self.stuck: str | None = None  # an action that keeps failing from the same state
 
     @property
     def state(self) -> frozenset[Atom]:
@@ -138,10 +146,16 @@ class SimWorld:
         if self.running is not None and self.running != action:
             self.preempt(self.running)
         if self.running is None:
+            if self.failed.get((action.name, self.observed), 0) >= SAME_FAILURES:
+                # Tried from this very state and failed each time: a policy that fails before
+                # moving would fail again (forever), so the run replans without this action.
+                self.stuck = action.name
+                return Status.FAILURE
             ga = self.actions[action.schema]
             pt = self.pts[ga.policy.type]
             self._gen = pt.execute(self.sim, ga.policy, policy_args(ga.model, action.args), self.max_steps)
             self.running = action
+            self._started_in = self.observed
             self._held = action.pre | action.add | action.delete
             self._frozen = self.observed & self._held
             if self.frames:
@@ -155,6 +169,8 @@ class SimWorld:
             return Status.SUCCESS
         except PolicyFailure as e:
             self.run.failures.append(f"{action.name}: {e.reason}")
+            key = (action.name, self._started_in)
+            self.failed[key] = self.failed.get(key, 0) + 1
             self._finish()
             return Status.FAILURE
         self.refresh()
@@ -173,12 +189,16 @@ class SimWorld:
         self._finish()
 
 
-def _plan(domain, task, full: bool = True):
+def _plan(domain, task, full: bool = True, exclude: frozenset[str] = frozenset()):
+    from dataclasses import replace
+
     from cabto.planning.expansion import bt_expansion
     from cabto.planning.grounding import ground
 
-    return bt_expansion(ground(domain, task, distinct=True), output="full" if full else "chain", max_expanded=200_000,
-                        time_limit=60)
+    problem = ground(domain, task, distinct=True)
+    if exclude:
+        problem = replace(problem, actions=tuple(a for a in problem.actions if a.name not in exclude))
+    return bt_expansion(problem, output="full" if full else "chain", max_expanded=200_000, time_limit=60)
 
 
 def _disturb(sim, world: SimWorld, last: GroundAction, rng: random.Random, movable: list[str],
@@ -269,21 +289,31 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
         if root.status == S.SUCCESS and goal_atoms <= world.observed:
             run.success = True
             break
-        if root.status in (S.FAILURE, S.SUCCESS):
-            # No branch covers the observed state (or the BT's idea of success is not the goal's):
-            # plan again from here.
-            if run.replans >= max_replans:
-                run.reason = f"the BT failed in state {', '.join(format_atoms(world.observed))}"
-                break
-            run.replans += 1
-            task = taskset.task(goal)
-            from cabto.core.tasks import Task
+        stuck = world.stuck
+        if stuck is None and root.status not in (S.FAILURE, S.SUCCESS):
+            continue
+        # No branch covers the observed state (or the BT's idea of success is not the goal's, or an
+        # action keeps failing from the same state): plan again from here, without that action.
+        if stuck is not None:
+            run.excluded.append(stuck)
+            world.stuck = None
+            if root.status == S.RUNNING:
+                root.stop(S.INVALID)
+        if run.replans >= max_replans:
+            run.reason = f"the BT failed in state {', '.join(format_atoms(world.observed))}"
+            if run.excluded:
+                run.reason += f" (after giving up on {', '.join(run.excluded)})"
+            break
+        run.replans += 1
+        task = taskset.task(goal)
+        from cabto.core.tasks import Task
 
-            plan = _plan(domain, Task(task.name, task.objects, world.observed, task.goal), full_tree)
-            if not plan.solved:
-                run.reason = f"replanning from the observed state: {plan.status.value}"
-                break
-            root = to_py_trees(plan.tree, world)
+        plan = _plan(domain, Task(task.name, task.objects, world.observed, task.goal), full_tree,
+                     frozenset(run.excluded))
+        if not plan.solved:
+            run.reason = f"replanning from the observed state: {plan.status.value}"
+            break
+        root = to_py_trees(plan.tree, world)
     else:
         run.reason = f"not done after {max_ticks} ticks"
     if world.running is not None:

@@ -19,7 +19,7 @@ from typing import Any
 
 from cabto.errors import InputError
 
-VERSION = 1
+VERSION = 2  # 2: units start from a fresh scene (results of version 1 depended on worker history)
 
 
 class Journal:
