@@ -132,6 +132,8 @@ class SimWorld:
         self._started_in: frozenset[Atom] = frozenset()
         self.failed: dict[tuple[str, frozenset[Atom]], int] = {}  # (action, state it started in) -> failures
         self.stuck: str | None = None  # an action that keeps failing from the same state
+        self.done: list[GroundAction] = []  # completed, in order (run.actions has their names)
+        self.failed_names: set[str] = set()
 
     @property
     def state(self) -> frozenset[Atom]:
@@ -144,6 +146,11 @@ class SimWorld:
 
     def step(self, action: GroundAction) -> Status:
         if self.running is not None and self.running != action:
+            if action.name in self.failed_names:
+                # It has failed before: it does not get to interrupt the action the BT fell back
+                # to (they would take turns, the other starting over each time, or a pour stopped
+                # half way); it may run again once nothing is running.
+                return Status.FAILURE
             self.preempt(self.running)
         if self.running is None:
             if self.failed.get((action.name, self.observed), 0) >= SAME_FAILURES:
@@ -165,12 +172,14 @@ class SimWorld:
             next(self._gen)
         except StopIteration:
             self.run.actions.append(action.name)
+            self.done.append(action)
             self._finish()
             return Status.SUCCESS
         except PolicyFailure as e:
             self.run.failures.append(f"{action.name}: {e.reason}")
             key = (action.name, self._started_in)
             self.failed[key] = self.failed.get(key, 0) + 1
+            self.failed_names.add(action.name)
             self._finish()
             return Status.FAILURE
         self.refresh()
@@ -280,7 +289,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
         if disturb_after is not None and not run.disturbances and len(run.actions) >= disturb_after:
             if world.running is not None:  # the next action has just started: stop it first
                 world.preempt(world.running)
-            last = next(ga for ga in _ground_actions(plan.tree) if ga.name == run.actions[-1])
+            last = world.done[-1]  # (perhaps from a tree replanned since)
             kind, what = _disturb(sim, world, last, rng, movable, taskset.init, goal_atoms)
             world.refresh()
             pending = Disturbance(tick, kind, what)
@@ -334,12 +343,6 @@ def _start(sim, init: frozenset[Atom], seed: int) -> None:
     jitter = getattr(sim, "jitter", None)
     if jitter is not None:
         jitter(random.Random(f"start:{seed}"))
-
-
-def _ground_actions(tree):
-    from cabto.bt.nodes import Action, walk
-
-    return [n.action for n in walk(tree) if isinstance(n, Action)]
 
 
 def _plan_length(tree, init) -> int:

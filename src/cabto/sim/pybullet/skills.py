@@ -442,7 +442,9 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     for turn in (0.0, 0.3, -0.3, 0.6, -0.6):
         yaw = _side_yaw(arm, (cx, cy)) + turn
         normal = (-math.sin(yaw), math.cos(yaw))
-        sign = 1.0 if (cx - arm.base[0]) * normal[0] + (cy - arm.base[1]) * normal[1] <= 0 else -1.0
+        # The source stands on the side of the cup it is carried from (it is not carried over the
+        # cup); it tilts towards the cup.
+        sign = 1.0 if (sx - cx) * normal[0] + (sy - cy) * normal[1] <= 0 else -1.0
         reach_out = src.half[2] * math.sin(tilt) + POUR_SETBACK
         lowest = src.half[2] * abs(math.cos(tilt)) + src.half[0] * math.sin(tilt)
         hold = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
