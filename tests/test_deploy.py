@@ -152,9 +152,15 @@ def test_an_action_that_keeps_failing_from_the_same_state_is_replanned_around(gr
     reg = PluginRegistry(entry_points=False)
     sim = reg.create("simulator", "pybullet")
     sim.load(ts, seed=0)
-    r = deploy(ts, BTSystem(tuple(broken) + system.actions), "easy", sim=sim,
-               policy_types={"scripted": reg.create("policy", "scripted")}, frames=False)
+    types = {"scripted": reg.create("policy", "scripted")}
+    r = deploy(ts, BTSystem(tuple(broken) + system.actions), "easy", sim=sim, policy_types=types, frames=False)
+    # disturbed after the replan: the last action is one of the new tree's (it used to be looked up
+    # in the tree it came from, which no longer existed)
+    sim.load(ts, seed=1)
+    d = deploy(ts, BTSystem(tuple(broken) + system.actions), "medium", sim=sim, policy_types=types,
+               frames=False, disturb=True, seed=1)
     sim.close()
+    assert d.success and d.excluded and len(d.disturbances) == 1, (d.reason, d.actions, d.failures, d.excluded, d.replans, d.disturbances)
     assert r.success, r.reason
     assert len(r.excluded) >= 1 and all(x.startswith("A0_") for x in r.excluded)
     assert not any(a.startswith("A0_") for a in r.actions)

@@ -134,6 +134,7 @@ class SimWorld:
         self.stuck: str | None = None  # an action that keeps failing from the same state
         self.done: list[GroundAction] = []  # completed, in order (run.actions has their names)
         self.failed_names: set[str] = set()
+        self.failed_now = False  # an action failed in this tick
 
     @property
     def state(self) -> frozenset[Atom]:
@@ -180,6 +181,7 @@ class SimWorld:
             key = (action.name, self._started_in)
             self.failed[key] = self.failed.get(key, 0) + 1
             self.failed_names.add(action.name)
+            self.failed_now = True
             self._finish()
             return Status.FAILURE
         self.refresh()
@@ -284,6 +286,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
     disturb_after = rng.randint(1, max(1, n_plan - 1)) if disturb and n_plan >= 1 else None
     movable = sorted({x for a in goal_atoms for x in a.args})
     pending: Disturbance | None = None
+    uncovered = 0  # replans because no branch covered the state
     for tick in range(1, max_ticks + 1):
         run.ticks = tick
         if disturb_after is not None and not run.disturbances and len(run.actions) >= disturb_after:
@@ -294,6 +297,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
             world.refresh()
             pending = Disturbance(tick, kind, what)
             run.disturbances.append(pending)
+        world.failed_now = False
         root.tick_once()
         if root.status == S.SUCCESS and goal_atoms <= world.observed:
             run.success = True
@@ -308,11 +312,15 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
             world.stuck = None
             if root.status == S.RUNNING:
                 root.stop(S.INVALID)
-        if run.replans >= max_replans:
-            run.reason = f"the BT failed in state {', '.join(format_atoms(world.observed))}"
-            if run.excluded:
-                run.reason += f" (after giving up on {', '.join(run.excluded)})"
-            break
+        # Giving up on an action, or an action's failure, does not use up the replans (those are for
+        # states no branch covers): a failing action is given up on after SAME_FAILURES.
+        if stuck is None and not world.failed_now:
+            if uncovered >= max_replans:
+                run.reason = f"the BT failed in state {', '.join(format_atoms(world.observed))}"
+                if run.excluded:
+                    run.reason += f" (after giving up on {', '.join(run.excluded)})"
+                break
+            uncovered += 1
         run.replans += 1
         task = taskset.task(goal)
         from cabto.core.tasks import Task
