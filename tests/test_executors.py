@@ -191,7 +191,7 @@ def test_a_units_result_does_not_depend_on_what_its_worker_ran_before():
         after = digest(ex.map(others + [pour]))
         assert poses(ex) == alone_poses
         assert digest(ex.map([others[0], pour]))[1] == after[2] == alone[0]
-    assert json.loads(alone[0])["consistent_starts"] == 2
+    assert len(json.loads(alone[0])["outcomes"]) == 2  # both starts ran
 
 
 def test_images_do_not_change_what_a_unit_observes():

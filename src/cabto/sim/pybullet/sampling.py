@@ -69,6 +69,13 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
         if how == "held" and target == "" and sim.facts_arms():
             fixed[x] = ("held", sim.facts_arms()[0])
     reach = {a: s for a, s in sim.spec.observed_reach.items() if a in sim.kinds}
+    roles = sim.semantics.roles
+    # Where an arm reaches is fixed by the scene: asked for elsewhere, no draw can help (all of them
+    # used to be spent finding that out).
+    cannot = sorted(a for a in required if roles.get(a.predicate) == "on" and len(a.args) == 2
+                    and a.args[0] in reach and a.args[1] not in reach[a.args[0]])
+    if cannot:
+        raise UnrealizableState("an arm is asked to be where it does not reach", cannot)
     boards = {o.name: o.support for o in sim.spec.objects.values() if o.kind.value == "surface" and o.support}
     for _ in range(tries):
         rel = dict(fixed)

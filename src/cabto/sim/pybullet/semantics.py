@@ -112,6 +112,7 @@ class Semantics:
         self.ts = ts
         self.kinds = kinds
         self.types = {o.name: o.type for o in ts.objects}
+        self._fit: dict[tuple[str, tuple[str, ...]], bool] = {}  # (predicate, args) -> well typed
         in_goals = {a.predicate for _, g in ts.goals for a in g}
         self.roles: dict[str, str] = {}
         self.static: dict[str, frozenset[Atom]] = {}
@@ -157,13 +158,15 @@ class Semantics:
         return frozenset(self.roles) | frozenset(self.static)
 
     def _fits(self, pred: Predicate, args: tuple[str, ...]) -> bool:
-        if len(args) != pred.arity:
-            return False
-        for a, p in zip(args, pred.params):
-            t = self.types.get(a)
-            if t is None or not self.ts.types.is_subtype(t, p.type):
-                return False
-        return True
+        # Memoized: sampling a start asks the same few hundred questions thousands of times
+        # (60% of a dual-arm check's time went to sampling, most of it here).
+        key = (pred.name, args)
+        hit = self._fit.get(key)
+        if hit is None:
+            hit = self._fit[key] = len(args) == pred.arity and all(
+                self.types.get(a) is not None and self.ts.types.is_subtype(self.types[a], p.type)
+                for a, p in zip(args, pred.params))
+        return hit
 
     def atoms(self, f: Facts) -> frozenset[Atom]:
         out: set[Atom] = set()
