@@ -4,7 +4,7 @@ start that `reset` put in the hand (how consistency checks start), on the same s
     python benchmarks/bench_pour.py              # 10 seeds per arm
     python benchmarks/bench_pour.py --seeds 4
 
-Measured (2 CPUs, 10 seeds): chained 20/20 good, 1 particle of 240 spilled; reset-held 20/20, 5
+Measured (2 CPUs, 10 seeds): chained 20/20 good, 1 particle of 240 spilled; reset-held 20/20, 6
 spilled. Before the lip turn and the set-back spout: chained 9/12, 31 of 144; reset-held 12/12, 24.
 
 For each arm of the Pour task set and each seed: the layout is the initial state nudged by the seed
