@@ -148,6 +148,13 @@ def test_unrealizable_states_are_clear_errors(sims):
         sim.reset(A("On(a, nowhere)"))
     with pytest.raises(UnrealizableState):
         sim.sample_state(A("IsHolding(a)", "IsHolding(b)"), random.Random(0))
+    # where an arm reaches is fixed by the scene: asked for elsewhere, sampling says so at once
+    ts, sim = sims("storage")
+    far = next(s for s in sim.spec.observed_reach["left_franka"] ^ sim.spec.observed_reach["right_franka"]
+               if s not in sim.spec.observed_reach["left_franka"])
+    with pytest.raises(UnrealizableState, match="does not reach") as e:
+        sim.sample_state(A(f"On(left_franka, {far})"), random.Random(0))
+    assert list(e.value.atoms) == [parse_atom(f"On(left_franka, {far})")]
 
 
 def test_two_arms_carry_what_one_gripper_cannot(registry, sims):

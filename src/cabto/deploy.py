@@ -133,8 +133,6 @@ class SimWorld:
         self.failed: dict[tuple[str, frozenset[Atom]], int] = {}  # (action, state it started in) -> failures
         self.stuck: str | None = None  # an action that keeps failing from the same state
         self.done: list[GroundAction] = []  # completed, in order (run.actions has their names)
-        self.failed_names: set[str] = set()
-        self.failed_now = False  # an action failed in this tick
 
     @property
     def state(self) -> frozenset[Atom]:
@@ -147,7 +145,7 @@ class SimWorld:
 
     def step(self, action: GroundAction) -> Status:
         if self.running is not None and self.running != action:
-            if action.name in self.failed_names:
+            if any(name == action.name for name, _ in self.failed):
                 # It has failed before: it does not get to interrupt the action the BT fell back
                 # to (they would take turns, the other starting over each time, or a pour stopped
                 # half way); it may run again once nothing is running.
@@ -180,8 +178,6 @@ class SimWorld:
             self.run.failures.append(f"{action.name}: {e.reason}")
             key = (action.name, self._started_in)
             self.failed[key] = self.failed.get(key, 0) + 1
-            self.failed_names.add(action.name)
-            self.failed_now = True
             self._finish()
             return Status.FAILURE
         self.refresh()
@@ -297,7 +293,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
             world.refresh()
             pending = Disturbance(tick, kind, what)
             run.disturbances.append(pending)
-        world.failed_now = False
+        failures = len(run.failures)
         root.tick_once()
         if root.status == S.SUCCESS and goal_atoms <= world.observed:
             run.success = True
@@ -314,7 +310,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
                 root.stop(S.INVALID)
         # Giving up on an action, or an action's failure, does not use up the replans (those are for
         # states no branch covers): a failing action is given up on after SAME_FAILURES.
-        if stuck is None and not world.failed_now:
+        if stuck is None and len(run.failures) == failures:
             if uncovered >= max_replans:
                 run.reason = f"the BT failed in state {', '.join(format_atoms(world.observed))}"
                 if run.excluded:

@@ -133,6 +133,12 @@ class Panda:
         self.q_target = list(q)
         self.hold_targets()
 
+    def put(self, q) -> None:
+        """Put the arm's joints at ``q`` without stepping physics or moving the motor targets
+        (planning tries configurations out this way, inside :meth:`trial`)."""
+        for j, v in zip(ARM_JOINTS, q):
+            p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+
     @contextmanager
     def trial(self, q=None):
         """Try things out in another configuration: the joints are put at ``q`` (or left where they
@@ -140,12 +146,10 @@ class Panda:
         saved = self.joints()
         try:
             if q is not None:
-                for j, v in zip(ARM_JOINTS, q):
-                    p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+                self.put(q)
             yield
         finally:
-            for j, v in zip(ARM_JOINTS, saved):
-                p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+            self.put(saved)
 
     def hold_targets(self) -> None:
         """Send the current joint and finger targets to the motors (called every step)."""
@@ -197,16 +201,14 @@ class Panda:
         try:
             for start, rest_home, n, target in starts:
                 q = list(start)
-                for j, v in zip(ARM_JOINTS, q):
-                    p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+                self.put(q)
                 for _ in range(n):
                     sol = p.calculateInverseKinematics(
                         self.body, EE_LINK, pos, target, lowerLimits=self.lower, upperLimits=self.upper,
                         jointRanges=self.ranges, restPoses=list(HOME) if rest_home else q,
                         maxNumIterations=100, residualThreshold=1e-5, physicsClientId=self.cid)
                     q = [min(max(v, lo), hi) for v, lo, hi in zip(sol[:7], self.lower, self.upper)]
-                    for j, v in zip(ARM_JOINTS, q):
-                        p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+                    self.put(q)
                     err = math.dist(self.ee_pose()[0], pos)
                     if err < tol:
                         break
@@ -215,8 +217,7 @@ class Panda:
                 if err < 4 * tol:  # good enough: keep the earliest (nearest) kind of solution
                     break
         finally:
-            for j, v in zip(ARM_JOINTS, saved):
-                p.resetJointState(self.body, j, v, physicsClientId=self.cid)
+            self.put(saved)
         err, q = best if best is not None else (float("inf"), saved)
         if err > 0.01:
             raise PolicyFailure(f"{self.name}: pose {tuple(round(c, 3) for c in pos)} is out of reach "
@@ -357,7 +358,7 @@ def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
     n = max(1, int(math.ceil(math.dist(here, pos) / step)), int(math.ceil(turn / 0.15)))
     saved = arm.joints()
     path = []
-    try:
+    with arm.trial():
         for k in range(1, n + 1):
             q = arm.ik(tuple(h + (t - h) * k / n for h, t in zip(here, pos)),
                        p.getQuaternionSlerp(here_orn, orn, k / n), near=True)
@@ -368,11 +369,7 @@ def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
                 raise PolicyFailure(f"{arm.name}: no continuous path along the line to "
                                     f"{tuple(round(c, 3) for c in pos)} (a joint limit is in the way)")
             path.append(q)
-            for j, v in zip(ARM_JOINTS, q):
-                p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
-    finally:
-        for j, v in zip(ARM_JOINTS, saved):
-            p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+            arm.put(q)
     return path
 
 
@@ -383,8 +380,7 @@ def line_paths(arm: Panda, targets) -> list[list[list[float]]]:
     with arm.trial():
         for pos, orn in targets:
             paths.append(line_path(arm, pos, orn))
-            for j, v in zip(ARM_JOINTS, paths[-1][-1]):
-                p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+            arm.put(paths[-1][-1])
     return paths
 
 

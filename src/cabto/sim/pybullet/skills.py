@@ -23,7 +23,7 @@ import pybullet as p
 from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
-from cabto.sim.pybullet.robot import down, side
+from cabto.sim.pybullet.robot import down, line_path, line_paths, move_together, side
 from cabto.sim.pybullet.scene import Kind, build_spec, classify, too_big_for_one_gripper
 from cabto.sim.pybullet.semantics import Semantics
 
@@ -334,12 +334,9 @@ def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
 
 def _sweeps_clear(arm, waypoints, bodies, margin: float = 0.005) -> bool:
     """Whether the arm, put at each of ``waypoints`` in turn, stays ``margin`` away from ``bodies``."""
-    from cabto.sim.pybullet.robot import ARM_JOINTS
-
     with arm.trial():
         for q in waypoints:
-            for j, v in zip(ARM_JOINTS, q):
-                p.resetJointState(arm.body, j, v, physicsClientId=arm.cid)
+            arm.put(q)
             if any(p.getClosestPoints(arm.body, b, margin, physicsClientId=arm.cid) for b in bodies):
                 return False
     return True
@@ -348,8 +345,6 @@ def _sweeps_clear(arm, waypoints, bodies, margin: float = 0.005) -> bool:
 def _drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
     """Set a held vessel down upright at the first of ``spots`` it can be carried to, let go,
     back off sideways."""
-    from cabto.sim.pybullet.robot import line_paths
-
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
     o = sim.spec.objects[x]
@@ -418,8 +413,6 @@ POUR_STOP = math.radians(85.0)
 
 def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     """Tilt the held vessel ``x`` over the cup ``to`` until ``to`` is half full (or ``x`` is empty)."""
-    from cabto.sim.pybullet.robot import line_paths
-
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
     src, dst = sim.spec.objects[x], sim.spec.objects[to]
@@ -499,8 +492,6 @@ def _lip_turn(sim, arm, x: str, yaw: float, sign: float, start: float, goal: flo
               step: float = math.radians(4.0)) -> list[list[float]]:
     """Joint waypoints that turn the held ``x`` from tilt ``start`` to ``goal`` about the lowest
     edge of its mouth (the lip the liquid leaves over)."""
-    from cabto.sim.pybullet.robot import ARM_JOINTS
-
     hx, hy, hz = sim.spec.objects[x].half
     cid = sim.world.cid
     hpos, horn = arm.ee_pose()
@@ -517,8 +508,7 @@ def _lip_turn(sim, arm, x: str, yaw: float, sign: float, start: float, goal: flo
             off = p.multiplyTransforms((0, 0, 0), orn, lip_in_hand, (0, 0, 0, 1))[0]
             q = arm.ik((lip[0] - off[0], lip[1] - off[1], lip[2] - off[2]), orn, near=True)
             path.append(q)
-            for j, v in zip(ARM_JOINTS, q):
-                p.resetJointState(arm.body, j, v, physicsClientId=cid)
+            arm.put(q)
     return path
 
 
@@ -600,8 +590,6 @@ def _two(sim, a: str, b: str):
 
 def lift_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
     """Both arms grasp the side walls facing them and lift the object in lockstep."""
-    from cabto.sim.pybullet.robot import line_path, move_together
-
     left, right = arms
     body = sim.body(x)
     for arm in arms:
@@ -634,8 +622,6 @@ def lift_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
 
 def place_together(sim, arms, x: str, s: str, hp) -> Iterator[int]:
     """Both arms carry the object over ``s``, lower it in lockstep, let go and go home."""
-    from cabto.sim.pybullet.robot import line_path, move_together
-
     body = sim.body(x)
     for arm in arms:
         if arm.held != body:
@@ -798,16 +784,11 @@ def _lid_hand(sim, c: str, o):
 def _turn_lid(sim, arm, hand, start: float, goal: float) -> Iterator[int]:
     n = max(2, int(abs(goal - start) / math.radians(8)))
     path = []
-    saved = arm.joints()
-    try:
+    with arm.trial():
         for k in range(1, n + 1):
             q = arm.ik(*hand(start + (goal - start) * k / n))
             path.append(q)
-            for j, v in enumerate(q):
-                p.resetJointState(arm.body, j, v, physicsClientId=sim.world.cid)
-    finally:
-        for j, v in enumerate(saved):
-            p.resetJointState(arm.body, j, v, physicsClientId=sim.world.cid)
+            arm.put(q)
     yield from arm.move_path(path, 0.8)
     yield from sim.world.run(16)
 
