@@ -29,7 +29,7 @@ from cabto.core import Atom, GroundAction, Task
 from cabto.planning.expansion import bt_expansion
 from cabto.planning.grounding import GroundProblem
 
-IPC = Path(__file__).resolve().parents[2] / "shared" / "ipc"
+IPC = Path(__file__).resolve().parents[1] / "tests" / "data" / "ipc"  # vendored, see its README.md
 
 
 def _random_action(name: str, state: set, atoms: list, rng: random.Random) -> GroundAction:

@@ -1,4 +1,4 @@
-"""PDDL import/export speed on every file in shared/ipc.
+"""PDDL import/export speed on every file in tests/data/ipc.
 
 Run: python benchmarks/bench_pddl_io.py [--repeat N]
 
@@ -15,7 +15,7 @@ import statistics
 import time
 from pathlib import Path
 
-IPC = Path(__file__).resolve().parents[2] / "shared" / "ipc"
+IPC = Path(__file__).resolve().parents[1] / "tests" / "data" / "ipc"  # vendored, see its README.md
 
 
 def median_ms(fn, repeat: int) -> float:

@@ -7,8 +7,9 @@ os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
-IPC = REPO.parent / "shared" / "ipc"
 DATA = Path(__file__).resolve().parent / "data"
+#: IPC domains and problems vendored for the tests (see data/ipc/README.md).
+IPC = DATA / "ipc"
 
 
 def pytest_addoption(parser):
@@ -43,9 +44,18 @@ def cli(capfd):
 
 
 def ipc_instances():
-    """(domain, [problems]) for each IPC folder in shared/ipc."""
+    """(domain, [problems]) for each IPC folder in tests/data/ipc.
+
+    Raises when the folder holds none, so that a parametrised test over them cannot pass with
+    zero cases (pytest would only skip it)."""
     out = []
     for d in sorted(IPC.iterdir()) if IPC.is_dir() else []:
+        if not d.is_dir():
+            continue
         probs = sorted(p for p in d.glob("*.pddl") if p.name != "domain.pddl")
+        if not (d / "domain.pddl").is_file() or not probs:
+            raise RuntimeError(f"IPC folder {d} has no domain.pddl or no problems")
         out.append((d / "domain.pddl", probs))
+    if not out:
+        raise RuntimeError(f"no IPC instances under {IPC}: the vendored test data is missing")
     return out
