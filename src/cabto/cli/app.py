@@ -433,7 +433,9 @@ def ground_cmd(
                   f"{m['acts']} actions, {m['conds']} condition predicates; "
                   f"{run.report['time_s']['total']:.1f} s", markup=False)
     typer.echo(str(Path(out) / "report.json"))
-    if m["csr"] < 1.0:
+    if run.report["fell_short"]:
+        for why in run.report["fell_short"]:
+            console.print(f"fell short: {why}", markup=False, soft_wrap=True)
         raise typer.Exit(2)
 
 

@@ -19,7 +19,11 @@ one unit past ``unit_timeout`` seconds is replaced and the unit retried, at
 most ``retries`` times; after that the unit's result is a :class:`UnitFailure`
 and the run goes on (the runner turns it into a failed probe or check). An
 exception raised by plugin code inside a unit is a failure at once: retrying a
-deterministic error would only repeat it.
+deterministic error would only repeat it. It is caught inside the worker
+(:meth:`World.run_guarded`), so every executor returns the same
+:class:`UnitFailure` for it, naming the exception and where it was raised; a
+world that could not be built (the worker's initializer raised) answers every
+unit with that error instead of printing a traceback per worker.
 """
 
 from __future__ import annotations
@@ -32,23 +36,15 @@ from abc import ABC, abstractmethod
 from collections import deque
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 from cabto.errors import CabtoError
-from cabto.grounding.work import World, WorldSpec
+from cabto.grounding.work import UnitFailure, World, WorldSpec, plugin_error
 
 OnResult = Callable[[int, Any], None]
 POLL_S = 0.2  # how often a pool with a unit timeout looks for hung workers
 
 EXECUTORS = ("auto", "in-process", "pool", "ray")
-
-
-@dataclass(frozen=True)
-class UnitFailure:
-    """A unit that could not be run (the reason goes into its execution context)."""
-
-    reason: str
 
 
 class Executor(ABC):
@@ -84,10 +80,10 @@ class InProcessExecutor(Executor):
 
     name = "in-process"
 
-    def __init__(self, spec: WorldSpec):
+    def __init__(self, spec: WorldSpec, world: World | None = None):
         super().__init__()
         self.spec = spec
-        self._world: World | None = None
+        self._world: World | None = world
 
     @property
     def world(self) -> World:
@@ -98,8 +94,10 @@ class InProcessExecutor(Executor):
     def map(self, units, on_result=None):
         out = []
         for i, u in enumerate(units):
-            r = self.world.run(u)
-            if on_result:
+            r = self.world.run_guarded(u)
+            if isinstance(r, UnitFailure):
+                self.failed += 1
+            elif on_result:
                 on_result(i, r)
             out.append(r)
         return out
@@ -110,18 +108,30 @@ class InProcessExecutor(Executor):
             self._world = None
 
 
-_WORLD: World | None = None
+_WORLD: World | UnitFailure | None = None
+
+
+def _build_world(spec: WorldSpec) -> World | UnitFailure:
+    """A worker's world, or the :class:`UnitFailure` every unit gets when it cannot be built."""
+    try:
+        return World(spec)
+    except Exception as e:  # reported with each unit, never as a traceback from the initializer
+        return plugin_error(e, "building the world")
+
+
+def _run_in(world: World | UnitFailure, unit):
+    return world if isinstance(world, UnitFailure) else world.run_guarded(unit)
 
 
 def _init_worker(spec: WorldSpec) -> None:
     global _WORLD
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    _WORLD = World(spec)
+    _WORLD = _build_world(spec)
 
 
 def _run_unit(unit):
     assert _WORLD is not None, "worker not initialized"
-    return _WORLD.run(unit)
+    return _run_in(_WORLD, unit)
 
 
 class PoolExecutor(Executor):
@@ -184,11 +194,12 @@ class PoolExecutor(Executor):
                     except BrokenProcessPool:
                         broken = True
                         continue
-                    except Exception as e:  # plugin code raised inside the unit: deterministic, no retry
-                        out[i] = UnitFailure(f"{type(e).__name__}: {e}")
-                        self.failed += 1
+                    except Exception as e:  # a result that could not come back (unpicklable...)
+                        out[i] = plugin_error(e, "returning a unit's result")
                     pending.discard(i)
-                    if on_result and not isinstance(out[i], UnitFailure):
+                    if isinstance(out[i], UnitFailure):
+                        self.failed += 1
+                    elif on_result:
                         on_result(i, out[i])
                 now = time.monotonic()
                 for f in waiting:
@@ -212,23 +223,34 @@ class PoolExecutor(Executor):
                         self.retried += 1
         return out
 
-    def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown(cancel_futures=True)
-            self._pool = None
+    def close(self, grace: float = 5.0) -> None:
+        """Shut the pool down; a worker that has not exited after ``grace`` seconds (one stopped or
+        hung in a unit nobody waits for any more) is killed, so closing never hangs."""
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        procs = list((getattr(pool, "_processes", None) or {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        deadline = time.monotonic() + grace
+        for proc in procs:
+            proc.join(max(0.0, deadline - time.monotonic()))
+        for proc in procs:
+            if proc.is_alive():
+                proc.kill()
+        pool.shutdown(wait=True)
 
 
 class _RayWorker:
     """A Ray actor's state: one world, reused across units."""
 
     def __init__(self, spec: WorldSpec):
-        self.world = World(spec)
+        self.world = _build_world(spec)
 
     def pid(self) -> int:
         return os.getpid()
 
     def run(self, unit):
-        return self.world.run(unit)
+        return _run_in(self.world, unit)
 
 
 class RayExecutor(Executor):
@@ -296,11 +318,12 @@ class RayExecutor(Executor):
                 except (ray.exceptions.RayActorError, ray.exceptions.WorkerCrashedError):
                     lost.append((i, actor))
                     continue
-                except ray.exceptions.RayTaskError as e:  # plugin code raised: no retry
-                    out[i] = UnitFailure(str(e.cause) if e.cause is not None else str(e))
-                    self.failed += 1
+                except ray.exceptions.RayTaskError as e:  # a result that could not come back: no retry
+                    out[i] = plugin_error(e.cause if e.cause is not None else e, "returning a unit's result")
                 idle.append(actor)
-                if on_result and not isinstance(out[i], UnitFailure):
+                if isinstance(out[i], UnitFailure):
+                    self.failed += 1
+                elif on_result:
                     on_result(i, out[i])
             if self.unit_timeout:
                 for ref, (i, actor, t) in list(inflight.items()):
@@ -330,12 +353,13 @@ class RayExecutor(Executor):
 
 
 def make_executor(spec: WorldSpec, jobs: int = 1, executor: str = "auto", *, ray_address: str | None = None,
-                  unit_timeout: float | None = None, retries: int = 2) -> Executor:
-    """``auto``: in-process for one job, a process pool for more."""
+                  unit_timeout: float | None = None, retries: int = 2, world: World | None = None) -> Executor:
+    """``auto``: in-process for one job, a process pool for more. ``world``: one already built from
+    ``spec`` in this process, which an in-process executor uses instead of building its own."""
     if executor not in EXECUTORS:
         raise CabtoError(f"unknown executor {executor!r}; expected one of {', '.join(EXECUTORS)}", field="--executor")
     if executor == "ray":
         return RayExecutor(spec, jobs, address=ray_address, unit_timeout=unit_timeout, retries=retries)
     if executor == "in-process" or (executor == "auto" and jobs <= 1 and not unit_timeout):
-        return InProcessExecutor(spec)
+        return InProcessExecutor(spec, world)
     return PoolExecutor(spec, jobs, unit_timeout=unit_timeout, retries=retries)

@@ -33,37 +33,77 @@ class Journal:
         header = {"journal": VERSION, **fingerprint}
         self.path.parent.mkdir(parents=True, exist_ok=True)
         # One run per directory: a second one would interleave its lines with ours.
-        self._lock = open(self.path.with_name(self.path.name + ".lock"), "w")
+        self._lock_path = self.path.with_name(self.path.name + ".lock")
+        self._lock = self._take_lock()
+        self._file = None
         try:
-            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            self._lock.close()
-            raise InputError("another cabto run is writing to this directory; wait for it or choose another --out",
-                             file=str(self.path.parent)) from None
-        if resume and self.path.exists():
-            self._load(header)
-            self._file = open(self.path, "a", encoding="utf-8")
-        else:
-            self._file = open(self.path, "w", encoding="utf-8")
-            self._write(header)
+            if resume and self.path.exists():
+                self._load(header)
+                self._file = open(self.path, "a", encoding="utf-8")
+            else:
+                self._file = open(self.path, "w", encoding="utf-8")
+                self._write(header)
+        except BaseException:
+            self.close()
+            raise
+
+    def _take_lock(self):
+        """An exclusive lock on the lock file. The file is removed when the run ends, so the lock
+        taken must be on the file still at that path (a run that opened it just before another
+        removed it would otherwise hold a lock on a file nobody else sees)."""
+        for _ in range(10):
+            f = open(self._lock_path, "w")
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                f.close()
+                raise InputError("another cabto run is writing to this directory; wait for it or choose another "
+                                 "--out", file=str(self.path.parent)) from None
+            try:
+                if os.fstat(f.fileno()).st_ino == os.stat(self._lock_path).st_ino:
+                    return f
+            except FileNotFoundError:
+                pass
+            f.close()  # removed by the run that just ended: take the new one
+        raise InputError("could not lock the run directory", file=str(self.path.parent))
 
     def _load(self, header: dict) -> None:
-        lines = self.path.read_text(encoding="utf-8").splitlines()
+        from cabto.grounding.work import result_problem
+        from cabto.io.files import read_text
+
+        file = str(self.path)
+        text = read_text(self.path, "journal")
+        lines = text.splitlines()
         try:
-            found = json.loads(lines[0]) if lines else None
+            found = json.loads(lines[0])
         except json.JSONDecodeError:
-            found = None
+            raise InputError("the first line is not a journal header (JSON); this is not a cabto journal, or "
+                             "it was damaged: rerun without --resume", file=file, line=1) from None
+        if not isinstance(found, dict) or "journal" not in found:
+            raise InputError("the first line is not a journal header; rerun without --resume", file=file, line=1)
+        if found.get("journal") != VERSION:
+            raise InputError(f"the journal has version {found.get('journal')!r}; this cabto resumes version "
+                             f"{VERSION} only: rerun without --resume", file=file, line=1)
         if found != header:
             raise InputError("the journal was written by a different run (task set, simulator, seed or settings "
-                             "differ); rerun without --resume, or with the same options", file=str(self.path))
+                             "differ); rerun without --resume, or with the same options", file=file, line=1)
         good = 1
-        for line in lines[1:]:
+        for n, line in enumerate(lines[1:], 2):
             try:
                 rec = json.loads(line)
+                problem = (None if isinstance(rec, dict) and isinstance(rec.get("key"), str) and "result" in rec
+                           else "expected an object with 'key' and 'result'")
+                problem = problem or result_problem(rec["result"])
+            except json.JSONDecodeError as e:
+                problem = f"not JSON ({e.msg})"
+            if problem is None:
                 self.entries[rec["key"]] = rec["result"]
                 good += 1
-            except (json.JSONDecodeError, KeyError, TypeError):
-                break  # a line torn by a crash: what follows it was never acknowledged
+                continue
+            if n < len(lines):  # a bad line with more after it: damage, not a crash's torn last line
+                raise InputError(f"not a journal entry: {problem}; the journal is damaged: rerun without --resume",
+                                 file=file, line=n)
+            break  # the last line, torn by a crash: it was never acknowledged
         if good < len(lines):  # drop the torn tail so appended lines stay readable
             with open(self.path, "w", encoding="utf-8") as f:
                 f.write("\n".join(lines[:good]) + "\n")
@@ -82,7 +122,13 @@ class Journal:
             self._write({"key": key, "result": result})
 
     def close(self) -> None:
-        if not self._file.closed:
+        if self._file is not None and not self._file.closed:
             self._file.close()
         if not self._lock.closed:
+            # Removed while still held, so no other run can take a lock on a file about to vanish
+            # (a second run opening it now fails to lock it, as it would have a moment earlier).
+            try:
+                self._lock_path.unlink()
+            except FileNotFoundError:
+                pass
             self._lock.close()  # releases the lock

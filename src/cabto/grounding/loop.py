@@ -104,6 +104,7 @@ class GroundingResult:
     rejected: list[dict] = field(default_factory=list)
     phase_s: dict[str, float] = field(default_factory=dict)
     checks: dict[str, Any] = field(default_factory=dict)  # final ExecutionContext per action
+    unrun: dict[str, str] = field(default_factory=dict)  # model -> why its check could not run
 
     @property
     def solved(self) -> list[str]:
@@ -245,16 +246,20 @@ class Cabto:
                 ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate
                 res.attempts.append(Attempt(m.name, n + 1, policy, ctx.rate, ok, ctx))
                 history[key].append(ctx)
-                self.say("sampling", f"{m.name} attempt {n + 1}: consistent in {ctx.consistent_starts}/"
-                         f"{len(ctx.outcomes)} starts" + ("" if ok else " - inconsistent"))
+                self.say("sampling", f"{m.name} attempt {n + 1}: " + (
+                    f"could not run ({ctx.failure})" if ctx.failure else
+                    f"consistent in {ctx.consistent_starts}/{len(ctx.outcomes)} starts" + ("" if ok else " - inconsistent")))
+                if ctx.failure:  # a worker that kept crashing, or plugin code that raised: no retry helps
+                    res.unrun[m.name] = ctx.failure
                 if ok:
                     actions[m.name] = GroundedAction(m, policy, ctx.rate)
                     res.checks[m.name] = ctx
-                elif n + 1 < self.cfg.n_max and ctx.outcomes:
+                elif n + 1 < self.cfg.n_max and ctx.outcomes and not ctx.failure:
                     queue.append((m, depth))
                 else:
-                    failed[key] = "no start satisfies its preconditions" if not ctx.outcomes else \
-                        f"no policy consistent in {self.cfg.n_max} attempts"
+                    failed[key] = (f"the check could not run: {ctx.failure}" if ctx.failure else
+                                   "no start satisfies its preconditions" if not ctx.outcomes else
+                                   f"no policy consistent in {self.cfg.n_max} attempts")
                     if depth < self.cfg.max_refinements and ctx.outcomes:
                         for refined in self._refine(m, history[key], plans, res):
                             if model_key(refined) not in failed and model_key(refined) not in history:

@@ -15,20 +15,9 @@ from cabto.bt.export import to_btcpp_xml, to_dot
 from cabto.bt.nodes import execute
 from cabto.grounding.loop import GroundingResult
 from cabto.io.files import write_atomic
+from cabto.io.system_file import system_to_json
 
 EXPORTS = ("pddl", "bt")
-
-
-def system_dict(res: GroundingResult) -> dict:
-    """The BT system Φ = ⟨C, A⟩ as JSON: conditions and actions (model, policy, consistency)."""
-    return {
-        "taskset": res.taskset.name,
-        "conditions": sorted(res.system.conditions),
-        "condition_atoms": sorted(str(a) for a in res.system.condition_atoms),
-        "actions": [{"model": a.model.to_dict(),
-                     "policy": {"type": a.policy.type, "skill": a.policy.skill, "params": dict(a.policy.params)},
-                     "consistency": a.consistency} for a in res.system.actions],
-    }
 
 
 def metrics(res: GroundingResult) -> dict:
@@ -50,7 +39,19 @@ def metrics(res: GroundingResult) -> dict:
             "goals": goals}
 
 
-def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage: dict, lm_stats: dict) -> dict:
+def fell_short(rep: dict) -> list[str]:
+    """Why a grounding run fell short of a complete, verified system (empty: it did not)."""
+    m = rep["metrics"]
+    out = [f"goal {g} is not solvable with the grounded models ({e['status']})"
+           for g, e in m["goals"].items() if not e["solvable"]]
+    if m.get("units_not_run"):
+        out.append(f"{m['units_not_run']} unit(s) of work could not run: plugin code raised, or a worker "
+                   "kept crashing (see errors)")
+    return out
+
+
+def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage: dict, lm_stats: dict,
+                errors: list[dict] = ()) -> dict:
     per_action = []
     for a in res.system.actions:
         tried = [t for t in res.attempts if t.model == a.model.name]
@@ -58,12 +59,19 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
         per_action.append({"action": a.model.name, "skill": a.policy.skill, "policy_type": a.policy.type,
                            "consistency": a.consistency, "attempts": len(tried),
                            "consistent_starts": ctx.consistent_starts if ctx else None,
-                           "starts": len(ctx.outcomes) if ctx else None})
-    return {
+                           "starts": len(ctx.outcomes) if ctx else None,
+                           "unverified": list(ctx.unverified) if ctx else []})
+    m = metrics(res)
+    m["unverified_effects"] = sum(len(a["unverified"]) for a in per_action)
+    m["unverified_actions"] = sum(bool(a["unverified"]) for a in per_action)
+    m["units_not_run"] = sum(e["count"] for e in errors)
+    rep = {
         "taskset": res.taskset.name,
         "settings": settings,
-        "metrics": metrics(res),
+        "metrics": m,
         "actions": per_action,
+        "errors": list(errors),
+        "unrun": [{"model": k, "why": v} for k, v in sorted(res.unrun.items())],
         "attempts": [{"model": t.model, "attempt": t.attempt, "skill": t.policy.skill,
                       "params": dict(t.policy.params), "rate": round(t.rate, 4), "consistent": t.consistent}
                      for t in res.attempts],
@@ -75,6 +83,8 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
         "simulator": runner,
         "time_s": res.phase_s,
     }
+    rep["fell_short"] = fell_short(rep)
+    return rep
 
 
 def report_md(rep: dict) -> str:
@@ -89,10 +99,36 @@ def report_md(rep: dict) -> str:
     for g, e in m["goals"].items():
         plan = ", ".join(e.get("plan", [])) or "unsupported: " + ", ".join(e.get("unsupported", []))
         lines.append(f"| {g} | {'yes' if e['solvable'] else 'no'} | {e['status']}, {e['expanded']} expanded | {plan} |")
-    lines += ["", "## Actions", "", "| action | skill | consistency | attempts |", "|---|---|---|---|"]
+    if rep.get("fell_short"):
+        lines += ["", "**The run fell short:**", ""] + [f"- {w}" for w in rep["fell_short"]]
+    lines += ["", "## Actions", "", "| action | skill | consistency | attempts | not verified (unobservable) |",
+              "|---|---|---|---|---|"]
     for a in rep["actions"]:
         lines.append(f"| {a['action']} | {a['policy_type']}/{a['skill']} | {a['consistent_starts']}/{a['starts']} "
-                     f"({a['consistency']:.0%}) | {a['attempts']} |")
+                     f"({a['consistency']:.0%}) | {a['attempts']} | {', '.join(a.get('unverified', [])) or '-'} |")
+    if m.get("unverified_effects"):
+        lines += ["", f"{m['unverified_effects']} effect(s) of {m['unverified_actions']} action(s) are on "
+                  "predicates the simulator cannot observe: their consistency is not verified."]
+    if rep.get("errors"):
+        lines += ["", "## Errors", "", "These units of work could not run (plugin code raised, or the worker "
+                  "running them kept crashing):", "",
+                  "| actions | unit | policy type | error | where | units |", "|---|---|---|---|---|---|"]
+        for e in rep["errors"]:
+            acts = ", ".join(e["actions"]) + (", ..." if e["count"] > len(e["actions"]) else "")
+            lines.append(f"| {acts} | {e['unit']} | {e['policy_type']} | {e['error']} | {e['where'] or '-'} "
+                         f"| {e['count']} |")
+    if rep.get("unrun"):
+        lines += ["", "## Checks that could not run", ""] + [f"- {u['model']}: {u['why']}" for u in rep["unrun"]]
+    starts = rep["simulator"].get("unrealized_starts") or {}
+    if starts.get("without_start"):
+        lines += ["", "## Starts the simulator could not realise", "",
+                  f"{starts['without_start']} of {starts['probes']} exploration probes found no start: the "
+                  "simulator could not put the scene in a state with the atoms they asked for, so they "
+                  "taught nothing.", "", "| reason | probes |", "|---|---|"]
+        lines += [f"| {r['reason']} | {r['count']} |" for r in starts["reasons"]]
+        if starts["atoms"]:
+            lines += ["", "| atom it could not realise | probes |", "|---|---|"]
+            lines += [f"| {a['atom']} | {a['count']} |" for a in starts["atoms"]]
     lines += ["", "## Refinements", ""]
     for r in rep["refinements"]:
         lines.append(f"- {r['model']}: {r['why']}")
@@ -132,7 +168,7 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
             if r.tree is not None:
                 written.append(write_atomic(out / "bt" / f"{g}.xml", to_btcpp_xml({g: r.tree}, domain)))
                 written.append(write_atomic(out / "bt" / f"{g}.dot", to_dot(r.tree, g)))
-    written.append(write_atomic(out / "system.json", json.dumps(system_dict(res), indent=2) + "\n"))
+    written.append(write_atomic(out / "system.json", system_to_json(ts.name, res.system)))
     rep = report_dict(res, **report_parts)
     written.append(write_atomic(out / "report.md", report_md(rep)))
     text = json.dumps(rep, indent=2, sort_keys=True) + "\n"

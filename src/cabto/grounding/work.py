@@ -18,12 +18,16 @@ from __future__ import annotations
 import hashlib
 import json
 import random
+import traceback
 from dataclasses import dataclass, field
 from typing import Any
 
+from pydantic import ValidationError
+
 from cabto.core.actions import ActionSchema
-from cabto.core.atoms import format_atoms, parse_atoms
+from cabto.core.atoms import format_atoms, parse_atom, parse_atoms
 from cabto.core.system import PolicyRef
+from cabto.errors import CabtoError
 from cabto.plugins.interfaces import PolicyFailure, Probe, Transition, UnrealizableState
 from cabto.sim.check import ExecutionContext, check, model_dict
 
@@ -48,6 +52,9 @@ class WorldSpec:
     entry_points: bool = True
     max_steps: int = 6000
     taskset_text: str = ""
+    #: Plugins given as ``module:attribute`` (importable in every worker), registered beside the
+    #: installed ones: plugins that are not installed as distributions (tests, notebooks).
+    plugins: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.taskset_text:
@@ -58,9 +65,17 @@ class WorldSpec:
     def digest(self) -> str:
         """A fingerprint of the world (task-set content included), for the journal's header."""
         text = self.taskset_text.encode()
-        blob = json.dumps([self.simulator, [list(o) for o in self.simulator_options], repr(self.policy_options),
-                           self.seed, self.max_steps], sort_keys=True, default=str).encode()
+        parts = [self.simulator, [list(o) for o in self.simulator_options], repr(self.policy_options),
+                 self.seed, self.max_steps] + ([list(self.plugins)] if self.plugins else [])
+        blob = json.dumps(parts, sort_keys=True, default=str).encode()
         return hashlib.sha256(text + b"\0" + blob).hexdigest()[:16]
+
+
+def plugin_registry(disabled=(), entry_points: bool = True, plugins=()):
+    """A registry of the installed plugins and of ``plugins`` (``module:attribute`` targets)."""
+    from cabto.plugins.registry import PluginRegistry, load_target
+
+    return PluginRegistry(disabled, entry_points=entry_points, plugins=[(t, load_target(t)) for t in plugins])
 
 
 @dataclass(frozen=True)
@@ -88,28 +103,84 @@ def unit_key(unit: Probe | CheckUnit) -> str:
     return hashlib.sha256(json.dumps(body, sort_keys=True, default=str).encode()).hexdigest()
 
 
-def failed_result(unit: Probe | CheckUnit, reason: str) -> Transition | ExecutionContext:
+@dataclass(frozen=True)
+class UnitFailure:
+    """A unit that could not be run. ``error`` is set when plugin code (a simulator, a policy type)
+    raised: the exception as ``Type: message``; ``where`` is the innermost frame it came from
+    (``file:line in function``). Otherwise a worker crashed or hung on every retry."""
+
+    reason: str
+    error: str | None = None
+    where: str | None = None
+
+
+def plugin_error(e: BaseException, doing: str) -> UnitFailure:
+    """The :class:`UnitFailure` for an exception raised by plugin code while ``doing`` something.
+    Built inside the worker, where the traceback still exists, so that every executor reports the
+    same thing (a pickled exception loses its traceback on the way back)."""
+    frames = traceback.extract_tb(e.__traceback__)
+    where = f"{frames[-1].filename}:{frames[-1].lineno} in {frames[-1].name}" if frames else None
+    error = f"{type(e).__name__}: {e}".strip()
+    return UnitFailure(f"plugin code raised while {doing}: {error}", error, where)
+
+
+def failed_result(unit: Probe | CheckUnit, failure: UnitFailure) -> Transition | ExecutionContext:
     """The result of a unit no worker could run: a probe without a start, a check without outcomes."""
     if isinstance(unit, Probe):
-        return Transition(unit, None, None, f"not run: {reason}")
+        return Transition(unit, None, None, f"not run: {failure.reason}")
     return ExecutionContext(action=unit.model.name, model=model_dict(unit.model),
                             policy={"type": unit.policy.type, "skill": unit.policy.skill,
                                     "params": dict(unit.policy.params)},
-                            n_starts=unit.n_starts, failure=reason)
+                            n_starts=unit.n_starts, failure=failure.reason, error=failure.error,
+                            error_where=failure.where)
 
 
 def result_to_json(result: Transition | ExecutionContext) -> dict:
     if isinstance(result, Transition):
-        return {"kind": "transition",
-                "before": None if result.before is None else format_atoms(result.before),
-                "after": None if result.after is None else format_atoms(result.after), "error": result.error}
+        out = {"kind": "transition",
+               "before": None if result.before is None else format_atoms(result.before),
+               "after": None if result.after is None else format_atoms(result.after), "error": result.error}
+        if result.unrealized:
+            out["unrealized"] = [str(a) for a in result.unrealized]
+        return out
     return {"kind": "execution", "context": result.model_dump(mode="json")}
+
+
+def result_problem(data: Any) -> str | None:
+    """What is wrong with ``data`` as a journaled result (``None``: nothing), checked when a journal is
+    read, so that a damaged one is an error naming its line rather than a crash on replay."""
+    if not isinstance(data, dict) or data.get("kind") not in ("transition", "execution"):
+        return "the result's 'kind' must be 'transition' or 'execution'"
+    if data["kind"] == "execution":
+        try:
+            ExecutionContext.model_validate(data.get("context"))
+        except ValidationError as e:
+            err = e.errors()[0]
+            return f"context.{'.'.join(map(str, err['loc']))}: {err['msg']}"
+        return None
+    missing = [k for k in ("before", "after", "error") if k not in data]
+    if missing:
+        return f"a transition needs {', '.join(repr(k) for k in missing)}"
+    for part in ("before", "after", "unrealized"):
+        atoms = data.get(part)
+        if atoms is None:
+            continue
+        if not isinstance(atoms, list):
+            return f"'{part}' must be a list of atoms"
+        try:
+            parse_atoms(atoms)
+        except CabtoError as e:
+            return f"{part}: {e.message}"
+    if not isinstance(data.get("error"), (str, type(None))):
+        return "'error' must be a string or null"
+    return None
 
 
 def result_from_json(unit: Probe | CheckUnit, data: dict) -> Transition | ExecutionContext:
     if data["kind"] == "transition":
         return Transition(unit, None if data["before"] is None else parse_atoms(data["before"]),
-                          None if data["after"] is None else parse_atoms(data["after"]), data["error"])
+                          None if data["after"] is None else parse_atoms(data["after"]), data["error"],
+                          tuple(parse_atom(a) for a in data.get("unrealized", ())))
     return ExecutionContext.model_validate(data["context"])
 
 
@@ -123,9 +194,8 @@ class World:
 
     def __post_init__(self) -> None:
         from cabto.io.taskset import parse_taskset
-        from cabto.plugins.registry import PluginRegistry
 
-        self.registry = PluginRegistry(disabled=self.spec.disabled, entry_points=self.spec.entry_points)
+        self.registry = plugin_registry(self.spec.disabled, self.spec.entry_points, self.spec.plugins)
         self.taskset = parse_taskset(self.spec.taskset_text, self.spec.taskset)
         self.sim = self.registry.create("simulator", self.spec.simulator, **dict(self.spec.simulator_options))
         self.sim.load(self.taskset, seed=self.spec.seed)
@@ -156,6 +226,14 @@ class World:
         return check(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,
                      n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps, images=unit.images)
 
+    def run_guarded(self, unit: Probe | CheckUnit) -> Transition | ExecutionContext | UnitFailure:
+        """:meth:`run`, with an exception raised by plugin code turned into a :class:`UnitFailure`
+        (what every executor returns for it, so that the run reports it the same way)."""
+        try:
+            return self.run(unit)
+        except Exception as e:  # plugin code (simulator, policy type) is not ours to trust
+            return plugin_error(e, _doing(unit))
+
     def probe(self, probe: Probe) -> Transition:
         pt = self.policy_type(probe.policy_type)
         skill = self.skill(probe.policy_type, probe.skill)
@@ -170,10 +248,16 @@ class World:
                     self.sim.reset(state)
                     before = self.sim.observe()
                     break
-        except (UnrealizableState, PolicyFailure) as e:  # arranging a start can fail physically too
+        except UnrealizableState as e:
+            return Transition(probe, None, None, f"no start: {e.reason}", tuple(e.atoms))
+        except PolicyFailure as e:  # arranging a start can fail physically too
             return Transition(probe, None, None, f"no start: {e.reason}")
-        if before is None or not probe.required <= before or before & probe.forbidden:
-            return Transition(probe, None, None, "no start: the sampled state could not be realized as asked")
+        if before is None:
+            return Transition(probe, None, None, "no start: every sampled state held a forbidden atom",
+                              tuple(sorted(probe.forbidden)))
+        if not probe.required <= before or before & probe.forbidden:
+            return Transition(probe, None, None, "no start: the sampled state could not be realized as asked",
+                              tuple(sorted((probe.required - before) | (before & probe.forbidden))))
         error = None
         try:
             for _ in pt.execute(self.sim, pt.sample(skill, rng), probe.args, self.spec.max_steps):
@@ -184,3 +268,9 @@ class World:
 
     def close(self) -> None:
         self.sim.close()
+
+
+def _doing(unit: Probe | CheckUnit) -> str:
+    if isinstance(unit, Probe):
+        return f"probing {unit.skill}({', '.join(unit.args)})"
+    return f"checking {unit.model.name}"

@@ -39,17 +39,30 @@ def read_text(path: str | os.PathLike[str], what: str = "file") -> str:
     return text
 
 
+def _new_file_mode(path: Path) -> int:
+    """The mode ``path`` would get from ``open(path, "w")``: the existing file's, or what the
+    process's umask leaves of 0666 (``mkstemp`` always makes 0600, which a rename would keep)."""
+    try:
+        return path.stat().st_mode & 0o7777
+    except FileNotFoundError:
+        mask = os.umask(0)  # the only way to read the umask; set straight back
+        os.umask(mask)
+        return 0o666 & ~mask
+
+
 def write_atomic(path: str | os.PathLike[str], text: str | bytes) -> Path:
     """Write ``text`` to ``path`` through a temporary file and a rename.
 
     A reader never sees a half-written file, and a failure leaves the previous
-    content in place.
+    content in place. The file gets the mode a plain write would give it.
     """
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     data = text.encode("utf-8") if isinstance(text, str) else text
+    mode = _new_file_mode(p)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
     try:
+        os.fchmod(fd, mode)
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()

@@ -201,13 +201,15 @@ class Probe:
 class Transition:
     """What a probe observed: the state before, the state after, and the policy's error.
 
-    ``before`` is ``None`` when no start satisfying the probe could be realized.
+    ``before`` is ``None`` when no start satisfying the probe could be realized; ``unrealized``
+    then names the atoms the simulator could not make hold (what the report counts).
     """
 
     probe: Probe
     before: frozenset[Atom] | None
     after: frozenset[Atom] | None
     error: str | None = None
+    unrealized: tuple[Atom, ...] = ()
 
     @property
     def succeeded(self) -> bool:

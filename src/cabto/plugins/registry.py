@@ -168,13 +168,16 @@ def disabled_from_env() -> tuple[str, ...]:
     return tuple(n for n in re.split(r"[,\s]+", raw) if n)
 
 
-def _load_target(target: str) -> Any:
+def load_target(target: str) -> Any:
     """Import ``module:attribute`` (or a whole module)."""
     import importlib
 
     module, _, attr = target.partition(":")
-    obj = importlib.import_module(module)
-    return getattr(obj, attr) if attr else obj
+    try:
+        obj = importlib.import_module(module)
+        return getattr(obj, attr) if attr else obj
+    except (ImportError, AttributeError) as e:
+        raise PluginError(f"cannot load plugin {target!r}: {type(e).__name__}: {e}") from None
 
 
 def _missing_methods(cls_or_obj: Any, kind: str) -> list[str]:
@@ -202,7 +205,7 @@ class PluginRegistry:
             self._pm.set_blocked(name)
         if builtins:
             for name, target in BUILTIN_PLUGINS.items():
-                self._add(name, Provider(name), lambda t=target: _load_target(t))
+                self._add(name, Provider(name), lambda t=target: load_target(t))
         if entry_points:
             self._load_entry_points()
         for name, obj in plugins:

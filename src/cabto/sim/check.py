@@ -61,7 +61,12 @@ class ExecutionContext(BaseModel):
     outcomes: list[StartOutcome] = Field(default_factory=list)
     time_s: float = 0.0
     failure: str | None = Field(None, description="why the check itself could not run (a worker that "
-                                                  "crashed or hung on every retry)")
+                                                  "crashed or hung on every retry, or plugin code that raised)")
+    error: str | None = Field(None, description="the exception plugin code raised, as 'Type: message'")
+    error_where: str | None = Field(None, description="where it was raised: 'file:line in function'")
+    unverified: list[str] = Field(default_factory=list,
+                                  description="effects of the model the simulator cannot observe ('add P(?x)', "
+                                              "'del P(?x)'): no start can confirm or refute them")
 
     @property
     def rate(self) -> float:
@@ -87,6 +92,8 @@ class ExecutionContext(BaseModel):
                 lines.append(f"  changed without the model saying so: {', '.join(o.unexpected)}")
         if self.failure:
             lines.append(f"the check could not run: {self.failure}")
+        if self.unverified:
+            lines.append(f"not observable, so not verified: {', '.join(self.unverified)}")
         if self.unrealizable:
             lines.append(f"no start satisfies the preconditions for: {'; '.join(self.unrealizable[:3])}")
         return "\n".join(lines)
@@ -122,6 +129,7 @@ def check(model: ActionSchema, policy_type: PolicyType, policy: PolicyRef, sim: 
     ctx = ExecutionContext(action=model.name, model=model_dict(model),
                            policy={"type": policy.type, "skill": policy.skill, "params": dict(policy.params)},
                            n_starts=n_starts)
+    ctx.unverified = unverified_effects(model, observable)
     gen = iter(bindings) if bindings is not None else _bindings(model, taskset, rng)
     for _ in range(n_starts):
         start = args = None
@@ -146,6 +154,12 @@ def check(model: ActionSchema, policy_type: PolicyType, policy: PolicyRef, sim: 
     ctx.unrealizable = sorted(set(ctx.unrealizable))
     ctx.time_s = round(time.perf_counter() - t0, 4)
     return ctx
+
+
+def unverified_effects(model: ActionSchema, observable: frozenset[str]) -> list[str]:
+    """The model's effects on predicates the simulator cannot observe: a check says nothing of them."""
+    return ([f"add {a}" for a in sorted(model.add) if a.predicate not in observable]
+            + [f"del {a}" for a in sorted(model.delete - model.add) if a.predicate not in observable])
 
 
 _CALL_RE = re.compile(r"skill:\s*([A-Za-z][\w\-]*)\s*(?:\(([^)]*)\))?")

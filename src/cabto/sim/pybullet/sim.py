@@ -408,6 +408,7 @@ class PyBulletSimulator(Simulator):
     def _relations(self, state: frozenset[Atom]) -> tuple[dict[str, tuple[str, str]], list[Atom]]:
         """movable -> ("on"|"in"|"held", target) as the state says; and the contradictions."""
         rel: dict[str, tuple[str, str]] = {}
+        said: dict[str, Atom] = {}  # the atom that put each object where rel says
         bad: list[Atom] = []
         roles = self.semantics.roles
         arm_names = [a for a in self.arms if a in self.kinds]
@@ -425,8 +426,9 @@ class PyBulletSimulator(Simulator):
                 if new[0] == "held" and rel[x][0] in ("held", "held2") and new[1] not in rel[x][1].split("|"):
                     new = ("held2", "|".join(sorted(rel[x][1].split("|") + [new[1]])))  # two arms carry it
                 else:
-                    bad.append(a)
+                    bad += [b for b in (said[x], a) if b not in bad]  # both sides of the contradiction
             rel[x] = new
+            said.setdefault(x, a)
         return rel, bad
 
     def _reseed(self, seed: object) -> None:
