@@ -30,51 +30,17 @@ from pathlib import Path
 from typing import Any
 
 from cabto.bt.nodes import Status
-from cabto.core.actions import ActionSchema, GroundAction
+from cabto.core.actions import GroundAction
 from cabto.core.atoms import Atom, format_atoms
-from cabto.core.system import BTSystem, GroundedAction, PolicyRef
+from cabto.core.system import BTSystem, GroundedAction
 from cabto.errors import CabtoError, InputError
+from cabto.io.system_file import load_system  # noqa: F401  (re-exported: cabto run reads it)
 from cabto.plugins.interfaces import PolicyFailure, UnrealizableState
 from cabto.sim.check import policy_args
 
 #: An action that failed this many times from the same observed state is not tried again from it:
 #: the run replans without it (a policy that fails before it moves would otherwise fail forever).
 SAME_FAILURES = 2
-
-
-def load_system(path: str | Path, taskset=None) -> tuple[str, BTSystem]:
-    """A ``system.json`` written by ``cabto ground``: its task-set name and the BT system."""
-    from cabto.io.files import read_text
-
-    text = read_text(path, "system file")
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise InputError(f"not JSON: {e.msg}", file=str(path), line=e.lineno) from None
-    if not isinstance(data, dict) or not isinstance(data.get("actions"), list):
-        raise InputError("expected a system.json written by cabto ground (an object with 'actions')",
-                         file=str(path))
-    actions = []
-    for i, a in enumerate(data["actions"]):
-        try:
-            model = ActionSchema.from_dict(a["model"])
-            pol = a["policy"]
-            policy = PolicyRef(pol["type"], pol["skill"], tuple(dict(pol.get("params", {})).items()))
-        except (KeyError, TypeError, ValueError, CabtoError) as e:
-            why = e.message if isinstance(e, CabtoError) else f"missing or malformed {e}"
-            raise InputError(f"actions[{i}]: {why}", file=str(path)) from None
-        if taskset is not None:
-            try:
-                model.validate(taskset.vocabulary)
-            except CabtoError as e:
-                raise InputError(f"actions[{i}]: {e.message} (is this system for task set {taskset.name}?)",
-                                 file=str(path)) from None
-        actions.append(GroundedAction(model, policy, a.get("consistency")))
-    name = data.get("taskset", "")
-    if taskset is not None and name and name != taskset.name:
-        raise InputError(f"the system was grounded for task set {name!r}, not {taskset.name!r}", file=str(path),
-                         field="taskset")
-    return name, BTSystem(tuple(actions))
 
 
 @dataclass

@@ -107,7 +107,8 @@ _UP_MESSAGES = [
      r"cannot read \1: undeclared predicate or unsupported expression"),
     (re.compile(r"^Found invalid expression: ([^\s.]+)\..*", re.S),
      r"unknown name '\1' (not a declared object, constant or parameter)"),
-    (re.compile(r"^Undefined parameter's type: ([^\s.]+)\..*", re.S), r"undeclared type '\1'"),
+    (re.compile(r"^Undefined (?:parameter|variable)'s type: ([^\s.]+)\..*", re.S), r"undeclared type '\1'"),
+    (re.compile(r"^Missing goal section in problem file\.?", re.S), r"the problem has no (:goal ...) section"),
     (re.compile(r"^Undefined name found: ([^\s.]+)\..*", re.S), r"unknown name '\1'"),
     (re.compile(r"^Name (\S+) already defined!.*", re.S), r"name '\1' is defined twice"),
     (re.compile(r"^The expression '(.*)' is not well-formed", re.S), r"\1: an argument has the wrong type"),
@@ -461,11 +462,33 @@ def _declare_constant(domain_text: str, name: str, type_: str) -> str:
     return domain_text[: m.start()] + decl + domain_text[m.start():]
 
 
+def _check_ground_init(text: str, file: str) -> None:
+    """A parameter in ``(:init ...)``: UP's reader fails on it with a bare AssertionError."""
+    blank = _COMMENT_RE.sub(lambda m: " " * len(m.group(0)), text)
+    m = re.search(r"\(\s*:init\b", blank, re.I)
+    if not m:
+        return
+    depth = 0
+    for i in range(m.start(), len(blank)):
+        ch = blank[i]
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+            if depth == 0:
+                return
+        elif ch == "?":
+            name = re.match(r"\?[^\s()]*", blank[i:]).group(0)
+            raise InputError(f"the initial state names a parameter ({name}); init atoms name objects",
+                             file=file, line=text.count("\n", 0, i) + 1)
+
+
 def parse_problem(domain: Domain, domain_text: str, text: str, file: str = "<problem>") -> Task:
     """Parse PDDL problem text for ``domain`` (whose source is ``domain_text``)."""
     if pddl_file_kind(text) != "problem":
         raise InputError("not a PDDL problem: expected '(define (problem NAME) ...)'", file=file, line=1)
     _check_requirements(text, file)
+    _check_ground_init(text, file)
     constants = {o.name for o in domain.constants}
     pb = _parse_up(domain_text, _drop_redeclared(text, constants), file)
     objects = tuple(Object(o.name, o.type.name) for o in pb.all_objects if o.name not in constants)

@@ -31,6 +31,7 @@ from cabto.core import (
     format_atoms,
     parse_atom,
 )
+from cabto.core.atoms import NAME_RE
 from cabto.core.types import default_param_names
 from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
@@ -140,6 +141,9 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
 
     objects = []
     for name, o in spec.objects.items():
+        if not NAME_RE.match(str(name)):
+            raise fail(f"object name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
+                       "with a letter)", ("objects", name))
         o = ObjectSpec(type=o) if isinstance(o, str) else o
         if o.type not in types:
             raise fail(f"object {name!r} has undeclared type {o.type!r}", ("objects", name))
@@ -147,6 +151,9 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
 
     preds = []
     for name, p in spec.predicates.items():
+        if not NAME_RE.match(str(name)):
+            raise fail(f"predicate name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
+                       "with a letter)", ("predicates", name))
         for i, t in enumerate(p.args):
             if t not in types:
                 raise fail(f"predicate {name!r}: argument type {t!r} is not declared", ("predicates", name, "args", i))
@@ -170,6 +177,9 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     if not spec.goals:
         raise fail("at least one goal is required", ("goals",))
     for gname, texts in spec.goals.items():
+        if not NAME_RE.match(str(gname)):
+            raise fail(f"goal name {gname!r} is not a valid name (letters, digits, '_' or '-', starting "
+                       "with a letter)", ("goals", gname))
         if not texts:
             raise fail(f"goal {gname!r} is empty", ("goals", gname))
         goals.append((str(gname), atoms(texts, ("goals", gname), f"goal {gname!r}")))

@@ -15,6 +15,16 @@ from cabto.errors import InputError
 
 Path_ = tuple[Any, ...]
 
+#: The most values a document may expand to. Aliases let a few lines stand for exponentially many
+#: values (the "billion laughs": nine anchors of nine aliases each are 9^9 items), so the expanded
+#: size is bounded, not the text's. A task set of a dozen objects is a few hundred values.
+MAX_VALUES = 100_000
+
+#: The tags a value may have: the ones plain YAML resolves by itself. Anything else (``!!python/...``,
+#: ``!custom``, ``!!binary``) is refused rather than constructed or ignored.
+PLAIN_TAGS = frozenset(f"tag:yaml.org,2002:{t}" for t in
+                       ("str", "int", "float", "bool", "null", "seq", "map", "timestamp"))
+
 
 def load_yaml(text: str, file: str) -> tuple[Any, dict[Path_, int]]:
     """Parse one YAML document; return the data and a map from key paths to lines."""
@@ -23,6 +33,9 @@ def load_yaml(text: str, file: str) -> tuple[Any, dict[Path_, int]]:
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         line = mark.line + 1 if mark is not None else None
+        if e.problem and "another document" in e.problem:
+            raise InputError("a file holds one YAML document; found the start of a second ('---')",
+                             file=file, line=line) from None
         raise InputError(f"YAML syntax error: {e.problem or e}", file=file, line=line) from None
     except yaml.YAMLError as e:
         raise InputError(f"YAML error: {e}", file=file) from None
@@ -32,16 +45,27 @@ def load_yaml(text: str, file: str) -> tuple[Any, dict[Path_, int]]:
         raise InputError("file holds no YAML document", file=file)
     lines: dict[Path_, int] = {}
     constructor = yaml.constructor.SafeConstructor()
+    budget = [MAX_VALUES]
     try:
-        data = _construct(node, (), lines, file, constructor)
+        data = _construct(node, (), lines, file, constructor, budget)
     except RecursionError:
         raise InputError("nesting is too deep", file=file) from None
     return data, lines
 
 
 def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str,
-               constructor: yaml.constructor.SafeConstructor) -> Any:
+               constructor: yaml.constructor.SafeConstructor, budget: list[int]) -> Any:
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise InputError(f"the document expands to more than {MAX_VALUES} values (YAML aliases that "
+                         "repeat anchors?); a task set is far smaller", file=file,
+                         line=node.start_mark.line + 1)
     lines[path] = node.start_mark.line + 1
+    if node.tag not in PLAIN_TAGS:
+        tag = node.tag.replace("tag:yaml.org,2002:", "!!")
+        raise InputError(f"the YAML tag {tag!r} is not allowed: files hold plain values (strings, numbers, "
+                         "lists, mappings)", file=file, line=node.start_mark.line + 1,
+                         field=_dotted(path) or None)
     if isinstance(node, yaml.MappingNode):
         out: dict[Any, Any] = {}
         for key_node, value_node in node.value:
@@ -56,11 +80,11 @@ def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str,
             if key in out:
                 raise InputError(f"duplicate key {key!r}", file=file, line=key_node.start_mark.line + 1,
                                  field=_dotted(path) or None)
-            out[key] = _construct(value_node, path + (key,), lines, file, constructor)
+            out[key] = _construct(value_node, path + (key,), lines, file, constructor, budget)
             lines[path + (key,)] = key_node.start_mark.line + 1
         return out
     if isinstance(node, yaml.SequenceNode):
-        return [_construct(v, path + (i,), lines, file, constructor) for i, v in enumerate(node.value)]
+        return [_construct(v, path + (i,), lines, file, constructor, budget) for i, v in enumerate(node.value)]
     try:
         return constructor.construct_object(node)
     except yaml.YAMLError as e:

@@ -119,7 +119,9 @@ class ProgramReply(BaseModel):
 
 
 class RefinementReply(BaseModel):
-    action: ActionReply | None = None
+    # Required, though it may be null: a reply without it (a proposal's {"actions": [...]}, say) is of
+    # the wrong shape and is answered as invalid, never read as "no refinement".
+    action: ActionReply | None
     why: str = ""
 
 
@@ -156,6 +158,10 @@ def validated(model: type[BaseModel], text: str) -> BaseModel:
     except ValidationError as e:
         errors = []
         for err in e.errors()[:6]:
+            if err["type"] == "missing" and len(err["loc"]) == 1:  # a reply of another job's shape
+                keys = ", ".join(repr(k) for k in data) if isinstance(data, dict) else "none"
+                errors.append(f"the reply has no {err['loc'][0]!r}, which this answer requires (its keys: {keys})")
+                continue
             where = ".".join(str(x) for x in err["loc"]) or "the reply"
             errors.append(f"{where}: {err['msg']}")
         raise ReplyError(errors) from None
@@ -211,6 +217,72 @@ def to_schema(a: ActionReply, ts, skills: dict[str, Skill]) -> ActionSchema:
     if errors:
         raise ReplyError(errors)
     return schema
+
+
+# -- the replies of each job ------------------------------------------------------------------------
+
+def parse_proposal(text: str, taskset, skills: dict[str, Skill]) -> list[ActionSchema]:
+    """The action models of a proposal reply (``{"actions": [...]}``); :class:`ReplyError` with every
+    problem, and what was usable as ``partial``."""
+    reply = validated(ProposalReply, text)
+    out, errors, seen = [], [], set()
+    for a in reply.actions:
+        try:
+            s = to_schema(a, taskset, skills)
+        except ReplyError as e:
+            errors += e.errors
+            continue
+        if s.name in seen:
+            errors.append(f"action {s.name!r} is given twice")
+            continue
+        seen.add(s.name)
+        out.append(s)
+    if errors:
+        raise ReplyError(errors, out)
+    return out
+
+
+def parse_refinement(text: str, taskset, skill: Skill | None) -> ActionSchema | None:
+    """The refined model of a refinement reply (``{"action": {...}}``), or ``None`` when the model says
+    explicitly that it has none (``{"action": null}``)."""
+    reply = validated(RefinementReply, text)
+    if reply.action is None:
+        return None
+    a = reply.action
+    if skill and a.skill != skill.name:
+        raise ReplyError([f"the refined action must keep the skill {skill.name!r}"])
+    return to_schema(a, taskset, {skill.name: skill} if skill else {})
+
+
+def parse_params(text: str, skill: Skill) -> tuple[tuple[str, Any], ...]:
+    """The hyperparameters of a policy-parameters reply (``{"params": {...}}``), clipped to their ranges
+    and completed with the skill's defaults."""
+    reply = validated(ParamsReply, text)
+    hyper = {h.name: h for h in skill.hyperparameters}
+    unknown = sorted(set(reply.params) - set(hyper))
+    if unknown:
+        raise ReplyError([f"unknown hyperparameter(s) {', '.join(unknown)} (skill {skill.name} has "
+                          f"{', '.join(hyper)})"])
+    values = dict(skill.defaults())
+    for k, v in reply.params.items():
+        h = hyper[k]
+        lo = h.low if h.low is not None else v
+        hi = h.high if h.high is not None else v
+        values[k] = round(min(hi, max(lo, float(v))), 4)
+    return tuple(values.items())
+
+
+def parse_program(text: str, skill: Skill) -> str:
+    """The program of a policy-program reply (``{"program": "..."}``), screened by the sandbox."""
+    from cabto.policies.sandbox import ProgramRejected, screen
+
+    reply = validated(ProgramReply, text)
+    names = [p.name.lstrip("?") for p in skill.parameters]
+    try:
+        screen(reply.program, variables=set(names) | {"args", "arm"})
+    except ProgramRejected as e:
+        raise ReplyError([f"the program is refused by the sandbox: {e.reason}"]) from None
+    return reply.program
 
 
 # -- the backend --------------------------------------------------------------------------------
@@ -294,25 +366,8 @@ class LiteLLMBackend(LMBackend):
             ctxs = "\n\n".join(f"### goal {g}\n{c.to_text()}" for g, c in request.feedback.items())
             self._dialog.append({"role": "user", "content": prompt("planning_feedback", contexts=ctxs)})
 
-        def parse(text: str) -> list[ActionSchema]:
-            reply = validated(ProposalReply, text)
-            out, errors, seen = [], [], set()
-            for a in reply.actions:
-                try:
-                    s = to_schema(a, request.taskset, skills)
-                except ReplyError as e:
-                    errors += e.errors
-                    continue
-                if s.name in seen:
-                    errors.append(f"action {s.name!r} is given twice")
-                    continue
-                seen.add(s.name)
-                out.append(s)
-            if errors:
-                raise ReplyError(errors, out)
-            return out
-
-        models, self._dialog = self._ask(self._dialog, parse, "proposal")
+        models, self._dialog = self._ask(self._dialog, lambda text: parse_proposal(text, request.taskset, skills),
+                                         "proposal")
         return models or []
 
     def sample_policy(self, request: PolicyRequest) -> PolicyRef | None:
@@ -323,7 +378,6 @@ class LiteLLMBackend(LMBackend):
         contexts = "\n\n".join(c.to_text(max_starts=2) for c in request.feedback[-2:]) or "none yet"
         if "program" in skill.capabilities:
             from cabto.policies.keypoint import API_DOC, TEMPLATES, program_for
-            from cabto.policies.sandbox import ProgramRejected, screen
 
             names = [p.name.lstrip("?") for p in skill.parameters]
             example = program_for(skill, dict(skill.defaults())) if skill.name in TEMPLATES else "(none)"
@@ -333,19 +387,10 @@ class LiteLLMBackend(LMBackend):
                             parameters=", ".join(names) or "none", api=API_DOC, example=example,
                             contexts=contexts), request.feedback)}]
 
-            def parse_program(text: str) -> str:
-                reply = validated(ProgramReply, text)
-                try:
-                    screen(reply.program, variables=set(names) | {"args", "arm"})
-                except ProgramRejected as e:
-                    raise ReplyError([f"the program is refused by the sandbox: {e.reason}"]) from None
-                return reply.program
-
-            program, _ = self._ask(messages, parse_program, "policy program")
+            program, _ = self._ask(messages, lambda text: parse_program(text, skill), "policy program")
             return None if program is None else PolicyRef(request.policy_type, skill.name, (("program", program),))
         if not request.feedback or not skill.hyperparameters:
             return None  # the first attempt runs the skill's tuned defaults
-        hyper = {h.name: h for h in skill.hyperparameters}
         messages = [{"role": "system", "content": prompt("system")},
                     {"role": "user", "content": self._with_images(prompt(
                         "policy_params", action=request.model.name, skill=skill.name, model=model,
@@ -353,25 +398,10 @@ class LiteLLMBackend(LMBackend):
                         hyperparameters="\n".join(f"- {h.name}: {h.default} [{h.low}, {h.high}] {h.doc}"
                                                   for h in skill.hyperparameters)), request.feedback)}]
 
-        def parse_params(text: str) -> tuple:
-            reply = validated(ParamsReply, text)
-            unknown = sorted(set(reply.params) - set(hyper))
-            if unknown:
-                raise ReplyError([f"unknown hyperparameter(s) {', '.join(unknown)} (skill {skill.name} has "
-                                  f"{', '.join(hyper)})"])
-            values = dict(skill.defaults())
-            for k, v in reply.params.items():
-                h = hyper[k]
-                lo = h.low if h.low is not None else v
-                hi = h.high if h.high is not None else v
-                values[k] = round(min(hi, max(lo, float(v))), 4)
-            return tuple(values.items())
-
-        params, _ = self._ask(messages, parse_params, "policy parameters")
+        params, _ = self._ask(messages, lambda text: parse_params(text, skill), "policy parameters")
         return None if params is None else PolicyRef(request.policy_type, skill.name, params)
 
     def refine_model(self, request: RefinementRequest) -> ActionSchema | None:
-        skills = {request.skill.name: request.skill} if request.skill else {}
         m = request.model
         current = m.to_dict()
         current["skill"] = request.skill.name if request.skill else ""
@@ -386,16 +416,8 @@ class LiteLLMBackend(LMBackend):
         messages = [{"role": "system", "content": prompt("system")},
                     {"role": "user", "content": self._with_images(text, request.execution)}]
 
-        def parse(text: str) -> ActionSchema | None:
-            reply = validated(RefinementReply, text)
-            if reply.action is None:
-                return None
-            a = reply.action
-            if request.skill and a.skill != request.skill.name:
-                raise ReplyError([f"the refined action must keep the skill {request.skill.name!r}"])
-            return to_schema(a, request.taskset, skills)
-
-        refined, _ = self._ask(messages, parse, "refinement")
+        refined, _ = self._ask(messages, lambda text: parse_refinement(text, request.taskset, request.skill),
+                               "refinement")
         return refined
 
     def _with_images(self, text: str, contexts) -> Any:

@@ -1,0 +1,1 @@
+; a domain was meant to be here
