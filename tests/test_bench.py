@@ -33,6 +33,7 @@ def _figures(rep):
     return re.sub(r'"(time_s|wall_s)": [0-9.]+', '"t": 0', text)
 
 
+@pytest.mark.slow
 def test_the_tables_are_there(bench):
     rep = json.loads((bench / "a" / "report.json").read_text())
     cover = rep["tasksets"]["cover"]
@@ -56,6 +57,7 @@ def test_the_tables_are_there(bench):
     assert "| cover | 100% | 100% |" in md
 
 
+@pytest.mark.slow
 def test_a_rerun_with_the_same_seed_reproduces_the_figures(bench):
     from cabto.cli import main
 
@@ -69,7 +71,8 @@ def test_a_rerun_with_the_same_seed_reproduces_the_figures(bench):
     assert a["summary"] == b["summary"]
 
 
-@pytest.mark.skipif(CHROMIUM is None, reason="needs Debian's chromium (.ci/run installs it)")
+@pytest.mark.slow
+@pytest.mark.skipif(CHROMIUM is None, reason="needs a Chromium browser: apt-get install chromium (Debian), which .ci/run does")
 def test_report_html_renders_in_headless_chromium_with_diagrams_and_images(bench):
     page = bench / "a" / "report.html"
     dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=10000",

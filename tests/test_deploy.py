@@ -97,7 +97,7 @@ def test_bad_system_files_are_clear_errors(grounded, cli, tmp_path):
     code, _, err = cli("run", "cover", "--system", bad)
     assert code == 1 and "system.json:1: not JSON" in err and "Traceback" not in err
     code, _, err = cli("run", "blocks", "--system", grounded)
-    assert code == 1 and "is this system for task set blocks?" in err
+    assert code == 1 and "the system was grounded for task set 'cover', not 'blocks'" in err
     code, _, err = cli("run", "cover", "--system", grounded, "--goal", "nope")
     assert code == 1 and "has no goal 'nope'" in err
 

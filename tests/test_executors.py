@@ -8,7 +8,7 @@ import signal
 
 import pytest
 
-from cabto.grounding.executor import InProcessExecutor, PoolExecutor, UnitFailure, make_executor
+from cabto.grounding.executor import InProcessExecutor, PoolExecutor, make_executor
 from cabto.grounding.run import ground_taskset
 from cabto.grounding.work import CheckUnit, WorldSpec
 from cabto.io.pddl import bind_to_taskset, load_domain
@@ -38,13 +38,16 @@ def reference_results():
         return units, digest(ex.map(units))
 
 
-def _kill_first_worker_on_first_result(ex, sig=signal.SIGKILL):
+def _kill_first_worker_on_first_result(ex, sig=signal.SIGKILL, every=False):
+    """On the first result, send ``sig`` to the first worker (or to ``every`` one: a stopped worker
+    that happens to be idle would simply never be noticed)."""
     state = {"done": False}
 
     def on_result(i, r):
         if not state["done"]:
             state["done"] = True
-            os.kill(ex.worker_pids()[0], sig)
+            for pid in ex.worker_pids()[: None if every else 1]:
+                os.kill(pid, sig)
 
     return on_result
 
@@ -60,7 +63,7 @@ def test_pool_replaces_a_killed_worker_and_retries_its_unit(reference_results):
 def test_pool_replaces_a_hung_worker(reference_results):
     units, want = reference_results
     with PoolExecutor(WorldSpec(COVER), 2, unit_timeout=3.0) as ex:
-        got = ex.map(units, _kill_first_worker_on_first_result(ex, signal.SIGSTOP))
+        got = ex.map(units, _kill_first_worker_on_first_result(ex, signal.SIGSTOP, every=True))
         assert ex.retried >= 1
     assert digest(got) == want
 
@@ -94,6 +97,7 @@ def _chain(*callbacks):
     return on_result
 
 
+@pytest.mark.slow
 def test_grounding_finishes_with_the_same_result_when_a_pool_worker_is_killed_mid_run(tmp_path):
     import multiprocessing
     import threading
@@ -123,11 +127,10 @@ def test_grounding_finishes_with_the_same_result_when_a_pool_worker_is_killed_mi
     assert got["metrics"] == want["metrics"] and got["attempts"] == want["attempts"]
 
 
-ray = pytest.importorskip("ray", reason="Ray is an optional extra (pip install 'cabto[ray]')")
-
-
 @pytest.fixture(scope="module")
 def ray_local():
+    import ray  # in the test extra: README's install command brings it
+
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, logging_level="ERROR")
     yield
     ray.shutdown()
@@ -142,6 +145,7 @@ def test_ray_executor_gives_the_in_process_results_and_survives_a_killed_actor(r
     assert digest(got) == want
 
 
+@pytest.mark.slow
 def test_the_same_grounding_run_under_every_executor_is_byte_identical(ray_local, tmp_path):
     reports = {}
     for name, jobs in (("in-process", 1), ("pool", 2), ("ray", 2)):
@@ -172,6 +176,7 @@ def pour_units():
     return pour, others
 
 
+@pytest.mark.slow
 def test_a_units_result_does_not_depend_on_what_its_worker_ran_before():
     # Bullet's contact order is not in any saved state: after other work a reset used to settle a
     # few ulps differently, enough for poured liquid to end elsewhere (--jobs 2 grounded another
@@ -194,6 +199,7 @@ def test_a_units_result_does_not_depend_on_what_its_worker_ran_before():
     assert len(json.loads(alone[0])["outcomes"]) == 2  # both starts ran
 
 
+@pytest.mark.slow
 def test_images_do_not_change_what_a_unit_observes():
     # units that take no images build the arms without their visual meshes: the physics is the same
     import dataclasses

@@ -14,17 +14,12 @@ import pytest
 from cabto.core.atoms import parse_atom
 from cabto.grounding.executor import InProcessExecutor
 from cabto.grounding.loop import Cabto, GroundingConfig, model_key
-from cabto.grounding.run import ground_taskset
 from cabto.grounding.runner import Runner
 from cabto.grounding.work import WorldSpec
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import builtin_taskset_dir, load_taskset, reference_domain_path
 from cabto.lm.offline import OfflineBackend, refine
 from cabto.plugins import LMBackend, PluginRegistry
-
-from conftest import REPO
-
-pytest.importorskip("cabto_example", reason="the example plugin (plugins/cabto-example) is not installed")
 
 
 def _path(name):
@@ -164,6 +159,7 @@ def _check_outputs(out, ts):
     assert (out / "report.md").read_text().startswith(f"# Grounding report: {ts.name}")
 
 
+@pytest.mark.slow
 def test_cabto_ground_on_pybullet_end_to_end_and_reproducible(cli, tmp_path):
     code, out, err = cli("ground", "cover", "--out", tmp_path / "a", "--seed", "3")
     assert code == 0, err
@@ -182,6 +178,7 @@ def test_cabto_ground_on_pybullet_end_to_end_and_reproducible(cli, tmp_path):
     assert rep_b["simulator"]["workers"] == 2
 
 
+@pytest.mark.slow
 def test_resume_after_a_killed_run_gives_the_uninterrupted_result(cli, tmp_path):
     code, _, err = cli("ground", "blocks", "--out", tmp_path / "full", "-q")
     assert code == 0, err
@@ -208,9 +205,10 @@ def test_resume_after_a_killed_run_gives_the_uninterrupted_result(cli, tmp_path)
 
 
 def test_resume_refuses_a_journal_of_another_run(cli, tmp_path):
-    code, _, _ = cli("ground", "cover", "--out", tmp_path, "-q")
+    symbolic = ("--sim", "symbolic", "--policy", "domain-action")
+    code, _, _ = cli("ground", "cover", "--out", tmp_path, "-q", *symbolic)
     assert code == 0
-    code, _, err = cli("ground", "cover", "--out", tmp_path, "-q", "--resume", "--seed", "1")
+    code, _, err = cli("ground", "cover", "--out", tmp_path, "-q", "--resume", "--seed", "1", *symbolic)
     assert code == 1 and "different run" in err and "Traceback" not in err
 
 
@@ -244,6 +242,7 @@ def test_ground_bad_options_are_clear_errors(cli, tmp_path, args, message):
     assert code != 0 and message in err and "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_naive_algorithm_1_is_exhaustive_and_honest_about_its_cost():
     from cabto.grounding.naive import naive_grounding, space_size
 
@@ -264,6 +263,7 @@ def test_naive_algorithm_1_is_exhaustive_and_honest_about_its_cost():
     assert cut.checked == 100 and not cut.exhausted
 
 
+@pytest.mark.slow
 def test_same_seed_gives_the_same_domain_in_processes_with_different_string_hashing(tmp_path):
     outs = []
     for h in ("1", "2"):
@@ -315,6 +315,7 @@ def test_a_task_set_with_an_unseen_vocabulary_grounds_on_pybullet(cli, tmp_path)
     assert "At(?x, ?s)" in place["add"] and "Vacant(?s)" in place["del"]
 
 
+@pytest.mark.slow
 def test_an_unseen_dual_arm_task_set_needs_and_learns_a_handover(cli, tmp_path):
     from conftest import DATA
 

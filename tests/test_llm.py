@@ -175,6 +175,7 @@ def test_planning_feedback_prompt_carries_the_unsupported_atoms(tmp_path, cover)
     assert lm.last_messages[2]["role"] == "assistant"  # the same conversation
 
 
+@pytest.mark.slow
 def test_policy_sampling_and_refinement_through_the_lm(tmp_path):
     """A defective model (PickFromPlace without its IsEmpty add): the first attempt runs the skill's
     defaults, the next two ask the LM for hyperparameters (one reply names an unknown one and is repaired),

@@ -47,7 +47,7 @@ def test_reference_goal_solved_by_both_planners_and_validated(name, dom, task):
 
 SMALL_IPC = [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-5-0"), ("blocks", "probBLOCKS-6-0"),
              ("gripper", "prob01"), ("hanoi", "pfile1"), ("hanoi", "pfile2"), ("depot", "pfile1"),
-             ("logistics00", "problogistics-4-0")]
+             pytest.param("logistics00", "problogistics-4-0", marks=pytest.mark.slow)]  # 20 s of BT Expansion
 CLASSICAL_IPC = SMALL_IPC
 
 

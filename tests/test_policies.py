@@ -258,6 +258,7 @@ def test_vla_interface_is_driven_by_a_model(cover):
     assert ctx.consistent and len(ctx.outcomes) == 2, ctx.to_text()
 
 
+@pytest.mark.slow
 def test_grounding_loop_drives_keypoint_policies(tmp_path):
     """The loop (offline proposer included: it probes with the keypoint templates) grounds cover with
     keypoint programs only."""

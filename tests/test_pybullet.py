@@ -397,6 +397,7 @@ print(hashlib.sha256((json.dumps(out, sort_keys=True) + repr(poses)).encode()).h
 """
 
 
+@pytest.mark.slow
 def test_same_seed_is_bitwise_identical_in_process_and_in_a_fresh_one():
     runs = [subprocess.run([sys.executable, "-c", DIGEST], capture_output=True, text=True, check=True).stdout.split()[-1]
             for _ in range(2)]
