@@ -60,6 +60,7 @@ def test_pool_replaces_a_killed_worker_and_retries_its_unit(reference_results):
     assert digest(got) == want
 
 
+@pytest.mark.slow
 def test_pool_replaces_a_hung_worker(reference_results):
     units, want = reference_results
     with PoolExecutor(WorldSpec(COVER), 2, unit_timeout=3.0) as ex:
@@ -136,6 +137,7 @@ def ray_local():
     ray.shutdown()
 
 
+@pytest.mark.slow
 def test_ray_executor_gives_the_in_process_results_and_survives_a_killed_actor(ray_local, reference_results):
     units, want = reference_results
     with make_executor(WorldSpec(COVER), 2, "ray") as ex:

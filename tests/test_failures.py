@@ -58,7 +58,7 @@ def test_a_plugin_error_is_reported_with_the_action_exception_and_place(faulty_i
     _check_faulty_report(rep, out)
 
 
-@pytest.mark.parametrize("executor", ["pool", pytest.param("ray", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("executor", [pytest.param("pool", marks=pytest.mark.slow), pytest.param("ray", marks=pytest.mark.slow)])
 def test_a_plugin_error_is_reported_identically_under_every_executor(executor, faulty_in_process, tmp_path,
                                                                       request):
     if executor == "ray":
@@ -105,7 +105,8 @@ goals:
 """
 
 
-@pytest.mark.parametrize("args", [["--jobs", "1"], ["--jobs", "2"], ["--executor", "ray", "--jobs", "2"]],
+@pytest.mark.parametrize("args", [["--jobs", "1"], ["--jobs", "2"],
+                                  pytest.param(["--executor", "ray", "--jobs", "2"], marks=pytest.mark.slow)],
                          ids=["in-process", "pool", "ray"])
 def test_an_initial_state_the_scene_cannot_show_stops_the_run_at_once(cli, tmp_path, args):
     ts = tmp_path / "twice.yaml"

@@ -13,7 +13,17 @@ from cabto.io.taskset import builtin_taskset_dir, builtin_taskset_names, load_ta
 from conftest import ipc_instances
 
 
-@pytest.mark.parametrize("domain_file, problems", ipc_instances(), ids=lambda x: getattr(x, "parent", x).name if hasattr(x, "parent") else None)
+#: the round trips run by default; the larger IPC domains run with --runslow (each takes seconds).
+FAST_IPC = {"blocks", "gripper", "hanoi"}
+
+
+def _ipc_cases():
+    return [pytest.param(d, probs, id=d.parent.name,
+                         marks=() if d.parent.name in FAST_IPC else pytest.mark.slow)
+            for d, probs in ipc_instances()]
+
+
+@pytest.mark.parametrize("domain_file, problems", _ipc_cases())
 def test_ipc_round_trip_is_identity(domain_file, problems):
     model = load_pddl(domain_file, problems)
     dtext = domain_to_pddl(model.domain)
