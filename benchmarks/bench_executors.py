@@ -57,7 +57,7 @@ def main() -> None:
     ap.add_argument("--reps", type=int, default=3)
     args = ap.parse_args()
     from cabto.grounding.executor import make_executor
-    from cabto.grounding.work import WorldSpec
+    from cabto.grounding.work import WorkerSpec
     from cabto.io.taskset import builtin_taskset_dir
 
     cover = str(builtin_taskset_dir() / "cover.yaml")
@@ -71,11 +71,11 @@ def main() -> None:
     for name, jobs in configs:
         if name == "ray":
             ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False, logging_level="ERROR")
-        with make_executor(WorldSpec(cover), jobs, name) as ex:
+        with make_executor(WorkerSpec(cover), jobs, name) as ex:
             t_check = timed(ex, checks, args.reps)
         try:
             import cabto_example  # noqa: F401
-            with make_executor(WorldSpec(cover, "symbolic"), jobs, name) as ex:
+            with make_executor(WorkerSpec(cover, "symbolic"), jobs, name) as ex:
                 probes = probe_units(400)
                 t_probe = timed(ex, probes, args.reps) / len(probes)
         except ImportError:

@@ -27,7 +27,7 @@ from pathlib import Path
 
 from cabto.core import Atom, GroundAction, Task
 from cabto.planning.expansion import bt_expansion
-from cabto.planning.grounding import GroundProblem
+from cabto.planning.instantiate import GroundProblem
 
 IPC = Path(__file__).resolve().parents[1] / "tests" / "data" / "ipc"  # vendored, see its README.md
 
@@ -192,7 +192,7 @@ def bench_ipc() -> None:
     from cabto.bt.nodes import execute
     from cabto.io.pddl import load_pddl
     from cabto.planning.compile import compile_plan, solve_classical
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
     print(f"\n{'instance':<28} {'BT Expansion':>14} {'expanded':>9} {'FD+compile':>11} {'FD steps':>9}")
     for folder, prob in [("blocks", "probBLOCKS-4-0"), ("blocks", "probBLOCKS-5-0"), ("blocks", "probBLOCKS-6-0"),
@@ -201,7 +201,7 @@ def bench_ipc() -> None:
         m = load_pddl(IPC / folder / "domain.pddl", [IPC / folder / f"{prob}.pddl"])
         task = m.tasks[0]
         t = time.perf_counter()
-        r = bt_expansion(ground(m.domain, task), time_limit=20)
+        r = bt_expansion(instantiate(m.domain, task), time_limit=20)
         te = time.perf_counter() - t
         t = time.perf_counter()
         c = solve_classical(m.domain, task)
@@ -219,7 +219,7 @@ def bench_grounding() -> None:
     from unified_planning.shortcuts import Compiler
 
     from cabto.io.pddl import load_pddl, to_up_problem, up_env
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
     up_env()
     print(f"\n{'grounding':<28} {'cabto':>9} {'actions':>8} {'UP fast-downward-grounder':>26} {'actions':>8} {'ratio':>6}")
@@ -234,7 +234,7 @@ def bench_grounding() -> None:
         ours = []
         for _ in range(5):
             t = time.perf_counter()
-            gp = ground(m.domain, task)
+            gp = instantiate(m.domain, task)
             ours.append(time.perf_counter() - t)
         problem = to_up_problem(m.domain, task)
         theirs = []

@@ -31,7 +31,7 @@ TASKSETS = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook
 
 def ground(name: str, out: Path, seed: int, jobs: int, **kw):
     from cabto.grounding.loop import GroundingConfig
-    from cabto.grounding.run import ground_taskset
+    from cabto.grounding.pipeline import ground_taskset
     from cabto.io.taskset import resolve_taskset_path
 
     return ground_taskset(resolve_taskset_path(name), out, config=GroundingConfig(seed=seed), jobs=jobs, **kw)
@@ -77,7 +77,7 @@ def naive_vs_cabto(root: Path) -> None:
     from cabto.grounding.executor import InProcessExecutor
     from cabto.grounding.naive import naive_grounding
     from cabto.grounding.runner import Runner
-    from cabto.grounding.work import WorldSpec
+    from cabto.grounding.work import WorkerSpec
     from cabto.io.taskset import load_taskset, resolve_taskset_path
     from cabto.plugins import PluginRegistry
 
@@ -89,7 +89,7 @@ def naive_vs_cabto(root: Path) -> None:
     path = str(resolve_taskset_path("cover"))
     ts = load_taskset(path)
     pts = {"domain-action": PluginRegistry().create("policy", "domain-action")}
-    with InProcessExecutor(WorldSpec(path, "symbolic")) as ex:
+    with InProcessExecutor(WorkerSpec(path, "symbolic")) as ex:
         t0 = time.perf_counter()
         naive = naive_grounding(ts, policy_types=pts, runner=Runner(ex), max_models=100_000)
         t_naive = time.perf_counter() - t0

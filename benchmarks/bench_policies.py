@@ -36,7 +36,7 @@ def main() -> None:
     from cabto.plugins import PluginRegistry
     from cabto.policies.keypoint import TEMPLATES, program_for
     from cabto.policies.sandbox import run_program, screen
-    from cabto.sim.check import check
+    from cabto.sim.consistency import check_consistency as check
 
     reg = PluginRegistry(entry_points=False)
     print(f"{'task set':9} {'action':16} {'scripted ms':>12} {'keypoint ms':>12} {'ratio':>6}  consistent")

@@ -34,8 +34,8 @@ def main() -> None:
     args = ap.parse_args()
 
     from cabto.bt.nodes import execute
-    from cabto.deploy import _plan, deploy, load_system
-    from cabto.grounding.run import ground_taskset
+    from cabto.deploy import deploy, load_system, plan_goal as _plan
+    from cabto.grounding.pipeline import ground_taskset
     from cabto.io.taskset import load_taskset, resolve_taskset_path
     from cabto.plugins import PluginRegistry
 

@@ -54,7 +54,7 @@ def _setup(name: str, seed: int = 0):
 def reachable_bindings(sim, ts, model, n: int, seed: int) -> list[tuple[str, ...]]:
     """Random bindings whose surfaces every named arm reaches: skill success is measured where the
     skill can physically act (a model that allows more is the consistency check's business)."""
-    from cabto.sim.check import _bindings
+    from cabto.sim.consistency import sample_bindings as _bindings
 
     out = []
     gen = _bindings(model, ts, random.Random(seed))
@@ -71,7 +71,7 @@ def reachable_bindings(sim, ts, model, n: int, seed: int) -> list[tuple[str, ...
 
 def unit(job: tuple[str, str, int, int]) -> dict:
     """Check one action from ``n`` starts: the work unit shipped to pool workers."""
-    from cabto.sim.check import check
+    from cabto.sim.consistency import check_consistency as check
 
     name, action, n, seed = job
     ts, sim, pt, skills, models = _setup(name)

@@ -5,14 +5,14 @@ import json
 import pytest
 
 from cabto.core import parse_atom
-from cabto.deploy import SimWorld, GoalRun, deploy, load_system
+from cabto.deploy import SimulatedEnvironment, GoalRun, deploy, load_system
 from cabto.io.taskset import load_taskset, resolve_taskset_path
 from cabto.plugins import PluginRegistry
 
 
 @pytest.fixture(scope="module")
 def grounded(tmp_path_factory):
-    from cabto.grounding.run import ground_taskset
+    from cabto.grounding.pipeline import ground_taskset
 
     out = tmp_path_factory.mktemp("cover")
     run = ground_taskset(resolve_taskset_path("cover"), out, entry_points=False)
@@ -74,7 +74,7 @@ def test_the_running_action_is_preempted_when_a_condition_changes(grounded):
     sim.reset(ts.init)
     types = {"scripted": reg.create("policy", "scripted")}
     run = GoalRun("easy", False)
-    world = SimWorld(sim, types, {a.model.name: a for a in system.actions}, 6000, run, frames=False)
+    world = SimulatedEnvironment(sim, types, {a.model.name: a for a in system.actions}, 6000, run, frames=False)
     pick = next(a for a in system.actions if "On(?x, ?s)" in map(str, a.model.pre) and
                 any(prm.type == "surface" for prm in a.model.parameters))
     g = pick.model.ground(["a", "table"])

@@ -9,8 +9,8 @@ import signal
 import pytest
 
 from cabto.grounding.executor import InProcessExecutor, PoolExecutor, make_executor
-from cabto.grounding.run import ground_taskset
-from cabto.grounding.work import CheckUnit, WorldSpec
+from cabto.grounding.pipeline import ground_taskset
+from cabto.grounding.work import CheckUnit, WorkerSpec
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import builtin_taskset_dir, load_taskset, reference_domain_path
 from cabto.plugins import PluginRegistry
@@ -34,7 +34,7 @@ def digest(results):
 @pytest.fixture(scope="module")
 def reference_results():
     units = check_units(10)
-    with InProcessExecutor(WorldSpec(COVER)) as ex:
+    with InProcessExecutor(WorkerSpec(COVER)) as ex:
         return units, digest(ex.map(units))
 
 
@@ -54,7 +54,7 @@ def _kill_first_worker_on_first_result(ex, sig=signal.SIGKILL, every=False):
 
 def test_pool_replaces_a_killed_worker_and_retries_its_unit(reference_results):
     units, want = reference_results
-    with PoolExecutor(WorldSpec(COVER), 2) as ex:
+    with PoolExecutor(WorkerSpec(COVER), 2) as ex:
         got = ex.map(units, _kill_first_worker_on_first_result(ex))
         assert ex.retried >= 1 and ex.failed == 0
     assert digest(got) == want
@@ -63,7 +63,7 @@ def test_pool_replaces_a_killed_worker_and_retries_its_unit(reference_results):
 @pytest.mark.slow
 def test_pool_replaces_a_hung_worker(reference_results):
     units, want = reference_results
-    with PoolExecutor(WorldSpec(COVER), 2, unit_timeout=3.0) as ex:
+    with PoolExecutor(WorkerSpec(COVER), 2, unit_timeout=3.0) as ex:
         got = ex.map(units, _kill_first_worker_on_first_result(ex, signal.SIGSTOP, every=True))
         assert ex.retried >= 1
     assert digest(got) == want
@@ -77,7 +77,7 @@ def test_a_unit_whose_worker_dies_past_its_retries_is_a_failed_check_and_the_run
 
     units, want = reference_results
     journal = Journal(tmp_path / "journal.jsonl", {"test": 1})
-    with PoolExecutor(WorldSpec(COVER), 1, retries=0) as ex:
+    with PoolExecutor(WorkerSpec(COVER), 1, retries=0) as ex:
         runner = Runner(ex, journal)
         ex_map = ex.map
         ex.map = lambda us, on_result=None: ex_map(us, _chain(on_result, _kill_first_worker_on_first_result(ex)))
@@ -140,7 +140,7 @@ def ray_local():
 @pytest.mark.slow
 def test_ray_executor_gives_the_in_process_results_and_survives_a_killed_actor(ray_local, reference_results):
     units, want = reference_results
-    with make_executor(WorldSpec(COVER), 2, "ray") as ex:
+    with make_executor(WorkerSpec(COVER), 2, "ray") as ex:
         assert ex.name == "ray" and len(ex.worker_pids()) == 2
         got = ex.map(units, _kill_first_worker_on_first_result(ex))
         assert ex.retried >= 1 and ex.failed == 0
@@ -191,10 +191,10 @@ def test_a_units_result_does_not_depend_on_what_its_worker_ran_before():
         return [p.getBasePositionAndOrientation(b, physicsClientId=sim.world.cid) for b in sorted(sim.world.names)]
 
     pour, others = pour_units()
-    with InProcessExecutor(WorldSpec(POUR)) as ex:
+    with InProcessExecutor(WorkerSpec(POUR)) as ex:
         alone = digest(ex.map([pour]))
         alone_poses = poses(ex)
-    with InProcessExecutor(WorldSpec(POUR)) as ex:
+    with InProcessExecutor(WorkerSpec(POUR)) as ex:
         after = digest(ex.map(others + [pour]))
         assert poses(ex) == alone_poses
         assert digest(ex.map([others[0], pour]))[1] == after[2] == alone[0]
@@ -207,7 +207,7 @@ def test_images_do_not_change_what_a_unit_observes():
     import dataclasses
 
     pour, _ = pour_units()
-    with InProcessExecutor(WorldSpec(POUR)) as ex:
+    with InProcessExecutor(WorkerSpec(POUR)) as ex:
         plain, seen = ex.map([pour, dataclasses.replace(pour, images=True)])
     assert all(o.before_png for o in seen.outcomes) and not any(o.before_png for o in plain.outcomes)
     strip = {"time_s": True, "outcomes": {"__all__": {"before_png", "after_png"}}}

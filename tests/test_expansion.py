@@ -6,12 +6,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from cabto.bt.nodes import Status, execute
-from cabto.bt.runtime import SymbolicWorld, run_py_trees
+from cabto.bt.runtime import SymbolicEnvironment, run_py_trees
 from cabto.core import Atom, GroundAction, Task
 from cabto.errors import ModelError
 from cabto.planning.compile import compile_plan
 from cabto.planning.expansion import PlanningStatus, bt_expansion
-from cabto.planning.grounding import GroundProblem
+from cabto.planning.instantiate import GroundProblem
 
 ATOMS = [Atom(f"p{i}") for i in range(6)]
 
@@ -133,10 +133,10 @@ def test_h2_finds_the_blocks_world_mutexes():
 
     from cabto.io.pddl import load_pddl
     from cabto.planning.expansion import _Index, h2_compatible
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
     m = load_pddl(IPC / "blocks" / "domain.pddl", [IPC / "blocks" / "probBLOCKS-4-0.pddl"])
-    gp = ground(m.domain, m.tasks[0])
+    gp = instantiate(m.domain, m.tasks[0])
     idx = _Index(gp.atoms)
     compat = h2_compatible(len(gp.atoms), [idx.mask(a.pre) for a in gp.actions],
                            [idx.mask(a.add) for a in gp.actions], [idx.mask(a.delete) for a in gp.actions],
@@ -192,11 +192,11 @@ def test_bt_recovers_when_an_effect_is_undone():
     gp = GroundProblem(Task("t", (), frozenset({Atom("p"), Atom("s")}), frozenset({Atom("r")})), (a, b),
                        frozenset({Atom("p"), Atom("q"), Atom("r"), Atom("s")}))
     tree = bt_expansion(gp).tree
-    world = SymbolicWorld(gp.task.init)
+    world = SymbolicEnvironment(gp.task.init)
     assert run_py_trees(tree, world) is Status.SUCCESS
     assert [x.name for x in world.executed] == ["make_q()", "make_r()"]
     # a reactive tree skips what already holds: start with q true
-    world2 = SymbolicWorld(frozenset({Atom("q"), Atom("s")}))
+    world2 = SymbolicEnvironment(frozenset({Atom("q"), Atom("s")}))
     assert run_py_trees(tree, world2) is Status.SUCCESS
     assert [x.name for x in world2.executed] == ["make_r()"]
 
@@ -215,7 +215,7 @@ def test_distinct_grounding_never_binds_two_parameters_to_one_object():
     from cabto.core.actions import ActionSchema
     from cabto.core.tasks import Domain
     from cabto.core.types import Object, Parameter, TypeHierarchy, make_predicate
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
     types = TypeHierarchy.from_mapping({"arm": None, "box": None})
     preds = (make_predicate("Free", ["arm"]), make_predicate("Up", ["box"]))
@@ -225,9 +225,9 @@ def test_distinct_grounding_never_binds_two_parameters_to_one_object():
     objs = (Object("left", "arm"), Object("right", "arm"), Object("big", "box"))
     task = Task("t", objs, frozenset({parse_atom("Free(left)"), parse_atom("Free(right)")}),
                 frozenset({parse_atom("Up(big)")}))
-    loose = {a.args for a in ground(dom, task).actions}
-    strict = {a.args for a in ground(dom, task, distinct=True).actions}
+    loose = {a.args for a in instantiate(dom, task).actions}
+    strict = {a.args for a in instantiate(dom, task, distinct=True).actions}
     assert ("left", "left", "big") in loose and ("left", "left", "big") not in strict
     assert strict == {("left", "right", "big"), ("right", "left", "big")}
-    r = bt_expansion(ground(dom, task, distinct=True))
+    r = bt_expansion(instantiate(dom, task, distinct=True))
     assert r.solved and {a.args for a in execute(r.tree, task.init).actions} <= strict

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from cabto.grounding.loop import GroundingConfig
-from cabto.grounding.run import ground_taskset
+from cabto.grounding.pipeline import ground_taskset
 from cabto.io.taskset import builtin_taskset_dir
 
 from conftest import REPO

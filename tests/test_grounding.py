@@ -15,7 +15,7 @@ from cabto.core.atoms import parse_atom
 from cabto.grounding.executor import InProcessExecutor
 from cabto.grounding.loop import Cabto, GroundingConfig, model_key
 from cabto.grounding.runner import Runner
-from cabto.grounding.work import WorldSpec
+from cabto.grounding.work import WorkerSpec
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import builtin_taskset_dir, load_taskset, reference_domain_path
 from cabto.lm.offline import OfflineBackend, refine
@@ -30,7 +30,7 @@ def symbolic_loop(name, lm, **config):
     """Run Algorithm 2 in-process on the symbolic world of task set ``name``."""
     ts = load_taskset(_path(name))
     reg = PluginRegistry()
-    with InProcessExecutor(WorldSpec(_path(name), "symbolic")) as ex:
+    with InProcessExecutor(WorkerSpec(_path(name), "symbolic")) as ex:
         runner = Runner(ex)
         res = Cabto(ts, lm=lm, policy_types={"domain-action": reg.create("policy", "domain-action")},
                     runner=runner, config=GroundingConfig(**config)).run()
@@ -249,7 +249,7 @@ def test_naive_algorithm_1_is_exhaustive_and_honest_about_its_cost():
     ts = load_taskset(_path("cover"))
     reg = PluginRegistry()
     pts = {"domain-action": reg.create("policy", "domain-action")}
-    with InProcessExecutor(WorldSpec(_path("cover"), "symbolic")) as ex:
+    with InProcessExecutor(WorkerSpec(_path("cover"), "symbolic")) as ex:
         full = naive_grounding(ts, policy_types=pts, runner=Runner(ex), max_models=10_000)
         cut = naive_grounding(ts, policy_types=pts, runner=Runner(ex), max_models=100)
     # four skills over two typed arguments each: 4 condition atoms for the place typings and
@@ -279,7 +279,8 @@ def test_same_seed_gives_the_same_domain_in_processes_with_different_string_hash
 
 
 def test_refinement_specializes_an_argument_when_no_atom_explains_the_failures():
-    from cabto.sim.check import ExecutionContext, StartOutcome, policy_args, policy_call
+    from cabto.core.system import policy_args, policy_call
+    from cabto.plugins.contexts import ExecutionContext, StartOutcome
 
     model = reference_models("cover")["PlaceOnSurface"].__class__(
         name="Place", parameters=reference_models("cover")["PickFromPlace"].parameters,
@@ -331,7 +332,7 @@ def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
     already, the others missed it; no finished run made it true. Refinement drops it."""
     from dataclasses import replace
 
-    from cabto.sim.check import ExecutionContext, StartOutcome
+    from cabto.plugins.contexts import ExecutionContext, StartOutcome
 
     good = reference_models("cover")["PickFromPlace"]
     bad = replace(good, add=good.add | {parse_atom("On(c, place_c)")})

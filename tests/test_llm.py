@@ -181,7 +181,7 @@ def test_policy_sampling_and_refinement_through_the_lm(tmp_path):
     defaults, the next two ask the LM for hyperparameters (one reply names an unknown one and is repaired),
     then cross-level refinement asks the LM for a corrected model, which the simulator confirms."""
     from cabto.grounding.loop import GroundingConfig
-    from cabto.grounding.run import ground_taskset
+    from cabto.grounding.pipeline import ground_taskset
 
     defective = dict(PICK_P, add=["IsHolding(?x)"])
     t = transcript(tmp_path, reply([PICK_S, defective, PLACE_P]),
@@ -206,7 +206,7 @@ def test_policy_sampling_and_refinement_through_the_lm(tmp_path):
 
 def test_the_lm_writes_keypoint_programs_and_the_sandbox_screens_them(tmp_path):
     from cabto.grounding.loop import GroundingConfig
-    from cabto.grounding.run import ground_taskset
+    from cabto.grounding.pipeline import ground_taskset
     from cabto.policies.keypoint import KeypointPolicyType, program_for
 
     ts = load_taskset(resolve_taskset_path("cover"))
@@ -229,7 +229,7 @@ def test_the_lm_writes_keypoint_programs_and_the_sandbox_screens_them(tmp_path):
 
 def test_the_loop_drives_the_vla_stub_like_any_policy_type(tmp_path):
     from cabto.grounding.loop import GroundingConfig
-    from cabto.grounding.run import ground_taskset
+    from cabto.grounding.pipeline import ground_taskset
 
     null = json.dumps({"action": None, "why": "cannot tell"})
     t = transcript(tmp_path, reply(COVER), null, null, null)
@@ -245,14 +245,14 @@ def test_the_loop_drives_the_vla_stub_like_any_policy_type(tmp_path):
 
 def test_vision_models_get_before_and_after_images(tmp_path, cover):
     from cabto.core.actions import ActionSchema
-    from cabto.grounding.work import CheckUnit, WorldSpec, World
+    from cabto.grounding.work import CheckUnit, WorkerSpec, Worker
     from cabto.lm.llm import to_schema, ActionReply
 
     ts, skills = cover
     assert LiteLLMBackend("openai/gpt-4o").wants_images and not LiteLLMBackend("ollama/llama3").wants_images
     sk = {s.name: s for s in skills}
     defective = to_schema(ActionReply.model_validate(dict(PICK_P, add=["IsHolding(?x)"])), ts, sk)
-    world = World(WorldSpec(str(resolve_taskset_path("cover"))))
+    world = Worker(WorkerSpec(str(resolve_taskset_path("cover"))))
     pt = world.policy_type("scripted")
     ctx = world.run(CheckUnit(defective, pt.sample(sk["pick"], random.Random(0)), 1, 0, images=True))
     world.close()

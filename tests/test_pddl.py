@@ -130,7 +130,7 @@ def test_parameter_inequality_round_trips_and_binds_planners(tmp_path):
     from cabto.core.tasks import Domain, Task
     from cabto.core.types import Object, Parameter, TypeHierarchy, make_predicate
     from cabto.planning.compile import solve_classical
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
     types = TypeHierarchy.from_mapping({"arm": None, "box": None})
     preds = (make_predicate("Free", ["arm"]), make_predicate("Up", ["box"]))
@@ -146,7 +146,7 @@ def test_parameter_inequality_round_trips_and_binds_planners(tmp_path):
     assert "(not (= ?r ?r2))" in text and ":equality" in text
     back = load_pddl(tmp_path / "domain.pddl", [p for p in written if p.name != "domain.pddl"])
     assert back.domain.schemas[0].distinct == {("?r", "?r2")}
-    assert all(a.args[0] != a.args[1] for a in ground(back.domain, back.tasks[0]).actions)
+    assert all(a.args[0] != a.args[1] for a in instantiate(back.domain, back.tasks[0]).actions)
     plan = solve_classical(back.domain, back.tasks[0], "fast-downward").plan
     assert plan and all(a.args[0] != a.args[1] for a in plan)
     bad = text.replace("(not (= ?r ?r2))", "(= ?r ?r2)")

@@ -8,7 +8,7 @@ from cabto.io.pddl import bind_to_taskset, load_domain, load_pddl, to_up_problem
 from cabto.io.taskset import builtin_taskset_dir, builtin_taskset_names, load_taskset, reference_domain_path
 from cabto.planning.compile import compile_plan, solve_classical
 from cabto.planning.expansion import bt_expansion
-from cabto.planning.grounding import ground
+from cabto.planning.instantiate import instantiate
 
 from conftest import IPC
 
@@ -34,7 +34,7 @@ def reference_tasks():
 
 @pytest.mark.parametrize("name, dom, task", reference_tasks(), ids=lambda x: x if isinstance(x, str) else getattr(x, "name", ""))
 def test_reference_goal_solved_by_both_planners_and_validated(name, dom, task):
-    result = bt_expansion(ground(dom, task))
+    result = bt_expansion(instantiate(dom, task))
     assert result.solved, result.context.to_text()
     run = execute(result.tree, task.init)
     assert run.status is Status.SUCCESS and task.goal <= run.state
@@ -55,7 +55,7 @@ CLASSICAL_IPC = SMALL_IPC
 def test_ipc_bt_expansion(folder, prob):
     m = load_pddl(IPC / folder / "domain.pddl", [IPC / folder / f"{prob}.pddl"])
     task = m.tasks[0]
-    result = bt_expansion(ground(m.domain, task), time_limit=60)
+    result = bt_expansion(instantiate(m.domain, task), time_limit=60)
     assert result.solved
     run = execute(result.tree, task.init)
     assert task.goal <= run.state and validate_with_up(m.domain, task, run.actions)
@@ -84,7 +84,7 @@ def test_exported_xml_loads_in_behaviortree_cpp(name):
 
     ts = load_taskset(builtin_taskset_dir() / f"{name}.yaml")
     dom = bind_to_taskset(load_domain(reference_domain_path(name)), ts)
-    trees = {t.name: bt_expansion(ground(dom, t)).tree for t in ts.tasks()}
+    trees = {t.name: bt_expansion(instantiate(dom, t)).tree for t in ts.tasks()}
     xml = to_btcpp_xml(trees, dom)
     root = ET.fromstring(xml)
     assert root.get("BTCPP_format") == "4"

@@ -110,10 +110,10 @@ def test_example_plugin_is_selectable_and_works():
     # Execute a plan found by BT Expansion on the proposed models, step by step, in the simulator.
     from cabto.bt.nodes import execute
     from cabto.planning.expansion import bt_expansion
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
     task = ts.task("hard")
-    res = bt_expansion(ground(ts.domain(models), task))
+    res = bt_expansion(instantiate(ts.domain(models), task))
     assert res.solved
     for action in execute(res.tree, task.init).actions:
         schema_name, args = action.schema, action.args

@@ -13,7 +13,7 @@ from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskse
 from cabto.plugins import PluginRegistry
 from cabto.policies.sandbox import Limits, ProgramRejected, run_program, screen
 from cabto.plugins.interfaces import PolicyFailure
-from cabto.sim.check import check
+from cabto.sim.consistency import check_consistency as check
 
 SECRET = "cabto-test-secret-3f9a1c"
 MARK = Path("/tmp/cabto_sandbox_escape_mark")
@@ -146,11 +146,11 @@ def test_worker_sees_no_environment_and_no_files(tmp_path, monkeypatch):
 def test_a_killed_worker_rebuilds_the_simulator(cover, monkeypatch):
     """A program stopped mid-run (here by its wall clock) raises WorkerKilled, and the keypoint type
     puts the world back in the symbolic state it observes."""
-    from cabto.policies import keypoint
+    from cabto.sim.pybullet.robot import PyBulletRobot
 
     ts, sim, reg, models = cover
     rebuilt = []
-    monkeypatch.setattr(keypoint, "_rebuild", lambda s: rebuilt.append(s))
+    monkeypatch.setattr(PyBulletRobot, "recover", lambda robot: rebuilt.append(robot.sim))
     pt = reg.create("policy", "keypoint", wall_s=0.5)
     check(models["PickFromSurface"], pt, PolicyRef("keypoint", "pick", (("program", "while True:\n    pass\n"),)),
           sim, ts, n_starts=1, seed=0)
@@ -262,7 +262,7 @@ def test_vla_interface_is_driven_by_a_model(cover):
 def test_grounding_loop_drives_keypoint_policies(tmp_path):
     """The loop (offline proposer included: it probes with the keypoint templates) grounds cover with
     keypoint programs only."""
-    from cabto.grounding.run import ground_taskset
+    from cabto.grounding.pipeline import ground_taskset
 
     run = ground_taskset(resolve_taskset_path("cover"), tmp_path / "kp", policy_types=["keypoint"],
                          entry_points=False, jobs=1)

@@ -13,7 +13,7 @@ from cabto.errors import UnsupportedError
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
 from cabto.plugins import PluginRegistry, UnrealizableState
-from cabto.sim.check import check
+from cabto.sim.consistency import check_consistency as check
 
 BUILT = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"]
 
@@ -380,7 +380,7 @@ import hashlib, json, random, sys
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
 from cabto.plugins import PluginRegistry
-from cabto.sim.check import check
+from cabto.sim.consistency import check_consistency as check
 import pybullet as p
 reg = PluginRegistry(entry_points=False)
 ts = load_taskset(resolve_taskset_path("blocks"))
@@ -423,7 +423,7 @@ def test_builtins_are_plugins(registry):
 
 def test_predicate_roles_come_from_names_or_else_meanings():
     from cabto.core.types import Parameter, Predicate
-    from cabto.sim.pybullet.semantics import role_of
+    from cabto.scene import role_of
 
     def pred(name, arity, meaning=""):
         return Predicate(name, tuple(Parameter(f"?x{i}", "object") for i in range(arity)), meaning)

@@ -8,7 +8,7 @@
   ``world.step(action)`` and returns what it says (RUNNING while the policy
   runs, SUCCESS when done). It is told when it is pre-empted.
 
-``SymbolicWorld`` applies STRIPS effects: one tick, one action.
+``SymbolicEnvironment`` applies STRIPS effects: one tick, one action.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence, Status
 from cabto.core import Atom, GroundAction
 
 
-class World(Protocol):
+class Environment(Protocol):
     @property
     def state(self) -> frozenset[Atom]: ...
 
@@ -28,7 +28,7 @@ class World(Protocol):
     def preempt(self, action: GroundAction) -> None: ...
 
 
-class SymbolicWorld:
+class SymbolicEnvironment:
     """A world that executes actions by their action models."""
 
     def __init__(self, state: frozenset[Atom]):
@@ -45,7 +45,7 @@ class SymbolicWorld:
         self.preempted.append(action)
 
 
-def to_py_trees(tree: Node, world: World | None):
+def to_py_trees(tree: Node, world: Environment | None):
     import py_trees
     from py_trees.common import Status as S
 
@@ -87,7 +87,7 @@ def to_py_trees(tree: Node, world: World | None):
     return rec(tree)
 
 
-def run_py_trees(tree: Node, world: World, max_ticks: int = 10_000) -> Status:
+def run_py_trees(tree: Node, world: Environment, max_ticks: int = 10_000) -> Status:
     """Tick the py_trees version of ``tree`` until it succeeds or fails."""
     from py_trees.common import Status as S
 

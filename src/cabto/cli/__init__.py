@@ -1,7 +1,10 @@
 """The ``cabto`` command line.
 
 Exit codes: 0 success, 1 invalid input (one clear line on stderr, no traceback
-unless ``--debug`` or ``CABTO_DEBUG=1``), 2 usage error, 130 interrupted.
+unless ``--debug`` or ``CABTO_DEBUG=1``), 2 usage error, 3 the job ran but fell
+short (``ground``: a goal unsolved, a check that could not run, an action left
+unverified, ...; ``run``: a goal not reached; the reasons are on stderr and in the
+report), 130 interrupted.
 Status and progress go to stderr; results go to stdout or files.
 
 Heavy libraries (unified-planning, Fast Downward, PyBullet, litellm) are
@@ -13,6 +16,9 @@ from __future__ import annotations
 import os
 import sys
 import traceback
+
+#: The exit code of a job that ran to its end without doing all it was asked (see the module's doc).
+FELL_SHORT = 3
 
 
 def _debug_requested(argv: list[str]) -> bool:

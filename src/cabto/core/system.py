@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -16,6 +17,28 @@ class PolicyRef:
     type: str
     skill: str
     params: tuple[tuple[str, Any], ...] = ()
+
+
+_CALL_RE = re.compile(r"skill:\s*([A-Za-z][\w\-]*)\s*(?:\(([^)]*)\))?")
+
+
+def policy_call(model: ActionSchema) -> tuple[str | None, tuple[str, ...]]:
+    """The skill that realizes ``model`` and the arguments its policy takes, from the model's
+    description ``skill: NAME`` or ``skill: NAME(?x, table, ?y)`` (parameters and constants); without
+    an argument list the policy takes the model's parameters in order."""
+    m = _CALL_RE.search(model.description or "")
+    params = tuple(p.name for p in model.parameters)
+    if not m:
+        return None, params
+    if m.group(2) is None:
+        return m.group(1), params
+    return m.group(1), tuple(a.strip() for a in m.group(2).split(",") if a.strip())
+
+
+def policy_args(model: ActionSchema, args) -> tuple[str, ...]:
+    """The policy's arguments for the model's parameters bound to ``args``."""
+    binding = {p.name: a for p, a in zip(model.parameters, args)}
+    return tuple(binding.get(a, a) for a in policy_call(model)[1])
 
 
 @dataclass(frozen=True)

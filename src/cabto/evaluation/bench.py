@@ -79,7 +79,7 @@ class Bench:
 
     def _ground(self, name: str, path: str, feedback: bool, k: int):
         from cabto.grounding.loop import GroundingConfig
-        from cabto.grounding.run import ground_taskset
+        from cabto.grounding.pipeline import ground_taskset
 
         c = self.cfg
         config = GroundingConfig(seed=c.seed + k, n_starts=c.n_starts, max_fc=5 if feedback else 0)
@@ -117,11 +117,11 @@ class Bench:
         from cabto.grounding.executor import make_executor
         from cabto.grounding.journal import Journal
         from cabto.grounding.runner import Runner
-        from cabto.grounding.work import WorldSpec
+        from cabto.grounding.work import WorkerSpec
 
         import cabto
 
-        spec = WorldSpec(path, "pybullet", (), tuple((n, ()) for n in pts), self.cfg.seed, (), self.cfg.entry_points)
+        spec = WorkerSpec(path, "pybullet", (), tuple((n, ()) for n in pts), self.cfg.seed, (), self.cfg.entry_points)
         journal = Journal(self.out / "runs" / name / f"{label}.jsonl",
                           {"cabto": cabto.__version__, "world": spec.digest(), "table": label,
                            "seed": self.cfg.seed, "lm": self.cfg.lm}, resume=self.cfg.resume)
@@ -324,7 +324,7 @@ class Bench:
     def check_images(self, name: str, ts) -> dict:
         """Before/after images of one consistency-check start of every action (for report.html)."""
         from cabto.plugins.registry import PluginRegistry
-        from cabto.sim.check import check
+        from cabto.sim.consistency import check_consistency
 
         if self.best is None:
             return {}
@@ -337,7 +337,7 @@ class Bench:
         try:
             for a in system.actions:
                 sim.fresh(render=True)  # each image as its action's own check would see it
-                ctx = check(a.model, types[a.policy.type], a.policy, sim, ts, n_starts=1, seed=self.cfg.seed,
+                ctx = check_consistency(a.model, types[a.policy.type], a.policy, sim, ts, n_starts=1, seed=self.cfg.seed,
                             images=True)
                 if ctx.outcomes:
                     o = ctx.outcomes[0]

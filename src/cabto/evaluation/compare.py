@@ -34,9 +34,9 @@ def _effects(a: GroundAction) -> frozenset:
 
 
 def _ground(domain, task) -> list[GroundAction]:
-    from cabto.planning.grounding import ground
+    from cabto.planning.instantiate import instantiate
 
-    return list(ground(domain, task, distinct=True).actions)
+    return list(instantiate(domain, task, distinct=True).actions)
 
 
 def compare_domains(learned, reference, task, walks: int = 40, length: int = 8, seed: int = 0) -> dict:

@@ -20,7 +20,7 @@ most ``retries`` times; after that the unit's result is a :class:`UnitFailure`
 and the run goes on (the runner turns it into a failed probe or check). An
 exception raised by plugin code inside a unit is a failure at once: retrying a
 deterministic error would only repeat it. It is caught inside the worker
-(:meth:`World.run_guarded`), so every executor returns the same
+(:meth:`Worker.run_guarded`), so every executor returns the same
 :class:`UnitFailure` for it, naming the exception and where it was raised; a
 world that could not be built (the worker's initializer raised) answers every
 unit with that error instead of printing a traceback per worker.
@@ -39,7 +39,7 @@ from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Callable, Sequence
 
 from cabto.errors import CabtoError
-from cabto.grounding.work import UnitFailure, World, WorldSpec, plugin_error
+from cabto.grounding.work import UnitFailure, Worker, WorkerSpec, plugin_error
 
 OnResult = Callable[[int, Any], None]
 POLL_S = 0.2  # how often a pool with a unit timeout looks for hung workers
@@ -80,15 +80,15 @@ class InProcessExecutor(Executor):
 
     name = "in-process"
 
-    def __init__(self, spec: WorldSpec, world: World | None = None):
+    def __init__(self, spec: WorkerSpec, world: Worker | None = None):
         super().__init__()
         self.spec = spec
-        self._world: World | None = world
+        self._world: Worker | None = world
 
     @property
-    def world(self) -> World:
+    def world(self) -> Worker:
         if self._world is None:
-            self._world = World(self.spec)
+            self._world = Worker(self.spec)
         return self._world
 
     def map(self, units, on_result=None):
@@ -108,22 +108,22 @@ class InProcessExecutor(Executor):
             self._world = None
 
 
-_WORLD: World | UnitFailure | None = None
+_WORLD: Worker | UnitFailure | None = None
 
 
-def _build_world(spec: WorldSpec) -> World | UnitFailure:
+def _build_world(spec: WorkerSpec) -> Worker | UnitFailure:
     """A worker's world, or the :class:`UnitFailure` every unit gets when it cannot be built."""
     try:
-        return World(spec)
+        return Worker(spec)
     except Exception as e:  # reported with each unit, never as a traceback from the initializer
         return plugin_error(e, "building the world")
 
 
-def _run_in(world: World | UnitFailure, unit):
+def _run_in(world: Worker | UnitFailure, unit):
     return world if isinstance(world, UnitFailure) else world.run_guarded(unit)
 
 
-def _init_worker(spec: WorldSpec) -> None:
+def _init_worker(spec: WorkerSpec) -> None:
     global _WORLD
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     _WORLD = _build_world(spec)
@@ -139,7 +139,7 @@ class PoolExecutor(Executor):
 
     name = "process-pool"
 
-    def __init__(self, spec: WorldSpec, workers: int, *, unit_timeout: float | None = None, retries: int = 2):
+    def __init__(self, spec: WorkerSpec, workers: int, *, unit_timeout: float | None = None, retries: int = 2):
         super().__init__()
         self.spec = spec
         self.workers = max(1, int(workers))
@@ -243,7 +243,7 @@ class PoolExecutor(Executor):
 class _RayWorker:
     """A Ray actor's state: one world, reused across units."""
 
-    def __init__(self, spec: WorldSpec):
+    def __init__(self, spec: WorkerSpec):
         self.world = _build_world(spec)
 
     def pid(self) -> int:
@@ -258,7 +258,7 @@ class RayExecutor(Executor):
 
     name = "ray"
 
-    def __init__(self, spec: WorldSpec, workers: int, *, address: str | None = None,
+    def __init__(self, spec: WorkerSpec, workers: int, *, address: str | None = None,
                  unit_timeout: float | None = None, retries: int = 2):
         super().__init__()
         try:
@@ -352,8 +352,8 @@ class RayExecutor(Executor):
             self.ray.shutdown()
 
 
-def make_executor(spec: WorldSpec, jobs: int = 1, executor: str = "auto", *, ray_address: str | None = None,
-                  unit_timeout: float | None = None, retries: int = 2, world: World | None = None) -> Executor:
+def make_executor(spec: WorkerSpec, jobs: int = 1, executor: str = "auto", *, ray_address: str | None = None,
+                  unit_timeout: float | None = None, retries: int = 2, world: Worker | None = None) -> Executor:
     """``auto``: in-process for one job, a process pool for more. ``world``: one already built from
     ``spec`` in this process, which an in-process executor uses instead of building its own."""
     if executor not in EXECUTORS:

@@ -42,10 +42,10 @@ from cabto.core.system import BTSystem, GroundedAction, PolicyRef
 from cabto.errors import CabtoError
 from cabto.grounding.runner import Runner
 from cabto.grounding.work import CheckUnit
-from cabto.sim.check import policy_call
+from cabto.core.system import policy_call
 from cabto.planning.expansion import ExpansionResult, bt_expansion
-from cabto.planning.grounding import ground as ground_problem
-from cabto.plugins.interfaces import PolicyRequest, ProposalRequest, RefinementRequest, Skill
+from cabto.planning.instantiate import instantiate as ground_problem
+from cabto.plugins.interfaces import LMBackend, PolicyRequest, ProposalRequest, RefinementRequest, Skill
 
 Progress = Callable[[str, str], None]
 
@@ -133,7 +133,7 @@ def derive_seed(*parts: Any) -> int:
 
 def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple[str, Skill] | None:
     """The (policy type, skill) that realizes ``model``: named in its description as ``skill: NAME``
-    (see :func:`cabto.sim.check.policy_call`), or else the skill whose name is the longest prefix of the model's name (``PickFromPlace`` -> pick)."""
+    (see :func:`cabto.core.system.policy_call`), or else the skill whose name is the longest prefix of the model's name (``PickFromPlace`` -> pick)."""
     name, _ = policy_call(model)
     if name in skills:
         return skills[name]
@@ -159,6 +159,10 @@ class Cabto:
                  config: GroundingConfig = GroundingConfig(), progress: Progress | None = None):
         self.ts = taskset
         self.lm = lm
+        # Optional attributes of the LMBackend interface; a backend that provides the methods without
+        # subclassing it gets the interface's defaults.
+        self.wants_images = bool(getattr(lm, "wants_images", LMBackend.wants_images))
+        self.complete_proposals = bool(getattr(lm, "complete_proposals", LMBackend.complete_proposals))
         self.policy_types = policy_types
         self.runner = runner
         self.cfg = config
@@ -190,7 +194,7 @@ class Cabto:
         makes complete proposals); ``True`` if anything changed."""
         changed = False
         self.proposed = {m.name for m in models}
-        if getattr(self.lm, "complete_proposals", False):
+        if self.complete_proposals:
             names = {m.name for m in models}
             for n in [n for n in pool if n not in names]:
                 del pool[n]
@@ -238,7 +242,7 @@ class Cabto:
                     rng = random.Random(derive_seed(self.cfg.seed, key, n))
                     policy = self.policy_types[pt_name].sample(skill, rng, tuple(ctxs))
                 units.append(CheckUnit(m, policy, self.cfg.n_starts, derive_seed(self.cfg.seed, "check", key, n),
-                                       bool(getattr(self.lm, "wants_images", False))))
+                                       self.wants_images))
                 meta.append((m, depth, key, n, policy))
             results = self._timed("sampling", self.runner.run, units)
             queue = []
@@ -342,7 +346,7 @@ class Cabto:
                     break
                 if not self._feedback(failing, failed, res):
                     break
-            if getattr(self.lm, "complete_proposals", False):  # actions whose model is no longer proposed go
+            if self.complete_proposals:  # actions whose model is no longer proposed go
                 # (refined actions stay: their origin's name may change between proposals)
                 actions = {n: a for n, a in actions.items() if n in self.proposed or n in self.origin}
             todo = [m for m in self.pool.values() if m.name not in actions or actions[m.name].model != m]

@@ -19,7 +19,7 @@ from cabto.grounding.executor import Executor
 from cabto.grounding.journal import Journal
 from cabto.grounding.work import CheckUnit, UnitFailure, failed_result, result_from_json, result_to_json, unit_key
 from cabto.plugins.interfaces import Probe, Transition
-from cabto.sim.check import ExecutionContext
+from cabto.plugins.contexts import ExecutionContext
 
 #: How many reasons and atoms the account of unrealised starts lists.
 TOP = 8

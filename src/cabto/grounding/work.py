@@ -8,8 +8,8 @@ result depends only on the unit and the world, not on which process ran it or
 what ran before: that is what makes runs reproducible and lets the journal
 replay them.
 
-A :class:`World` is one process's simulator and policy types, built once from
-a :class:`WorldSpec` and reused across units (``reset`` restores a saved state
+A :class:`Worker` is one process's simulator and policy types, built once from
+a :class:`WorkerSpec` and reused across units (``reset`` restores a saved state
 instead of rebuilding the scene).
 """
 
@@ -29,14 +29,15 @@ from cabto.core.atoms import format_atoms, parse_atom, parse_atoms
 from cabto.core.system import PolicyRef
 from cabto.errors import CabtoError
 from cabto.plugins.interfaces import PolicyFailure, Probe, Transition, UnrealizableState
-from cabto.sim.check import ExecutionContext, check, model_dict
+from cabto.plugins.contexts import ExecutionContext, model_dict
+from cabto.sim.consistency import check_consistency
 
 #: How often a probe redraws its start while a forbidden atom holds.
 REDRAWS = 8
 
 
 @dataclass(frozen=True)
-class WorldSpec:
+class WorkerSpec:
     """Everything a worker process needs to build the same world as every other worker.
 
     It carries the task set's text, not only its path, so that workers on other
@@ -185,10 +186,10 @@ def result_from_json(unit: Probe | CheckUnit, data: dict) -> Transition | Execut
 
 
 @dataclass
-class World:
+class Worker:
     """One process's simulator and policy types (built lazily, reused across units)."""
 
-    spec: WorldSpec
+    spec: WorkerSpec
     _policy_types: dict[str, Any] = field(default_factory=dict)
     _skills: dict[tuple[str, str], Any] = field(default_factory=dict)
 
@@ -223,7 +224,7 @@ class World:
         self.sim.fresh(render=render)
         if isinstance(unit, Probe):
             return self.probe(unit)
-        return check(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,
+        return check_consistency(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,
                      n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps, images=unit.images)
 
     def run_guarded(self, unit: Probe | CheckUnit) -> Transition | ExecutionContext | UnitFailure:

@@ -45,14 +45,14 @@ SLACK = 2
 MAX_BINDINGS = 400
 
 
-def _canon(atoms: Iterable[Atom]) -> tuple[str, ...]:
+def canonical(atoms: Iterable[Atom]) -> tuple[str, ...]:
     """A set of atoms in a fixed order. (A frozenset's repr follows string hashing, which differs
     between processes: sorting by it made runs depend on PYTHONHASHSEED.)"""
     return tuple(sorted(map(str, atoms)))
 
 
 def _order(g: "Group") -> tuple:
-    return (g.skill, g.typing, _canon(g.add), _canon(g.delete))
+    return (g.skill, g.typing, canonical(g.add), canonical(g.delete))
 
 
 def camel(name: str) -> str:
@@ -66,7 +66,7 @@ def lift(atoms: Iterable[Atom], binding: dict[str, str]) -> frozenset[Atom]:
                      if all(x in binding for x in a.args))
 
 
-def ground(atoms: Iterable[Atom], params: Sequence[str], args: Sequence[str]) -> frozenset[Atom]:
+def bind_atoms(atoms: Iterable[Atom], params: Sequence[str], args: Sequence[str]) -> frozenset[Atom]:
     m = dict(zip(params, args))
     return frozenset(a.substitute(m) for a in atoms)
 
@@ -220,8 +220,8 @@ class Learner:
         arguments under which every atom of ``pre`` has been seen true in some state."""
         pool = self.bindings(typing, containing=containing)
         ps = self.params(skill)
-        ok = [b for b in pool if self._static_ok(ground(pre, ps, b))]
-        seen = [b for b in ok if ground(pre, ps, b) <= self.seen]
+        ok = [b for b in pool if self._static_ok(bind_atoms(pre, ps, b))]
+        seen = [b for b in ok if bind_atoms(pre, ps, b) <= self.seen]
         return self.rng.choice(seen or ok) if ok else None
 
     def _requirements(self, skill: str, args) -> list[frozenset[Atom]]:
@@ -234,13 +234,13 @@ class Learner:
             if not g.reliable:
                 continue
             if g.skill == skill:
-                cands = [ground(g.pre, ps, args)]
+                cands = [bind_atoms(g.pre, ps, args)]
             else:
                 gps = self.params(g.skill)
                 pool = [b for b in self.bindings(g.typing) if set(b) & set(args)]
                 self.rng.shuffle(pool)
                 post = (g.pre - g.delete) | g.add
-                cands = [ground(post, gps, b) for b in pool[:3]]
+                cands = [bind_atoms(post, gps, b) for b in pool[:3]]
             for req in cands:
                 if req <= self.seen and self._static_ok(req) and not self.ts.vocabulary.invalid_atoms(req):
                     out.append(req)
@@ -249,7 +249,7 @@ class Learner:
     def walk_states(self, n: int, max_len: int = 3) -> list[frozenset[Atom]]:
         """``n`` states reached from the initial state by short random walks with the models learned so
         far: where the task set's objects plausibly are (the initial state is realizable by definition)."""
-        from cabto.planning.grounding import ground as ground_problem
+        from cabto.planning.instantiate import instantiate as ground_problem
 
         actions = []
         models = self.models()
@@ -290,7 +290,7 @@ class Learner:
                         args = self._args(skill, typing, g.pre)
                         if args is None:
                             continue
-                        req = ground(g.pre, self.params(skill), args)
+                        req = bind_atoms(g.pre, self.params(skill), args)
                     else:
                         args = self._args(skill, typing)
                         borrowed = self._requirements(skill, args) if i % 4 == 3 else []
@@ -308,7 +308,7 @@ class Learner:
                 args = self._args(g.skill, g.typing, g.pre)
                 if args is None:
                     break
-                pr = self._probe(g.skill, args, ground(g.pre, self.params(g.skill), args))
+                pr = self._probe(g.skill, args, bind_atoms(g.pre, self.params(g.skill), args))
                 aimed[pr.seed] = g.key
                 probes.append(pr)
         return self.run(explore, probes, aimed)
@@ -325,7 +325,7 @@ class Learner:
             ps = self.params(g.skill)
             for b in self.bindings(g.typing):
                 m = dict(zip(ps, b))
-                ground_actions.append((g, [(q, q.substitute(m)) for q in sorted(g.pre)], ground(g.add, ps, b)))
+                ground_actions.append((g, [(q, q.substitute(m)) for q in sorted(g.pre)], bind_atoms(g.add, ps, b)))
         reach = set(self.ts.init)
         grew = True
         while grew:
@@ -368,7 +368,7 @@ class Learner:
                 for _ in range(SLACK):
                     args = self._args(g.skill, g.typing, pre)
                     if args is not None:
-                        probes.append(self._probe(g.skill, args, ground(pre - {q}, ps, args), ground({q}, ps, args)))
+                        probes.append(self._probe(g.skill, args, bind_atoms(pre - {q}, ps, args), bind_atoms({q}, ps, args)))
         return self.run(explore, probes)
 
     def targeted(self, explore: Explore, wanted: Iterable[Atom], per_atom: int = 4) -> int:
@@ -418,7 +418,7 @@ class Learner:
             for g in groups:
                 structs.setdefault((g.pre, g.add, g.delete), []).append(g.typing)
             chosen: list[tuple[tuple, tuple[str, ...]]] = []
-            for struct, typings in sorted(structs.items(), key=lambda kv: tuple(map(_canon, kv[0]))):
+            for struct, typings in sorted(structs.items(), key=lambda kv: tuple(map(canonical, kv[0]))):
                 merged = tuple(self._lca(col) for col in zip(*typings))
                 covered = [(s, t) for s, ts in structs.items() if s != struct for t in ts
                            if all(self.ts.types.is_subtype(a, b) for a, b in zip(t, merged))]

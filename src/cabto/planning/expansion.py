@@ -26,7 +26,7 @@ from pydantic import BaseModel, Field
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
 from cabto.core import Atom
 from cabto.errors import ModelError
-from cabto.planning.grounding import GroundProblem
+from cabto.planning.instantiate import GroundProblem
 
 
 _FEW_ACTIONS = 48  # up to this many ground actions, candidates come from scanning every add mask

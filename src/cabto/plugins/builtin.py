@@ -18,9 +18,9 @@ class BTExpansionPlanner(Planner):
 
     def plan(self, domain, task, *, time_limit=None, max_expanded=None, full_tree=False) -> PlanOutcome:
         from cabto.planning.expansion import bt_expansion
-        from cabto.planning.grounding import ground
+        from cabto.planning.instantiate import instantiate
 
-        res = bt_expansion(ground(domain, task), max_expanded=max_expanded, time_limit=time_limit,
+        res = bt_expansion(instantiate(domain, task), max_expanded=max_expanded, time_limit=time_limit,
                            output="full" if full_tree else "chain")
         return PlanOutcome(res.status.value, res.tree, res.expanded, None if res.solved else res.context)
 

@@ -21,6 +21,7 @@ from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
 from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
+from cabto.plugins.contexts import ExecutionContext, StartOutcome  # noqa: F401  (part of the contract)
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     import random
@@ -28,6 +29,7 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
     from cabto.bt.nodes import Node
     from cabto.core.tasks import Domain, Task, TaskSet
     from cabto.planning.expansion import PlanningContext
+    from cabto.plugins.robot import Robot
 
 
 # -- skills and policies --------------------------------------------------------
@@ -145,6 +147,13 @@ class Simulator(ABC):
     @abstractmethod
     def close(self) -> None:
         """Free the simulator's resources; it may not be used afterwards."""
+
+    def robot(self) -> "Robot | None":
+        """The motion-and-perception API of the loaded scene (:class:`cabto.plugins.robot.Robot`),
+        through which the scripted, keypoint and VLA policy types move the robot; ``None`` (the
+        default) when the simulator offers none. A simulator that offers it lists the ``"robot"``
+        capability."""
+        return None
 
 
 # -- policy types -----------------------------------------------------------------
@@ -277,6 +286,9 @@ class LMBackend(ABC):
     #: ``True`` when every :meth:`propose_models` reply is the whole proposed model set (it then
     #: replaces the previous proposal); ``False`` when replies add to, or revise, what came before.
     complete_proposals: bool = False
+    #: ``True`` when the backend reads images: the loop then asks the consistency checks for them
+    #: (rendered before and after each start) and passes them in the execution contexts.
+    wants_images: bool = False
 
     @abstractmethod
     def propose_models(self, request: ProposalRequest) -> list[ActionSchema]:

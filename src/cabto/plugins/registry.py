@@ -61,7 +61,7 @@ BUILTIN_PLUGINS: dict[str, str] = {
     "cabto.planners": "cabto.plugins.builtin:planners",
     "cabto.exporters": "cabto.plugins.builtin:exporters",
     "cabto.pybullet": "cabto.sim.pybullet.plugin:pybullet",
-    "cabto.scripted": "cabto.sim.pybullet.plugin:scripted",
+    "cabto.scripted": "cabto.policies.plugin:scripted",
     "cabto.offline": "cabto.lm.plugin:offline",
     "cabto.litellm": "cabto.lm.plugin:litellm",
     "cabto.policies": "cabto.policies.plugin:policies",

@@ -62,7 +62,7 @@ radians, degrees, floor, ceil, abs, min, max, round, len, range, ... are availab
 
 def _hyper() -> dict[str, HyperParameter]:
     """The scripted skills' hyperparameters that the templates share, and the press depth."""
-    from cabto.sim.pybullet.skills import HYPER
+    from cabto.policies.scripted import HYPER
 
     return {**{k: HYPER[k] for k in ("approach", "lift", "clearance", "speed")},
             "depth": HyperParameter("depth", 0.012, 0.006, 0.02, "how far to push a button down (m)")}
@@ -131,7 +131,7 @@ def program_for(skill: Skill, params: dict[str, float]) -> str:
 class KeypointPolicyType(PolicyType):
     """Policies as programs against a keypoint perception and motion API, run in the sandbox."""
 
-    requires = frozenset({"pybullet"})
+    requires = frozenset({"robot"})
 
     def __init__(self, wall_s: float = 5.0, memory_mb: int = 256, max_calls: int = 400):
         self.limits = Limits(wall_s=float(wall_s), cpu_s=max(1, math.ceil(float(wall_s)) + 1),
@@ -139,7 +139,7 @@ class KeypointPolicyType(PolicyType):
         self._skills: tuple[object, list[Skill]] = (None, [])  # (task set, its catalogue): execute reads it every run
 
     def skills(self, taskset) -> list[Skill]:
-        from cabto.sim.pybullet.skills import catalogue
+        from cabto.policies.scripted import catalogue
 
         if self._skills[0] is not taskset:
             hyper = _hyper()
@@ -161,41 +161,28 @@ class KeypointPolicyType(PolicyType):
         return PolicyRef("keypoint", skill.name, (("program", program_for(skill, params)),))
 
     def execute(self, sim, policy: PolicyRef, args: tuple[str, ...], max_steps: int) -> Iterator[int]:
-        from cabto.sim.pybullet.sim import PyBulletSimulator
-
-        if not isinstance(sim, PyBulletSimulator):
-            raise PolicyFailure("keypoint programs run only in the PyBullet simulator")
+        robot = sim.robot()
+        if robot is None:
+            raise PolicyFailure("keypoint programs need a simulator that offers the robot API")
         source = dict(policy.params).get("program")
         if not source:
             raise PolicyFailure("the policy has no program")
-        skill = next((s for s in self.skills(sim.ts) if s.name == policy.skill), None)
+        skill = next((s for s in self.skills(robot.taskset) if s.name == policy.skill), None)
         names = [p.name.lstrip("?") for p in skill.parameters] if skill else []
-        arm_name = args[0] if args and args[0] in sim.arms else None
+        arm_name = args[0] if args and args[0] in robot.arms else None
         variables: dict[str, Any] = {"args": list(args), "arm": arm_name}
         if len(names) == len(args):
             variables.update(zip(names, args))
         for a in args:
-            if a not in sim.world.bodies:
+            if not robot.has(a):
                 raise PolicyFailure(f"there is no object {a!r} in the scene")
-        api = KeypointAPI(sim, sim.arm_for(arm_name))
-        sim.world.budget = max_steps
-        try:
-            yield from run_program(source, api.functions(), variables, self.limits, max_steps)
-        except WorkerKilled:
-            _rebuild(sim)
-            raise
-        finally:
-            sim.world.budget = None
-
-
-def _rebuild(sim) -> None:
-    """After a killed worker: put the world back in the symbolic state it is observed in, settled."""
-    from cabto.plugins.interfaces import UnrealizableState
-
-    try:
-        sim.reset(sim.observe())
-    except (UnrealizableState, PolicyFailure):
-        pass
+        api = KeypointAPI(robot, arm_name)
+        with robot.budget(max_steps):
+            try:
+                yield from run_program(source, api.functions(), variables, self.limits, max_steps)
+            except WorkerKilled:
+                robot.recover()  # the world as it is observed, settled
+                raise
 
 
 def _point(v, what: str = "point") -> tuple[float, float, float]:
@@ -215,10 +202,11 @@ def _number(v, what: str, low: float, high: float) -> float:
 
 
 class KeypointAPI:
-    """The functions a program may call, executed in the simulator (see :data:`API_DOC`)."""
+    """The functions a program may call (see :data:`API_DOC`): the robot API, for one arm, with
+    every argument checked (a program's mistake is a ValueError it can see)."""
 
-    def __init__(self, sim, arm):
-        self.sim, self.arm = sim, arm
+    def __init__(self, robot, arm: str | None):
+        self.robot, self.arm = robot, arm
 
     def functions(self) -> dict[str, Any]:
         return {n: getattr(self, n) for n in (
@@ -226,126 +214,56 @@ class KeypointAPI:
             "go_to", "move_to", "move_line", "open_gripper", "close_gripper", "close_fingers", "home", "wait",
             "fail")}
 
-    def _name(self, name) -> str:
-        if not isinstance(name, str) or name not in self.sim.world.bodies:
-            raise ValueError(f"there is no object {name!r} in the scene")
-        return name
-
-    def _pose(self, name):
-        import pybullet as p
-
-        return p.getBasePositionAndOrientation(self.sim.body(name), physicsClientId=self.sim.world.cid)
-
-    def _aabb(self, name):
-        import pybullet as p
-
-        return p.getAABB(self.sim.body(name), physicsClientId=self.sim.world.cid)
-
     # perception
     def objects(self) -> list[str]:
-        return sorted(self.sim.spec.objects)
+        return self.robot.objects()
 
     def keypoint(self, name, part="center") -> list[float]:
-        import pybullet as p
-
-        from cabto.sim.pybullet import fixtures as FX
-        from cabto.sim.pybullet.scene import Kind
-        from cabto.sim.pybullet.skills import drop_point, grasp_height
-
-        name = self._name(name)
-        (x, y, z), _ = self._pose(name)
-        lo, hi = self._aabb(name)
-        o = self.sim.spec.objects.get(name)
-        if part == "center":
-            return [x, y, z]
-        if part == "top":
-            return [x, y, hi[2]]
-        if part == "bottom":
-            return [x, y, lo[2]]
-        if part == "grasp":
-            if o is None or o.kind not in (Kind.ITEM, Kind.BOX, Kind.VESSEL):
-                raise ValueError(f"{name} is not something to grasp")
-            return [x, y, grasp_height(self.sim, name)]
-        if part == "drop":
-            return list(drop_point(self.sim, name))
-        if part == "button":
-            if name not in self.sim.buttons:
-                raise ValueError(f"{name} has no button")
-            body, joint = self.sim.buttons[name]
-            top = p.getLinkState(body, joint, computeForwardKinematics=True, physicsClientId=self.sim.world.cid)[4]
-            return [top[0], top[1], top[2] + FX.BUTTON_HALF[2]]
-        raise ValueError(f"unknown part {part!r} (center, top, bottom, grasp, drop, button)")
+        return list(self.robot.keypoint(name, part))
 
     def size(self, name) -> list[float]:
-        lo, hi = self._aabb(self._name(name))
-        return [hi[i] - lo[i] for i in range(3)]
+        return list(self.robot.size(name))
 
     def yaw(self, name) -> float:
-        from cabto.sim.pybullet.scene import yaw_of
-
-        return yaw_of(self._pose(self._name(name))[1])
+        return self.robot.yaw(name)
 
     def grasp_yaw(self, name) -> float:
         y = self.yaw(name)
         return (y + math.pi / 4) % (math.pi / 2) - math.pi / 4
 
     def free_spot(self, surface, name) -> list[float]:
-        from cabto.sim.pybullet.scene import Kind
-
-        surface, name = self._name(surface), self._name(name)
-        t = self.sim.spec.objects.get(surface)
-        if t is None or t.kind not in (Kind.SURFACE, Kind.PLACE):
-            raise ValueError(f"{surface} is not a surface or a place")
-        xy = t.xy if t.kind == Kind.PLACE else self.sim.free_spot(surface, self.sim.spec.objects[name])
-        if xy is None:
-            raise PolicyFailure(f"there is no free spot on {surface}")
-        return [xy[0], xy[1], self.sim._top(surface)]
+        return list(self.robot.free_spot(surface, name))
 
     def holding(self):
-        return None if self.arm.held is None else self.sim.world.name_of(self.arm.held)
+        return self.robot.holding(self.arm)
 
     def gripper_position(self) -> list[float]:
-        return list(self.arm.ee_pose()[0])
+        return list(self.robot.gripper_position(self.arm))
 
     # motion
     def go_to(self, name):
-        from cabto.sim.pybullet.skills import navigate
-
-        return navigate(self.sim, self.arm, self._name(name))
+        return self.robot.go_to(self.arm, name)
 
     def move_to(self, point, yaw=0.0, speed=2.5):
-        from cabto.sim.pybullet.robot import down
-
-        return self.arm.move_to(_point(point), down(_number(yaw, "yaw", -10, 10)), _number(speed, "speed", 0.2, 4.0))
+        return self.robot.move_to(self.arm, _point(point), _number(yaw, "yaw", -10, 10), _number(speed, "speed", 0.2, 4.0))
 
     def move_line(self, point, yaw=0.0):
-        from cabto.sim.pybullet.robot import down
-
-        return self.arm.move_line(_point(point), down(_number(yaw, "yaw", -10, 10)))
+        return self.robot.move_line(self.arm, _point(point), _number(yaw, "yaw", -10, 10))
 
     def open_gripper(self):
-        return self.arm.open_gripper()
+        return self.robot.open_gripper(self.arm)
 
     def close_gripper(self, name):
-        body = self.sim.body(self._name(name))
-
-        def motion():
-            try:
-                yield from self.arm.close_gripper(body)
-            except PolicyFailure:
-                return False
-            return True
-        return motion()
+        return self.robot.close_gripper(self.arm, name)
 
     def close_fingers(self):
-        self.arm.finger_target = 0.0
-        return self.sim.world.run(24)
+        return self.robot.close_fingers(self.arm)
 
     def home(self):
-        return self.arm.home()
+        return self.robot.home(self.arm)
 
     def wait(self, steps):
-        return self.sim.world.run(int(_number(steps, "steps", 0, 2400)))
+        return self.robot.wait(int(_number(steps, "steps", 0, 2400)))
 
     def fail(self, reason="the program gave up"):
         raise PolicyFailure(str(reason)[:200])

@@ -1,6 +1,6 @@
-"""Registers the keypoint-program and VLA policy types, as any plugin would.
+"""Registers the policy types (scripted skills, keypoint programs, VLA), as any plugin would.
 
-Both are ``opt-in``: ``cabto ground`` uses them when ``--policy`` names them, not by default
+Keypoint and VLA are ``opt-in``: ``cabto ground`` uses them when ``--policy`` names them, not by default
 (the scripted skills are the default policy type).
 """
 
@@ -9,6 +9,12 @@ from __future__ import annotations
 from types import SimpleNamespace
 
 from cabto.plugins.registry import Registration, hookimpl
+
+
+def _scripted(**options):
+    from cabto.policies.scripted import ScriptedPolicyType
+
+    return ScriptedPolicyType(**options)
 
 
 def _keypoint(**options):
@@ -35,4 +41,12 @@ def _policy_types() -> list[Registration]:
     ]
 
 
+@hookimpl(trylast=True)
+def _scripted_types() -> list[Registration]:
+    return [Registration("policy", "scripted", _scripted,
+                         "scripted pick / place / stack / put-in skills with tunable hyperparameters",
+                         frozenset({"physics"}))]
+
+
 policies = SimpleNamespace(cabto_policy_types=_policy_types)
+scripted = SimpleNamespace(cabto_policy_types=_scripted_types)

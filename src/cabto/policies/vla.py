@@ -110,7 +110,7 @@ def load_model(name: str | None, options: dict | None = None) -> VLAModel:
 class VLAPolicyType(PolicyType):
     """End-to-end policies: one per skill of the scripted catalogue, run by a VLA model."""
 
-    requires = frozenset({"pybullet", "vision"})  # it looks at rendered images
+    requires = frozenset({"robot", "vision"})  # it looks at rendered images
 
     def __init__(self, model: str | None = None, max_actions: int = 400, **model_options):
         self.model_name = model
@@ -121,7 +121,7 @@ class VLAPolicyType(PolicyType):
         self._skills: tuple[object, list[Skill]] = (None, [])  # (task set, its catalogue): execute reads it every run
 
     def skills(self, taskset) -> list[Skill]:
-        from cabto.sim.pybullet.skills import catalogue
+        from cabto.policies.scripted import catalogue
 
         if self._skills[0] is not taskset:
             temp = HyperParameter("temperature", 0.0, 0.0, 1.0, "the model's sampling temperature")
@@ -154,69 +154,47 @@ class VLAPolicyType(PolicyType):
         return self._model
 
     def execute(self, sim, policy: PolicyRef, args: tuple[str, ...], max_steps: int) -> Iterator[int]:
-        from cabto.sim.pybullet.robot import down
-        from cabto.sim.pybullet.sim import PyBulletSimulator
-
-        if not isinstance(sim, PyBulletSimulator):
-            raise PolicyFailure("the VLA policy type runs only in the PyBullet simulator")
+        robot = sim.robot()
+        if robot is None:
+            raise PolicyFailure("the VLA policy type needs a simulator that offers the robot API")
         model = self.model()
-        skill = next((s for s in self.skills(sim.ts) if s.name == policy.skill), None)
+        skill = next((s for s in self.skills(robot.taskset) if s.name == policy.skill), None)
         if skill is None:
             raise PolicyFailure(f"no skill {policy.skill!r} for this task set")
         binding = {"?" + p.name.lstrip("?"): a for p, a in zip(skill.parameters, args)}
         instruction = skill.intent
         for k in sorted(binding, key=len, reverse=True):
             instruction = instruction.replace(k, binding[k])
-        arm = sim.arm_for(args[0] if args and args[0] in sim.arms else None)
+        arm = args[0] if args and args[0] in robot.arms else None
         params = dict(policy.params)
         model.reset(instruction, int(params.get("seed", 0)))
-        sim.world.budget = max_steps
         yaw = 0.0
-        try:
+        with robot.budget(max_steps):
             for n in range(self.max_actions):
-                chunk = model.act(self._observe(sim, arm, instruction, n))
+                chunk = model.act(self._observe(robot, arm, instruction, n))
                 if chunk.done:
                     return
                 for act in chunk.actions:
-                    pos = arm.ee_pose()[0]
+                    pos = robot.gripper_position(arm)
                     target = (pos[0] + _clip(act.dx), pos[1] + _clip(act.dy), pos[2] + _clip(act.dz))
                     yaw = act.yaw if math.isfinite(act.yaw) else yaw
-                    yield from arm.move_line(target, down(yaw))
-                    if act.close and arm.held is None and arm.finger_target > 0:
-                        body = _nearest(sim, arm)
-                        if body is None:  # nothing between the fingers: they just close
-                            arm.finger_target = 0.0
-                            yield from sim.world.run(24)
+                    yield from robot.move_line(arm, target, yaw)
+                    if act.close and robot.holding(arm) is None and robot.gripper_open(arm):
+                        name = robot.between_fingers(arm)
+                        if name is None:  # nothing between the fingers: they just close
+                            yield from robot.close_fingers(arm)
                         else:
-                            try:
-                                yield from arm.close_gripper(body)
-                            except PolicyFailure:
-                                pass  # a missed grasp is the model's to notice
-                    elif not act.close and (arm.held is not None or arm.finger_target == 0):
-                        yield from arm.open_gripper()
+                            yield from robot.close_gripper(arm, name)  # a missed grasp is the model's to notice
+                    elif not act.close and (robot.holding(arm) is not None or not robot.gripper_open(arm)):
+                        yield from robot.open_gripper(arm)
             raise PolicyFailure(f"the VLA model did not finish within {self.max_actions} chunks")
-        finally:
-            sim.world.budget = None
 
-    def _observe(self, sim, arm, instruction, n) -> Observation:
-        import pybullet as p
-
-        objects = {o: tuple(p.getBasePositionAndOrientation(sim.body(o), physicsClientId=sim.world.cid)[0])
-                   for o in sorted(sim.spec.objects) if o in sim.world.bodies}
-        return Observation(instruction, sim.render(), tuple(arm.ee_pose()[0]), arm.finger_target > 0,
-                           None if arm.held is None else sim.world.name_of(arm.held), tuple(arm.joints()),
-                           objects, n)
+    def _observe(self, robot, arm, instruction, n) -> Observation:
+        objects = {o: robot.position(o) for o in robot.objects() if robot.has(o)}
+        return Observation(instruction, robot.image(), robot.gripper_position(arm), robot.gripper_open(arm),
+                           robot.holding(arm), robot.joints(arm), objects, n)
 
 
 def _clip(v: float, limit: float = 0.05) -> float:
     """At most 5 cm per action: a model's wild output cannot fling the arm."""
     return max(-limit, min(limit, float(v))) if math.isfinite(v) else 0.0
-
-
-def _nearest(sim, arm):
-    """The movable body between the fingers, if any."""
-    for o in sim.movables():
-        body = sim.body(o.name)
-        if arm.touching(body, dist=0.02):
-            return body
-    return None

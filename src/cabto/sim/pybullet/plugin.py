@@ -1,4 +1,4 @@
-"""Registers the PyBullet simulator and the scripted skills, as any plugin would.
+"""Registers the PyBullet simulator, as any plugin would.
 
 The factories import PyBullet only when called, so listing plugins stays fast.
 """
@@ -16,12 +16,6 @@ def _simulator(**options):
     return PyBulletSimulator(**options)
 
 
-def _scripted(**options):
-    from cabto.sim.pybullet.skills import ScriptedPolicyType
-
-    return ScriptedPolicyType(**options)
-
-
 @hookimpl(trylast=True)
 def _simulators() -> list[Registration]:
     return [Registration("simulator", "pybullet", _simulator,
@@ -29,12 +23,4 @@ def _simulators() -> list[Registration]:
                          frozenset({"physics", "vision", "single-arm", "dual-arm"}))]
 
 
-@hookimpl(trylast=True)
-def _policy_types() -> list[Registration]:
-    return [Registration("policy", "scripted", _scripted,
-                         "scripted pick / place / stack / put-in skills with tunable hyperparameters",
-                         frozenset({"physics"}))]
-
-
 pybullet = SimpleNamespace(cabto_simulators=_simulators)
-scripted = SimpleNamespace(cabto_policy_types=_policy_types)

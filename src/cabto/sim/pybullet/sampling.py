@@ -16,8 +16,7 @@ import random
 
 from cabto.core.atoms import Atom
 from cabto.plugins.interfaces import UnrealizableState
-from cabto.sim.pybullet.scene import Kind
-from cabto.sim.pybullet.semantics import Facts
+from cabto.scene import Facts, Kind
 
 
 def _options(sim, x: str) -> list[tuple[str, str]]:
@@ -34,12 +33,12 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
         if role == "on":
             out += [("on", s) for s, k in sim.kinds.items() if s != x and k in ("surface", "place", "item", "box")
                     and not (sim.kinds.get(x) == "vessel" and k != "surface")
-                    and sem._fits(pred, (x, s))]
+                    and sem.fits(pred, (x, s))]
         elif role == "in":
             out += [("in", c) for c, k in sim.kinds.items() if k in ("box", "door", "appliance") and c != x
-                    and sem._fits(pred, (x, c))]
+                    and sem.fits(pred, (x, c))]
         elif role == "holding":
-            arms = [a for a in sim.facts_arms() if sem._fits(pred, (x,) if pred.arity == 1 else (a, x))
+            arms = [a for a in sim.facts_arms() if sem.fits(pred, (x,) if pred.arity == 1 else (a, x))
                     and sem.graspable(a, x)]
             if sim.too_big_for_one_gripper(x):
                 if len(arms) >= 2 and pred.arity == 2:
@@ -52,7 +51,7 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
 
 
 def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int = 400) -> frozenset[Atom]:
-    fixed, bad = sim._relations(required)
+    fixed, bad = sim.relations(required)
     if bad:
         raise UnrealizableState("an object cannot be in two places at once", bad)
     movables = [o.name for o in sim.movables()]

@@ -1,51 +1,26 @@
-"""Scenes from task sets: what each object is physically, where it stands, and its bodies.
+"""The PyBullet scene of a task set: where each object stands, how big it is, and the camera.
 
-A task set does not say that ``a`` is a 4 cm cube or that ``place_a`` is a
-marked square; the scene is inferred from what the file gives — the type
-hierarchy, object names and descriptions, the roles objects play in the
-initial state and goals (what stands on what) — and the optional ``scene``
-hints (positions, sizes). The inference is general, not a table of the
-paper's task sets, so unseen task sets get scenes too; an object whose kind
-cannot be built yet is a clear :class:`~cabto.errors.UnsupportedError`.
+What each object *is* comes from :mod:`cabto.scene` (kinds, sizes, roles); this module lays the
+scene out for the PyBullet platforms (tables side by side, places on the first table, stations
+around the room on the mobile platform) and honours the optional ``scene`` hints (positions,
+sizes, reach). An object whose kind cannot be built yet is a clear
+:class:`~cabto.errors.UnsupportedError`.
 """
 
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
-from enum import Enum
 
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import UnsupportedError
+from cabto.scene import CHESTS, FIXTURES, MOVABLE, Kind, classify, movable_size, predicate_roles, words
 
-
-class Kind(str, Enum):
-    ARM = "arm"              # a robot arm (the platform's)
-    SURFACE = "surface"      # a table or board things stand on
-    PLACE = "place"          # a marked area on a surface
-    ITEM = "item"            # a graspable object (cube, brick, small box, book...)
-    BOX = "box"              # an open container items are put in
-    VESSEL = "vessel"        # a cup or bottle with liquid
-    DOOR = "door"            # a container with a hinged door (cabinet, fridge)
-    APPLIANCE = "appliance"  # a door and an on/off button (oven, microwave)
-    SWITCH = "switch"        # an on/off button (light, radio)
-
-
+#: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH}
-FIXTURES = (Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH)
-CHESTS = (Kind.DOOR, Kind.APPLIANCE)
-MOVABLE = (Kind.ITEM, Kind.BOX, Kind.VESSEL)
 PARTICLE_RADIUS = 0.0065
-
-_WORDS = re.compile(r"[a-z]+")
-
-
-def _words(*texts: str) -> set[str]:
-    out: set[str] = set()
-    for t in texts:
-        out.update(_WORDS.findall(t.lower().replace("_", " ")))
-    return out
+WALL = 0.006      # box wall thickness
+VESSEL_WALL = 0.007
 
 
 @dataclass
@@ -89,91 +64,8 @@ COLOURS = {
 PALETTE = list(COLOURS.values())
 
 
-def predicate_roles(ts: TaskSet) -> dict[str, str]:
-    """Each recognized predicate's physical role ("on", "in", "holding", ...), by name or meaning."""
-    from cabto.sim.pybullet.semantics import role_of
-
-    return {p.name: r for p in ts.predicates if (r := role_of(p)) is not None}
-
-
-def _roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
-    """Objects that move (first argument of On/In/Holding), support things, contain things."""
-    movers, supports, containers = set(), set(), set()
-    atoms = set(ts.init)
-    for _, g in ts.goals:
-        atoms |= g
-    roles = predicate_roles(ts)
-    for a in atoms:
-        key = roles.get(a.predicate)
-        if key == "on" and len(a.args) == 2:
-            movers.add(a.args[0])
-            supports.add(a.args[1])
-        elif key == "in" and len(a.args) == 2:
-            movers.add(a.args[0])
-            containers.add(a.args[1])
-        elif key == "holding" and a.args:
-            movers.add(a.args[-1])
-    return movers, supports, containers
-
-
-def classify(ts: TaskSet) -> dict[str, Kind]:
-    """Each object's physical kind, from its types, name, description and roles."""
-    movers, supports, containers = _roles(ts)
-    out: dict[str, Kind] = {}
-    for o in ts.objects:
-        types = set(ts.types.ancestors(o.type))
-        tw = _words(o.name, *types)     # what the object is called and typed as
-        w = tw | _words(o.description)  # descriptions mention other things too ("on the left table")
-        if tw & {"robot", "arm", "franka", "panda", "gripper"}:
-            kind = Kind.ARM
-        elif o.name in movers and not (o.name in supports and tw & {"board", "table", "surface", "shelf", "bench"}):
-            if w & {"cup", "bottle", "glass", "mug", "jug", "vessel", "milk"} or "vessel" in types:
-                kind = Kind.VESSEL
-            elif o.name in containers:
-                kind = Kind.BOX
-            else:
-                kind = Kind.ITEM
-        elif tw & {"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench"}:
-            kind = Kind.SURFACE
-        elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
-            kind = Kind.APPLIANCE
-        elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe"}:
-            kind = Kind.DOOR
-        elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
-            kind = Kind.SWITCH
-        elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray"}:
-            kind = Kind.BOX
-        elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
-                (w & {"marked", "square"} and o.name not in supports):
-            kind = Kind.PLACE
-        elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk", "bench"}:
-            kind = Kind.SURFACE
-        elif "location" in types:
-            kind = Kind.SURFACE
-        else:
-            kind = Kind.ITEM
-        out[o.name] = kind
-    return out
-
-
-def _item_half(w: set[str], hint: float | None) -> tuple[float, float, float]:
-    if hint:
-        return (hint / 2,) * 3
-    if w & {"lego", "brick"}:
-        return (0.016, 0.024, 0.012)
-    if "book" in w:
-        return (0.06, 0.02, 0.04)
-    if "pen" in w:
-        return (0.07, 0.01, 0.01)
-    if "banana" in w:
-        return (0.07, 0.018, 0.018)
-    if "box" in w:
-        return (0.025, 0.025, 0.025)
-    return (0.02, 0.02, 0.02)
-
-
 def _surface_side(name: str, desc: str) -> float:
-    w = _words(name, desc)
+    w = words(name, desc)
     if "left" in w:
         return 1.0
     if "right" in w:
@@ -265,22 +157,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     for n, k in kinds.items():
         if k not in MOVABLE:
             continue
-        w = _words(n, descs[n])
+        w = words(n, descs[n])
         colour = next((COLOURS[c] for c in COLOURS if c in w), PALETTE[len(spec.objects) % len(PALETTE)])
-        if k == Kind.BOX and w & {"big", "large", "heavy", "two", "both"}:
-            half = (0.075, 0.12, 0.05)  # wider than the gripper opens: only two arms can lift it
-            mass = 1.5
-        elif k == Kind.BOX:
-            half = (0.06, 0.06, 0.035)
-            mass = 0.3
-        elif k == Kind.VESSEL:
-            # open-topped, square in section (a compound of boxes); bottles are taller than cups
-            tall = bool(w & {"bottle", "jug", "milk", "flask"})
-            half = (0.027, 0.027, 0.06) if tall else (0.032, 0.032, 0.036)
-            mass = 0.08
-        else:
-            half = _item_half(w, float(size_hint) if size_hint else None)
-            mass = 0.05
+        half, mass = movable_size(k, w, float(size_hint) if size_hint else None)
         sup = init_support.get(n)
         if sup is None or sup not in spec.objects and sup not in kinds:
             sup = tables[0] if tables else None
@@ -334,14 +213,6 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene) -> N
         off = o.half[0] + 0.4 if k in CHESTS else STAND_OFF  # room to grasp the lid's handle head-on
         spec.stands[n] = (x - ux * off, y - uy * off, math.atan2(uy, ux))
     spec.camera = ((0.0, -0.3, 3.2), (0.0, 0.0, 0.0))
-
-
-GRIPPER_OPENING = 0.075  # the Panda opens 8 cm; leave a little room
-
-
-def too_big_for_one_gripper(o: ObjectSpec) -> bool:
-    """Wider than one parallel gripper opens along both horizontal axes: only two arms carry it."""
-    return 2 * min(o.half[0], o.half[1]) > GRIPPER_OPENING
 
 
 def yaw_of(quat) -> float:

@@ -5,41 +5,40 @@ observation from geometry, and rendering.
 support, in a container, in a gripper), at a free spot drawn from the
 simulator's seeded generator, lets the world settle, and verifies by
 observation. ``observe()`` decides every observable atom from poses and
-closest points (see :mod:`cabto.sim.pybullet.semantics` for what each
-predicate means).
+closest points (see :mod:`cabto.scene.semantics` for what each
+predicate means). Observation and arrangement live in their own modules (mixins).
 """
 
 from __future__ import annotations
 
-import math
 import random
 
 import pybullet as p
 
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
-from cabto.plugins.interfaces import Simulator, UnrealizableState, check_state_vocabulary
-from cabto.sim.pybullet.robot import DOWN, HOME, Panda, side
+from cabto.plugins.interfaces import Simulator
+from cabto.sim.pybullet.panda import Panda
 from cabto.sim.pybullet import fixtures as FX
-from cabto.sim.pybullet.scene import (CHESTS, MOVABLE, PARTICLE_RADIUS, Kind, ObjectSpec, SceneSpec, build_spec,
-                                      classify, too_big_for_one_gripper)
-from cabto.sim.pybullet.semantics import Facts, Semantics
-from cabto.sim.pybullet.world import World
+from cabto.scene import CHESTS, MOVABLE, Kind, Semantics, classify, too_big_for_one_gripper
+from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL, WALL, ObjectSpec, SceneSpec, build_spec
+from cabto.sim.pybullet.arrangement import Arrangement
+from cabto.sim.pybullet.observation import Observation
+from cabto.sim.pybullet.physics import Physics
 
 LID_OPEN = 1.0     # rad: a lid open at least this far is open
 LID_SHUT = 0.08    # rad: within this of shut is closed
 REST_TOL = 0.012  # how far (m) a bottom may float above a support and still rest on it
-WALL = 0.006      # box wall thickness
-VESSEL_WALL = 0.007
 
 
-class PyBulletSimulator(Simulator):
+class PyBulletSimulator(Observation, Arrangement, Simulator):
     """Franka Panda scenes in PyBullet (DIRECT mode): single-arm and dual-arm tabletop."""
 
     def __init__(self, settle_steps: int = 24):
         self.settle_steps = settle_steps
-        self.world: World | None = None
-        self.capabilities = frozenset({"physics", "vision", "pybullet"})
+        self.world: Physics | None = None
+        self._robot = None
+        self.capabilities = frozenset({"physics", "vision", "pybullet", "robot"})
 
     # -- building ------------------------------------------------------------------------
 
@@ -57,7 +56,7 @@ class PyBulletSimulator(Simulator):
         self._spots: dict[str, tuple[float, float]] = {}
         self._spots_for: frozenset[Atom] | None = None
         self._sampled = False
-        self.world = w = World()
+        self.world = w = Physics()
         p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
                                           physicsClientId=w.cid)
         self.chests: dict[str, int] = {}                 # container -> body (joint 0: the lid hinge)
@@ -77,7 +76,7 @@ class PyBulletSimulator(Simulator):
         # The liquid never touches the gripper: a grasp squeezes the pads a little into a vessel's
         # wall, and pads touching the particles inside pinned them there (a bottle picked up for
         # real then poured nothing, while one put in the hand by reset poured fine).
-        from cabto.sim.pybullet.robot import FINGERS
+        from cabto.sim.pybullet.panda import FINGERS
 
         for arm in self.arms.values():
             for q in self.particles:
@@ -91,7 +90,7 @@ class PyBulletSimulator(Simulator):
         # Every reset starts from this snapshot: teleporting bodies over stale contact
         # manifolds makes Bullet push them apart, and a reset must not depend on history.
         self._clean = p.saveState(physicsClientId=w.cid)
-        self.capabilities = frozenset({"physics", "vision", "pybullet", "tabletop"}
+        self.capabilities = frozenset({"physics", "vision", "pybullet", "robot", "tabletop"}
                                       | ({"dual-arm"} if len(self.arms) == 2 else {"single-arm"}))
         self.reset(taskset.init)
         w.steps = 0
@@ -108,13 +107,13 @@ class PyBulletSimulator(Simulator):
         of the cost."""
         self.load(self.ts, self._seed, meshes=render)
 
-    def _top(self, name: str) -> float:
+    def top(self, name: str) -> float:
         """The z of the top face of a surface or place (static)."""
         o = self.spec.objects[name]
         if o.kind == Kind.PLACE:
-            return self._top(o.support) if o.support else self.spec.table_z
+            return self.top(o.support) if o.support else self.spec.table_z
         if o.support:
-            return self._top(o.support) + 2 * o.half[2]
+            return self.top(o.support) + 2 * o.half[2]
         return self.spec.table_z
 
     def _build(self, o: ObjectSpec) -> None:
@@ -123,7 +122,7 @@ class PyBulletSimulator(Simulator):
             w.add(o.name, self.arms[o.name].body)
             return
         if o.kind == Kind.SURFACE:
-            top = self._top(o.name)
+            top = self.top(o.name)
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=o.half, physicsClientId=cid)
             vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba, physicsClientId=cid)
             b = p.createMultiBody(0, col, vis, (o.xy[0], o.xy[1], top - o.half[2]), physicsClientId=cid)
@@ -131,7 +130,7 @@ class PyBulletSimulator(Simulator):
             w.add(o.name, b)
         elif o.kind == Kind.PLACE:
             vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba, physicsClientId=cid)
-            b = p.createMultiBody(0, -1, vis, (o.xy[0], o.xy[1], self._top(o.name) + o.half[2]),
+            b = p.createMultiBody(0, -1, vis, (o.xy[0], o.xy[1], self.top(o.name) + o.half[2]),
                                   physicsClientId=cid)
             w.add(o.name, b)
         elif o.kind == Kind.ITEM:
@@ -236,6 +235,14 @@ class PyBulletSimulator(Simulator):
 
     # -- interface ---------------------------------------------------------------------------
 
+    def robot(self):
+        """The motion-and-perception API of this scene (the policy types' way to the arms)."""
+        from cabto.sim.pybullet.robot import PyBulletRobot
+
+        if self._robot is None:
+            self._robot = PyBulletRobot(self)
+        return self._robot
+
     def observable_predicates(self) -> frozenset[str]:
         return self.semantics.observable
 
@@ -289,23 +296,6 @@ class PyBulletSimulator(Simulator):
         self.world.step(self.settle_steps)
         return False
 
-    def _particles_inside(self) -> dict[str, list[int]]:
-        """The particles inside each vessel (as ``fill_counts`` counts them)."""
-        cid = self.world.cid
-        frames = {}
-        for v in self.spec.of(Kind.VESSEL):
-            pos, orn = p.getBasePositionAndOrientation(self.body(v.name), physicsClientId=cid)
-            frames[v.name] = (p.invertTransform(pos, orn), v.half)
-        out: dict[str, list[int]] = {}
-        for b in self.particles:
-            pos, _ = p.getBasePositionAndOrientation(b, physicsClientId=cid)
-            for name, ((inv_p, inv_o), (hx, hy, hz)) in frames.items():
-                rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
-                if abs(rel[0]) < hx and abs(rel[1]) < hy and -hz < rel[2] < hz + 0.005:
-                    out.setdefault(name, []).append(b)
-                    break
-        return out
-
     def body(self, name: str) -> int:
         return self.world.bodies[name]
 
@@ -313,7 +303,7 @@ class PyBulletSimulator(Simulator):
         return [o for o in self.spec.objects.values() if o.kind in MOVABLE]
 
     def too_big_for_one_gripper(self, name: str) -> bool:
-        return too_big_for_one_gripper(self.spec.objects[name])
+        return too_big_for_one_gripper(self.spec.objects[name].half)
 
     def facts_arms(self) -> list[str]:
         """The arms as observation names them ("" for the one arm a task set does not name)."""
@@ -324,406 +314,4 @@ class PyBulletSimulator(Simulator):
             return next(iter(self.arms.values()))
         return self.arms[name]
 
-    # -- observation ---------------------------------------------------------------------------
 
-    def facts(self) -> Facts:
-        w, cid = self.world, self.world.cid
-        f = Facts(reach={a: s for a, s in self.spec.observed_reach.items() if a in self.kinds})
-        for a, r in self.arms.items():  # an arm the task set does not name is ""
-            f.held[a if a in self.kinds else ""] = w.name_of(r.held) if r.held is not None else None
-        for o in self.spec.of(Kind.SURFACE):  # boards are fixed on their tables
-            if o.support:
-                f.support[o.name] = o.support
-        held = {x for x in f.held.values() if x}
-        mov = self.movables()
-        aabb = {o.name: p.getAABB(self.body(o.name), physicsClientId=cid) for o in mov}
-        poses = {o.name: p.getBasePositionAndOrientation(self.body(o.name), physicsClientId=cid) for o in mov}
-        for o in mov:
-            if o.name in held:
-                continue
-            pos, _ = poses[o.name]
-            bottom = aabb[o.name][0][2]
-            box = self._container_of(o, pos, poses)
-            if box is not None:
-                f.inside[o.name] = box
-                continue
-            sup = None
-            for s in mov:  # resting on another movable (a block on a block)
-                if s.name == o.name or s.name in held or s.kind in (Kind.BOX, Kind.VESSEL):
-                    continue
-                lo, hi = aabb[s.name]
-                if abs(bottom - hi[2]) < REST_TOL and lo[0] < pos[0] < hi[0] and lo[1] < pos[1] < hi[1]:
-                    sup = s.name
-                    break
-            if sup is None:
-                for s in self.spec.of(Kind.PLACE):
-                    if (abs(bottom - self._top(s.name)) < REST_TOL and abs(pos[0] - s.xy[0]) < s.half[0] + 0.01
-                            and abs(pos[1] - s.xy[1]) < s.half[1] + 0.01):
-                        sup = s.name
-                        break
-            if sup is None:
-                for s in self.spec.of(Kind.SURFACE):
-                    if (abs(bottom - self._top(s.name)) < REST_TOL and abs(pos[0] - s.xy[0]) < s.half[0]
-                            and abs(pos[1] - s.xy[1]) < s.half[1]):
-                        sup = s.name
-                if sup is not None and not p.getClosestPoints(self.body(o.name), self.body(sup), 0.01,
-                                                               physicsClientId=cid):
-                    sup = None
-            if sup is not None:
-                f.support[o.name] = sup
-        f.fill = self.fill_counts()
-        for name in self.chests:
-            a = self.lid_angle(name)
-            f.door[name] = "open" if a >= LID_OPEN else "closed" if a <= LID_SHUT else None
-        f.switched = dict(self.switched)
-        return f
-
-    def _container_of(self, o: ObjectSpec, pos, poses) -> str | None:
-        for name, body in self.chests.items():
-            cpos, corn = p.getBasePositionAndOrientation(body, physicsClientId=self.world.cid)
-            inv_p, inv_o = p.invertTransform(cpos, corn)
-            rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
-            ix, iy, _ = FX.ChestGeometry(self.spec.objects[name].half, False).inner
-            if abs(rel[0]) < ix and abs(rel[1]) < iy and 0 < rel[2] < 2 * self.spec.objects[name].half[2]:
-                return name
-        return self._box_of(o, pos, poses)
-
-    def _box_of(self, o: ObjectSpec, pos, poses) -> str | None:
-        for c in self.spec.of(Kind.BOX):
-            if c.name == o.name:
-                continue
-            cpos, corn = poses[c.name]
-            inv_p, inv_o = p.invertTransform(cpos, corn)
-            rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
-            hx, hy, hz = c.half
-            if abs(rel[0]) < hx - WALL and abs(rel[1]) < hy - WALL and -hz < rel[2] < hz + 0.01:
-                return c.name
-        return None
-
-    def observe(self) -> frozenset[Atom]:
-        return self.semantics.atoms(self.facts())
-
-    # -- reset ------------------------------------------------------------------------------------
-
-    def _relations(self, state: frozenset[Atom]) -> tuple[dict[str, tuple[str, str]], list[Atom]]:
-        """movable -> ("on"|"in"|"held", target) as the state says; and the contradictions."""
-        rel: dict[str, tuple[str, str]] = {}
-        said: dict[str, Atom] = {}  # the atom that put each object where rel says
-        bad: list[Atom] = []
-        roles = self.semantics.roles
-        arm_names = [a for a in self.arms if a in self.kinds]
-        for a in sorted(state):
-            role = roles.get(a.predicate)
-            if role in ("on", "in") and len(a.args) == 2 and self.kinds.get(a.args[0]) in ("item", "box", "vessel"):
-                new = (role, a.args[1])
-            elif role == "holding" and a.args:
-                arm = a.args[0] if len(a.args) == 2 else (arm_names[0] if arm_names else "")
-                new = ("held", arm)
-            else:
-                continue
-            x = a.args[-1] if role == "holding" else a.args[0]
-            if x in rel and rel[x] != new:
-                if new[0] == "held" and rel[x][0] in ("held", "held2") and new[1] not in rel[x][1].split("|"):
-                    new = ("held2", "|".join(sorted(rel[x][1].split("|") + [new[1]])))  # two arms carry it
-                else:
-                    bad += [b for b in (said[x], a) if b not in bad]  # both sides of the contradiction
-            rel[x] = new
-            said.setdefault(x, a)
-        return rel, bad
-
-    def _reseed(self, seed: object) -> None:
-        """Make what follows a function of ``seed`` only, not of the calls before it: the random
-        spots ``arrange`` draws, and the layout it remembers. Without this, the same start arranged
-        after a different history lands elsewhere, and runs differ with the number of workers."""
-        self.rng = random.Random(f"{self._seed}:{seed}")
-        self._spots, self._spots_for = {}, None
-
-    def reset(self, state: frozenset[Atom]) -> None:
-        state = frozenset(state)
-        if not self._sampled:  # a reset on its own: its layout depends on the state alone
-            self._reseed(",".join(sorted(map(str, state))))
-        self._sampled = False
-        for attempt in range(6):  # free spots are drawn at random; a crowded table may need a redraw
-            try:
-                self.arrange(state)
-                break
-            except UnrealizableState as e:
-                if not e.reason.startswith("no room") or attempt == 5:
-                    raise
-        self.world.step(self.settle_steps)
-        got = self.observe()
-        missing = sorted(state - got)
-        if missing:
-            raise UnrealizableState("after settling the scene does not show these atoms", missing)
-
-    def arrange(self, state: frozenset[Atom]) -> None:
-        """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify).
-
-        The spots chosen for the last arranged state are remembered, so a reset to a state that
-        ``sample_state`` has just arranged reuses its layout (a crowded table stays solvable)."""
-        self._new_spots: dict[str, tuple[float, float]] = {}
-        self._arrange(state)
-        self._spots, self._spots_for = self._new_spots, state
-
-    def _arrange(self, state: frozenset[Atom]) -> None:
-        check_state_vocabulary(self.ts, state)
-        rel, bad = self._relations(state)
-        if bad:
-            raise UnrealizableState("an object cannot be in two places at once", bad)
-        init_rel, _ = self._relations(self.ts.init)
-        for o in self.movables():  # objects the state says nothing about stay where init puts them
-            rel.setdefault(o.name, init_rel.get(o.name, ("on", o.support or "")))
-        holders = [arm for how, t in rel.values() if how in ("held", "held2") for arm in t.split("|")]
-        if len(holders) != len(set(holders)):
-            raise UnrealizableState("a gripper cannot hold two things",
-                                    [a for a in state if self.semantics.roles.get(a.predicate) == "holding"])
-        cid = self.world.cid
-        for arm in self.arms.values():
-            arm.release()
-            arm.restore_contacts()
-        p.restoreState(self._clean, physicsClientId=cid)
-        # restoreState keeps the contact pairs of the old layout; a collision pass with the
-        # bodies parked apart drops them (else a stale manifold shoves the new stack apart).
-        p.performCollisionDetection(physicsClientId=cid)
-        if self.spec.platform.value == "mobile":
-            for arm in self.arms.values():
-                arm.set_base(0.0, 0.0, 0.0)  # the robot waits in the middle of the room
-        for arm in self.arms.values():
-            arm.set_joints(HOME, 0.04)
-        self._arrange_fixtures(state)
-        placed: dict[str, tuple[float, float, float]] = {}
-        occupied: dict[str, list[tuple[float, float, float]]] = {}  # support -> [(x, y, radius)]
-        pending = dict(rel)
-        for _ in range(len(pending) + 1):
-            progress = False
-            for x, (how, target) in sorted(pending.items()):
-                o = self.spec.objects[x]
-                if how == "on" and self.kinds.get(target) in ("item", "box") and target not in placed:
-                    continue  # its support is not placed yet
-                if how == "on" and self.kinds.get(target) in ("item", "box") and \
-                        any(t == ("on", target) for y, t in rel.items() if y != x and y in placed):
-                    raise UnrealizableState(f"{target} cannot carry two things",
-                                            [Atom(a.predicate, a.args) for a in state if a.args[-1:] == (target,)])
-                self._place(o, how, target, placed, occupied, state)
-                del pending[x]
-                progress = True
-                break
-            if not pending:
-                break
-            if not progress:
-                raise UnrealizableState("objects stand on each other in a cycle",
-                                        [a for a in state if a.args and a.args[0] in pending])
-        self._arrange_liquid(state)
-
-    def _arrange_fixtures(self, state: frozenset[Atom]) -> None:
-        roles = self.semantics.roles
-        door: dict[str, str] = {}
-        on: dict[str, bool] = {}
-        for a in sorted(self.ts.init) + sorted(state):  # the state overrides the initial defaults
-            role = roles.get(a.predicate)
-            if role in ("open", "closed") and a.args and a.args[0] in self.chests:
-                door[a.args[0]] = role
-            elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
-                on[a.args[0]] = role == "switchedon"
-        for kind, table in (("door", door), ("switch", on)):
-            for a in state:
-                r = roles.get(a.predicate)
-                if a.args and ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or
-                               (kind == "switch" and r in ("switchedon", "switchedoff")
-                                and on.get(a.args[0]) != (r == "switchedon"))):
-                    raise UnrealizableState(f"{a.args[0]} cannot be both", [b for b in state if b.args == a.args
-                                                                            and roles.get(b.predicate) == r])
-        cid = self.world.cid
-        for name, body in self.chests.items():
-            p.resetJointState(body, 0, 1.35 if door.get(name) == "open" else 0.0, 0.0, physicsClientId=cid)
-        for name, (body, j) in self.buttons.items():
-            p.resetJointState(body, j, 0.0, 0.0, physicsClientId=cid)
-            self._pressed[name] = False
-            self._set_switch(name, on.get(name, False))
-
-    def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
-        """Two spots on the bottom of a chest, side by side (world frame, on the bottom's top face)."""
-        o = self.spec.objects[name]
-        ix, iy, _ = FX.ChestGeometry(o.half, False).inner
-        pos, orn = p.getBasePositionAndOrientation(self.chests[name], physicsClientId=self.world.cid)
-        return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1)]
-
-    def _arrange_liquid(self, state: frozenset[Atom]) -> None:
-        vessels = [v.name for v in self.spec.of(Kind.VESSEL)]
-        if not vessels:
-            return
-        roles = self.semantics.roles
-        cap = self.spec.capacity
-        amount = {"full": cap, "halffull": cap // 2, "empty": 0}
-        want: dict[str, int] = {}
-        for a in sorted(state):
-            role = roles.get(a.predicate)
-            if role in amount and a.args and a.args[0] in vessels:
-                if a.args[0] in want and want[a.args[0]] != amount[role]:
-                    raise UnrealizableState(f"{a.args[0]} cannot have two fill levels",
-                                            [b for b in state if b.args[:1] == a.args[:1] and roles.get(b.predicate) in amount])
-                want[a.args[0]] = amount[role]
-        total = sum(want.values())
-        if total > len(self.particles):
-            raise UnrealizableState(f"there is liquid for {len(self.particles)} particles, the state asks for {total}",
-                                    [a for a in state if roles.get(a.predicate) in ("full", "halffull")])
-        bodies = list(reversed(self.particles))
-        for v in vessels:
-            if want.get(v):
-                self._pour_into(v, want[v], bodies)
-        self._park_particles(bodies)
-
-    def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state) -> None:
-        cid = self.world.cid
-        body = self.body(o.name)
-        hz = o.half[2]
-        if how == "held2":
-            self._place_held_by_two(o, target.split("|"), placed)
-            return
-        if how == "held" and self.too_big_for_one_gripper(o.name):
-            raise UnrealizableState(f"{o.name} is too big for one gripper",
-                                    [a for a in state if a.args[-1:] == (o.name,)])
-        if how == "held":
-            arm = self.arm_for(target or None)
-            reach = sorted(self.spec.reach.get(arm.name, ())) or [s.name for s in self.spec.of(Kind.SURFACE)]
-            # hold it over the arm's own side, out of the other arm's way
-            s = min((self.spec.objects[n] for n in reach), key=lambda o: (abs(o.xy[1] - arm.base[1]), o.name))
-            hold = (s.xy[0], s.xy[1] * 0.6 + arm.base[1] * 0.4, self._top(s.name) + 0.22)
-            if self.spec.platform.value == "mobile":  # in front of the robot, wherever it is
-                hold = (arm.base[0] + 0.45 * math.cos(arm.yaw), arm.base[1] + 0.45 * math.sin(arm.yaw),
-                        self.spec.table_z + 0.25)
-            orient = DOWN
-            if o.kind == Kind.VESSEL:  # vessels are carried upright in a side grasp
-                orient = side(math.atan2(hold[1] - arm.base[1], hold[0] - arm.base[0]))
-            arm.set_joints(arm.ik(hold, orient), fingers=min(o.half[0], o.half[1]))
-            inv = p.invertTransform((0, 0, 0), orient)[1]
-            arm.attach_at(body, (0, 0, 0), inv)
-            placed[o.name] = hold
-            return
-        tgt = self.spec.objects.get(target)
-        if tgt is None:
-            raise UnrealizableState(f"{o.name} has nowhere to be", [a for a in state if o.name in a.args])
-        if how == "in" and target in self.chests:
-            n = len(occupied.setdefault(target, []))
-            slots = self.chest_slots(target)
-            if n >= len(slots):
-                raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
-            sx, sy, sz = slots[n]  # (the placement is recorded in ``occupied`` below)
-            xyz = (sx, sy, sz + hz + 0.002)
-        elif how == "in":
-            cpos = placed.get(target)
-            if cpos is None:
-                raise UnrealizableState(f"{target} is not placed", [])
-            n = len(occupied.setdefault(target, []))
-            if n >= 4:
-                raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
-            dx = (tgt.half[0] - WALL) / 2 * (1 if n % 2 else -1)
-            dy = (tgt.half[1] - WALL) / 2 * (1 if n // 2 else -1)
-            xyz = (cpos[0] + dx * 0.5, cpos[1] + dy * 0.5, cpos[2] - tgt.half[2] + WALL + hz + 0.002)
-        elif tgt.kind in (Kind.ITEM, Kind.BOX):
-            sx, sy, sz = placed[target]
-            xyz = (sx, sy, sz + tgt.half[2] + hz + 0.001)
-        elif tgt.kind == Kind.PLACE:
-            if occupied.get(target):
-                raise UnrealizableState(f"{target} can hold one thing", [a for a in state if a.args[-1:] == (target,)])
-            occupied[target] = [(tgt.xy[0], tgt.xy[1], 0.0, 0.0)]
-            xyz = (tgt.xy[0], tgt.xy[1], self._top(target) + hz + 0.001)
-        elif tgt.kind == Kind.SURFACE:
-            prefer = self._spots.get(o.name) if self._spots_for == state else o.xy
-            xy = self.free_spot(target, o, occupied, prefer=prefer)
-            self._new_spots[o.name] = xy
-            if xy is None:
-                raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
-            xyz = (xy[0], xy[1], self._top(target) + hz + 0.001)
-        else:
-            raise UnrealizableState(f"{o.name} cannot be on {target}", [a for a in state if o.name in a.args])
-        occupied.setdefault(target, []).append((xyz[0], xyz[1], o.half[0], o.half[1]))
-        yaw = 0.0
-        p.resetBasePositionAndOrientation(body, xyz, p.getQuaternionFromEuler((0, 0, yaw)), physicsClientId=cid)
-        placed[o.name] = xyz
-
-    def wall_grasps(self, name: str, pose=None) -> dict[str, tuple[float, float, float]]:
-        """Where each arm grasps a big box: the top of the side wall facing it (world frame)."""
-        o = self.spec.objects[name]
-        (bx, by, bz), _ = pose or p.getBasePositionAndOrientation(self.body(name), physicsClientId=self.world.cid)
-        out = {}
-        for arm_name, arm in self.arms.items():
-            side = 1.0 if arm.base[1] > by else -1.0
-            out[arm_name] = (bx, by + side * (o.half[1] - WALL / 2), bz + o.half[2] - 0.02)
-        return out
-
-    def _place_held_by_two(self, o: ObjectSpec, arm_names: list[str], placed) -> None:
-        shared = set.intersection(*(set(self.spec.reach.get(a, ())) for a in arm_names)) or \
-            {s.name for s in self.spec.of(Kind.SURFACE)}
-        s = self.spec.objects[sorted(shared)[0]]
-        center = (s.xy[0], s.xy[1], self._top(s.name) + o.half[2] + 0.12)
-        body = self.body(o.name)
-        p.resetBasePositionAndOrientation(body, center, (0, 0, 0, 1), physicsClientId=self.world.cid)
-        grasps = self.wall_grasps(o.name, (center, (0, 0, 0, 1)))
-        for a in arm_names:
-            arm = self.arms[a]
-            arm.set_joints(arm.ik(grasps[a], DOWN), fingers=WALL / 2)
-            arm.attach(body)
-        placed[o.name] = center
-
-    @staticmethod
-    def _corridor_blocked(arm, xy, taken, strict: bool) -> bool:
-        """Whether something stands where a side-grasping hand (about 20 cm wide) and its wrist come
-        in from ``arm``'s base towards ``xy`` (the last 25 cm)."""
-        if not strict:
-            return False
-        yaw = math.atan2(xy[1] - arm.base[1], xy[0] - arm.base[0])
-        ux, uy = math.cos(yaw), math.sin(yaw)
-        for tx, ty, thx, thy in taken:
-            rx, ry = tx - xy[0], ty - xy[1]
-            along = -(rx * ux + ry * uy)
-            across = abs(-rx * uy + ry * ux)
-            if 0.0 < along < 0.25 and across < 0.1 + max(thx, thy):
-                return True
-        return False
-
-    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None):
-        """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none)."""
-        s = self.spec.objects[surface]
-        if occupied is None:
-            occupied = {}
-            f = self.facts()
-            for x, sup in f.support.items():
-                if sup == surface and x != o.name:
-                    pos = p.getBasePositionAndOrientation(self.body(x), physicsClientId=self.world.cid)[0]
-                    q = self.spec.objects[x]
-                    occupied.setdefault(surface, []).append((pos[0], pos[1], q.half[0], q.half[1]))
-        # Footprints are axis-aligned rectangles (objects are reset and placed upright, yaw 0).
-        taken = list(occupied.get(surface, []))
-        taken += [(q.xy[0], q.xy[1], q.half[0], q.half[1]) for q in self.spec.objects.values()
-                  if q.kind in (Kind.PLACE, Kind.SURFACE) and q.support == surface]
-        hx, hy = o.half[0], o.half[1]
-        mx, my = max(0.0, s.half[0] - hx - 0.015), max(0.0, s.half[1] - hy - 0.015)
-        candidates = [tuple(prefer)] if prefer else []
-        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
-        # then a systematic scan, so a crowded table's last free spot is found
-        candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
-        # Vessels are grasped from the side: room for the hand if possible, else a little less.
-        for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):
-            for xy in candidates:
-                if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
-                    continue
-                if o.kind == Kind.VESSEL and any(
-                        not 0.47 < math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.75
-                        or self._corridor_blocked(a, xy, taken, gap == 0.12)
-                        for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())):
-                    continue  # room between the arm's base and the vessel, and within reach
-                if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap
-                       for tx, ty, thx, thy in taken):
-                    return xy
-        return None
-
-    # -- sampling ------------------------------------------------------------------------------
-
-    def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
-        from cabto.sim.pybullet.sampling import sample_state
-
-        self._reseed(rng.getrandbits(64))  # the reset that follows arranges with this seed
-        out = sample_state(self, frozenset(required), rng)
-        self._sampled = True
-        return out

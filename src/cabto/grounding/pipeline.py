@@ -18,7 +18,7 @@ from cabto.grounding.journal import Journal
 from cabto.grounding.loop import Cabto, GroundingConfig, GroundingResult, Progress
 from cabto.grounding.outputs import EXPORTS, write_outputs
 from cabto.grounding.runner import Runner
-from cabto.grounding.work import World, WorldSpec, plugin_registry
+from cabto.grounding.work import Worker, WorkerSpec, plugin_registry
 from cabto.plugins.interfaces import UnrealizableState
 
 JOURNAL = "journal.jsonl"
@@ -31,11 +31,11 @@ class GroundingRun:
     written: list[Path]
 
 
-def build_world(spec: WorldSpec) -> World:
+def build_worker(spec: WorkerSpec) -> Worker:
     """The world of ``spec``, built in this process; a scene whose initial state the simulator cannot
     realise is one clear error naming the atoms (before any worker starts)."""
     try:
-        return World(spec)
+        return Worker(spec)
     except UnrealizableState as e:
         atoms = ", ".join(map(str, e.atoms))
         raise InputError(f"simulator {spec.simulator!r} cannot realise the initial state: {e.reason}"
@@ -77,7 +77,7 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
     if lm in ("offline", "litellm"):
         options.setdefault("seed", config.seed)
     backend = reg.create("lm", lm, **options)
-    spec = WorldSpec(path, simulator, tuple(sorted(sim_options.items())),
+    spec = WorkerSpec(path, simulator, tuple(sorted(sim_options.items())),
                      tuple((n, tuple(sorted(pol_options.get(n, {}).items()))) for n in pts),
                      config.seed, tuple(disabled), entry_points, plugins=tuple(plugins))
     settings = {"lm": lm, "simulator": simulator, "policy_types": list(pts), "seed": config.seed,
@@ -91,7 +91,7 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
     out = Path(out)
     # Built here, before anything is written, so that a scene that cannot be built stops the run at
     # once with one error, whichever executor would have run it.
-    world: World | None = build_world(spec)
+    world: Worker | None = build_worker(spec)
     if not (executor == "in-process" or (executor == "auto" and jobs <= 1 and not unit_timeout)):
         world.close()  # the workers build their own
         world = None

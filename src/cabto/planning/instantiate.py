@@ -88,7 +88,7 @@ def _bindings(schema: ActionSchema, facts: dict[str, set[tuple[str, ...]]],
     yield from rec(0, {})
 
 
-def ground(domain: Domain, task: Task, distinct: bool = False) -> GroundProblem:
+def instantiate(domain: Domain, task: Task, distinct: bool = False) -> GroundProblem:
     """All type-respecting ground actions whose preconditions are relaxed-reachable.
 
     ``distinct``: only bindings that give different parameters different objects. That is what the

@@ -26,69 +26,12 @@ Decisions, documented because a model must agree with them:
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.core.types import Predicate
-
-ROLES = {
-    "on": "on", "ontop": "on",
-    "in": "in", "inside": "in",
-    "holding": "holding", "holds": "holding", "grasping": "holding",
-    "handempty": "handempty", "handisempty": "handempty", "gripperempty": "handempty", "armempty": "handempty",
-    "clear": "clear",
-    "empty": "empty",
-    "full": "full",
-    "open": "open", "opened": "open",
-    "closed": "closed", "shut": "closed",
-    "switchedon": "switchedon", "turnedon": "switchedon", "poweredon": "switchedon",
-    "switchedoff": "switchedoff", "turnedoff": "switchedoff", "poweredoff": "switchedoff",
-    "halffull": "halffull", "half": "halffull",
-}
-
-
-# Synonyms seen in task sets written by others (names compared without case, "_" and an "Is").
-ROLES.update({
-    "at": "on", "atop": "on", "standson": "on", "lieson": "on", "restson": "on",
-    "within": "in", "containedin": "in",
-    "grasped": "holding", "held": "holding", "carrying": "holding", "carries": "holding",
-    "gripperfree": "handempty", "handfree": "handempty", "armfree": "handempty", "freehand": "handempty",
-    "vacant": "empty", "unoccupied": "empty", "free": "empty",
-})
-
-# When the name says nothing, the predicate's meaning may: first match wins, so "holds nothing"
-# is tested before "holds", and "nothing ... on" before "on".
-_MEANING_RULES = [
-    (0, r"\b(holds|holding|carries|grasps) nothing\b|\b(gripper|hand|arm)s? (is|are) (empty|free)\b", "handempty"),
-    (1, r"\bnothing (lies|stands|rests|sits|is) (on|in)\b|\b(vacant|unoccupied)\b", "empty"),
-    (None, r"\b(holds|holding|is holding|grasps|carries)\b", "holding"),
-    (2, r"\b(lies|stands|rests|sits|is placed|is) (on|upon|at|atop)\b", "on"),
-    (2, r"\b(inside|lies in|is in|contained in)\b", "in"),
-    (1, r"\bswitched on|turned on|powered on\b", "switchedon"),
-    (1, r"\bswitched off|turned off|powered off\b", "switchedoff"),
-    (1, r"\bhalf[ -]full\b", "halffull"),
-    (1, r"\b(is )?open(ed)?\b", "open"),
-    (1, r"\b(is )?(closed|shut)\b", "closed"),
-]
-
-
-_MEANING_RULES = [(arity, re.compile(pattern), role) for arity, pattern, role in _MEANING_RULES]
-
-
-def role_of(pred: Predicate) -> str | None:
-    """The physical role of a predicate, from its name, else from its one-line meaning."""
-    n = pred.name.lower().replace("_", "").replace("-", "")
-    if n.startswith("is") and n[2:] in ROLES:
-        n = n[2:]
-    if n in ROLES:
-        return ROLES[n]
-    meaning = (pred.meaning or "").lower()
-    for arity, pattern, role in _MEANING_RULES:
-        if (arity is None or pred.arity == arity) and pattern.search(meaning):
-            return role
-    return None
+from cabto.scene.roles import role_of
 
 
 @dataclass
@@ -157,7 +100,8 @@ class Semantics:
     def observable(self) -> frozenset[str]:
         return frozenset(self.roles) | frozenset(self.static)
 
-    def _fits(self, pred: Predicate, args: tuple[str, ...]) -> bool:
+    def fits(self, pred: Predicate, args: tuple[str, ...]) -> bool:
+        """Whether ``pred(*args)`` is well typed in the task set."""
         # Memoized: sampling a start asks the same few hundred questions thousands of times
         # (60% of a dual-arm check's time went to sampling, most of it here).
         key = (pred.name, args)
@@ -210,7 +154,7 @@ class Semantics:
                 cands = [(o,) for o, k in self.kinds.items()
                          if k == "vessel" and self.level(f.fill.get(o, 0)) == role]
             for args in cands:
-                if self._fits(pred, args):
+                if self.fits(pred, args):
                     out.add(Atom(name, args))
         for atoms in self.static.values():
             out |= atoms

@@ -17,7 +17,7 @@ import pybullet_data
 HZ = 240
 
 
-class World:
+class Physics:
     """The physics client, the bodies by name, and the shared step counter."""
 
     def __init__(self) -> None:

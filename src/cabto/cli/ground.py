@@ -1,0 +1,98 @@
+"""``cabto ground``: the CABTO loop on a task set, with its outputs, progress and exit code."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from cabto.cli import FELL_SHORT
+from cabto.cli.app import app, err_console, lm_choice, parse_options, registry
+
+
+@app.command("ground")
+def ground_cmd(
+    taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
+    out: Path = typer.Option(..., "--out", help="Run directory: domain.pddl, problems/, bt/, system.json, "
+                                                "report.json, report.md and the journal."),
+    lm: str = typer.Option("offline", "--lm", help="LM backend: offline (no network), a plugin's backend, or "
+                           "any litellm model string (openai/gpt-4o, anthropic/..., ollama/llama3)."),
+    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
+                                                  help="Option for the LM backend (repeatable)."),
+    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server for "
+                                              "the litellm backend (e.g. http://localhost:8000/v1)."),
+    lm_cache_only: bool = typer.Option(False, "--lm-cache-only", help="Answer LM requests from the cache "
+                                       "only; fail fast instead of calling out."),
+    sim: str = typer.Option("pybullet", "--sim", help="Simulator: pybullet or a plugin's simulator."),
+    sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE",
+                                                   help="Option for the simulator (repeatable)."),
+    policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy type (repeatable; default: "
+                                               "every installed one that runs in the simulator, except the "
+                                               "opt-in keypoint and vla types)."),
+    policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
+                                                      help="Option for every chosen policy type (repeatable)."),
+    seed: int = typer.Option(0, "--seed", help="Seed: the same seed gives the same result."),
+    export: str = typer.Option("pddl,bt", "--export", help="What to write besides the report: pddl, bt."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Simulator workers (processes or Ray actors)."),
+    executor: str = typer.Option("auto", "--executor", help="Where simulator work runs: auto (in-process for "
+                                 "one job, else a process pool), in-process, pool, or ray (pip install 'cabto[ray]')."),
+    ray_address: Optional[str] = typer.Option(None, "--ray-address", help="An existing Ray cluster "
+                                              "(default: start Ray locally with --jobs CPUs)."),
+    unit_timeout: Optional[float] = typer.Option(None, "--unit-timeout", min=0.1, help="Seconds one unit may "
+                                                 "run before its worker is replaced and the unit retried."),
+    retries: int = typer.Option(2, "--retries", min=0, help="Retries of a unit whose worker crashed or hung."),
+    resume: bool = typer.Option(False, "--resume", help="Continue an interrupted run from its journal."),
+    n_max: int = typer.Option(3, "--n-max", min=1, help="Policy attempts per action model (N_max)."),
+    starts: int = typer.Option(5, "--starts", min=1, help="Sampled starts per consistency check."),
+    min_rate: float = typer.Option(0.8, "--min-rate", min=0.0, max=1.0,
+                                   help="Share of consistent starts that makes an action consistent."),
+    max_fc: int = typer.Option(5, "--max-fc", min=0, help="Most planning-context feedback cycles."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress on stderr."),
+) -> None:
+    """Ground a complete and consistent BT system for a task set (CABTO) and export it."""
+    from cabto.grounding.executor import EXECUTORS
+    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.outputs import EXPORTS
+    from cabto.grounding.pipeline import ground_taskset
+    from cabto.io.taskset import resolve_taskset_path
+
+    if executor not in EXECUTORS:
+        raise typer.BadParameter(f"expected one of {', '.join(EXECUTORS)}", param_hint="--executor")
+    exports = [e.strip() for e in export.split(",") if e.strip()]
+    bad = [e for e in exports if e not in EXPORTS]
+    if bad:
+        raise typer.BadParameter(f"unknown export {bad[0]!r}; expected {', '.join(EXPORTS)}", param_hint="--export")
+    path = resolve_taskset_path(taskset)
+    reg = registry()  # warnings about broken plugins, once
+    lm, lm_options = lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
+    console = err_console()
+
+    def progress(phase: str, msg: str) -> None:
+        if not quiet:
+            console.print(f"[{phase}] {msg}", markup=False)
+
+    config = GroundingConfig(seed=seed, n_max=n_max, n_starts=starts, min_rate=min_rate, max_fc=max_fc)
+    popts = parse_options(policy_option, "--policy-option")
+    names = list(dict.fromkeys(policy or ())) or None
+    try:
+        run = ground_taskset(
+            path, out, lm=lm, lm_options=lm_options, simulator=sim,
+            simulator_options=parse_options(sim_option, "--sim-option"), policy_types=names,
+            policy_options={n: popts for n in (names or reg.names("policy"))} if popts else None,
+            config=config, jobs=jobs, exports=exports, resume=resume,
+            disabled=tuple(reg.disabled), progress=progress, executor=executor, ray_address=ray_address,
+            unit_timeout=unit_timeout, retries=retries)
+    except KeyboardInterrupt:
+        console.print(f"interrupted: what was verified is in {out / 'journal.jsonl'}; "
+                      "rerun the same command with --resume to continue", markup=False)
+        raise typer.Exit(130)
+    m = run.report["metrics"]
+    console.print(f"{run.result.taskset.name}: ASR {m['asr']:.0%}, CSR {m['csr']:.0%}, FC {m['fc']}, "
+                  f"{m['acts']} actions, {m['conds']} condition predicates; "
+                  f"{run.report['time_s']['total']:.1f} s", markup=False)
+    typer.echo(str(Path(out) / "report.json"))
+    if run.report["fell_short"]:
+        for why in run.report["fell_short"]:
+            console.print(f"fell short: {why}", markup=False, soft_wrap=True)
+        raise typer.Exit(FELL_SHORT)

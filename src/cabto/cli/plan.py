@@ -1,0 +1,100 @@
+"""``cabto plan``: a BT for one goal of a task set, with a chosen planner."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from cabto.cli.app import app, err_console, load_domain_for, load_taskset_arg, registry
+from cabto.errors import InputError
+
+
+@app.command("plan")
+def plan_cmd(
+    taskset: str = typer.Argument(..., help="A task-set file, a built-in task set, or a PDDL problem file."),
+    domain: Optional[Path] = typer.Option(None, "--domain", help="PDDL domain with the action models "
+                                          "(default: the built-in reference domain of a built-in task set)."),
+    goal: Optional[List[str]] = typer.Option(None, "--goal", help="Plan only this goal (repeatable)."),
+    planner: str = typer.Option("bt-expansion", "--planner",
+                                help="bt-expansion, fast-downward, pyperplan, a plugin's planner "
+                                     "(see cabto plugins) or any unified-planning engine."),
+    export: str = typer.Option("xml,dot,ascii", "--export",
+                               help="BT exporters to write: xml, dot, ascii, or a plugin's exporter."),
+    out: Path = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
+    max_expanded: Optional[int] = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
+    time_limit: Optional[float] = typer.Option(None, "--time-limit", help="Seconds per goal."),
+    full_tree: bool = typer.Option(False, "--full-tree", help="BT Expansion: output the whole expanded tree."),
+) -> None:
+    """Plan one BT per goal and write it in BehaviorTree.CPP XML, dot and ASCII."""
+    import time
+
+    from cabto.bt.nodes import execute, size
+    from cabto.io.files import write_atomic
+
+    reg = registry()
+    formats = list(dict.fromkeys(f.strip() for f in export.split(",") if f.strip()))
+    known = reg.names("exporter")
+    bad = [f for f in formats if f not in known]
+    if bad:
+        raise typer.BadParameter(f"unknown format {bad[0]!r}; expected {', '.join(known) or 'an exporter, but none is enabled'}",
+                                 param_hint="--export")
+    exporters = {f: reg.create("exporter", f) for f in formats}
+    bt_planner = _planner(reg, planner)
+    if taskset.endswith(".pddl"):
+        from cabto.io.pddl import load_pddl
+
+        if domain is None:
+            raise InputError("a PDDL problem needs its domain: give --domain DOMAIN.pddl", file=taskset)
+        model = load_pddl(domain, [taskset])
+        dom, tasks = model.domain, list(model.tasks)
+    else:
+        ts = load_taskset_arg(taskset)
+        dom = load_domain_for(ts, domain)
+        tasks = ts.tasks()
+    if goal:
+        names = {t.name for t in tasks}
+        for g in goal:
+            if g not in names:
+                raise InputError(f"no goal {g!r} (goals: {', '.join(sorted(names))})", field="--goal")
+        tasks = [t for t in tasks if t.name in goal]
+
+    console = err_console()
+    summary: dict = {"planner": planner, "domain": dom.name, "goals": {}}
+    for task in tasks:
+        t0 = time.perf_counter()
+        entry: dict = {}
+        outcome = bt_planner.plan(dom, task, time_limit=time_limit, max_expanded=max_expanded,
+                                  full_tree=full_tree)
+        tree = outcome.tree
+        entry.update(status=outcome.status, expanded=outcome.expanded)
+        if outcome.context is not None:
+            entry["planning_context"] = outcome.context.model_dump(mode="json")
+        entry["time_s"] = round(time.perf_counter() - t0, 4)
+        if tree is not None:
+            run = execute(tree, task.init)
+            entry.update(bt_size=size(tree), plan_length=len(run.actions),
+                         plan=[a.name for a in run.actions], reaches_goal=task.goal <= run.state)
+            for exporter in exporters.values():
+                write_atomic(out / "bt" / f"{task.name}{exporter.suffix}", exporter.export(task.name, tree, dom))
+        summary["goals"][task.name] = entry
+        console.print(f"{task.name}: {entry['status']}"
+                      + (f", {entry['plan_length']} steps, BT size {entry['bt_size']}" if tree is not None else "")
+                      + f" ({entry['time_s']:.3f} s)")
+    write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    typer.echo(str(out / "summary.json"))
+
+
+def _planner(reg, name: str):
+    """A registered planner, or any unified-planning engine compiled to BTs."""
+    if name in reg.names("planner"):
+        return reg.create("planner", name)
+    from cabto.planning.compile import available_engines
+    from cabto.plugins.builtin import ClassicalPlanner
+
+    if name in available_engines():
+        return ClassicalPlanner(name)
+    raise InputError(f"unknown planner {name!r}; available: {', '.join(reg.names('planner'))}, "
+                     f"or a unified-planning engine: {', '.join(available_engines())}", field="--planner")

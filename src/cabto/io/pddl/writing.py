@@ -1,0 +1,111 @@
+"""Writing PDDL: core domains and tasks to unified-planning problems, and through its writer to text."""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Iterable
+
+from cabto.core import ROOT_TYPE, Atom, Domain, Task
+from cabto.io.pddl.up_adapter import declare_user_type, drop_object_self_subtype, rename_header, up_env, writer
+
+if TYPE_CHECKING:  # pragma: no cover
+    import unified_planning.model as upm
+
+
+def to_up_problem(domain: Domain, task: Task | None = None) -> "upm.Problem":
+    """Build a unified-planning Problem for ``domain`` (and ``task`` if given)."""
+    env = up_env()
+    from unified_planning.model import Fluent, InstantaneousAction, Object as UPObject, Problem
+    from unified_planning.model.metrics import MinimizeActionCosts
+
+    tm = env.type_manager
+    em = env.expression_manager
+    typed = bool(domain.types.names)
+    # In a typed domain that also uses `object` as an argument type, `object`
+    # must be a real UP type above the declared ones; in an untyped domain it
+    # is UP's flat `object`; otherwise top-level types have no father.
+    root_used = any(p.type == ROOT_TYPE for pr in domain.predicates for p in pr.params) or any(
+        p.type == ROOT_TYPE for s in domain.schemas for p in s.parameters) or any(
+        o.type == ROOT_TYPE for o in domain.constants + (task.objects if task else ()))
+    root = tm.UserType(ROOT_TYPE) if (root_used or not typed) else None
+    utypes: dict[str, Any] = {ROOT_TYPE: root}
+
+    def param_type(name: str):
+        if name not in utypes:
+            parent = domain.types.parent(name)
+            utypes[name] = tm.UserType(name, param_type(parent) if parent != ROOT_TYPE else root)
+        return utypes[name]
+
+    pb = Problem(task.name if task else domain.name, env)
+    for t in domain.types.names:
+        declare_user_type(pb, param_type(t))
+    fluents = {}
+    for p in domain.predicates:
+        f = Fluent(p.name, tm.BoolType(), OrderedDict((prm.name.lstrip("?"), param_type(prm.type)) for prm in p.params), env)
+        fluents[p.name] = f
+        pb.add_fluent(f, default_initial_value=False)
+    objects: dict[str, Any] = {}
+    for o in domain.constants + (task.objects if task else ()):
+        if o.name in objects:  # a task object that is also a domain constant is declared once
+            continue
+        objects[o.name] = UPObject(o.name, param_type(o.type), env)
+        pb.add_object(objects[o.name])
+
+    costs = {}
+    for s in domain.schemas:
+        act = InstantaneousAction(s.name, OrderedDict((p.name.lstrip("?"), param_type(p.type)) for p in s.parameters), env)
+        params = {"?" + p.name: p for p in act.parameters}
+
+        def fx(a: Atom):
+            return fluents[a.predicate](*[params[x] if x.startswith("?") else objects[x] for x in a.args])
+
+        for a in sorted(s.pre):
+            act.add_precondition(fx(a))
+        for a in sorted(s.neg_pre):
+            act.add_precondition(em.Not(fx(a)))
+        for x, y in sorted(s.distinct):
+            act.add_precondition(em.Not(em.Equals(params[x], params[y])))
+        for a in sorted(s.add):
+            act.add_effect(fx(a), True)
+        for a in sorted(s.delete):
+            act.add_effect(fx(a), False)
+        pb.add_action(act)
+        costs[act] = em.Int(int(s.cost)) if float(s.cost).is_integer() else em.Real(s.cost)
+    if domain.uses_costs:
+        pb.add_quality_metric(MinimizeActionCosts(costs, environment=env))
+    if task is not None:
+        def gx(a: Atom):
+            return fluents[a.predicate](*[objects[x] for x in a.args])
+
+        for a in sorted(task.init):
+            pb.set_initial_value(gx(a), True)
+        for a in sorted(task.goal):
+            pb.add_goal(gx(a))
+    return pb
+
+
+def domain_to_pddl(domain: Domain) -> str:
+    """PDDL domain text for ``domain``."""
+    pb = to_up_problem(domain)
+    text = writer(pb, domain).get_domain()
+    text = drop_object_self_subtype(text)
+    return rename_header(text, "domain", domain.name, domain.name)
+
+
+def task_to_pddl(domain: Domain, task: Task) -> str:
+    """PDDL problem text for ``task`` over ``domain``."""
+    pb = to_up_problem(domain, task)
+    text = writer(pb, domain).get_problem()
+    return rename_header(text, "problem", task.name, domain.name)
+
+
+def write_pddl(domain: Domain, tasks: Iterable[Task], out: str | Path) -> list[Path]:
+    """Write ``out/domain.pddl`` and ``out/problems/<task>.pddl`` atomically."""
+    from cabto.io.files import write_atomic
+
+    out = Path(out)
+    written = [write_atomic(out / "domain.pddl", domain_to_pddl(domain))]
+    for t in tasks:
+        written.append(write_atomic(out / "problems" / f"{t.name}.pddl", task_to_pddl(domain, t)))
+    return written

@@ -1,0 +1,322 @@
+"""Arrangement: putting the world into a symbolic state (``reset``), finding free spots, sampling states.
+
+``reset(state)`` puts every movable object where the state says (on a support, in a container, in
+a gripper), at a free spot drawn from the simulator's seeded generator, lets the world settle, and
+verifies by observation.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+import pybullet as p
+
+from cabto.core.atoms import Atom
+from cabto.plugins.interfaces import UnrealizableState, check_state_vocabulary
+from cabto.scene import Kind
+from cabto.sim.pybullet import fixtures as FX
+from cabto.sim.pybullet.panda import DOWN, HOME, side
+from cabto.sim.pybullet.scene import WALL, ObjectSpec
+
+
+
+class Arrangement:
+    """The arranging half of :class:`~cabto.sim.pybullet.sim.PyBulletSimulator` (a mixin)."""
+
+    def _reseed(self, seed: object) -> None:
+        """Make what follows a function of ``seed`` only, not of the calls before it: the random
+        spots ``arrange`` draws, and the layout it remembers. Without this, the same start arranged
+        after a different history lands elsewhere, and runs differ with the number of workers."""
+        self.rng = random.Random(f"{self._seed}:{seed}")
+        self._spots, self._spots_for = {}, None
+
+    def reset(self, state: frozenset[Atom]) -> None:
+        state = frozenset(state)
+        if not self._sampled:  # a reset on its own: its layout depends on the state alone
+            self._reseed(",".join(sorted(map(str, state))))
+        self._sampled = False
+        for attempt in range(6):  # free spots are drawn at random; a crowded table may need a redraw
+            try:
+                self.arrange(state)
+                break
+            except UnrealizableState as e:
+                if not e.reason.startswith("no room") or attempt == 5:
+                    raise
+        self.world.step(self.settle_steps)
+        got = self.observe()
+        missing = sorted(state - got)
+        if missing:
+            raise UnrealizableState("after settling the scene does not show these atoms", missing)
+
+    def arrange(self, state: frozenset[Atom]) -> None:
+        """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify).
+
+        The spots chosen for the last arranged state are remembered, so a reset to a state that
+        ``sample_state`` has just arranged reuses its layout (a crowded table stays solvable)."""
+        self._new_spots: dict[str, tuple[float, float]] = {}
+        self._arrange(state)
+        self._spots, self._spots_for = self._new_spots, state
+
+    def _arrange(self, state: frozenset[Atom]) -> None:
+        check_state_vocabulary(self.ts, state)
+        rel, bad = self.relations(state)
+        if bad:
+            raise UnrealizableState("an object cannot be in two places at once", bad)
+        init_rel, _ = self.relations(self.ts.init)
+        for o in self.movables():  # objects the state says nothing about stay where init puts them
+            rel.setdefault(o.name, init_rel.get(o.name, ("on", o.support or "")))
+        holders = [arm for how, t in rel.values() if how in ("held", "held2") for arm in t.split("|")]
+        if len(holders) != len(set(holders)):
+            raise UnrealizableState("a gripper cannot hold two things",
+                                    [a for a in state if self.semantics.roles.get(a.predicate) == "holding"])
+        cid = self.world.cid
+        for arm in self.arms.values():
+            arm.release()
+            arm.restore_contacts()
+        p.restoreState(self._clean, physicsClientId=cid)
+        # restoreState keeps the contact pairs of the old layout; a collision pass with the
+        # bodies parked apart drops them (else a stale manifold shoves the new stack apart).
+        p.performCollisionDetection(physicsClientId=cid)
+        if self.spec.platform.value == "mobile":
+            for arm in self.arms.values():
+                arm.set_base(0.0, 0.0, 0.0)  # the robot waits in the middle of the room
+        for arm in self.arms.values():
+            arm.set_joints(HOME, 0.04)
+        self._arrange_fixtures(state)
+        placed: dict[str, tuple[float, float, float]] = {}
+        occupied: dict[str, list[tuple[float, float, float]]] = {}  # support -> [(x, y, radius)]
+        pending = dict(rel)
+        for _ in range(len(pending) + 1):
+            progress = False
+            for x, (how, target) in sorted(pending.items()):
+                o = self.spec.objects[x]
+                if how == "on" and self.kinds.get(target) in ("item", "box") and target not in placed:
+                    continue  # its support is not placed yet
+                if how == "on" and self.kinds.get(target) in ("item", "box") and \
+                        any(t == ("on", target) for y, t in rel.items() if y != x and y in placed):
+                    raise UnrealizableState(f"{target} cannot carry two things",
+                                            [Atom(a.predicate, a.args) for a in state if a.args[-1:] == (target,)])
+                self._place(o, how, target, placed, occupied, state)
+                del pending[x]
+                progress = True
+                break
+            if not pending:
+                break
+            if not progress:
+                raise UnrealizableState("objects stand on each other in a cycle",
+                                        [a for a in state if a.args and a.args[0] in pending])
+        self._arrange_liquid(state)
+
+    def _arrange_fixtures(self, state: frozenset[Atom]) -> None:
+        roles = self.semantics.roles
+        door: dict[str, str] = {}
+        on: dict[str, bool] = {}
+        for a in sorted(self.ts.init) + sorted(state):  # the state overrides the initial defaults
+            role = roles.get(a.predicate)
+            if role in ("open", "closed") and a.args and a.args[0] in self.chests:
+                door[a.args[0]] = role
+            elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
+                on[a.args[0]] = role == "switchedon"
+        for kind, table in (("door", door), ("switch", on)):
+            for a in state:
+                r = roles.get(a.predicate)
+                if a.args and ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or
+                               (kind == "switch" and r in ("switchedon", "switchedoff")
+                                and on.get(a.args[0]) != (r == "switchedon"))):
+                    raise UnrealizableState(f"{a.args[0]} cannot be both", [b for b in state if b.args == a.args
+                                                                            and roles.get(b.predicate) == r])
+        cid = self.world.cid
+        for name, body in self.chests.items():
+            p.resetJointState(body, 0, 1.35 if door.get(name) == "open" else 0.0, 0.0, physicsClientId=cid)
+        for name, (body, j) in self.buttons.items():
+            p.resetJointState(body, j, 0.0, 0.0, physicsClientId=cid)
+            self._pressed[name] = False
+            self._set_switch(name, on.get(name, False))
+
+    def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
+        """Two spots on the bottom of a chest, side by side (world frame, on the bottom's top face)."""
+        o = self.spec.objects[name]
+        ix, iy, _ = FX.ChestGeometry(o.half, False).inner
+        pos, orn = p.getBasePositionAndOrientation(self.chests[name], physicsClientId=self.world.cid)
+        return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1)]
+
+    def _arrange_liquid(self, state: frozenset[Atom]) -> None:
+        vessels = [v.name for v in self.spec.of(Kind.VESSEL)]
+        if not vessels:
+            return
+        roles = self.semantics.roles
+        cap = self.spec.capacity
+        amount = {"full": cap, "halffull": cap // 2, "empty": 0}
+        want: dict[str, int] = {}
+        for a in sorted(state):
+            role = roles.get(a.predicate)
+            if role in amount and a.args and a.args[0] in vessels:
+                if a.args[0] in want and want[a.args[0]] != amount[role]:
+                    raise UnrealizableState(f"{a.args[0]} cannot have two fill levels",
+                                            [b for b in state if b.args[:1] == a.args[:1] and roles.get(b.predicate) in amount])
+                want[a.args[0]] = amount[role]
+        total = sum(want.values())
+        if total > len(self.particles):
+            raise UnrealizableState(f"there is liquid for {len(self.particles)} particles, the state asks for {total}",
+                                    [a for a in state if roles.get(a.predicate) in ("full", "halffull")])
+        bodies = list(reversed(self.particles))
+        for v in vessels:
+            if want.get(v):
+                self._pour_into(v, want[v], bodies)
+        self._park_particles(bodies)
+
+    def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state) -> None:
+        cid = self.world.cid
+        body = self.body(o.name)
+        hz = o.half[2]
+        if how == "held2":
+            self._place_held_by_two(o, target.split("|"), placed)
+            return
+        if how == "held" and self.too_big_for_one_gripper(o.name):
+            raise UnrealizableState(f"{o.name} is too big for one gripper",
+                                    [a for a in state if a.args[-1:] == (o.name,)])
+        if how == "held":
+            arm = self.arm_for(target or None)
+            reach = sorted(self.spec.reach.get(arm.name, ())) or [s.name for s in self.spec.of(Kind.SURFACE)]
+            # hold it over the arm's own side, out of the other arm's way
+            s = min((self.spec.objects[n] for n in reach), key=lambda o: (abs(o.xy[1] - arm.base[1]), o.name))
+            hold = (s.xy[0], s.xy[1] * 0.6 + arm.base[1] * 0.4, self.top(s.name) + 0.22)
+            if self.spec.platform.value == "mobile":  # in front of the robot, wherever it is
+                hold = (arm.base[0] + 0.45 * math.cos(arm.yaw), arm.base[1] + 0.45 * math.sin(arm.yaw),
+                        self.spec.table_z + 0.25)
+            orient = DOWN
+            if o.kind == Kind.VESSEL:  # vessels are carried upright in a side grasp
+                orient = side(math.atan2(hold[1] - arm.base[1], hold[0] - arm.base[0]))
+            arm.set_joints(arm.ik(hold, orient), fingers=min(o.half[0], o.half[1]))
+            inv = p.invertTransform((0, 0, 0), orient)[1]
+            arm.attach_at(body, (0, 0, 0), inv)
+            placed[o.name] = hold
+            return
+        tgt = self.spec.objects.get(target)
+        if tgt is None:
+            raise UnrealizableState(f"{o.name} has nowhere to be", [a for a in state if o.name in a.args])
+        if how == "in" and target in self.chests:
+            n = len(occupied.setdefault(target, []))
+            slots = self.chest_slots(target)
+            if n >= len(slots):
+                raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
+            sx, sy, sz = slots[n]  # (the placement is recorded in ``occupied`` below)
+            xyz = (sx, sy, sz + hz + 0.002)
+        elif how == "in":
+            cpos = placed.get(target)
+            if cpos is None:
+                raise UnrealizableState(f"{target} is not placed", [])
+            n = len(occupied.setdefault(target, []))
+            if n >= 4:
+                raise UnrealizableState(f"{target} is full", [a for a in state if a.args[-1:] == (target,)])
+            dx = (tgt.half[0] - WALL) / 2 * (1 if n % 2 else -1)
+            dy = (tgt.half[1] - WALL) / 2 * (1 if n // 2 else -1)
+            xyz = (cpos[0] + dx * 0.5, cpos[1] + dy * 0.5, cpos[2] - tgt.half[2] + WALL + hz + 0.002)
+        elif tgt.kind in (Kind.ITEM, Kind.BOX):
+            sx, sy, sz = placed[target]
+            xyz = (sx, sy, sz + tgt.half[2] + hz + 0.001)
+        elif tgt.kind == Kind.PLACE:
+            if occupied.get(target):
+                raise UnrealizableState(f"{target} can hold one thing", [a for a in state if a.args[-1:] == (target,)])
+            occupied[target] = [(tgt.xy[0], tgt.xy[1], 0.0, 0.0)]
+            xyz = (tgt.xy[0], tgt.xy[1], self.top(target) + hz + 0.001)
+        elif tgt.kind == Kind.SURFACE:
+            prefer = self._spots.get(o.name) if self._spots_for == state else o.xy
+            xy = self.free_spot(target, o, occupied, prefer=prefer)
+            self._new_spots[o.name] = xy
+            if xy is None:
+                raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
+            xyz = (xy[0], xy[1], self.top(target) + hz + 0.001)
+        else:
+            raise UnrealizableState(f"{o.name} cannot be on {target}", [a for a in state if o.name in a.args])
+        occupied.setdefault(target, []).append((xyz[0], xyz[1], o.half[0], o.half[1]))
+        yaw = 0.0
+        p.resetBasePositionAndOrientation(body, xyz, p.getQuaternionFromEuler((0, 0, yaw)), physicsClientId=cid)
+        placed[o.name] = xyz
+
+    def wall_grasps(self, name: str, pose=None) -> dict[str, tuple[float, float, float]]:
+        """Where each arm grasps a big box: the top of the side wall facing it (world frame)."""
+        o = self.spec.objects[name]
+        (bx, by, bz), _ = pose or p.getBasePositionAndOrientation(self.body(name), physicsClientId=self.world.cid)
+        out = {}
+        for arm_name, arm in self.arms.items():
+            side = 1.0 if arm.base[1] > by else -1.0
+            out[arm_name] = (bx, by + side * (o.half[1] - WALL / 2), bz + o.half[2] - 0.02)
+        return out
+
+    def _place_held_by_two(self, o: ObjectSpec, arm_names: list[str], placed) -> None:
+        shared = set.intersection(*(set(self.spec.reach.get(a, ())) for a in arm_names)) or \
+            {s.name for s in self.spec.of(Kind.SURFACE)}
+        s = self.spec.objects[sorted(shared)[0]]
+        center = (s.xy[0], s.xy[1], self.top(s.name) + o.half[2] + 0.12)
+        body = self.body(o.name)
+        p.resetBasePositionAndOrientation(body, center, (0, 0, 0, 1), physicsClientId=self.world.cid)
+        grasps = self.wall_grasps(o.name, (center, (0, 0, 0, 1)))
+        for a in arm_names:
+            arm = self.arms[a]
+            arm.set_joints(arm.ik(grasps[a], DOWN), fingers=WALL / 2)
+            arm.attach(body)
+        placed[o.name] = center
+
+    @staticmethod
+    def _corridor_blocked(arm, xy, taken, strict: bool) -> bool:
+        """Whether something stands where a side-grasping hand (about 20 cm wide) and its wrist come
+        in from ``arm``'s base towards ``xy`` (the last 25 cm)."""
+        if not strict:
+            return False
+        yaw = math.atan2(xy[1] - arm.base[1], xy[0] - arm.base[0])
+        ux, uy = math.cos(yaw), math.sin(yaw)
+        for tx, ty, thx, thy in taken:
+            rx, ry = tx - xy[0], ty - xy[1]
+            along = -(rx * ux + ry * uy)
+            across = abs(-rx * uy + ry * ux)
+            if 0.0 < along < 0.25 and across < 0.1 + max(thx, thy):
+                return True
+        return False
+
+    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None):
+        """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none)."""
+        s = self.spec.objects[surface]
+        if occupied is None:
+            occupied = {}
+            f = self.facts()
+            for x, sup in f.support.items():
+                if sup == surface and x != o.name:
+                    pos = p.getBasePositionAndOrientation(self.body(x), physicsClientId=self.world.cid)[0]
+                    q = self.spec.objects[x]
+                    occupied.setdefault(surface, []).append((pos[0], pos[1], q.half[0], q.half[1]))
+        # Footprints are axis-aligned rectangles (objects are reset and placed upright, yaw 0).
+        taken = list(occupied.get(surface, []))
+        taken += [(q.xy[0], q.xy[1], q.half[0], q.half[1]) for q in self.spec.objects.values()
+                  if q.kind in (Kind.PLACE, Kind.SURFACE) and q.support == surface]
+        hx, hy = o.half[0], o.half[1]
+        mx, my = max(0.0, s.half[0] - hx - 0.015), max(0.0, s.half[1] - hy - 0.015)
+        candidates = [tuple(prefer)] if prefer else []
+        candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
+        # then a systematic scan, so a crowded table's last free spot is found
+        candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
+        # Vessels are grasped from the side: room for the hand if possible, else a little less.
+        for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):
+            for xy in candidates:
+                if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
+                    continue
+                if o.kind == Kind.VESSEL and any(
+                        not 0.47 < math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.75
+                        or self._corridor_blocked(a, xy, taken, gap == 0.12)
+                        for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())):
+                    continue  # room between the arm's base and the vessel, and within reach
+                if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap
+                       for tx, ty, thx, thy in taken):
+                    return xy
+        return None
+
+    # -- sampling ------------------------------------------------------------------------------
+
+    def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
+        from cabto.sim.pybullet.sampling import sample_state
+
+        self._reseed(rng.getrandbits(64))  # the reset that follows arranges with this seed
+        out = sample_state(self, frozenset(required), rng)
+        self._sampled = True
+        return out

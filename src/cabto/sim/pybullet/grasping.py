@@ -1,0 +1,96 @@
+"""Single-arm pick and place: picking, placing on a surface or place, stacking, putting into a container.
+
+A program does what its motion does and nothing more: ``pick`` closes the gripper on its object
+wherever that object is, ``place`` lets go above its target. Whether the world then matches an
+action model is for the consistency check to observe.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Iterator
+
+import pybullet as p
+
+from cabto.plugins.interfaces import PolicyFailure
+from cabto.scene import Kind
+from cabto.sim.pybullet.approach import drop_point, grasp_height, grasp_yaw, pose
+from cabto.sim.pybullet.navigation import navigate
+from cabto.sim.pybullet.panda import down
+from cabto.sim.pybullet.vessels import drop_vessel, pick_vessel
+
+
+def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    if arm.held is not None:
+        raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
+    yield from navigate(sim, arm, s)
+    body = sim.body(x)
+    (px, py, pz), orn = pose(sim, x)
+    o = sim.spec.objects[x]
+    if o.kind == Kind.VESSEL:
+        yield from pick_vessel(sim, arm, x, hp)
+        return
+    orient = down(grasp_yaw(orn))
+    grasp_z = grasp_height(sim, x, hp["grasp_offset"])
+    yield from arm.open_gripper()
+    yield from arm.move_to((px, py, grasp_z + hp["approach"]), orient, hp["speed"])
+    yield from arm.move_line((px, py, grasp_z), orient)
+    yield from arm.close_gripper(body)
+    yield from arm.move_line((px, py, grasp_z + hp["lift"]), orient)
+    yield from arm.home()
+
+
+def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
+    """Lower the held ``x`` until its bottom is ``clearance`` above ``z_bottom`` at ``xy``, let go."""
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
+    orient = down(0.0)
+    o = sim.spec.objects[x]
+    yield from arm.move_to((xy[0], xy[1], z_bottom + 2 * max(o.half) + hp["approach"]), orient, hp["speed"])
+    # Measure how far the grasp target is above the object's bottom in this grasp, then descend.
+    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
+    z = z_bottom + hp["clearance"] + gap
+    yield from arm.move_line((xy[0], xy[1], z), orient)
+    yield from arm.open_gripper()
+    yield from arm.move_line((xy[0], xy[1], z + hp["approach"]), orient)
+    yield from arm.home()
+
+
+def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    t = sim.spec.objects[s]
+    o = sim.spec.objects[x]
+    if arm.held == sim.body(x):
+        yield from navigate(sim, arm, s)
+    if t.kind == Kind.PLACE:
+        xy = t.xy
+    elif t.kind == Kind.SURFACE:
+        xy = sim.free_spot(s, o)
+        if xy is None:
+            raise PolicyFailure(f"there is no free spot on {s}")
+    else:
+        raise PolicyFailure(f"{s} is not a surface or a place")
+    if o.kind == Kind.VESSEL:
+        spots = [xy]
+        if t.kind == Kind.SURFACE:  # a few other free spots, in case the carry path to one is blocked
+            for _ in range(12):
+                other = sim.free_spot(s, o)
+                if other is not None and all(math.dist(other, q) > 0.03 for q in spots):
+                    spots.append(other)
+        yield from drop_vessel(sim, arm, x, spots, sim.top(s), hp)
+        return
+    yield from _drop(sim, arm, x, xy, sim.top(s), hp)
+
+
+def stack(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    if sim.spec.objects[s].kind not in (Kind.ITEM, Kind.BOX):
+        raise PolicyFailure(f"{s} is not something to stack on")
+    (sx, sy, _), _ = pose(sim, s)
+    top = p.getAABB(sim.body(s), physicsClientId=sim.world.cid)[1][2]
+    yield from _drop(sim, arm, x, (sx, sy), top, hp)
+
+
+def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
+    if arm.held == sim.body(x):
+        yield from navigate(sim, arm, s)
+    dx, dy, dz = drop_point(sim, s)
+    yield from _drop(sim, arm, x, (dx, dy), dz, hp)

@@ -1,0 +1,109 @@
+"""Fixtures: opening and closing a lid or door by its handle, pressing a device's button."""
+
+from __future__ import annotations
+
+import math
+from typing import Iterator
+
+import pybullet as p
+
+from cabto.plugins.interfaces import PolicyFailure
+from cabto.sim.pybullet import fixtures as FX
+from cabto.sim.pybullet.navigation import navigate
+from cabto.sim.pybullet.panda import down
+
+
+def _chest_point(sim, name: str, local) -> tuple[float, float, float]:
+    pos, orn = p.getBasePositionAndOrientation(sim.chests[name], physicsClientId=sim.world.cid)
+    return p.multiplyTransforms(pos, orn, local, (0, 0, 0, 1))[0]
+
+
+def _handle_at(sim, name: str, angle: float) -> tuple[float, float, float]:
+    """The handle bar's centre when the lid stands at ``angle``."""
+    hx, hy, hz = sim.spec.objects[name].half
+    u, w = 2 * hx + FX.HANDLE_RISE, FX.LID_T / 2
+    local = (-hx + u * math.cos(angle) - w * math.sin(angle), 0.0, 2 * hz + u * math.sin(angle) + w * math.cos(angle))
+    return _chest_point(sim, name, local)
+
+
+def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
+    if c not in sim.chests:
+        raise PolicyFailure(f"{c} has no lid or door")
+    if arm.held is not None:
+        raise PolicyFailure(f"{arm.name} holds {sim.world.name_of(arm.held)}; a hand is needed for the lid")
+    yield from navigate(sim, arm, c)
+    start = sim.lid_angle(c)
+    o = sim.spec.objects[c]
+    # Grasp the lip handle from above, fingers closing across the bar; the bar then turns inside
+    # the fingers (a point grasp) while the hand keeps pointing down, the arm's easiest pose. The
+    # bar stands off the lid's edge, so the fingers stay clear of the lid as it turns.
+    orient = down(o.yaw + math.pi / 2)
+
+    def hand(a: float):
+        return _handle_at(sim, c, a), orient
+
+    h = _handle_at(sim, c, start)
+    yield from arm.open_gripper()
+    arm.finger_target = 0.022  # half open: the back finger must fit between the bar and the lid
+    yield from arm.move_to((h[0], h[1], h[2] + hp["approach"]), orient, hp["speed"])
+    yield from arm.move_line((h[0], h[1], h[2] + hp["grasp_offset"]), orient)
+    arm.finger_target = 0.0
+    for _ in range(30):
+        yield from sim.world.run(4)
+        if arm.touching(sim.chests[c], link=0) and arm.finger_width() > 0.015:
+            break
+    else:
+        raise PolicyFailure(f"{arm.name}: the gripper closed without grasping the handle of {c}")
+    try:
+        arm.attach_point(sim.chests[c], 0)
+        yield from _turn_lid(sim, arm, hand, start, goal)
+    finally:
+        arm.release()
+        arm.finger_target = 0.025  # open, but not so wide that the back finger touches the lid
+    for _ in range(12):  # let the fingers leave the bar before lifting off it
+        yield from sim.world.run(4)
+        if arm.finger_width() > 0.045:
+            break
+    here = arm.ee_pose()[0]
+    yield from arm.move_line((here[0], here[1], here[2] + hp["approach"]), orient)
+    yield from arm.home()
+
+
+def _turn_lid(sim, arm, hand, start: float, goal: float) -> Iterator[int]:
+    n = max(2, int(abs(goal - start) / math.radians(8)))
+    path = []
+    with arm.trial():
+        for k in range(1, n + 1):
+            q = arm.ik(*hand(start + (goal - start) * k / n))
+            path.append(q)
+            arm.put(q)
+    yield from arm.move_path(path, 0.8)
+    yield from sim.world.run(16)
+
+
+def open_(sim, arm, c: str, hp) -> Iterator[int]:
+    # 1.35 rad is well past "open" (1 rad); the lid's friction holds it there
+    yield from _move_lid(sim, arm, c, min(FX.LID_MAX, 1.35), hp)
+
+
+def close(sim, arm, c: str, hp) -> Iterator[int]:
+    yield from _move_lid(sim, arm, c, 0.0, hp)
+
+
+def press(sim, arm, d: str, hp) -> Iterator[int]:
+    """Push the device's button down with the closed fingers and let it spring back."""
+    if d not in sim.buttons:
+        raise PolicyFailure(f"{d} has no button")
+    yield from navigate(sim, arm, d)
+    body, joint = sim.buttons[d]
+    top = p.getLinkState(body, joint, computeForwardKinematics=True, physicsClientId=sim.world.cid)[4]
+    z_top = top[2] + FX.BUTTON_HALF[2]
+    orient = down(sim.spec.objects[d].yaw + math.pi / 2)  # the hand's width along the fixture's side
+    arm.finger_target = 0.0
+    yield from arm.move_to((top[0], top[1], z_top + hp["approach"]), orient, hp["speed"])
+    # the grasp target is ~1 cm above the fingertips: go down by the button's travel
+    yield from arm.move_line((top[0], top[1], z_top + 0.01 - FX.BUTTON_TRAVEL), orient, speed=0.6)
+    yield from sim.world.run(8)
+    yield from arm.move_line((top[0], top[1], z_top + hp["approach"]), orient)
+    arm.finger_target = 0.04
+    yield from arm.home()

@@ -1,0 +1,199 @@
+"""Vessels: grasping one from the side, setting it down upright, pouring from it (closed loop)."""
+
+from __future__ import annotations
+
+import math
+from typing import Iterator
+
+import pybullet as p
+
+from cabto.plugins.interfaces import PolicyFailure
+from cabto.scene import Kind
+from cabto.sim.pybullet.approach import corridor_clear, pose, side_yaw, sweeps_clear
+from cabto.sim.pybullet.panda import line_paths, side
+
+
+def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
+    """Grasp a vessel from the side at mid-height and lift it upright (no liquid spilled)."""
+    body = sim.body(x)
+    (px, py, pz), _ = pose(sim, x)
+    yaw = side_yaw(arm, (px, py), sim, (x,))
+    orient = side(yaw)
+    back = (math.cos(yaw) * hp["approach"], math.sin(yaw) * hp["approach"])
+    z = pz + hp["grasp_offset"]
+    yield from arm.open_gripper()
+    yield from arm.move_to((px - back[0], py - back[1], z + 0.12), orient, hp["speed"])
+    yield from arm.move_line((px - back[0], py - back[1], z), orient)
+    yield from arm.move_line((px, py, z), orient)
+    yield from arm.close_gripper(body)
+    yield from arm.move_line((px, py, z + hp["lift"]), orient)
+
+
+def drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
+    """Set a held vessel down upright at the first of ``spots`` it can be carried to, let go,
+    back off sideways."""
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
+    o = sim.spec.objects[x]
+    # Carried upright along Cartesian lines: a joint-space move would tilt it on the way and spill.
+    here = arm.ee_pose()[0]
+    high = max(here[2], z_bottom + 2 * o.half[2] + hp["approach"])
+    yield from arm.move_line((here[0], here[1], high), arm.ee_pose()[1])
+    point = p.multiplyTransforms((0, 0, 0), arm.ee_pose()[1], (0, 0, 1), (0, 0, 0, 1))[0]
+    current = math.atan2(point[1], point[0])
+    # The wrist stays as it is when the way in is clear (turning it while carrying can run into a
+    # joint limit); else the clearest direction; else any clear one whose path is continuous; and
+    # if no direction works for a spot, the next spot. A way along which the arm itself (forearm,
+    # hand, fingers) would sweep into something standing there is taken only if there is no other.
+    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]  # grasp above bottom
+    others = [sim.body(m.name) for m in sim.movables() if m.name != x]
+    failure: PolicyFailure | None = None
+    chosen = fallback = None
+    for xy in spots:
+        best = side_yaw(arm, xy, sim, (x,))
+        candidates = [current] if corridor_clear(sim, arm, xy, current, (x,)) else []
+        candidates += [best] + [best + d for d in (0.4, -0.4, 0.8, -0.8)
+                                if corridor_clear(sim, arm, xy, best + d, (x,))]
+        for yaw in candidates:
+            try:
+                plan = line_paths(arm, [((xy[0], xy[1], high), side(yaw)),
+                                        ((xy[0], xy[1], z_bottom + hp["clearance"] + gap), side(yaw))])
+            except PolicyFailure as e:
+                failure = e
+                continue
+            if sweeps_clear(arm, plan[0] + plan[1], others):
+                chosen = (yaw, plan)
+                break
+            fallback = fallback or (yaw, plan)
+        if chosen is not None:
+            break
+    chosen = chosen or fallback
+    if chosen is None:
+        raise failure or PolicyFailure(f"no way to set {x} down")
+    yaw, (path, descent) = chosen
+    orient = side(yaw)
+    yield from arm.move_path(path, 1.2)
+    yield from arm.move_path(descent, 1.2)
+    yield from arm.open_gripper()
+    for _ in range(10):  # the fingers must be clear of the vessel before the hand backs off
+        if arm.finger_width() > 2 * min(o.half[0], o.half[1]) + 0.015:
+            break
+        yield from sim.world.run(4)
+    here = arm.ee_pose()[0]
+    yield from arm.move_line((here[0] - math.cos(yaw) * hp["approach"], here[1] - math.sin(yaw) * hp["approach"],
+                              here[2]), orient)
+    yield from arm.move_line((here[0] - math.cos(yaw) * hp["approach"], here[1] - math.sin(yaw) * hp["approach"],
+                              here[2] + 0.1), orient)
+    yield from arm.home()
+
+
+#: How far (m) the tilted source's centre stands back from where its spout would be over the cup's
+#: centre: the liquid leaves the spout moving and lands downstream of it.
+POUR_SETBACK = 0.03
+#: Particles short of the amount at which the tilting stops: the ones in the spout still come out
+#: while it turns back.
+POUR_LEAD = 3
+#: Below this tilt (rad) nothing flows out of a half-full source: the turn back about the spout's
+#: lip goes this far.
+POUR_STOP = math.radians(85.0)
+
+
+def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
+    """Tilt the held vessel ``x`` over the cup ``to`` until ``to`` is half full (or ``x`` is empty)."""
+    if arm.held != sim.body(x):
+        raise PolicyFailure(f"{arm.name} does not hold {x}")
+    src, dst = sim.spec.objects[x], sim.spec.objects[to]
+    if src.kind != Kind.VESSEL or dst.kind != Kind.VESSEL:
+        raise PolicyFailure(f"pouring needs two vessels ({x} into {to})")
+    cap = sim.spec.capacity
+    target = int(hp["amount"] * cap)
+    (cx, cy, cz), _ = pose(sim, to)
+    rim = p.getAABB(sim.body(to), physicsClientId=sim.world.cid)[1][2]
+    here, here_orn = arm.ee_pose()
+    (sx, sy, sz), _ = pose(sim, x)
+    grip_above = here[2] - sz  # the grasp point relative to the source's centre
+    tilt = math.radians(hp["tilt"])
+    first = min(math.radians(60.0), tilt)
+    # The source's centre stays put while it tilts towards the cup about the arm's pointing
+    # direction: beside the cup, high enough that the tilted source clears the rim. The whole way
+    # there is planned before moving (carried upright along Cartesian lines, then the first tilt);
+    # where a joint limit breaks it, the source goes to another side of the cup.
+    failure: PolicyFailure | None = None
+    for turn in (0.0, 0.3, -0.3, 0.6, -0.6):
+        yaw = side_yaw(arm, (cx, cy)) + turn
+        normal = (-math.sin(yaw), math.cos(yaw))
+        # The source stands on the side of the cup it is carried from (it is not carried over the
+        # cup); it tilts towards the cup.
+        sign = 1.0 if (sx - cx) * normal[0] + (sy - cy) * normal[1] <= 0 else -1.0
+        reach_out = src.half[2] * math.sin(tilt) + POUR_SETBACK
+        lowest = src.half[2] * abs(math.cos(tilt)) + src.half[0] * math.sin(tilt)
+        hold = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
+                rim + hp["pour_height"] + lowest + grip_above)
+        high = max(here[2], hold[2] + 0.08)
+        try:
+            paths = line_paths(arm, [((here[0], here[1], high), here_orn),
+                                     ((hold[0], hold[1], high), side(yaw)), (hold, side(yaw))])
+            with arm.trial(paths[-1][-1]):
+                first_q = arm.ik(hold, side(yaw, -sign * first))
+            break
+        except PolicyFailure as e:
+            failure = failure or e
+    else:
+        raise failure
+    for path in paths:
+        yield from arm.move_path(path, 1.2)
+    before = sim.fill_counts()
+    # Closed loop, like a person watching the stream: tilt quickly to where a full vessel is about
+    # to flow, then a few degrees at a time, holding the angle while liquid flows, until enough left.
+    angle = first
+    yield from arm.move_joints(first_q, 1.5, settle=4)
+    last, still, waited = before[x], 0, 0
+    drain = target >= before[x] - 1  # the amount is all there is: pour until nothing is left
+    while waited < 1600:
+        yield from sim.world.run(8)
+        waited += 8
+        now = sim.fill_counts()[x]
+        rate = last - now  # particles that left in this chunk: about as many are on their way
+        if now == 0 or not drain and (before[x] - now + rate >= target - POUR_LEAD or now <= 1):
+            break
+        if now < last:
+            last, still = now, 0
+            continue
+        still += 8
+        if still >= 32 and angle < tilt:
+            angle = min(tilt, angle + math.radians(5.0))
+            yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.0, settle=0)
+            still = 0
+    # Turn back about the spout's lip first: it stays where it is, so what is in the spout drops
+    # into the cup instead of being flung past it (turning about the centre swung it away at
+    # speed). Then upright at the centre.
+    if angle > POUR_STOP:
+        yield from arm.move_path(_lip_turn(sim, arm, x, yaw, sign, angle, POUR_STOP), 2.0, settle=0)
+        angle = POUR_STOP
+    yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle * 0.45)), 3.0, settle=0)
+    yield from arm.move_joints(arm.ik(hold, side(yaw, 0.0)), 2.0, settle=0)
+    yield from sim.world.run(40)  # let the last drops land
+
+
+def _lip_turn(sim, arm, x: str, yaw: float, sign: float, start: float, goal: float,
+              step: float = math.radians(4.0)) -> list[list[float]]:
+    """Joint waypoints that turn the held ``x`` from tilt ``start`` to ``goal`` about the lowest
+    edge of its mouth (the lip the liquid leaves over)."""
+    hx, hy, hz = sim.spec.objects[x].half
+    cid = sim.world.cid
+    hpos, horn = arm.ee_pose()
+    spos, sorn = p.getBasePositionAndOrientation(sim.body(x), physicsClientId=cid)
+    edges = [(hx, 0, hz), (-hx, 0, hz), (0, hy, hz), (0, -hy, hz)]  # the mouth's edges (midpoints)
+    lip = min((p.multiplyTransforms(spos, sorn, e, (0, 0, 0, 1))[0] for e in edges), key=lambda w: w[2])
+    inv_pos, inv_orn = p.invertTransform(hpos, horn)
+    lip_in_hand = p.multiplyTransforms(inv_pos, inv_orn, lip, (0, 0, 0, 1))[0]
+    n = max(1, int(math.ceil(abs(goal - start) / step)))
+    path: list[list[float]] = []
+    with arm.trial():
+        for k in range(1, n + 1):
+            orn = side(yaw, -sign * (start + (goal - start) * k / n))
+            off = p.multiplyTransforms((0, 0, 0), orn, lip_in_hand, (0, 0, 0, 1))[0]
+            q = arm.ik((lip[0] - off[0], lip[1] - off[1], lip[2] - off[2]), orn, near=True)
+            path.append(q)
+            arm.put(q)
+    return path

@@ -1,0 +1,69 @@
+"""The layering of DESIGN.md, checked on the source: who may import whom, and files that stay small."""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).resolve().parent.parent / "src" / "cabto"
+MODULES = sorted(SRC.rglob("*.py"))
+
+
+def _imports(path: Path) -> set[str]:
+    """Every cabto module ``path`` imports, at module level or inside functions."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.add(node.module)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+    return {m for m in out if m == "cabto" or m.startswith("cabto.")}
+
+
+def _package(path: Path) -> str:
+    return ".".join(("cabto",) + path.relative_to(SRC).with_suffix("").parts)
+
+
+def test_there_are_modules_to_check():
+    assert len(MODULES) > 50
+
+
+# (importer prefix, forbidden prefix, why)
+RULES = [
+    ("cabto.lm", "cabto.sim", "LM backends see simulators only through the plugin contracts"),
+    ("cabto.policies", "cabto.sim.pybullet", "policy types reach the robot only through the robot API"),
+    ("cabto.planning", "cabto.sim", "planning knows nothing of simulators"),
+    ("cabto.planning", "cabto.lm", "planning knows nothing of language models"),
+    ("cabto.scene", "cabto.sim", "the scene is simulator-independent"),
+    ("cabto.plugins", "cabto.sim", "the contracts sit below their implementations"),
+    ("cabto.plugins", "cabto.grounding", "the contracts sit below the loop"),
+    ("cabto.io", "cabto.grounding", "file formats sit below the loop"),
+]
+
+
+@pytest.mark.parametrize("importer, forbidden, why", RULES, ids=[f"{a}-not-{b}" for a, b, _ in RULES])
+def test_a_layer_does_not_import_what_sits_above_it(importer, forbidden, why):
+    bad = [(_package(p), m) for p in MODULES if _package(p).startswith(importer)
+           for m in _imports(p) if m == forbidden or m.startswith(forbidden + ".")]
+    assert not bad, f"{why}: {bad}"
+
+
+def test_core_imports_only_core_and_errors():
+    bad = [(_package(p), m) for p in MODULES if _package(p).startswith("cabto.core")
+           for m in _imports(p) if not (m.startswith("cabto.core") or m == "cabto.errors")]
+    assert not bad, bad
+
+
+def test_no_module_holds_more_than_600_lines():
+    long = {str(p.relative_to(SRC)): n for p in MODULES if (n := len(p.read_text().splitlines())) > 600}
+    assert not long, long
+
+
+def test_no_module_imports_another_modules_private_names():
+    bad = []
+    for p in MODULES:
+        for node in ast.walk(ast.parse(p.read_text(), str(p))):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("cabto"):
+                bad += [(_package(p), node.module, a.name) for a in node.names
+                        if a.name.startswith("_") and not a.name.startswith("__")]
+    assert not bad, bad
