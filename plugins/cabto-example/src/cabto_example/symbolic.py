@@ -70,7 +70,7 @@ class SymbolicSimulator(Simulator):
     def _reachable_states(self) -> list[frozenset[Atom]]:
         """States reachable from the task set's init, breadth first, up to ``max_states``."""
         if self._reachable is None:
-            from cabto.planning.grounding import ground
+            from cabto.planning.instantiate import instantiate as ground
 
             gp = ground(self.taskset.domain(self.schemas.values()), self.taskset.tasks()[0])
             seen = {self.taskset.init}
