@@ -52,7 +52,7 @@ def ground_cmd(
 ) -> None:
     """Ground a complete and consistent BT system for a task set (CABTO) and export it."""
     from cabto.grounding.executor import EXECUTORS
-    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.settings import GroundingSettings
     from cabto.grounding.outputs import EXPORTS
     from cabto.grounding.pipeline import ground_taskset
     from cabto.io.taskset import resolve_taskset_path
@@ -72,17 +72,16 @@ def ground_cmd(
         if not quiet:
             console.print(f"[{phase}] {msg}", markup=False)
 
-    config = GroundingConfig(seed=seed, n_max=n_max, n_starts=starts, min_rate=min_rate, max_fc=max_fc)
     popts = parse_options(policy_option, "--policy-option")
     names = list(dict.fromkeys(policy or ())) or None
+    settings = GroundingSettings.make(
+        lm=lm, lm_options=lm_options, simulator=sim, simulator_options=parse_options(sim_option, "--sim-option"),
+        policy_types=names, policy_options={n: popts for n in (names or reg.names("policy"))} if popts else {},
+        seed=seed, n_max=n_max, n_starts=starts, min_rate=min_rate, max_fc=max_fc, jobs=jobs, exports=exports,
+        resume=resume, disabled=tuple(reg.disabled), executor=executor, ray_address=ray_address,
+        unit_timeout=unit_timeout, retries=retries)
     try:
-        run = ground_taskset(
-            path, out, lm=lm, lm_options=lm_options, simulator=sim,
-            simulator_options=parse_options(sim_option, "--sim-option"), policy_types=names,
-            policy_options={n: popts for n in (names or reg.names("policy"))} if popts else None,
-            config=config, jobs=jobs, exports=exports, resume=resume,
-            disabled=tuple(reg.disabled), progress=progress, executor=executor, ray_address=ray_address,
-            unit_timeout=unit_timeout, retries=retries)
+        run = ground_taskset(path, out, settings, progress=progress)
     except KeyboardInterrupt:
         console.print(f"interrupted: what was verified is in {out / 'journal.jsonl'}; "
                       "rerun the same command with --resume to continue", markup=False)

@@ -9,15 +9,16 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import cabto
 from cabto.errors import CabtoError, InputError
 from cabto.grounding.executor import make_executor
 from cabto.grounding.journal import Journal
-from cabto.grounding.loop import Cabto, GroundingConfig, GroundingResult, Progress
-from cabto.grounding.outputs import EXPORTS, write_outputs
+from cabto.grounding.loop import Cabto, GroundingResult, Progress
+from cabto.grounding.outputs import write_outputs
 from cabto.grounding.runner import Runner
+from cabto.grounding.settings import FETCH_OPTIONS, GroundingSettings
 from cabto.grounding.work import Worker, WorkerSpec, plugin_registry
 from cabto.plugins.interfaces import UnrealizableState
 
@@ -42,52 +43,50 @@ def build_worker(spec: WorkerSpec) -> Worker:
                          + (f" ({atoms})" if atoms else ""), file=spec.taskset, field="init") from None
 
 
-def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
-                   lm_options: dict[str, Any] | None = None, simulator: str = "pybullet",
-                   simulator_options: dict[str, Any] | None = None,
-                   policy_types: Sequence[str] | None = None, policy_options: dict[str, dict] | None = None,
-                   config: GroundingConfig = GroundingConfig(), jobs: int = 1, exports: Sequence[str] = EXPORTS,
-                   resume: bool = False, disabled: Sequence[str] = (), entry_points: bool = True,
-                   progress: Progress | None = None, executor: str = "auto", ray_address: str | None = None,
-                   unit_timeout: float | None = None, retries: int = 2, plugins: Sequence[str] = ()) -> GroundingRun:
+def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSettings | None = None, *,
+                   progress: Progress | None = None, **fields: Any) -> GroundingRun:
     """Ground the task set in file ``taskset`` and write the run directory ``out``.
 
-    ``executor`` (auto, in-process, pool, ray), ``jobs``, ``ray_address``, ``unit_timeout`` and
-    ``retries`` choose where simulator work runs; they never change the result."""
+    ``settings`` holds every choice of the run; keyword ``fields`` are shorthand for
+    ``GroundingSettings.make(**fields)`` (a loop ``config=GroundingConfig(...)`` among them).
+    The executor, ``jobs``, ``ray_address``, ``unit_timeout`` and ``retries`` choose where
+    simulator work runs; they never change the result."""
     from cabto.io.taskset import load_taskset
+
+    if settings is None:
+        settings = GroundingSettings.make(**fields)
+    elif fields:
+        raise TypeError("give either settings or keyword fields, not both")
+    st = settings
     path = str(Path(taskset).resolve())
     ts = load_taskset(path)
-    reg = plugin_registry(disabled, entry_points, plugins)
-    sim_options = dict(simulator_options or {})
-    probe_sim = reg.create("simulator", simulator, **sim_options)  # capabilities only; never loaded
-    names = list(policy_types) if policy_types else [
+    reg = plugin_registry(st.disabled, st.entry_points, st.plugins)
+    sim_options = dict(st.simulator_options)
+    probe_sim = reg.create("simulator", st.simulator, **sim_options)  # capabilities only; never loaded
+    names = list(st.policy_types) if st.policy_types else [
         e.name for e in reg.entries("policy") if "opt-in" not in e.registration.capabilities]
-    pol_options = {k: dict(v) for k, v in (policy_options or {}).items()}
+    pol_options = {k: dict(v) for k, v in st.policy_options.items()}
     pts = {}
     for n in names:
         pt = reg.create("policy", n, **pol_options.get(n, {}))
         if pt.supports(probe_sim):
             pts[n] = pt
-        elif policy_types:
-            raise CabtoError(f"policy type {n!r} cannot run in simulator {simulator!r} "
+        elif st.policy_types:
+            raise CabtoError(f"policy type {n!r} cannot run in simulator {st.simulator!r} "
                              f"(it needs {', '.join(sorted(pt.requires))})", field="--policy")
     if not pts:
-        raise CabtoError(f"no installed policy type runs in simulator {simulator!r}", field="--sim")
-    options = dict(lm_options or {})
-    if lm in ("offline", "litellm"):
-        options.setdefault("seed", config.seed)
-    backend = reg.create("lm", lm, **options)
-    spec = WorkerSpec(path, simulator, tuple(sorted(sim_options.items())),
-                     tuple((n, tuple(sorted(pol_options.get(n, {}).items()))) for n in pts),
-                     config.seed, tuple(disabled), entry_points, plugins=tuple(plugins))
-    settings = {"lm": lm, "simulator": simulator, "policy_types": list(pts), "seed": config.seed,
-                **{k: v for k, v in config.as_dict().items() if k != "seed"}}
-    # How replies are fetched (from the cache only, or from a recording) does not change what they are.
-    fetch = {"cache_only", "cache", "record", "retries", "backoff", "timeout"}
+        raise CabtoError(f"no installed policy type runs in simulator {st.simulator!r}", field="--sim")
+    options = st.lm_options_for_backend()
+    backend = reg.create("lm", st.lm, **options)
+    spec = WorkerSpec(path, st.simulator, tuple(sorted(sim_options.items())),
+                      tuple((n, tuple(sorted(pol_options.get(n, {}).items()))) for n in pts),
+                      st.seed, tuple(st.disabled), st.entry_points, plugins=tuple(st.plugins))
+    config = st.loop_config()
     fingerprint = {"cabto": cabto.__version__, "world": spec.digest(),
-                   "settings": json.loads(json.dumps(settings, default=str)),
-                   "lm_options": json.loads(json.dumps({k: v for k, v in options.items() if k not in fetch},
+                   "settings": json.loads(json.dumps(st.fingerprint(list(pts)), default=str)),
+                   "lm_options": json.loads(json.dumps({k: v for k, v in options.items() if k not in FETCH_OPTIONS},
                                                          sort_keys=True, default=str))}
+    jobs, executor, unit_timeout = st.jobs, st.executor, st.unit_timeout
     out = Path(out)
     # Built here, before anything is written, so that a scene that cannot be built stops the run at
     # once with one error, whichever executor would have run it.
@@ -96,19 +95,19 @@ def ground_taskset(taskset: str | Path, out: str | Path, *, lm: str = "offline",
         world.close()  # the workers build their own
         world = None
     try:
-        journal = Journal(out / JOURNAL, fingerprint, resume=resume)
+        journal = Journal(out / JOURNAL, fingerprint, resume=st.resume)
     except BaseException:
         if world is not None:
             world.close()
         raise
     try:
-        with make_executor(spec, jobs, executor, ray_address=ray_address, unit_timeout=unit_timeout,
-                           retries=retries, world=world) as ex:
+        with make_executor(spec, jobs, executor, ray_address=st.ray_address, unit_timeout=unit_timeout,
+                           retries=st.retries, world=world) as ex:
             runner = Runner(ex, journal, progress)
             res = Cabto(ts, lm=backend, policy_types=pts, runner=runner, config=config, progress=progress).run()
         stats = getattr(backend, "stats", lambda: {})()
         usage = backend.usage().__dict__
-        written, report = write_outputs(res, out, exports, settings=settings, runner=runner.stats(),
+        written, report = write_outputs(res, out, st.exports, settings=st.report(list(pts)), runner=runner.stats(),
                                         lm_usage=usage, lm_stats=stats, errors=runner.errors)
     finally:
         journal.close()
