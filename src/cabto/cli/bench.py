@@ -41,6 +41,7 @@ def bench_cmd(
     from cabto.evaluation.bench import TABLES, BenchConfig, run_bench
     from cabto.grounding.executor import EXECUTORS
     from cabto.io.taskset import resolve_taskset_path
+    from cabto.status import status_to_stderr
 
     if executor not in EXECUTORS:
         raise typer.BadParameter(f"expected one of {', '.join(EXECUTORS)}", param_hint="--executor")
@@ -54,15 +55,12 @@ def bench_cmd(
     lm, lm_options = lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
     console = err_console()
 
-    def progress(phase: str, msg: str) -> None:
-        if not quiet:
-            console.print(f"[{phase}] {msg}", markup=False, soft_wrap=True)
-
     cfg = BenchConfig(tasksets=paths, trials=trials, seed=seed, lm=lm, lm_options=lm_options, tables=chosen,
                       policy_types=list(dict.fromkeys(policy or ())) or None, defects=defects, n_starts=starts,
                       jobs=jobs, executor=executor, ray_address=ray_address, unit_timeout=unit_timeout,
                       retries=retries, resume=resume, entry_points=True, images=images)
-    rep = run_bench(cfg, out, progress)
+    with status_to_stderr(quiet, soft_wrap=True):
+        rep = run_bench(cfg, out)
     s = rep["summary"]
     if "feedback" in s:
         console.print(f"Table 1: ASR {s['feedback']['asr']:.0%}, CSR {s['feedback']['csr']:.0%} with feedback; "

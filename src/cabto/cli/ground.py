@@ -53,6 +53,7 @@ def ground_cmd(
     """Ground a complete and consistent BT system for a task set (CABTO) and export it."""
     from cabto.grounding.executor import EXECUTORS
     from cabto.grounding.settings import GroundingSettings
+    from cabto.status import status_to_stderr
     from cabto.grounding.outputs import EXPORTS
     from cabto.grounding.pipeline import ground_taskset
     from cabto.io.taskset import resolve_taskset_path
@@ -68,10 +69,6 @@ def ground_cmd(
     lm, lm_options = lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
     console = err_console()
 
-    def progress(phase: str, msg: str) -> None:
-        if not quiet:
-            console.print(f"[{phase}] {msg}", markup=False)
-
     popts = parse_options(policy_option, "--policy-option")
     names = list(dict.fromkeys(policy or ())) or None
     settings = GroundingSettings.make(
@@ -81,7 +78,8 @@ def ground_cmd(
         resume=resume, disabled=tuple(reg.disabled), executor=executor, ray_address=ray_address,
         unit_timeout=unit_timeout, retries=retries)
     try:
-        run = ground_taskset(path, out, settings, progress=progress)
+        with status_to_stderr(quiet):
+            run = ground_taskset(path, out, settings)
     except KeyboardInterrupt:
         console.print(f"interrupted: what was verified is in {out / 'journal.jsonl'}; "
                       "rerun the same command with --resume to continue", markup=False)

@@ -35,6 +35,7 @@ from typing import Any, Callable
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
 from cabto.errors import CabtoError
+from cabto.status import progress_logger
 
 TABLES = ("proposal", "policies", "refinement", "domains", "deploy")
 DEFECTS = ("missing-precondition", "unverified-add", "stale-delete")
@@ -70,7 +71,7 @@ def _mean(xs) -> float:
 class Bench:
     def __init__(self, cfg: BenchConfig, out: str | Path, progress: Callable[[str, str], None] | None = None):
         self.cfg, self.out = cfg, Path(out)
-        self.say = progress or (lambda phase, msg: None)
+        self.say = progress or progress_logger("cabto.evaluation")
         self.report: dict[str, Any] = {"settings": {k: v for k, v in cfg.__dict__.items() if k != "resume"},
                                        "tasksets": {}}
         self.media: dict[str, dict] = {}  # per task set: trees, check images, deployment frames
@@ -114,12 +115,11 @@ class Bench:
     @contextmanager
     def _runner(self, path: str, name: str, pts: dict, label: str):
         """A journaled runner on the configured executor, for one table's simulator work."""
+        import cabto
         from cabto.grounding.executor import make_executor
         from cabto.grounding.journal import Journal
         from cabto.grounding.runner import Runner
         from cabto.grounding.work import WorkerSpec
-
-        import cabto
 
         spec = WorkerSpec(path, "pybullet", (), tuple((n, ()) for n in pts), self.cfg.seed, (), self.cfg.entry_points)
         journal = Journal(self.out / "runs" / name / f"{label}.jsonl",

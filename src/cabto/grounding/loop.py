@@ -35,19 +35,24 @@ import random
 import time
 import zlib
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable
+from typing import Any
 
 from cabto.core.actions import ActionSchema
-from cabto.core.system import BTSystem, GroundedAction, PolicyRef
+from cabto.core.system import BTSystem, GroundedAction, PolicyRef, policy_call
 from cabto.errors import CabtoError
 from cabto.grounding.runner import Runner
 from cabto.grounding.work import CheckUnit
-from cabto.core.system import policy_call
 from cabto.planning.expansion import ExpansionResult, bt_expansion
 from cabto.planning.instantiate import instantiate as ground_problem
-from cabto.plugins.interfaces import LMBackend, PolicyRequest, ProposalRequest, RefinementRequest, Skill
+from cabto.plugins.interfaces import (
+    LMBackend,
+    PolicyRequest,
+    ProposalRequest,
+    RefinementRequest,
+    Skill,
+)
+from cabto.status import Progress, progress_logger
 
-Progress = Callable[[str, str], None]
 
 
 @dataclass(frozen=True)
@@ -166,7 +171,7 @@ class Cabto:
         self.policy_types = policy_types
         self.runner = runner
         self.cfg = config
-        self.say = progress or (lambda phase, msg: None)
+        self.say = progress or progress_logger("cabto.grounding")
         self.skills: dict[str, tuple[str, Skill]] = {}
         for pt_name, pt in policy_types.items():
             for s in pt.skills(taskset):

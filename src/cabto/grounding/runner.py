@@ -17,9 +17,17 @@ from typing import Any, Callable, Sequence
 
 from cabto.grounding.executor import Executor
 from cabto.grounding.journal import Journal
-from cabto.grounding.work import CheckUnit, UnitFailure, failed_result, result_from_json, result_to_json, unit_key
-from cabto.plugins.interfaces import Probe, Transition
+from cabto.grounding.work import (
+    CheckUnit,
+    UnitFailure,
+    failed_result,
+    result_from_json,
+    result_to_json,
+    unit_key,
+)
 from cabto.plugins.contexts import ExecutionContext
+from cabto.plugins.interfaces import Probe, Transition
+from cabto.status import progress_logger
 
 #: How many reasons and atoms the account of unrealised starts lists.
 TOP = 8
@@ -30,7 +38,7 @@ class Runner:
                  say: Callable[[str, str], None] | None = None):
         self.executor = executor
         self.journal = journal
-        self.say = say or (lambda phase, msg: None)
+        self.say = say or progress_logger("cabto.grounding")
         self.executed = {"probe": 0, "check": 0}
         self.replayed = 0
         self.sim_runs = 0  # policy executions in the simulator (probes + check starts)
