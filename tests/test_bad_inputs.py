@@ -57,7 +57,7 @@ def _journal_message(path: Path, tmp_path: Path) -> str:
 @pytest.fixture(scope="module")
 def lm_parsers():
     from cabto.io.taskset import builtin_taskset_dir, load_taskset
-    from cabto.lm.llm import ReplyError, parse_params, parse_program, parse_proposal, parse_refinement
+    from cabto.lm.replies import ReplyError, parse_params, parse_program, parse_proposal, parse_refinement
     from cabto.plugins import PluginRegistry
 
     ts = load_taskset(builtin_taskset_dir() / "cover.yaml")

@@ -246,7 +246,7 @@ def test_the_loop_drives_the_vla_stub_like_any_policy_type(tmp_path):
 def test_vision_models_get_before_and_after_images(tmp_path, cover):
     from cabto.core.actions import ActionSchema
     from cabto.grounding.work import CheckUnit, WorkerSpec, Worker
-    from cabto.lm.llm import to_schema, ActionReply
+    from cabto.lm.replies import ActionReply, to_schema
 
     ts, skills = cover
     assert LiteLLMBackend("openai/gpt-4o").wants_images and not LiteLLMBackend("ollama/llama3").wants_images

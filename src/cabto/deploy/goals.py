@@ -15,7 +15,7 @@ from cabto.deploy.environment import SimulatedEnvironment
 from cabto.deploy.records import Disturbance, GoalRun
 from cabto.errors import CabtoError, InputError
 from cabto.io.system_file import load_system
-from cabto.plugins.interfaces import UnrealizableState
+from cabto.plugins.interfaces import Simulator, UnrealizableState
 
 def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozenset()):
     """BT Expansion for ``task`` over the grounded models (``exclude``: ground actions given up on)."""
@@ -115,7 +115,7 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
         world.preempt(world.running)
     if pending is not None:
         pending.recovered = run.success
-    run.sim_seconds = (sim.steps - steps0) / getattr(getattr(sim, "world", None), "hz", 240)
+    run.sim_seconds = (sim.steps - steps0) / getattr(sim, "steps_per_second", Simulator.steps_per_second)
     run.final_state = format_atoms(world.observed)
     run.images["after"] = sim.render()
     run.wall_s = time.perf_counter() - t0
@@ -126,9 +126,8 @@ def _start(sim, init: frozenset[Atom], seed: int) -> None:
     """The initial state, in a layout varied by ``seed`` where the simulator can vary it (objects
     nudged a little, the observed atoms unchanged)."""
     sim.reset(init)
-    jitter = getattr(sim, "jitter", None)
-    if jitter is not None:
-        jitter(random.Random(f"start:{seed}"))
+    if hasattr(sim, "jitter"):  # optional in the Simulator interface (a duck-typed plugin may lack it)
+        sim.jitter(random.Random(f"start:{seed}"))
 
 
 def _plan_length(tree, init) -> int:

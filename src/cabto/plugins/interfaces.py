@@ -104,6 +104,8 @@ class Simulator(ABC):
 
     #: What the simulator offers policies, e.g. ``{"physics", "vision", "dual-arm"}``.
     capabilities: frozenset[str] = frozenset()
+    #: Simulation steps per simulated second (``cabto run`` reports simulated time with it).
+    steps_per_second: int = 240
 
     @abstractmethod
     def load(self, taskset: "TaskSet", seed: int = 0) -> None:
@@ -147,6 +149,12 @@ class Simulator(ABC):
     @abstractmethod
     def close(self) -> None:
         """Free the simulator's resources; it may not be used afterwards."""
+
+    def jitter(self, rng: "random.Random") -> bool:
+        """Vary the layout a little (objects nudged) without changing any observed atom, so that a
+        deployment starts from a seeded variant of the state; ``True`` if anything moved. The
+        default moves nothing."""
+        return False
 
     def robot(self) -> "Robot | None":
         """The motion-and-perception API of the loaded scene (:class:`cabto.plugins.robot.Robot`),

@@ -24,7 +24,7 @@ from cabto.scene import CHESTS, MOVABLE, Kind, Semantics, classify, too_big_for_
 from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL, WALL, ObjectSpec, SceneSpec, build_spec
 from cabto.sim.pybullet.arrangement import Arrangement
 from cabto.sim.pybullet.observation import Observation
-from cabto.sim.pybullet.physics import Physics
+from cabto.sim.pybullet.physics import HZ, Physics
 
 LID_OPEN = 1.0     # rad: a lid open at least this far is open
 LID_SHUT = 0.08    # rad: within this of shut is closed
@@ -33,6 +33,8 @@ REST_TOL = 0.012  # how far (m) a bottom may float above a support and still res
 
 class PyBulletSimulator(Observation, Arrangement, Simulator):
     """Franka Panda scenes in PyBullet (DIRECT mode): single-arm and dual-arm tabletop."""
+
+    steps_per_second = HZ
 
     def __init__(self, settle_steps: int = 24):
         self.settle_steps = settle_steps
