@@ -44,6 +44,11 @@ def fell_short(rep: dict) -> list[str]:
     m = rep["metrics"]
     out = [f"goal {g} is not solvable with the grounded models ({e['status']})"
            for g, e in m["goals"].items() if not e["solvable"]]
+    stats = (rep.get("lm") or {}).get("stats") or {}
+    if stats.get("unusable_replies"):
+        jobs = sorted({u["job"] for u in stats.get("unusable", [])})
+        out.append(f"the LM's replies to {stats['unusable_replies']} request(s) stayed unusable after every repair "
+                   f"({', '.join(jobs)}; see lm.stats.unusable)")
     if m.get("units_not_run"):
         out.append(f"{m['units_not_run']} unit(s) of work could not run: plugin code raised, or a worker "
                    "kept crashing (see errors)")
@@ -149,7 +154,8 @@ def report_md(rep: dict) -> str:
 
 
 def _lm_extra(stats: dict) -> str:
-    parts = [f"{stats[k]} {k.replace('_', ' ')}" for k in ("cache_hits", "invalid_replies", "retries") if k in stats]
+    parts = [f"{stats[k]} {k.replace('_', ' ')}" for k in ("cache_hits", "invalid_replies", "unusable_replies", "retries")
+             if k in stats]
     return f" ({', '.join(parts)})" if parts else ""
 
 

@@ -125,8 +125,9 @@ class LiteLLMBackend(LMBackend):
         self._record = Path(record) if record else None
         self._vision = vision if vision is None else _flag(vision)
         self._usage = Usage()
-        self._stats = {"cache_hits": 0, "invalid_replies": 0, "retries": 0, "repairs": 0}
+        self._stats = {"cache_hits": 0, "invalid_replies": 0, "unusable_replies": 0, "retries": 0, "repairs": 0}
         self.invalid: list[dict] = []
+        self.unusable: list[dict] = []  # requests whose every reply, repairs included, was invalid
         self._dialog: list[dict] | None = None
         self.last_messages: list[dict] = []
 
@@ -147,7 +148,7 @@ class LiteLLMBackend(LMBackend):
 
     def stats(self) -> dict:
         return {"backend": "litellm", "model": self.model, "prompt_version": PROMPT_VERSION, **self._stats,
-                "invalid": self.invalid[-10:]}
+                "invalid": self.invalid[-10:], "unusable": self.unusable[-10:]}
 
     # -- the three jobs --------------------------------------------------------------
 
@@ -243,6 +244,10 @@ class LiteLLMBackend(LMBackend):
                 if attempt < self.max_repairs:
                     self._stats["repairs"] += 1
         # The last reply did not parse: keep what was usable, and the conversation without the failed turns.
+        # The request itself went unanswered: counted apart, so the report can say so (a reply of the
+        # wrong shape is never read as an empty answer).
+        self._stats["unusable_replies"] += 1
+        self.unusable.append({"job": what, "replies": self.max_repairs + 1, "errors": self.invalid[-1]["errors"]})
         return partial, list(messages) + ([{"role": "assistant", "content": _as_reply(partial)}]
                                           if partial else [])
 
@@ -270,8 +275,15 @@ class LiteLLMBackend(LMBackend):
             raise CabtoError(f"no cached reply for this {what} request to {self.model} "
                              f"(cache {self._cache_dir}); run once without --lm-cache-only", field="--lm-cache-only")
         lm = litellm()
+        # Retries are this loop's, not litellm's: litellm's synchronous ``num_retries`` retries every
+        # APIError (a bad request or a refused key too) at once, without backoff, and resets the
+        # module-wide ``litellm.num_retries``; the OpenAI client's own retries (``max_retries``, 2 by
+        # default) would hide attempts from the count and the report. So both are off, and only
+        # rate limits, timeouts, connection and server errors are retried here, with exponential
+        # backoff. The timeout is litellm's (``timeout``), which does the same job.
         kwargs: dict[str, Any] = {"model": self.model, "messages": messages, "temperature": self.temperature,
                                   "seed": self.seed, "max_tokens": self.max_tokens, "timeout": self.timeout,
+                                  "max_retries": 0, "num_retries": 0,
                                   "drop_params": True, "response_format": {"type": "json_object"}}
         if self.base_url:
             kwargs["api_base"] = self.base_url
@@ -287,10 +299,9 @@ class LiteLLMBackend(LMBackend):
                     raise CabtoError(f"{self.model}: authentication failed; set the provider's API key in the "
                                      "environment (e.g. OPENAI_API_KEY, ANTHROPIC_API_KEY)", field="--lm") from None
                 if not isinstance(e, tuple(getattr(lm, k) for k in _RETRIABLE if hasattr(lm, k))):
-                    raise CabtoError(f"{self.model}: {kind}: {scrub(str(e))[:300]}", field="--lm") from None
+                    raise CabtoError(self._failure(kind, str(e)), field="--lm") from None
                 if attempt == self.retries:
-                    raise CabtoError(f"{self.model}: {kind} after {attempt + 1} attempts: "
-                                     f"{scrub(str(e))[:300]}", field="--lm") from None
+                    raise CabtoError(self._failure(kind, str(e), attempt + 1), field="--lm") from None
                 self._stats["retries"] += 1
                 time.sleep(self.backoff * 2 ** attempt)
         content = resp.choices[0].message.content or ""
@@ -310,6 +321,17 @@ class LiteLLMBackend(LMBackend):
             with self._record.open("a", encoding="utf-8") as f:
                 f.write(json.dumps(content) + "\n")
         return content
+
+    def _failure(self, kind: str, detail: str, attempts: int | None = None) -> str:
+        """One line saying why the model could not be asked (no key in it)."""
+        who = self.model + (f" at {self.base_url}" if self.base_url else "")
+        tries = "" if attempts is None else f" after {attempts} attempt{'s' if attempts != 1 else ''}"
+        if kind == "Timeout":
+            return (f"{who} did not answer within {self.timeout:g} s{tries}; a slow server needs a longer "
+                    "limit: --lm-option timeout=SECONDS")
+        if "Expecting value" in detail or "JSONDecodeError" in detail:
+            return f"{who}: the server's reply is not a chat completion (its body is not JSON){tries}"
+        return f"{who}: {kind}{tries}: {scrub(detail)[:300]}"
 
     def _next_mock(self, lm) -> Any:
         if not self._transcript:
