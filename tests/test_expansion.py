@@ -106,9 +106,9 @@ def test_mutex_pruning_keeps_soundness_and_completeness(gp):
 @given(strips_problems())
 def test_h2_never_calls_reachable_pairs_mutex(gp):
     """Every pair of atoms that some reachable state holds is compatible by h² (no false mutex)."""
-    from cabto.planning.expansion import _Index, h2_compatible
+    from cabto.planning.expansion import AtomIndex, h2_compatible
 
-    idx = _Index(gp.atoms)
+    idx = AtomIndex(gp.atoms)
     compat = h2_compatible(len(gp.atoms), [idx.mask(a.pre) for a in gp.actions],
                            [idx.mask(a.add) for a in gp.actions], [idx.mask(a.delete) for a in gp.actions],
                            idx.mask(gp.task.init))
@@ -132,12 +132,12 @@ def test_h2_finds_the_blocks_world_mutexes():
     from conftest import IPC
 
     from cabto.io.pddl import load_pddl
-    from cabto.planning.expansion import _Index, h2_compatible
+    from cabto.planning.expansion import AtomIndex, h2_compatible
     from cabto.planning.instantiate import instantiate
 
     m = load_pddl(IPC / "blocks" / "domain.pddl", [IPC / "blocks" / "probBLOCKS-4-0.pddl"])
     gp = instantiate(m.domain, m.tasks[0])
-    idx = _Index(gp.atoms)
+    idx = AtomIndex(gp.atoms)
     compat = h2_compatible(len(gp.atoms), [idx.mask(a.pre) for a in gp.actions],
                            [idx.mask(a.add) for a in gp.actions], [idx.mask(a.delete) for a in gp.actions],
                            idx.mask(gp.task.init))

@@ -57,17 +57,17 @@ def site(tmp_path, monkeypatch):
 
 def test_builtins_register_through_the_hooks():
     reg = PluginRegistry(entry_points=False)
-    assert reg.names("planner") == ["bt-expansion", "fast-downward", "pyperplan"]
+    assert reg.names("planner") == ["auto", "bt-expansion", "fast-downward", "pyperplan"]
     assert reg.names("exporter") == ["ascii", "dot", "xml"]
     e = reg.get("planner")  # the default
-    assert e.name == "bt-expansion" and e.provider.builtin and e.provider.plugin == "cabto.planners"
+    assert e.name == "auto" and e.provider.builtin and e.provider.plugin == "cabto.planners"
     assert reg.problems == []
     assert isinstance(reg.create("planner", "fast-downward"), Planner)
 
 
 def test_unknown_name_lists_what_is_available():
     reg = PluginRegistry(entry_points=False)
-    with pytest.raises(PluginError, match=r"no planner named 'nope' \(available: bt-expansion, fast-downward"):
+    with pytest.raises(PluginError, match=r"no planner named 'nope' \(available: auto, bt-expansion, fast-downward"):
         reg.get("planner", "nope")
     with pytest.raises(PluginError, match="no simulator named 'x' \\(no simulator is installed\\)"):
         PluginRegistry(entry_points=False, builtins=False).get("simulator", "x")
@@ -137,7 +137,7 @@ def test_cli_lists_plugins_with_providers(cli):
     assert code == 0, err
     line = next(ln for ln in out.splitlines() if ln.split()[:2] == ["simulator", "symbolic"])
     assert f"cabto-example {dist.version} (example)" in line
-    assert re.search(r"planner\s+bt-expansion \*\s+BT Expansion", out)
+    assert re.search(r"planner\s+auto \*\s+the default: BT Expansion", out)
     assert "built-in (cabto.planners)" in out
     code, out, _ = cli("plugins", "--json", "--kind", "lm")
     rows = json.loads(out)["registrations"]
@@ -180,10 +180,10 @@ def test_third_party_takes_precedence_over_a_builtin(site, cli):
 
         @hookimpl
         def cabto_planners():
-            return [Registration("planner", "bt-expansion", Never, "a replacement BT Expansion")]
+            return [Registration("planner", "auto", Never, "a replacement of the default planner")]
     """, ep_name="fancy")
     reg = PluginRegistry()
-    e = reg.get("planner", "bt-expansion")
+    e = reg.get("planner", "auto")
     assert e.provider.distribution == "fancy-planner"
     assert [p.plugin for p in e.shadowed] == ["cabto.planners"]
     assert reg.create("planner").plan(None, None).status == "refused by fancy"
@@ -278,7 +278,7 @@ def test_broken_plugin_is_one_clear_problem(site, case):
     assert text.startswith(f"plugin '{case}' (distribution broken-{case} 1.0): ")
     assert re.search(message, text), text
     # Everything else still works.
-    assert reg.names("planner") == ["bt-expansion", "fast-downward", "pyperplan"]
+    assert reg.names("planner") == ["auto", "bt-expansion", "fast-downward", "pyperplan"]
 
 
 def test_broken_plugin_does_not_take_down_other_commands(site, cli, tmp_path):

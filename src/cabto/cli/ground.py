@@ -48,6 +48,9 @@ def ground_cmd(
     min_rate: float = typer.Option(0.8, "--min-rate", min=0.0, max=1.0,
                                    help="Share of consistent starts that makes an action consistent."),
     max_fc: int = typer.Option(5, "--max-fc", min=0, help="Most planning-context feedback cycles."),
+    planner: str = typer.Option("auto", "--planner", help="The completeness check's planner: auto (BT Expansion, "
+                                "and at scale a Fast Downward plan regressed into a sound BT) or bt-expansion."),
+    plan_time: float = typer.Option(60.0, "--plan-time", min=0.01, help="Seconds per goal for each planning call."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress on stderr."),
 ) -> None:
     """Ground a complete and consistent BT system for a task set (CABTO) and export it."""
@@ -74,7 +77,8 @@ def ground_cmd(
     settings = GroundingSettings.make(
         lm=lm, lm_options=lm_options, simulator=sim, simulator_options=parse_options(sim_option, "--sim-option"),
         policy_types=names, policy_options={n: popts for n in (names or reg.names("policy"))} if popts else {},
-        seed=seed, n_max=n_max, n_starts=starts, min_rate=min_rate, max_fc=max_fc, jobs=jobs, exports=exports,
+        seed=seed, n_max=n_max, n_starts=starts, min_rate=min_rate, max_fc=max_fc, planner=planner,
+        plan_time=plan_time, jobs=jobs, exports=exports,
         resume=resume, disabled=tuple(reg.disabled), executor=executor, ray_address=ray_address,
         unit_timeout=unit_timeout, retries=retries)
     try:

@@ -18,20 +18,22 @@ def plan_cmd(
     domain: Optional[Path] = typer.Option(None, "--domain", help="PDDL domain with the action models "
                                           "(default: the built-in reference domain of a built-in task set)."),
     goal: Optional[List[str]] = typer.Option(None, "--goal", help="Plan only this goal (repeatable)."),
-    planner: str = typer.Option("bt-expansion", "--planner",
-                                help="bt-expansion, fast-downward, pyperplan, a plugin's planner "
+    planner: str = typer.Option("auto", "--planner",
+                                help="auto (the default), bt-expansion, fast-downward, pyperplan, a plugin's planner "
                                      "(see cabto plugins) or any unified-planning engine."),
     export: str = typer.Option("xml,dot,ascii", "--export",
                                help="BT exporters to write: xml, dot, ascii, or a plugin's exporter."),
     out: Path = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
     max_expanded: Optional[int] = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
-    time_limit: Optional[float] = typer.Option(None, "--time-limit", help="Seconds per goal."),
+    time_limit: float = typer.Option(60.0, "--time-limit", min=0.01, help="Seconds per goal (every planner)."),
     full_tree: bool = typer.Option(False, "--full-tree", help="BT Expansion: output the whole expanded tree."),
 ) -> None:
     """Plan one BT per goal and write it in BehaviorTree.CPP XML, dot and ASCII."""
     import time
 
     from cabto.bt.nodes import execute, size
+    from cabto.planning.coverage import coverage
+    from cabto.planning.instantiate import instantiate
     from cabto.io.files import write_atomic
 
     reg = registry()
@@ -70,13 +72,16 @@ def plan_cmd(
                                   full_tree=full_tree)
         tree = outcome.tree
         entry.update(status=outcome.status, expanded=outcome.expanded)
+        if outcome.method:
+            entry.update(method=outcome.method, note=outcome.note)
         if outcome.context is not None:
             entry["planning_context"] = outcome.context.model_dump(mode="json")
         entry["time_s"] = round(time.perf_counter() - t0, 4)
         if tree is not None:
             run = execute(tree, task.init)
             entry.update(bt_size=size(tree), plan_length=len(run.actions),
-                         plan=[a.name for a in run.actions], reaches_goal=task.goal <= run.state)
+                         plan=[a.name for a in run.actions], reaches_goal=task.goal <= run.state,
+                         coverage=coverage(tree, instantiate(dom, task)))
             for exporter in exporters.values():
                 write_atomic(out / "bt" / f"{task.name}{exporter.suffix}", exporter.export(task.name, tree, dom))
         summary["goals"][task.name] = entry

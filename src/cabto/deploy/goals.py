@@ -18,16 +18,18 @@ from cabto.io.system_file import load_system
 from cabto.plugins.interfaces import Simulator, UnrealizableState
 
 def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozenset()):
-    """BT Expansion for ``task`` over the grounded models (``exclude``: ground actions given up on)."""
+    """The reactive BT of ``task`` over the grounded models, by the default planner (``auto``);
+    ``exclude``: ground actions given up on."""
     from dataclasses import replace
 
-    from cabto.planning.expansion import bt_expansion
+    from cabto.planning.auto import plan_auto
     from cabto.planning.instantiate import instantiate
 
     problem = instantiate(domain, task, distinct=True)
     if exclude:
         problem = replace(problem, actions=tuple(a for a in problem.actions if a.name not in exclude))
-    return bt_expansion(problem, output="full" if full else "chain", max_expanded=200_000, time_limit=60)
+    return plan_auto(domain, task, problem=problem, output="full" if full else "chain", max_expanded=200_000,
+                     time_limit=60)
 
 
 def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str, Any], seed: int = 0,

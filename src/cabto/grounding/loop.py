@@ -42,7 +42,7 @@ from cabto.core.system import BTSystem, GroundedAction, PolicyRef, policy_call
 from cabto.errors import CabtoError
 from cabto.grounding.runner import Runner
 from cabto.grounding.work import CheckUnit
-from cabto.planning.expansion import ExpansionResult, bt_expansion
+from cabto.planning.expansion import ExpansionResult, PlanningStatus, bt_expansion
 from cabto.planning.instantiate import instantiate as ground_problem
 from cabto.plugins.interfaces import (
     LMBackend,
@@ -67,6 +67,7 @@ class GroundingConfig:
     max_refinements: int = 2
     max_expanded: int = 100_000
     plan_time: float = 60.0
+    planner: str = "auto"  # "auto" (see cabto.planning.auto) or "bt-expansion" (the paper's, alone)
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
@@ -148,12 +149,19 @@ def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple
 
 
 def plan_goals(taskset, schemas, config: GroundingConfig) -> dict[str, ExpansionResult]:
-    """BT Expansion on every goal with ``schemas`` (the completeness check)."""
+    """The completeness check: every goal planned with ``schemas`` by the configured planner (``auto``:
+    BT Expansion, and at scale a classical plan regressed into a BT; ``bt-expansion``: it alone)."""
+    from cabto.planning.auto import plan_auto
+
     domain = taskset.domain(schemas)
     out = {}
     for task in taskset.tasks():
-        out[task.name] = bt_expansion(ground_problem(domain, task, distinct=True), max_expanded=config.max_expanded,
-                                      time_limit=config.plan_time)
+        problem = ground_problem(domain, task, distinct=True)
+        if config.planner == "bt-expansion":
+            out[task.name] = bt_expansion(problem, max_expanded=config.max_expanded, time_limit=config.plan_time)
+        else:
+            out[task.name] = plan_auto(domain, task, problem=problem, max_expanded=config.max_expanded,
+                                       time_limit=config.plan_time)
     return out
 
 
@@ -346,7 +354,7 @@ class Cabto:
                 plans = self._plan(self.pool)
                 res.proposals.append({"models": len(self.pool), "solved": sum(r.solved for r in plans.values()),
                                       "feedback": res.fc})
-                failing = {g: r.context for g, r in plans.items() if not r.solved}
+                failing = _unsolvable(plans)
                 if not failing or res.fc >= self.cfg.max_fc:
                     break
                 if not self._feedback(failing, failed, res):
@@ -365,7 +373,8 @@ class Cabto:
                 break
             if set(actions) == before and not todo:
                 break
-            if not self._feedback({g: r.context for g, r in plans.items() if not r.solved}, failed, res):
+            failing = _unsolvable(plans)
+            if not failing or not self._feedback(failing, failed, res):
                 break
         res.plans = plans
         # The models were checked with distinct objects for distinct parameters, and planned so:
@@ -375,6 +384,13 @@ class Cabto:
         res.phase_s = {k: round(v, 3) for k, v in self.timers.items()}
         res.phase_s["total"] = round(time.perf_counter() - t0, 3)
         return res
+
+
+def _unsolvable(plans: dict[str, ExpansionResult]) -> dict:
+    """The planning contexts of the goals proven unsolvable: what feedback asks the proposer to fix. A
+    goal that only hit a planning limit is not among them (its atoms may all be supported: asking
+    for models would be asking for what is there); the report says it reached the limit."""
+    return {g: r.context for g, r in plans.items() if r.status is PlanningStatus.UNSOLVABLE}
 
 
 def _actions_in(result: ExpansionResult) -> set[str]:

@@ -16,6 +16,8 @@ from cabto.bt.nodes import execute
 from cabto.grounding.loop import GroundingResult
 from cabto.io.files import write_atomic
 from cabto.io.system_file import system_to_json
+from cabto.planning.coverage import coverage
+from cabto.planning.instantiate import instantiate
 
 EXPORTS = ("pddl", "bt")
 
@@ -23,12 +25,17 @@ EXPORTS = ("pddl", "bt")
 def metrics(res: GroundingResult) -> dict:
     goals = {}
     steps = []
+    domain = res.taskset.domain([a.model for a in res.system.actions]) if res.system.actions else None
     for g, r in res.plans.items():
-        entry: dict[str, Any] = {"solvable": r.solved, "status": r.status.value, "expanded": r.expanded}
+        entry: dict[str, Any] = {"solvable": r.solved, "status": r.status.value, "expanded": r.expanded,
+                                 "method": getattr(r, "method", "bt-expansion")}
         if r.tree is not None:
             run = execute(r.tree, res.taskset.init)
             entry["plan"] = [a.name for a in run.actions]
             steps.append(len(run.actions))
+            if domain is not None:  # the share of reachable states from which this BT reaches the goal
+                entry["coverage"] = coverage(r.tree, instantiate(domain, res.taskset.task(g), distinct=True),
+                                             samples=150)
         else:
             entry["unsupported"] = r.context.unsupported
         goals[g] = entry
@@ -42,7 +49,9 @@ def metrics(res: GroundingResult) -> dict:
 def fell_short(rep: dict) -> list[str]:
     """Why a grounding run fell short of a complete, verified system (empty: it did not)."""
     m = rep["metrics"]
-    out = [f"goal {g} is not solvable with the grounded models ({e['status']})"
+    out = [f"goal {g} is not solvable with the grounded models ({e['status']})" if e["status"] != "limit reached"
+           else f"goal {g}: planning reached its limit before finding a BT or a proof that there is none "
+                "(raise --plan-time, or see planning_context)"
            for g, e in m["goals"].items() if not e["solvable"]]
     stats = (rep.get("lm") or {}).get("stats") or {}
     if stats.get("unusable_replies"):
@@ -99,11 +108,14 @@ def report_md(rep: dict) -> str:
              f"LM backend `{s.get('lm')}`, simulator `{s.get('simulator')}`, seed {s.get('seed')}.", "",
              "| ASR | CSR | FC | refinement cycles | Acts | Conds | Steps |", "|---|---|---|---|---|---|---|",
              f"| {m['asr']:.1%} | {m['csr']:.0%} | {m['fc']} | {m['refinement_cycles']} | {m['acts']} | "
-             f"{m['conds']} | {m['steps']} |", "", "## Goals", "", "| goal | solvable | BT Expansion | plan |",
-             "|---|---|---|---|"]
+             f"{m['conds']} | {m['steps']} |", "", "## Goals", "", "| goal | solvable | planning | coverage | plan |",
+             "|---|---|---|---|---|"]
     for g, e in m["goals"].items():
         plan = ", ".join(e.get("plan", [])) or "unsupported: " + ", ".join(e.get("unsupported", []))
-        lines.append(f"| {g} | {'yes' if e['solvable'] else 'no'} | {e['status']}, {e['expanded']} expanded | {plan} |")
+        cov = e.get("coverage")
+        share = f"{cov['share']:.0%} of {cov['states']}{' sampled' if cov['sampled'] else ''} states" if cov else "-"
+        lines.append(f"| {g} | {'yes' if e['solvable'] else 'no'} | {e['status']} ({e.get('method', '')}), "
+                     f"{e['expanded']} expanded | {share} | {plan} |")
     if rep.get("fell_short"):
         lines += ["", "**The run fell short:**", ""] + [f"- {w}" for w in rep["fell_short"]]
     lines += ["", "## Actions", "", "| action | skill | consistency | attempts | not verified (unobservable) |",

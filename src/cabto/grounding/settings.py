@@ -47,6 +47,7 @@ class GroundingSettings(BaseModel):
     max_refinements: int = Field(_LOOP.max_refinements, ge=0)
     max_expanded: int = Field(_LOOP.max_expanded, ge=1)
     plan_time: float = Field(_LOOP.plan_time, gt=0)
+    planner: Literal["auto", "bt-expansion"] = _LOOP.planner
     # where simulator work runs (never changes the result)
     jobs: int = Field(1, ge=1)
     executor: Literal["auto", "in-process", "pool", "ray"] = "auto"

@@ -37,7 +37,7 @@ _SET_CONDITIONS = 64
 MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
 
 
-class _SubsetIndex:
+class SubsetIndex:
     """Explored conditions, answering "is any stored set a subset of this one?" quickly.
 
     Small collections are scanned (two integer operations per set beat any
@@ -200,7 +200,7 @@ class ExpansionResult:
         return self._context
 
 
-class _Index:
+class AtomIndex:
     """Bit positions of atoms; masks of sets of atoms."""
 
     def __init__(self, atoms: tuple[Atom, ...]):
@@ -263,9 +263,9 @@ def bt_expansion(
                              None if engine == "sets" else mutex_after, engine == "sets")
         if found is not None:
             conds, parent, flags, solved_at, status, pending, n_expanded = found
-            return _result(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
+            return result_of(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
                            n_expanded, output, t0, sketch_lines, frontier_items)
-    idx = _Index(problem.atoms)
+    idx = AtomIndex(problem.atoms)
     val = idx.val
     mask = idx.mask
     n_act = len(actions)
@@ -307,7 +307,7 @@ def bt_expansion(
     # sound and keeps completeness. Computed only once the search is big enough to repay it.
     compat: list[int] | None = None
     masks = [goal]                     # explored conditions, in creation order
-    trie: _SubsetIndex | None = None   # built once scanning ``masks`` gets slower than a trie
+    trie: SubsetIndex | None = None   # built once scanning ``masks`` gets slower than a trie
     parent: list[tuple[int, int]] = [(-1, -1)]  # (parent condition, action) for each
     cost = [0.0]
     expanded_flags = [False]
@@ -388,8 +388,8 @@ def bt_expansion(
             masks.append(cp)
             if trie is not None:
                 trie.add(cp)
-            elif len(masks) >= _SubsetIndex.SCAN:
-                trie = _SubsetIndex()
+            elif len(masks) >= SubsetIndex.SCAN:
+                trie = SubsetIndex()
                 for x in masks:
                     trie.add(x)
             parent.append((ci, ai))
@@ -406,7 +406,7 @@ def bt_expansion(
                 queue.append(k)
 
     pending = [k for _, k in sorted(heap)] if cost_aware else list(queue)
-    return _result(problem, lambda k: idx.unmask(masks[k]), len(masks), parent, expanded_flags, solved_at, status,
+    return result_of(problem, lambda k: idx.unmask(masks[k]), len(masks), parent, expanded_flags, solved_at, status,
                    pending, n_expanded, output, t0, sketch_lines, frontier_items)
 
 
@@ -455,7 +455,7 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     return conds, parent, flags, solved_at, status, list(queue), n_expanded
 
 
-def _result(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, solved_at: int,
+def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, solved_at: int,
             status: PlanningStatus, pending: list[int], n_expanded: int, output: str, t0: float,
             sketch_lines: int, frontier_items: int) -> ExpansionResult:
     """The BT (chain or full) and the lazily built planning context of a finished search;

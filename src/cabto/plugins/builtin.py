@@ -25,6 +25,19 @@ class BTExpansionPlanner(Planner):
         return PlanOutcome(res.status.value, res.tree, res.expanded, None if res.solved else res.context)
 
 
+class AutoPlanner(Planner):
+    """The default: BT Expansion when it finishes quickly, else a Fast Downward plan regressed into a
+    sound BT and grown by BT Expansion around its path; unsolvable only with a proof."""
+
+    def plan(self, domain, task, *, time_limit=None, max_expanded=None, full_tree=False) -> PlanOutcome:
+        from cabto.planning.auto import plan_auto
+
+        res = plan_auto(domain, task, time_limit=time_limit, max_expanded=max_expanded,
+                        output="full" if full_tree else "chain")
+        return PlanOutcome(res.status.value, res.tree, res.expanded, None if res.solved else res.context,
+                           method=res.method, note=res.note)
+
+
 class ClassicalPlanner(Planner):
     """A unified-planning engine's plan compiled into a reactive backchaining BT."""
 
@@ -84,6 +97,9 @@ class AsciiExporter(Exporter):
 @hookimpl(trylast=True)
 def _planners() -> list[Registration]:
     return [
+        Registration("planner", "auto", AutoPlanner,
+                     "the default: BT Expansion, or at scale a Fast Downward plan regressed into a sound BT "
+                     "and grown by BT Expansion; unsolvable only with a proof", frozenset({"complete"})),
         Registration("planner", "bt-expansion", BTExpansionPlanner,
                      "BT Expansion: sound and complete; proves unsolvability", frozenset({"complete"})),
         Registration("planner", "fast-downward", _fast_downward,

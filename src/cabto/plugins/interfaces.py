@@ -326,6 +326,8 @@ class PlanOutcome:
     tree: "Node | None" = None
     expanded: int | None = None
     context: "PlanningContext | None" = None
+    method: str = ""  # how it was found, when a planner has several routes (``auto``)
+    note: str = ""
 
 
 class Planner(ABC):

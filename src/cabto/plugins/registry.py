@@ -53,7 +53,7 @@ KIND_WORDS = {"lm": "LM backend", "policy": "policy type", "simulator": "simulat
 
 #: What is chosen when a command is given no name.
 DEFAULTS: dict[str, str] = {"lm": "offline", "policy": "scripted", "simulator": "pybullet",
-                            "planner": "bt-expansion"}
+                            "planner": "auto"}
 
 #: Built-in plugins: name -> module. They register through the same hooks as
 #: third parties, with ``trylast`` so that an installed plugin takes precedence.

@@ -1,0 +1,40 @@
+"""Task sets at scale, generated like the paper's: Cover with K items and K places, Blocks with N blocks.
+
+They share the vocabulary and reference domains of the built-in Cover and Blocks, so any of
+cabto's planners can be measured on them as they grow (``benchmarks/bench_planning_scale.py``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from cabto.core import Atom, Object, TaskSet
+from cabto.io.taskset import builtin_taskset_dir, load_taskset
+
+
+def cover_k(k: int) -> TaskSet:
+    """Cover with ``k`` items on the table and ``k`` empty places; goals: one item on its place
+    (``one``), every item on its place (``all``), every item on the next item's place (``shifted``)."""
+    base = load_taskset(builtin_taskset_dir() / "cover.yaml")
+    items, places = [f"i{j}" for j in range(k)], [f"p{j}" for j in range(k)]
+    objects = tuple(Object(n, "item", f"item {n}") for n in items) + tuple(
+        Object(n, "place", f"a marked square {n}") for n in places) + (Object("table", "surface", "the table"),)
+    init = frozenset({Atom("IsHandEmpty", ())} | {Atom("IsEmpty", (p,)) for p in places}
+                     | {Atom("On", (i, "table")) for i in items})
+    goals = (("one", frozenset({Atom("On", (items[0], places[0]))})),
+             ("all", frozenset(Atom("On", (i, p)) for i, p in zip(items, places))),
+             ("shifted", frozenset(Atom("On", (i, places[(j + 1) % k])) for j, i in enumerate(items))))
+    return replace(base, name=f"cover-{k}", objects=objects, init=init, goals=goals, scene={}).validate()
+
+
+def blocks_n(n: int) -> TaskSet:
+    """Blocks with ``n`` blocks in one tower b0 on b1 on ... on the table; goal ``reversed``: the
+    tower upside down (b{n-1} on ... on b0 on the table)."""
+    base = load_taskset(builtin_taskset_dir() / "blocks.yaml")
+    blocks = [f"b{j}" for j in range(n)]
+    objects = tuple(Object(b, "block", f"block {b}") for b in blocks) + (Object("table", "surface", "the table"),)
+    init = {Atom("IsHandEmpty", ()), Atom("Clear", (blocks[0],)), Atom("On", (blocks[-1], "table"))}
+    init |= {Atom("On", (blocks[j], blocks[j + 1])) for j in range(n - 1)}
+    goal = {Atom("On", (blocks[0], "table"))} | {Atom("On", (blocks[j + 1], blocks[j])) for j in range(n - 1)}
+    return replace(base, name=f"blocks-{n}", objects=objects, init=frozenset(init),
+                   goals=(("reversed", frozenset(goal)),), scene={}).validate()
