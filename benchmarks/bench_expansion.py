@@ -25,11 +25,14 @@ import time
 from collections import deque
 from pathlib import Path
 
+import sys
+
 from cabto.core import Atom, GroundAction, Task
 from cabto.planning.expansion import bt_expansion
 from cabto.planning.instantiate import GroundProblem
 
 IPC = Path(__file__).resolve().parents[1] / "tests" / "data" / "ipc"  # vendored, see its README.md
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # authors_btexpansion.py beside this file
 
 
 def _random_action(name: str, state: set, atoms: list, rng: random.Random) -> GroundAction:
@@ -188,6 +191,40 @@ def bench_random(n: int, count: int, seed: int) -> None:
           f"expanded median {statistics.median(expanded):6.0f}  BT size median {statistics.median(sizes):5.0f}")
 
 
+def bench_authors(n: int, count: int, seed: int) -> float:
+    """cabto's BT Expansion against the authors' published algorithm, on the authors' own random
+    generator (see authors_btexpansion.py); the same verdict on every problem. Returns the ratio."""
+    from authors_btexpansion import authors_bt_expansion, authors_problem
+
+    rng = random.Random(seed + 1000 + n)
+    raw = [authors_problem(n, rng) for _ in range(count)]
+    atoms = [Atom(f"l{i}") for i in range(n)]
+    problems = []
+    for start, goal, acts in raw:
+        def atoms_of(xs):
+            return frozenset(atoms[i] for i in xs)
+        # Their successor is (s | add) - del (a delete wins); as cabto's (s - del) | add that is add - del.
+        ground = tuple(GroundAction(a.name, (), atoms_of(a.pre), atoms_of(a.add - a.del_set), atoms_of(a.del_set))
+                       for a in acts)
+        problems.append(GroundProblem(Task("r", (), atoms_of(start), atoms_of(goal)), ground, frozenset(atoms)))
+    for gp, (start, goal, acts) in list(zip(problems, raw))[:5]:  # warm up
+        bt_expansion(gp), authors_bt_expansion(start, goal, acts)
+    ours, theirs = [], []
+    for gp, (start, goal, acts) in zip(problems, raw):
+        t = time.perf_counter()
+        r = bt_expansion(gp)
+        ours.append((time.perf_counter() - t) * 1000)
+        t = time.perf_counter()
+        q = authors_bt_expansion(start, goal, acts)
+        theirs.append((time.perf_counter() - t) * 1000)
+        assert r.solved == q, "cabto and the authors' algorithm disagree"
+    med, amed = statistics.median(ours), statistics.median(theirs)
+    print(f"n={n:<3} problems={count:<5} cabto median {med:8.4f} ms   authors' algorithm {amed:9.4f} ms   "
+          f"ratio {amed / med:6.1f}x   (solved "
+          f"{sum(1 for gp in problems if bt_expansion(gp).solved)}/{count})")
+    return amed / med
+
+
 def bench_ipc() -> None:
     from cabto.bt.nodes import execute
     from cabto.io.pddl import load_pddl
@@ -257,6 +294,10 @@ def main() -> None:
     counts = {10: 1000, 20: 300, 30: 100, 50: 30} if not args.quick else {10: 200, 20: 50, 30: 20, 50: 10}
     for n, count in counts.items():
         bench_random(n, count, args.seed)
+    print("\nagainst the BT Expansion authors' published algorithm, on their generator "
+          "(Caiyishuai/BTExpansion-demo, run_algorithm_selTree):")
+    ratios = [bench_authors(n, count, args.seed) for n, count in counts.items()]
+    print(f"smallest ratio {min(ratios):.1f}x")
     if not args.no_ipc:
         bench_ipc()
         bench_grounding()

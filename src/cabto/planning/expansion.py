@@ -209,11 +209,12 @@ class AtomIndex:
         self.val = {a: 1 << i for i, a in enumerate(atoms)}
 
     def mask(self, atoms) -> int:
-        val = self.val
-        m = 0
-        for a in atoms:
-            m |= val[a]
-        return m
+        # The atoms of a set are distinct, so the sum of their bits is their union; sum over map runs
+        # in C (measured: 2-3x faster than or-ing in a Python loop, and masks are most of a small
+        # problem's time).
+        if not isinstance(atoms, (set, frozenset)):
+            atoms = set(atoms)
+        return sum(map(self.val.__getitem__, atoms))
 
     def unmask(self, m: int) -> frozenset[Atom]:
         out = []
@@ -415,7 +416,9 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``). Unless
     ``whole``, ``None`` once it is no longer tiny (``_SET_CONDITIONS`` explored conditions: the bitset
     search prunes by a trie from there) or reaches ``mutex_after`` expansions (it prunes by h²)."""
-    actions = problem.actions
+    # Each action's sets read once into a tuple: in this loop attribute lookups and the
+    # intersections' temporary sets were most of a tiny search's time (isdisjoint allocates nothing).
+    acts = [(ai, a.add, a.delete, a.pre) for ai, a in enumerate(problem.actions)]
     s0, goal = problem.task.init, problem.task.goal
     conds = [goal]
     parent: list[tuple[int, int]] = [(-1, -1)]
@@ -424,6 +427,7 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     status = PlanningStatus.SOLVED if solved_at >= 0 else PlanningStatus.UNSOLVABLE
     queue: deque[int] = deque([0])
     n_expanded = 0
+    mutex_at = None if mutex_after is None else max(1, mutex_after)
     while solved_at < 0 and queue:
         ci = queue.popleft()
         if (max_expanded is not None and n_expanded >= max_expanded) or (
@@ -433,25 +437,26 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
             queue.appendleft(ci)
             break
         n_expanded += 1
-        if (mutex_after is not None and n_expanded == max(1, mutex_after)) or (
-                not whole and len(conds) > _SET_CONDITIONS):
+        if n_expanded == mutex_at or (not whole and len(conds) > _SET_CONDITIONS):
             return None
         flags[ci] = True
         c = conds[ci]
-        for ai, a in enumerate(actions):
-            if not (a.add & c) or a.delete & c:
+        for ai, add, dele, pre in acts:
+            if add.isdisjoint(c) or not dele.isdisjoint(c):
                 continue
-            cp = a.pre | (c - a.add)
-            if any(x <= cp for x in conds):
-                continue
-            conds.append(cp)
-            parent.append((ci, ai))
-            flags.append(False)
-            if cp <= s0:
-                solved_at = len(conds) - 1
-                status = PlanningStatus.SOLVED
-                break
-            queue.append(len(conds) - 1)
+            cp = pre | (c - add)
+            for x in conds:
+                if x <= cp:
+                    break
+            else:
+                conds.append(cp)
+                parent.append((ci, ai))
+                flags.append(False)
+                if cp <= s0:
+                    solved_at = len(conds) - 1
+                    status = PlanningStatus.SOLVED
+                    break
+                queue.append(len(conds) - 1)
     return conds, parent, flags, solved_at, status, list(queue), n_expanded
 
 
@@ -462,11 +467,12 @@ def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags
     ``cond(k)`` is the k-th explored condition as a set of atoms."""
     actions = problem.actions
     children: dict[int, list[tuple[int, int]]] = {}
-    for k in range(1, n_conds):
-        p, a = parent[k]
-        children.setdefault(p, []).append((k, a))
 
     def full(k: int) -> Node:
+        if not children and n_conds > 1:  # built on first use: a chain needs only the parent links
+            for j in range(1, n_conds):
+                p, a = parent[j]
+                children.setdefault(p, []).append((j, a))
         c = Condition(cond(k))
         kids = children.get(k)
         if not kids:
