@@ -128,4 +128,4 @@ def lm_choice(reg, lm: str, lm_option, base_url, cache_only) -> tuple[str, dict]
 
 
 # Registering the commands (each module adds its own to ``app``).
-from cabto.cli import files, plan, ground, run, bench, plugins  # noqa: E402,F401,I001  (help lists them in this order)
+from cabto.cli import files, scene, plan, ground, run, bench, plugins  # noqa: E402,F401,I001  (help lists them in this order)

@@ -13,7 +13,7 @@ Atoms are written as in the paper: ``On(a, table)``, ``IsHandEmpty()``.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
@@ -36,6 +36,7 @@ from cabto.core.types import default_param_names
 from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
 from cabto.io.yamlfile import dotted, line_of, load_yaml
+from cabto.scene.kinds import Kind
 
 FORMAT_VERSION = 1
 
@@ -46,6 +47,10 @@ class ObjectSpec(BaseModel):
     model_config = ConfigDict(extra="forbid")
     type: str = Field(description="The object's type (declared under `types`, or `object`).")
     description: str = Field("", description="A short natural-language description, for LM prompts.")
+    kind: Optional[Kind] = Field(None, description="What the object is physically, for simulators: arm, surface, "
+                                 "place, item, box, vessel, door, appliance or switch. Without it the kind is "
+                                 "inferred from the type, name, description and the atoms (`cabto scene` shows "
+                                 "how); a declared kind always wins.")
 
 
 class PredicateSpec(BaseModel):
@@ -140,6 +145,7 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     types = at(("types",), lambda: TypeHierarchy.from_mapping(spec.types))
 
     objects = []
+    kinds: dict[str, str] = {}  # declared kinds: kept with the scene hints (scene: kinds:)
     for name, o in spec.objects.items():
         if not NAME_RE.match(str(name)):
             raise fail(f"object name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
@@ -148,6 +154,8 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         if o.type not in types:
             raise fail(f"object {name!r} has undeclared type {o.type!r}", ("objects", name))
         objects.append(Object(str(name), o.type, o.description))
+        if o.kind is not None:
+            kinds[str(name)] = o.kind.value
 
     preds = []
     for name, p in spec.predicates.items():
@@ -183,9 +191,12 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         if not texts:
             raise fail(f"goal {gname!r} is empty", ("goals", gname))
         goals.append((str(gname), atoms(texts, ("goals", gname), f"goal {gname!r}")))
+    scene = dict(spec.scene)
+    if kinds:
+        scene["kinds"] = {**(scene.get("kinds") or {}), **kinds}
     ts = TaskSet(
         spec.name, types, tuple(preds), tuple(objects), init, tuple(goals),
-        spec.platform, spec.description, spec.scene,
+        spec.platform, spec.description, scene,
     )
     at(("name",), ts.validate)
     return ts

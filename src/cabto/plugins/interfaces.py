@@ -150,6 +150,27 @@ class Simulator(ABC):
     def close(self) -> None:
         """Free the simulator's resources; it may not be used afterwards."""
 
+    def describe(self, taskset: "TaskSet") -> dict:
+        """What the simulator will build for ``taskset``, before anything runs (``cabto scene``):
+        ``objects`` (name -> kind, evidence and, where known, position and size), ``arms``
+        (name -> the surfaces it reaches), ``predicates`` (name -> role, or ``static`` /
+        ``unobservable``). The default says what :mod:`cabto.scene` infers; a simulator adds its
+        layout. Raises :class:`~cabto.errors.CabtoError` naming the object when the scene cannot
+        be built."""
+        from cabto.scene import Semantics, explain_kinds, predicate_roles
+
+        kinds = explain_kinds(taskset)
+        roles = predicate_roles(taskset)
+        sem = Semantics(taskset, {n: k.value for n, (k, _) in kinds.items()})
+        in_goals = {a.predicate for _, g in taskset.goals for a in g}
+        return {
+            "taskset": taskset.name, "platform": taskset.platform.value,
+            "objects": {n: {"kind": k.value, "evidence": why} for n, (k, why) in kinds.items()},
+            "arms": {}, "predicates": {
+                p.name: (roles[p.name] if p.name in roles else "static" if p.name in sem.static
+                         else "unobservable" if p.name in in_goals else "unknown") for p in taskset.predicates},
+        }
+
     def jitter(self, rng: "random.Random") -> bool:
         """Vary the layout a little (objects nudged) without changing any observed atom, so that a
         deployment starts from a seeded variant of the state; ``True`` if anything moved. The

@@ -62,41 +62,110 @@ def object_roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
     return movers, supports, containers
 
 
+def holder_types(ts: TaskSet) -> set[str]:
+    """The types whose objects hold things: the first parameter of a two-argument holding predicate
+    (``IsHolding(agent, item)``) or of a one-argument hand-empty one (``HandEmpty(agent)``)."""
+    roles = predicate_roles(ts)
+    out = set()
+    for p in ts.predicates:
+        role = roles.get(p.name)
+        if (role == "holding" and p.arity == 2) or (role == "handempty" and p.arity == 1):
+            if p.params[0].type != "object":
+                out.add(p.params[0].type)
+    return out
+
+
+def declared_kinds(ts: TaskSet) -> dict[str, Kind]:
+    """The kinds the task set declares (``kind:`` of an object, kept in ``scene: kinds:``)."""
+    raw = ts.scene_dict().get("kinds") or {}
+    return {str(n): Kind(k) for n, k in raw.items()}
+
+
 def classify(ts: TaskSet) -> dict[str, Kind]:
-    """Each object's physical kind, from its types, name, description and roles."""
+    """Each object's physical kind, from its declaration, else its types, name, description and roles."""
+    return {n: k for n, (k, _) in explain_kinds(ts).items()}
+
+
+def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
+    """Each object's kind and the evidence that decided it. A declared kind always wins; a
+    declaration that an atom contradicts (a surface that is held) is an error naming both."""
     movers, supports, containers = object_roles(ts)
-    out: dict[str, Kind] = {}
+    declared = declared_kinds(ts)
+    _check_declarations(ts, declared)
+    holders = holder_types(ts)
+    out: dict[str, tuple[Kind, str]] = {}
     for o in ts.objects:
+        if o.name in declared:
+            out[o.name] = (declared[o.name], f"declared (kind: {declared[o.name].value})")
+            continue
         types = set(ts.types.ancestors(o.type))
         tw = words(o.name, *types)     # what the object is called and typed as
         w = tw | words(o.description)  # descriptions mention other things too ("on the left table")
         if tw & {"robot", "arm", "franka", "panda", "gripper"}:
-            kind = Kind.ARM
+            kind, why = Kind.ARM, f"called or typed as an arm ({', '.join(sorted(tw & {'robot', 'arm', 'franka', 'panda', 'gripper'}))})"
+        elif types & holders:
+            kind, why = Kind.ARM, f"its type {sorted(types & holders)[0]} is the holder of a holding predicate"
         elif o.name in movers and not (o.name in supports and tw & {"board", "table", "surface", "shelf", "bench"}):
             if w & {"cup", "bottle", "glass", "mug", "jug", "vessel", "milk"} or "vessel" in types:
-                kind = Kind.VESSEL
+                kind, why = Kind.VESSEL, "moves (On/In/held) and is called a vessel"
             elif o.name in containers:
-                kind = Kind.BOX
+                kind, why = Kind.BOX, "moves, and things are in it"
             else:
-                kind = Kind.ITEM
+                kind, why = Kind.ITEM, "moves (first argument of On/In, or held)"
         elif tw & {"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench"}:
-            kind = Kind.SURFACE
+            kind, why = Kind.SURFACE, "called or typed as a surface"
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
-            kind = Kind.APPLIANCE
+            kind, why = Kind.APPLIANCE, "called or typed as an appliance"
         elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe"}:
-            kind = Kind.DOOR
+            kind, why = Kind.DOOR, "called or typed as something with a door"
         elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
-            kind = Kind.SWITCH
+            kind, why = Kind.SWITCH, "called or typed as a switch"
         elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray"}:
-            kind = Kind.BOX
+            kind, why = Kind.BOX, "things are in it, or called a container"
         elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
                 (w & {"marked", "square"} and o.name not in supports):
-            kind = Kind.PLACE
+            kind, why = Kind.PLACE, "called or typed as a place"
         elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk", "bench"}:
-            kind = Kind.SURFACE
+            kind, why = Kind.SURFACE, "things stand on it" if o.name in supports else "described as a surface"
         elif "location" in types:
-            kind = Kind.SURFACE
+            kind, why = Kind.SURFACE, "typed as a location"
         else:
-            kind = Kind.ITEM
-        out[o.name] = kind
+            kind, why = Kind.ITEM, "nothing says otherwise"
+        out[o.name] = (kind, why)
     return out
+
+
+#: What a declared kind cannot do: be held (``holding``), hold (``holder``), rest on or in something.
+_CANNOT = {
+    Kind.ARM: {"held"}, Kind.SURFACE: {"held"}, Kind.PLACE: {"held", "rests"},
+    Kind.DOOR: {"held", "rests"}, Kind.APPLIANCE: {"held", "rests"}, Kind.SWITCH: {"held", "rests"},
+    Kind.ITEM: {"holds"}, Kind.BOX: {"holds"}, Kind.VESSEL: {"holds"},
+}
+
+
+def _check_declarations(ts: TaskSet, declared: dict[str, Kind]) -> None:
+    from cabto.errors import InputError
+
+    if not declared:
+        return
+    names = {o.name for o in ts.objects}
+    for n in declared:
+        if n not in names:
+            raise InputError(f"scene kinds: {n!r} is not an object of the task set", field=f"scene.kinds.{n}")
+    roles = predicate_roles(ts)
+    atoms = sorted(set(ts.init).union(*(g for _, g in ts.goals)))
+    for a in atoms:
+        role = roles.get(a.predicate)
+        uses: list[tuple[str, str]] = []
+        if role == "holding" and a.args:
+            uses.append((a.args[-1], "held"))
+            if len(a.args) == 2:
+                uses.append((a.args[0], "holds"))
+        elif role in ("on", "in") and len(a.args) == 2:
+            uses.append((a.args[0], "rests"))
+        for name, use in uses:
+            k = declared.get(name)
+            if k is not None and use in _CANNOT.get(k, set()):
+                verb = {"held": "is held", "holds": "holds something", "rests": "rests on or in something"}[use]
+                raise InputError(f"object {name!r} is declared a {k.value}, but {a} says it {verb}",
+                                 field=f"objects.{name}.kind")

@@ -237,6 +237,21 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
 
     # -- interface ---------------------------------------------------------------------------
 
+    def describe(self, taskset: TaskSet) -> dict:
+        """The generic description plus the PyBullet layout: positions, sizes, supports, reach."""
+        out = super().describe(taskset)
+        spec = build_spec(taskset)
+        for name, o in spec.objects.items():
+            entry = out["objects"].setdefault(name, {"kind": o.kind.value, "evidence": "the platform's arm"})
+            if o.kind != Kind.ARM:  # an arm is the Panda, whatever the task set says
+                entry["size_m"] = [round(2 * h, 3) for h in o.half]
+            if o.xy is not None:
+                entry["position_m"] = [round(v, 3) for v in o.xy]
+            if o.support:
+                entry["stands_on"] = o.support
+        out["arms"] = {a: sorted(spec.reach.get(a, ())) for a in spec.arms}
+        return out
+
     def robot(self):
         """The motion-and-perception API of this scene (the policy types' way to the arms)."""
         from cabto.sim.pybullet.robot import PyBulletRobot

@@ -1,0 +1,58 @@
+"""``cabto scene``: what the simulator will build for a task set, and why, before anything runs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from cabto.cli.app import app, load_taskset_arg, registry
+
+
+@app.command("scene")
+def scene_cmd(
+    taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
+    sim: str = typer.Option("pybullet", "--sim", help="The simulator whose scene to describe."),
+    as_json: bool = typer.Option(False, "--json", help="Print the description as JSON."),
+    png: Optional[Path] = typer.Option(None, "--png", help="Also render the initial scene to this PNG file."),
+) -> None:
+    """Each object's kind and the evidence for it, positions and sizes, each arm's reach, each
+    predicate's role; --png renders the initial scene."""
+    from cabto.io.files import write_atomic
+
+    ts = load_taskset_arg(taskset)
+    simulator = registry().create("simulator", sim)
+    desc = simulator.describe(ts)
+    if png is not None:
+        simulator.load(ts, seed=0)
+        try:
+            write_atomic(png, simulator.render(640, 480))
+        finally:
+            simulator.close()
+        desc["image"] = str(png)
+    if as_json:
+        typer.echo(json.dumps(desc, indent=2))
+        return
+    lines = [f"scene of task set {desc['taskset']!r} ({desc['platform']}, simulator {sim})", "", "objects:"]
+    width = max(len(n) for n in desc["objects"])
+    for name, o in desc["objects"].items():
+        where = ""
+        if "position_m" in o:
+            where = f" at ({o['position_m'][0]:.2f}, {o['position_m'][1]:.2f})"
+        if "stands_on" in o:
+            where += f" on {o['stands_on']}"
+        size = f", {' x '.join(f'{v:.3f}' for v in o['size_m'])} m" if "size_m" in o else ""
+        lines.append(f"  {name:<{width}}  {o['kind']:<9} {o['evidence']}{where}{size}")
+    if desc["arms"]:
+        lines += ["", "reach:"] + [f"  {a}: {', '.join(r) or 'nothing'}" for a, r in desc["arms"].items()]
+    lines += ["", "predicates:"]
+    for p, role in desc["predicates"].items():
+        note = {"static": "static (holds exactly as the initial state says)",
+                "unobservable": "NOT observable: effects on it cannot be verified",
+                "unknown": "not recognised, and no goal names it"}.get(role, f"observed as {role}")
+        lines.append(f"  {p}: {note}")
+    if png is not None:
+        lines += ["", f"image: {png}"]
+    typer.echo("\n".join(lines))
