@@ -209,10 +209,11 @@ def bench_authors(n: int, count: int, seed: int) -> float:
         problems.append(GroundProblem(Task("r", (), atoms_of(start), atoms_of(goal)), ground, frozenset(atoms)))
     for gp, (start, goal, acts) in list(zip(problems, raw))[:5]:  # warm up
         bt_expansion(gp), authors_bt_expansion(start, goal, acts)
-    ours, theirs = [], []
+    ours, theirs, solved = [], [], 0
     for gp, (start, goal, acts) in zip(problems, raw):
         t = time.perf_counter()
         r = bt_expansion(gp)
+        solved += r.solved
         ours.append((time.perf_counter() - t) * 1000)
         t = time.perf_counter()
         q = authors_bt_expansion(start, goal, acts)
@@ -220,8 +221,7 @@ def bench_authors(n: int, count: int, seed: int) -> float:
         assert r.solved == q, "cabto and the authors' algorithm disagree"
     med, amed = statistics.median(ours), statistics.median(theirs)
     print(f"n={n:<3} problems={count:<5} cabto median {med:8.4f} ms   authors' algorithm {amed:9.4f} ms   "
-          f"ratio {amed / med:6.1f}x   (solved "
-          f"{sum(1 for gp in problems if bt_expansion(gp).solved)}/{count})")
+          f"ratio {amed / med:6.1f}x   (solved {solved}/{count})")
     return amed / med
 
 

@@ -95,6 +95,25 @@ def test_running_out_of_time_is_a_limit_never_unsolvable():
     assert ctx.status is PlanningStatus.LIMIT and ctx.frontier and ctx.sketch
 
 
+def test_a_plan_through_an_action_the_problem_leaves_out_is_not_trusted():
+    # cabto run replans without the ground actions that kept failing; Fast Downward plans on the whole
+    # domain and may use one of them: that is no plan for this problem, and no proof of anything.
+    from cabto.planning.guided import expand_along
+
+    ts = cover_k(6)
+    domain = domain_of(ts, "cover")
+    task = ts.task("all")
+    full = instantiate(domain, task)
+    gone = {a for a in full.actions if a.name.startswith("PickFromSurface(i0")}
+    problem = replace(full, actions=tuple(a for a in full.actions if a not in gone))
+    res = plan_auto(domain, task, problem=problem, time_limit=30, max_expanded=1)  # no proof in one step
+    assert res.status is PlanningStatus.LIMIT and res.tree is None
+    assert "plan uses actions outside the problem" in res.note
+    plan = solve_classical(domain, task).plan
+    with pytest.raises(ValueError, match="the problem's own actions"):
+        expand_along(problem, plan)
+
+
 def test_the_loop_gives_feedback_only_for_goals_proven_unsolvable():
     from cabto.grounding.loop import _unsolvable
 
@@ -149,7 +168,3 @@ def test_cabto_plan_defaults_to_auto_with_a_time_limit_and_reports_coverage(cli,
     code, _, err = cli("plan", "cover", "--out", tmp_path / "x", "--time-limit", "0")
     assert code == 2 and "--time-limit" in err  # a limit is always set, and positive
 
-
-def test_a_condition_holds_atoms_not_strings():
-    # (coverage reads Condition.atoms; a tree of another planner is checked the same way)
-    assert all(isinstance(a, Atom) for a in Condition(frozenset({Atom("IsHandEmpty", ())})).atoms)

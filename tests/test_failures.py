@@ -179,4 +179,5 @@ def test_the_repository_needs_nothing_beside_it():
             if f == Path(__file__).resolve():
                 continue
             text = f.read_text()
-            assert "../shared" not in text and '"shared"' not in text, f
+            sibling = "shared"  # the folder beside the repository a developer's checkout has
+            assert "/".join(("..", sibling)) not in text and f'"{sibling}"' not in text, f

@@ -101,6 +101,27 @@ def _indices(m: int) -> Iterator[int]:
         m ^= low
 
 
+def adders_index(add: list[int]) -> dict[int, list[int]]:
+    """For each atom bit, the actions (indices into ``add``, the add masks) that add it."""
+    adders: dict[int, list[int]] = {}
+    for i, m in enumerate(add):
+        while m:
+            low = m & -m
+            adders.setdefault(low, []).append(i)
+            m ^= low
+    return adders
+
+
+def candidates(c: int, adders: dict[int, list[int]]) -> list[int]:
+    """The actions that add an atom of condition ``c``, in index order."""
+    cand: set[int] = set()
+    while c:
+        low = c & -c
+        cand.update(adders.get(low, ()))
+        c ^= low
+    return sorted(cand)
+
+
 def h2_compatible(n_atoms: int, pre: list[int], add: list[int], dele: list[int], s0: int) -> list[int]:
     """For each atom, the atoms it can be true together with in some reachable state (h², Haslum &
     Geffner 2000): ``compat[q]`` has bit r set unless {q, r} is a mutex. An atom that is never
@@ -267,25 +288,13 @@ def bt_expansion(
             return result_of(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
                            n_expanded, output, t0, sketch_lines, frontier_items)
     idx = AtomIndex(problem.atoms)
-    val = idx.val
     mask = idx.mask
     n_act = len(actions)
     # Few actions: candidates by scanning the add masks. Many: the adders of each atom, in one pass.
     # Preconditions and deletes only for the actions the search meets (on small problems building
     # masks the search never reads was most of the time).
-    adders: dict[int, list[int]] | None = None
-    add: list[int] = []
-    if n_act <= _FEW_ACTIONS:
-        add = [mask(a.add) for a in actions]
-    else:
-        adders = {}
-        for i, a in enumerate(actions):
-            m = 0
-            for x in a.add:
-                v = val[x]
-                m |= v
-                adders.setdefault(v, []).append(i)
-            add.append(m)
+    add = [mask(a.add) for a in actions]
+    adders = None if n_act <= _FEW_ACTIONS else adders_index(add)
     pre: list[int | None] = [None] * n_act
     dele: list[int | None] = [None] * n_act
 
@@ -345,16 +354,7 @@ def bt_expansion(
                                    [dele_of(i) for i in range(len(actions))], s0)
         expanded_flags[ci] = True
         c = masks[ci]
-        if adders is None:
-            cands = [ai for ai in range(n_act) if add[ai] & c]
-        else:
-            cand: set[int] = set()
-            m = c
-            while m:
-                low = m & -m
-                cand.update(adders.get(low, ()))
-                m ^= low
-            cands = sorted(cand)
+        cands = [ai for ai in range(n_act) if add[ai] & c] if adders is None else candidates(c, adders)
         for ai in cands:
             d = dele[ai]
             if d is None:

@@ -23,7 +23,8 @@ from collections import deque
 from typing import Literal, Sequence
 
 from cabto.core import GroundAction
-from cabto.planning.expansion import AtomIndex, ExpansionResult, PlanningStatus, SubsetIndex, result_of
+from cabto.planning.expansion import (AtomIndex, ExpansionResult, PlanningStatus, SubsetIndex, adders_index,
+                                      candidates, result_of)
 from cabto.planning.instantiate import GroundProblem
 
 
@@ -60,16 +61,12 @@ def expand_along(problem: GroundProblem, plan: Sequence[GroundAction], *, max_ex
     conds = regress(plan, task.goal)
     if conds is None or not conds[0] <= task.init:
         raise ValueError("expand_along needs a plan that is valid for the task")
-    actions = list(problem.actions)
+    actions = problem.actions
     index = {a: i for i, a in enumerate(actions)}
-    plan_ix = []
-    for a in plan:
-        if a not in index:  # an action the instantiation left out (it cannot: it is reachable), kept anyway
-            index[a] = len(actions)
-            actions.append(a)
-        plan_ix.append(index[a])
-    atoms = sorted(set(problem.atoms).union(*conds, *(a.pre | a.add | a.delete for a in actions)))
-    idx = AtomIndex(tuple(atoms))
+    if any(a not in index for a in plan):
+        raise ValueError("expand_along needs a plan of the problem's own actions")
+    plan_ix = [index[a] for a in plan]
+    idx = AtomIndex(problem.atoms)
     mask = idx.mask
     n = len(plan)
     # Explored conditions: the path first, goal side first (index k holds c_{n-k}).
@@ -82,13 +79,7 @@ def expand_along(problem: GroundProblem, plan: Sequence[GroundAction], *, max_ex
     add = [mask(a.add) for a in actions]
     pre = [mask(a.pre) for a in actions]
     dele = [mask(a.delete) for a in actions]  # as BT Expansion: an action that deletes an atom of c is not used for c
-    adders: dict[int, list[int]] = {}
-    for i, m in enumerate(add):
-        x = m
-        while x:
-            low = x & -x
-            adders.setdefault(low, []).append(i)
-            x ^= low
+    adders = adders_index(add)
     queue: deque[int] = deque(range(n + 1)) if output == "full" else deque()
     n_expanded = 0
     status = PlanningStatus.SOLVED
@@ -100,13 +91,7 @@ def expand_along(problem: GroundProblem, plan: Sequence[GroundAction], *, max_ex
         n_expanded += 1
         flags[ci] = True
         c = masks[ci]
-        cand: set[int] = set()
-        x = c
-        while x:
-            low = x & -x
-            cand.update(adders.get(low, ()))
-            x ^= low
-        for ai in sorted(cand):
+        for ai in candidates(c, adders):
             if dele[ai] & c:
                 continue
             cp = pre[ai] | (c & ~add[ai])
@@ -117,6 +102,5 @@ def expand_along(problem: GroundProblem, plan: Sequence[GroundAction], *, max_ex
             parent.append((ci, ai))
             flags.append(False)
             queue.append(len(masks) - 1)
-    wrapped = GroundProblem(task, tuple(actions), problem.reachable)
-    return result_of(wrapped, lambda k: idx.unmask(masks[k]), len(masks), parent, flags, n, status, list(queue),
+    return result_of(problem, lambda k: idx.unmask(masks[k]), len(masks), parent, flags, n, status, list(queue),
                      n_expanded, output, t0, 40, 10)

@@ -68,12 +68,11 @@ class ExecutionContext(BaseModel):
             lines.append(f"- {self.action}({', '.join(o.args)}):")
             if o.error:
                 lines.append(f"  error: {o.error}")
-            if o.missing_adds:
-                lines.append(f"  expected but not observed: {', '.join(o.missing_adds)}")
-            if o.remaining_deletes:
-                lines.append(f"  should have become false but still hold: {', '.join(o.remaining_deletes)}")
-            if o.unexpected:
-                lines.append(f"  changed without the model saying so: {', '.join(o.unexpected)}")
+            for label, atoms in (("expected but not observed", o.missing_adds),
+                                 ("should have become false but still hold", o.remaining_deletes),
+                                 ("changed without the model saying so", o.unexpected)):
+                if atoms:
+                    lines.append(f"  {label}: {', '.join(atoms)}")
         if self.failure:
             lines.append(f"the check could not run: {self.failure}")
         if self.unverified:
