@@ -48,6 +48,7 @@ def test_the_tables_are_there(bench):
     assert all(r["outcome"] in ("benign", "missed", "repaired", "failed") for r in cover["refinement"])
     dom = cover["domains"]
     assert dom["walk"]["f1"] > 0.9 and all(a["matches"] for a in dom["actions"].values())
+    assert rep["settings"]["planner"] == "auto" and rep["settings"]["plan_time"] == 60.0
     dep = cover["deploy"]
     assert len(dep) == 6 and all(r["success"] for r in dep if not r["disturb"])
     md = (bench / "a" / "report.md").read_text()
@@ -115,4 +116,6 @@ def test_bench_refuses_unknown_tables_and_executors(cli, tmp_path):
     assert code == 2 and "unknown table 'nonsense'" in err
     code, _, err = cli("bench", "cover", "--executor", "threads", "--out", tmp_path)
     assert code == 2 and "--executor" in err
+    code, _, err = cli("bench", "cover", "--planner", "nope", "--out", tmp_path)
+    assert code == 2 and "unknown planner 'nope'" in err
     assert not (tmp_path / "report.json").exists()

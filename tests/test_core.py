@@ -45,6 +45,17 @@ def test_parse_atom_forms():
             parse_atom(bad)
 
 
+def test_split_atoms_separates_atoms_not_arguments():
+    from cabto.core.atoms import split_atoms
+
+    assert split_atoms("On(a, b), Clean(a) & IsHandEmpty") == ["On(a, b)", "Clean(a)", "IsHandEmpty"]
+    assert split_atoms(" On(a,b) ") == ["On(a,b)"]
+    for bad, why in [("On(a, b", "unbalanced"), ("On(a, b),", "empty atom"), ("On(a, b)) & (", "unbalanced"),
+                     ("On(a, b) && C", "empty atom")]:
+        with pytest.raises(ModelError, match=why):
+            split_atoms(bad)
+
+
 def test_value_objects_are_immutable_and_hashable(vocab):
     s = stack()
     assert hash(s) == hash(stack())

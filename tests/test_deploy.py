@@ -61,6 +61,32 @@ def test_a_disturbance_is_recovered_from(grounded, cli, tmp_path):
     assert len(g["actions"]) > 4
 
 
+@pytest.mark.parametrize("planner", ["auto", "fast-downward"])
+def test_a_goal_given_as_atoms_is_planned_on_the_grounded_models_and_reached(grounded, cli, tmp_path, planner):
+    """A goal the task set does not name (``--goal-atoms``), by the default planner and by a classical one."""
+    code, out, err = cli("run", "cover", "--system", grounded, "--goal-atoms", "On(c, place_a) & On(a, place_b)",
+                         "--planner", planner, "--out", tmp_path / "r", "--no-frames")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "r" / "run.json").read_text())
+    assert rep["planner"] == planner and len(rep["goals"]) == 1  # with no --goal, only the given atoms run
+    g = rep["goals"][0]
+    assert g["goal"] == "atoms-1" and g["atoms"] == ["On(a, place_b)", "On(c, place_a)"]
+    assert g["success"] and {"On(a, place_b)", "On(c, place_a)"} <= set(g["final_state"])
+    assert "atoms-1 = On(a, place_b), On(c, place_a)" in err
+
+
+def test_bad_goal_atoms_and_planners_are_clear_errors(grounded, cli):
+    for args, message in [(["--goal-atoms", "On(z, place_a)"], "--goal-atoms: 'On(z, place_a)': atom On(z, place_a): "
+                                                                "unknown object 'z'"),
+                          (["--goal-atoms", "On(a, place_a"], "--goal-atoms: 'On(a, place_a': unbalanced parentheses"),
+                          (["--goal-atoms", "On(a, place_a),"], "an empty atom"),
+                          (["--goal-atoms", "On(a)"], "On(a)"),
+                          (["--goal-atoms", "On(a, place_a)", "--planner", "nope"],
+                           "--planner: unknown planner 'nope'; available: auto")]:
+        code, _, err = cli("run", "cover", "--system", grounded, *args)
+        assert code == 1 and message in err and "Traceback" not in err, (args, err)
+
+
 def test_the_running_action_is_preempted_when_a_condition_changes(grounded):
     """Mid-pick, the item is moved away by hand: the BT halts the pick (its policy generator is closed)
     and carries on from what it observes."""

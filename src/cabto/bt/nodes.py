@@ -23,7 +23,7 @@ class Status(str, Enum):
     RUNNING = "RUNNING"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Condition:
     atoms: frozenset[Atom]
 
@@ -31,7 +31,7 @@ class Condition:
         return " & ".join(str(a) for a in sorted(self.atoms)) or "True"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Action:
     action: GroundAction
 
@@ -39,12 +39,12 @@ class Action:
         return self.action.name
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Sequence:
     children: tuple["Node", ...]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Fallback:
     children: tuple["Node", ...]
 
@@ -71,7 +71,7 @@ def tick(node: Node, state: frozenset[Atom]) -> tuple[Status, GroundAction | Non
     return Status.FAILURE, None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Execution:
     status: Status
     state: frozenset[Atom]

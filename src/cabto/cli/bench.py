@@ -35,6 +35,9 @@ def bench_cmd(
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted bench from its journals."),
     images: bool = typer.Option(True, "--images/--no-images", help="Check images and deployment frames in "
                                 "report.html."),
+    planner: str = typer.Option("auto", "--planner", help="Planner of the completeness checks (auto or "
+                                "bt-expansion) and of deployment (also fast-downward or a plugin's planner)."),
+    plan_time: float = typer.Option(60.0, "--plan-time", min=0.01, help="Seconds per planner call."),
     quiet: bool = typer.Option(False, "--quiet", "-q"),
 ) -> None:
     """Evaluate grounding the way the paper does (Tables 1-3), compare with the reference domains, deploy."""
@@ -52,13 +55,17 @@ def bench_cmd(
     names = list(tasksets or ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"])
     paths = [str(resolve_taskset_path(t)) for t in names]
     reg = registry()
+    if planner not in reg.names("planner"):
+        raise typer.BadParameter(f"unknown planner {planner!r}; expected one of {', '.join(reg.names('planner'))}",
+                                 param_hint="--planner")
     lm, lm_options = lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
     console = err_console()
 
     cfg = BenchConfig(tasksets=paths, trials=trials, seed=seed, lm=lm, lm_options=lm_options, tables=chosen,
                       policy_types=list(dict.fromkeys(policy or ())) or None, defects=defects, n_starts=starts,
                       jobs=jobs, executor=executor, ray_address=ray_address, unit_timeout=unit_timeout,
-                      retries=retries, resume=resume, entry_points=True, images=images)
+                      retries=retries, resume=resume, entry_points=True, images=images, planner=planner,
+                      plan_time=plan_time)
     with status_to_stderr(quiet, soft_wrap=True):
         rep = run_bench(cfg, out)
     s = rep["summary"]

@@ -121,7 +121,7 @@ class ActionSchema:
                    frozenset(tuple(p) for p in d.get("distinct", ())))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class GroundAction:
     """An action schema with objects for its parameters."""
 

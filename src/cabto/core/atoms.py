@@ -77,6 +77,27 @@ def parse_atoms(texts: Iterable[str]) -> frozenset[Atom]:
     return frozenset(parse_atom(t) for t in texts)
 
 
+def split_atoms(text: str) -> list[str]:
+    """``"On(a, b), Clean(a) & IsHandEmpty"`` as its atoms' texts: atoms are separated by commas or
+    ``&`` outside parentheses (the commas inside separate arguments)."""
+    parts, depth, cur = [], 0, []
+    for ch in text:
+        depth += (ch == "(") - (ch == ")")
+        if depth < 0:
+            break
+        if depth == 0 and ch in ",&":
+            parts.append("".join(cur).strip())
+            cur = []
+        else:
+            cur.append(ch)
+    parts.append("".join(cur).strip())
+    if depth != 0:
+        raise ModelError(f"{text!r}: unbalanced parentheses")
+    if any(not p for p in parts):
+        raise ModelError(f"{text!r}: an empty atom (two separators in a row, or one at an end)")
+    return parts
+
+
 def format_atoms(atoms: Iterable[Atom]) -> list[str]:
     """Atoms as strings, in a canonical (sorted) order."""
     return [str(a) for a in sorted(atoms)]

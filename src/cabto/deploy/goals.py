@@ -17,24 +17,73 @@ from cabto.errors import CabtoError, InputError
 from cabto.io.system_file import load_system
 from cabto.plugins.interfaces import Simulator, UnrealizableState
 
-def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozenset()):
-    """The reactive BT of ``task`` over the grounded models, by the default planner (``auto``);
-    ``exclude``: ground actions given up on."""
+PLAN_TIME = 60.0  # seconds per planner call, the CLI's default (``--plan-time``)
+
+
+class GoalPlan:
+    """What deployment needs of a planner's answer: whether it solved, its status, its BT."""
+
+    def __init__(self, status: str, tree, note: str = ""):
+        self.status, self.tree, self.note = status, tree, note
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+
+def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozenset(), *,
+              planner=None, time_limit: float = PLAN_TIME) -> GoalPlan:
+    """The reactive BT of ``task`` over the grounded models. ``planner``: a registered planner
+    (``None``: the default, ``auto``, which plans on the ground problem); ``exclude``: ground actions
+    given up on. A planner that takes a domain and a task cannot leave out single ground actions, so
+    a replan that must exclude some uses ``auto`` (and says so in its note)."""
     from dataclasses import replace
 
     from cabto.planning.auto import plan_auto
     from cabto.planning.instantiate import instantiate
 
+    if planner is not None and not exclude:
+        out = planner.plan(domain, task, time_limit=time_limit, max_expanded=200_000, full_tree=full)
+        return GoalPlan(out.status, out.tree)
     problem = instantiate(domain, task, distinct=True)
     if exclude:
         problem = replace(problem, actions=tuple(a for a in problem.actions if a.name not in exclude))
-    return plan_auto(domain, task, problem=problem, output="full" if full else "chain", max_expanded=200_000,
-                     time_limit=60)
+    res = plan_auto(domain, task, problem=problem, output="full" if full else "chain", max_expanded=200_000,
+                    time_limit=time_limit)
+    note = "replanned by auto: the chosen planner cannot leave out single ground actions" \
+        if planner is not None else ""
+    return GoalPlan(res.status.value, res.tree, note)
+
+
+def with_goals(taskset, goal_texts: list[str]):
+    """``taskset`` with one more goal per text (atoms separated by commas or ``&``, e.g.
+    ``"On(a, place_b), On(c, place_d)"``), named ``atoms-1``, ``atoms-2``...; returns it and the new
+    names. Each goal is checked against the task set's objects and predicates."""
+    from dataclasses import replace
+
+    from cabto.core.atoms import parse_atom, split_atoms
+    from cabto.errors import ModelError
+
+    goals = list(taskset.goals)
+    names = []
+    for i, text in enumerate(goal_texts, 1):
+        name = f"atoms-{i}"
+        while name in taskset.goal_names:
+            name += "_"
+        try:
+            atoms = frozenset(parse_atom(t) for t in split_atoms(text))
+            for a in sorted(atoms):
+                taskset.vocabulary.check_atom(a, repr(text))
+        except ModelError as e:
+            raise InputError(str(e), field="--goal-atoms") from None
+        goals.append((name, atoms))
+        names.append(name)
+    return replace(taskset, goals=tuple(goals)), names
 
 
 def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str, Any], seed: int = 0,
            disturb: bool = False, max_ticks: int = 20_000, max_steps: int = 6000, max_replans: int = 3,
-           frames: bool = True, full_tree: bool = True) -> GoalRun:
+           frames: bool = True, full_tree: bool = True, planner=None, plan_time: float = PLAN_TIME) -> GoalRun:
     """Run ``goal``'s BT in ``sim`` (loaded with ``taskset`` and ``seed``) from the initial state."""
     from cabto.bt.runtime import to_py_trees
     from py_trees.common import Status as S
@@ -54,9 +103,9 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
         return run
     steps0 = sim.steps
     run.images["before"] = sim.render()
-    plan = plan_goal(domain, taskset.task(goal), full_tree)
+    plan = plan_goal(domain, taskset.task(goal), full_tree, planner=planner, time_limit=plan_time)
     if not plan.solved:
-        run.reason = f"no BT: planning {plan.status.value}"
+        run.reason = f"no BT: planning {plan.status}"
         return run
     actions = {a.model.name: a for a in system.actions}
     world = SimulatedEnvironment(sim, policy_types, actions, max_steps, run, frames)
@@ -106,9 +155,11 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
         from cabto.core.tasks import Task
 
         plan = plan_goal(domain, Task(task.name, task.objects, world.observed, task.goal), full_tree,
-                     frozenset(run.excluded))
+                         frozenset(run.excluded), planner=planner, time_limit=plan_time)
+        if plan.note and plan.note not in run.notes:
+            run.notes.append(plan.note)
         if not plan.solved:
-            run.reason = f"replanning from the observed state: {plan.status.value}"
+            run.reason = f"replanning from the observed state: {plan.status}"
             break
         root = to_py_trees(plan.tree, world)
     else:
@@ -141,8 +192,11 @@ def _plan_length(tree, init) -> int:
 def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[str] | None = None, seed: int = 0,
               disturb: bool = False, out: str | Path | None = None, simulator: str = "pybullet",
               simulator_options: dict | None = None, policy_options: dict | None = None,  # for every policy type
-              entry_points: bool = True, frames: bool = True) -> dict:
-    """``cabto run``: deploy each goal; write ``run.json`` and the images to ``out``; return the report."""
+              entry_points: bool = True, frames: bool = True, goal_atoms: list[str] | None = None,
+              planner: str = "auto", plan_time: float = PLAN_TIME) -> dict:
+    """``cabto run``: deploy each goal; write ``run.json`` and the images to ``out``; return the report.
+    ``goal_atoms``: goals given as atoms rather than names (see :func:`with_goals`); with them and no
+    ``goals``, only those run. ``planner``: a registered planner's name (``auto``: the default)."""
     from cabto.io.files import write_atomic
     from cabto.io.taskset import load_taskset
     from cabto.plugins.registry import PluginRegistry
@@ -152,21 +206,31 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
     if not system.actions:
         raise InputError("the system has no actions (was the grounding incomplete?)", file=str(system_path))
     for g in goals or []:
-        ts.goal(g)  # an unknown goal is a clear error before anything runs
+        if g not in ts.goal_names:  # an unknown goal is a clear error before anything runs
+            raise InputError(f"task set {ts.name!r} has no goal {g!r} (goals: {', '.join(ts.goal_names)})",
+                             field="--goal")
+    extra: list[str] = []
+    if goal_atoms:
+        ts, extra = with_goals(ts, goal_atoms)
     reg = PluginRegistry(entry_points=entry_points)
+    if planner not in reg.names("planner"):
+        raise InputError(f"unknown planner {planner!r}; available: {', '.join(reg.names('planner'))}",
+                         field="--planner")
+    bt_planner = None if planner == "auto" else reg.create("planner", planner)
     types = {}
     for t in sorted({a.policy.type for a in system.actions}):
         types[t] = reg.create("policy", t, **dict(policy_options or {}))
     sim = reg.create("simulator", simulator, **dict(simulator_options or {}))
     results = []
     try:
-        for g in goals or list(ts.goal_names):
+        for g in (goals or []) + extra if (goals or extra) else list(ts.goal_names):
             sim.load(ts, seed=seed)
             results.append(deploy(ts, system, g, sim=sim, policy_types=types, seed=seed, disturb=disturb,
-                                  frames=frames))
+                                  frames=frames, planner=bt_planner, plan_time=plan_time))
     finally:
         sim.close()
-    report = {"taskset": ts.name, "system": str(system_path), "seed": seed, "disturb": disturb, "goals": []}
+    report = {"taskset": ts.name, "system": str(system_path), "seed": seed, "disturb": disturb,
+              "planner": planner, "goals": []}
     for r in results:
         paths = {}
         if out is not None:
@@ -175,7 +239,10 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
                     rel = f"{r.goal}/{name}.png"
                     write_atomic(Path(out) / rel, png)
                     paths[name] = rel
-        report["goals"].append(r.to_dict(paths))
+        entry = r.to_dict(paths)
+        if r.goal in extra:
+            entry["atoms"] = format_atoms(ts.goal(r.goal))
+        report["goals"].append(entry)
     report["success_rate"] = round(sum(r.success for r in results) / len(results), 4) if results else 0.0
     if out is not None:
         write_atomic(Path(out) / "run.json", json.dumps(report, indent=2) + "\n")

@@ -30,6 +30,7 @@ class GoalRun:
     excluded: list[str] = field(default_factory=list)  # ground actions given up on (they kept failing)
     disturbances: list[Disturbance] = field(default_factory=list)
     final_state: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)  # what deployment did differently from what was asked
     images: dict[str, bytes] = field(default_factory=dict, repr=False)  # name -> PNG
 
     @property
@@ -42,4 +43,4 @@ class GoalRun:
                 "actions": self.actions, "preempted": self.preempted, "failures": self.failures,
                 "replans": self.replans, "excluded": self.excluded, "recoveries": self.recoveries,
                 "disturbances": [d.__dict__ for d in self.disturbances], "final_state": self.final_state,
-                "images": image_paths or {}}
+                "notes": self.notes, "images": image_paths or {}}

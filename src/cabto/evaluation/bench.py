@@ -61,6 +61,8 @@ class BenchConfig:
     resume: bool = False
     entry_points: bool = True
     images: bool = True
+    planner: str = "auto"  # completeness checks (auto or bt-expansion) and deployment (any registered planner)
+    plan_time: float = 60.0  # seconds per planner call
 
 
 def _mean(xs) -> float:
@@ -76,6 +78,12 @@ class Bench:
                                        "tasksets": {}}
         self.media: dict[str, dict] = {}  # per task set: trees, check images, deployment frames
 
+    def _planning(self) -> dict:
+        """The grounding loop's planner settings: its completeness check knows auto and bt-expansion;
+        another planner (deployment only) leaves the check on auto."""
+        planner = self.cfg.planner if self.cfg.planner in ("auto", "bt-expansion") else "auto"
+        return {"planner": planner, "plan_time": self.cfg.plan_time}
+
     # -- Table 1 ---------------------------------------------------------------------------------
 
     def _ground(self, name: str, path: str, feedback: bool, k: int):
@@ -83,7 +91,8 @@ class Bench:
         from cabto.grounding.pipeline import ground_taskset
 
         c = self.cfg
-        config = GroundingConfig(seed=c.seed + k, n_starts=c.n_starts, max_fc=5 if feedback else 0)
+        config = GroundingConfig(seed=c.seed + k, n_starts=c.n_starts, max_fc=5 if feedback else 0,
+                                 **self._planning())
         run_dir = self.out / "runs" / name / ("feedback" if feedback else "no-feedback") / f"trial-{k}"
         return ground_taskset(path, run_dir, lm=c.lm, lm_options=dict(c.lm_options), config=config, jobs=c.jobs,
                               resume=c.resume, entry_points=c.entry_points, executor=c.executor,
@@ -256,7 +265,8 @@ class Bench:
             for i, (kind, good, bad, what) in enumerate(self._defects(models, ts, random.Random(self.cfg.seed))):
                 lm = self._lm(reg)
                 loop = Cabto(ts, lm=lm, policy_types=types, runner=runner,
-                             config=GroundingConfig(seed=self.cfg.seed + i, n_starts=self.cfg.n_starts))
+                             config=GroundingConfig(seed=self.cfg.seed + i, n_starts=self.cfg.n_starts,
+                                                    **self._planning()))
                 self.say("refinement", f"{name}: {kind} {good.name}: {what}")
                 res = loop.validate([bad], tuple(m for m in models if m.name != good.name))
                 first = [a for a in res.attempts if a.model == bad.name and a.attempt == 1][:1]
@@ -298,6 +308,7 @@ class Bench:
         reg = PluginRegistry(entry_points=self.cfg.entry_points)
         system = self.best.result.system
         types = {n: reg.create("policy", n) for n in {a.policy.type for a in system.actions}}
+        planner = None if self.cfg.planner == "auto" else reg.create("planner", self.cfg.planner)
         sim = reg.create("simulator", "pybullet")
         rows, frames = [], {}
         try:
@@ -309,7 +320,7 @@ class Bench:
                         sim.load(ts, seed=seed)
                         want = self.cfg.images and k == 0 and not disturb
                         r = deploy(ts, system, goal, sim=sim, policy_types=types, seed=seed, disturb=disturb,
-                                   frames=want)
+                                   frames=want, planner=planner, plan_time=self.cfg.plan_time)
                         if want:
                             frames[goal] = r.images
                         rows.append({"goal": goal, "seed": seed, "disturb": disturb, "success": r.success,

@@ -18,7 +18,10 @@ from __future__ import annotations
 import heapq
 import time
 from collections import deque
+from itertools import compress
+from operator import attrgetter, lt
 from enum import Enum
+from functools import partial
 from typing import Iterator, Literal
 
 from pydantic import BaseModel, Field
@@ -34,6 +37,9 @@ _FEW_ACTIONS = 48  # up to this many ground actions, candidates come from scanni
 # 20 actions the bitsets' conversion was most of the time; at 40 actions the bitsets win).
 _SET_ACTIONS = 24
 _SET_CONDITIONS = 64
+_ADD = attrgetter("add")
+_DEL = attrgetter("delete")
+_NEG_PRE = attrgetter("neg_pre")
 MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
 
 
@@ -203,6 +209,8 @@ class PlanningContext(BaseModel):
 class ExpansionResult:
     """The outcome of BT Expansion; the planning context is built on first use."""
 
+    __slots__ = ("status", "tree", "expanded", "_make_context", "_context")
+
     def __init__(self, status: PlanningStatus, tree: Node | None, expanded: int, make_context):
         self.status = status
         self.tree = tree
@@ -276,9 +284,9 @@ def bt_expansion(
     """
     t0 = time.perf_counter()
     actions = problem.actions
-    for a in actions:
-        if a.neg_pre:
-            raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
+    if any(map(_NEG_PRE, actions)):  # a loop in C: this check was a tenth of a tiny search
+        a = next(a for a in actions if a.neg_pre)
+        raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
     if engine == "sets" or (engine == "auto" and not cost_aware and len(actions) <= _SET_ACTIONS):
         found = _search_sets(problem, max_expanded, time_limit, t0,
@@ -287,6 +295,16 @@ def bt_expansion(
             conds, parent, flags, solved_at, status, pending, n_expanded = found
             return result_of(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
                            n_expanded, output, t0, sketch_lines, frontier_items)
+    return _search_bits(problem, max_expanded, time_limit, output, cost_aware, sketch_lines, frontier_items,
+                        mutex_after, t0)
+
+
+def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: float | None, output: str,
+                 cost_aware: bool, sketch_lines: int, frontier_items: int, mutex_after: int | None,
+                 t0: float) -> ExpansionResult:
+    """BT Expansion over bitsets (see :func:`bt_expansion`). A function of its own: its nested
+    helpers make cells that every call would otherwise create, the tiny searches on sets included."""
+    actions = problem.actions
     idx = AtomIndex(problem.atoms)
     mask = idx.mask
     n_act = len(actions)
@@ -416,111 +434,123 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``). Unless
     ``whole``, ``None`` once it is no longer tiny (``_SET_CONDITIONS`` explored conditions: the bitset
     search prunes by a trie from there) or reaches ``mutex_after`` expansions (it prunes by h²)."""
-    # Each action's sets read once into a tuple: in this loop attribute lookups and the
-    # intersections' temporary sets were most of a tiny search's time (isdisjoint allocates nothing).
-    acts = [(ai, a.add, a.delete, a.pre) for ai, a in enumerate(problem.actions)]
+    # Written for per-call overhead, which is most of a tiny search's time (measured,
+    # benchmarks/bench_expansion.py, 10 literals: a median of 2 expansions over 20 actions): the
+    # conditions are their own queue (an index walks them; they are created in breadth-first order),
+    # candidates are selected by loops in C, isdisjoint allocates nothing, and only the candidates'
+    # other sets are read.
+    actions = problem.actions
     s0, goal = problem.task.init, problem.task.goal
     conds = [goal]
     parent: list[tuple[int, int]] = [(-1, -1)]
-    flags = [False]
-    solved_at = 0 if goal <= s0 else -1
-    status = PlanningStatus.SOLVED if solved_at >= 0 else PlanningStatus.UNSOLVABLE
-    queue: deque[int] = deque([0])
-    n_expanded = 0
+    if goal <= s0:
+        return conds, parent, 0, 0, PlanningStatus.SOLVED, range(1), 0
+    adds = list(map(_ADD, actions))
+    dels = list(map(_DEL, actions))
+    indices = range(len(actions))
     mutex_at = None if mutex_after is None else max(1, mutex_after)
-    while solved_at < 0 and queue:
-        ci = queue.popleft()
-        if (max_expanded is not None and n_expanded >= max_expanded) or (
+    ci = 0  # the next condition to expand; conds[ci:] is the queue
+    solved_at = -1
+    status = PlanningStatus.UNSOLVABLE
+    while ci < len(conds):
+        if (max_expanded is not None and ci >= max_expanded) or (
             time_limit is not None and time.perf_counter() - t0 > time_limit
         ):
             status = PlanningStatus.LIMIT
-            queue.appendleft(ci)
             break
-        n_expanded += 1
-        if n_expanded == mutex_at or (not whole and len(conds) > _SET_CONDITIONS):
+        if ci + 1 == mutex_at or (not whole and len(conds) > _SET_CONDITIONS):
             return None
-        flags[ci] = True
         c = conds[ci]
-        for ai, add, dele, pre in acts:
-            if add.isdisjoint(c) or not dele.isdisjoint(c):
-                continue
-            cp = pre | (c - add)
+        # The actions that add an atom of c and delete none, selected by loops in C: add and c not
+        # disjoint (False) while delete and c are (True) is exactly ``lt``.
+        for ai in compress(indices, map(lt, map(c.isdisjoint, adds), map(c.isdisjoint, dels))):
+            a = actions[ai]
+            cp = a.pre | (c - a.add)
             for x in conds:
                 if x <= cp:
                     break
             else:
                 conds.append(cp)
                 parent.append((ci, ai))
-                flags.append(False)
                 if cp <= s0:
                     solved_at = len(conds) - 1
                     status = PlanningStatus.SOLVED
                     break
-                queue.append(len(conds) - 1)
-    return conds, parent, flags, solved_at, status, list(queue), n_expanded
+        ci += 1
+        if solved_at >= 0:
+            break
+    # The first ci conditions are the expanded ones; the rest, but a solved one, are the queue
+    # (an int and a range: no lists built for a context that is rarely asked for).
+    return conds, parent, ci, solved_at, status, range(ci, len(conds) - (solved_at >= 0)), ci
 
 
 def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, solved_at: int,
             status: PlanningStatus, pending: list[int], n_expanded: int, output: str, t0: float,
             sketch_lines: int, frontier_items: int) -> ExpansionResult:
     """The BT (chain or full) and the lazily built planning context of a finished search;
-    ``cond(k)`` is the k-th explored condition as a set of atoms."""
-    actions = problem.actions
-    children: dict[int, list[tuple[int, int]]] = {}
-
-    def full(k: int) -> Node:
-        if not children and n_conds > 1:  # built on first use: a chain needs only the parent links
-            for j in range(1, n_conds):
-                p, a = parent[j]
-                children.setdefault(p, []).append((j, a))
-        c = Condition(cond(k))
-        kids = children.get(k)
-        if not kids:
-            return c
-        return Fallback((c,) + tuple(Sequence((full(ch), Action(actions[a]))) for ch, a in kids))
-
+    ``cond(k)`` is the k-th explored condition as a set of atoms; ``expanded_flags`` says which were
+    expanded (an int n: the first n); ``pending`` lists the unexpanded ones (any sequence)."""
+    # Module-level helpers and a partial rather than closures, and the chain built in one loop: on
+    # tiny problems, building the result was as costly as the search (measured, 10 literals).
     tree: Node | None = None
     if status is PlanningStatus.SOLVED:
         if output == "full":
-            tree = full(0)
+            tree = _full_tree(problem.actions, cond, n_conds, parent, {}, 0)
         else:
-            chain = [solved_at]
-            while chain[-1] != 0:
-                chain.append(parent[chain[-1]][0])
-            chain.reverse()  # root ... solved condition
-            node: Node = Condition(cond(chain[-1]))
-            for j in range(len(chain) - 1, 0, -1):
-                k = chain[j]
-                act = Action(actions[parent[k][1]])
-                node = Fallback((Condition(cond(chain[j - 1])), Sequence((node, act))))
+            actions = problem.actions
+            k = solved_at
+            node: Node = Condition(cond(k))
+            while k:
+                p, a = parent[k]
+                node = Fallback((Condition(cond(p)), Sequence((node, Action(actions[a])))))
+                k = p
             tree = node
+    return ExpansionResult(status, tree, n_expanded,
+                           partial(_context, problem, cond, n_conds, parent, expanded_flags, status, pending,
+                                   n_expanded, tree, time.perf_counter() - t0, sketch_lines, frontier_items))
 
-    elapsed = time.perf_counter() - t0
 
-    def make_context() -> PlanningContext:
-        from cabto.bt.export import to_ascii
+def _full_tree(actions, cond, n_conds: int, parent, children: dict, k: int) -> Node:
+    """The whole explored tree below condition ``k`` (``children`` is filled on first use)."""
+    if not children and n_conds > 1:
+        for j in range(1, n_conds):
+            p, a = parent[j]
+            children.setdefault(p, []).append((j, a))
+    c = Condition(cond(k))
+    kids = children.get(k)
+    if not kids:
+        return c
+    return Fallback((c,) + tuple(Sequence((_full_tree(actions, cond, n_conds, parent, children, ch),
+                                           Action(actions[a]))) for ch, a in kids))
 
-        goal = problem.task.goal
-        added_any: set[Atom] = set()
-        for a in actions:
-            added_any |= a.add
-        gaps = set(goal)
-        for k, done in enumerate(expanded_flags):
-            if done:
-                gaps |= cond(k)
-        gaps -= added_any
-        gaps -= problem.task.init
-        sketch_tree = full(0) if n_conds <= 4 * sketch_lines else tree or Condition(goal)
-        return PlanningContext(
-            goal=[str(a) for a in sorted(goal)],
-            status=status,
-            expanded=n_expanded,
-            explored=n_conds,
-            sketch=to_ascii(sketch_tree, max_lines=sketch_lines),
-            frontier=[[str(a) for a in sorted(cond(k))] for k in pending[:frontier_items]],
-            frontier_size=len(pending),
-            unsupported=[str(a) for a in sorted(gaps)],
-            time_s=round(elapsed, 6),
-        )
 
-    return ExpansionResult(status, tree, n_expanded, make_context)
+def _context(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, status: PlanningStatus,
+             pending: list[int], n_expanded: int, tree: Node | None, elapsed: float, sketch_lines: int,
+             frontier_items: int) -> PlanningContext:
+    from cabto.bt.export import to_ascii
+
+    actions = problem.actions
+    goal = problem.task.goal
+    added_any: set[Atom] = set()
+    for a in actions:
+        added_any |= a.add
+    gaps = set(goal)
+    expanded = range(expanded_flags) if isinstance(expanded_flags, int) else \
+        [k for k, done in enumerate(expanded_flags) if done]
+    for k in expanded:
+        gaps |= cond(k)
+    gaps -= added_any
+    gaps -= problem.task.init
+    sketch_tree = (_full_tree(actions, cond, n_conds, parent, {}, 0) if n_conds <= 4 * sketch_lines
+                   else tree or Condition(goal))
+    return PlanningContext(
+        goal=[str(a) for a in sorted(goal)],
+        status=status,
+        expanded=n_expanded,
+        explored=n_conds,
+        sketch=to_ascii(sketch_tree, max_lines=sketch_lines),
+        frontier=[[str(a) for a in sorted(cond(k))] for k in pending[:frontier_items]],
+        frontier_size=len(pending),
+        unsupported=[str(a) for a in sorted(gaps)],
+        time_s=round(elapsed, 6),
+    )
