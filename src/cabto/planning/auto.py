@@ -28,6 +28,12 @@ from cabto.planning.instantiate import GroundProblem, instantiate
 #: The first attempt's budget: plain BT Expansion up to this many expansions. A count, not a time,
 #: so that the route taken (and the BT) does not depend on the machine's speed: about 0.5 s here.
 QUICK_EXPANSIONS = 5_000
+#: ... and at most this much work (pruning tests, see ``bt_expansion``'s ``max_work``; about 0.2 s
+#: here), also a count: an expansion's cost grows with the problem (its candidates, and the scan of
+#: the conditions they make), so a problem of hundreds of actions hands over to the classical
+#: planner sooner (Cover with 12 items, 444 actions: 100 expansions already made 2,390 conditions
+#: and took 1.4 s). The paper's goals need at most 1.1 million (Blocks hard), measured.
+QUICK_WORK = 5_000_000
 #: Around a classical plan, BT Expansion expands (with ``output="full"``) each condition of the path
 #: and then as many more as the path has, at most this many and within the time left: every
 #: condition on the path gets its alternatives, and the tree stays a size a BT runtime can tick.
@@ -56,7 +62,7 @@ def plan_auto(domain: Domain, task: Task, *, time_limit: float | None = 60.0, ma
     t0 = time.perf_counter()
     problem = problem or instantiate(domain, task, distinct=distinct)
     quick_n = QUICK_EXPANSIONS if max_expanded is None else min(max_expanded, QUICK_EXPANSIONS)
-    first = bt_expansion(problem, max_expanded=quick_n, time_limit=time_limit, output=output)
+    first = bt_expansion(problem, max_expanded=quick_n, time_limit=time_limit, output=output, max_work=QUICK_WORK)
     if first.status is not PlanningStatus.LIMIT:
         return AutoResult(first, "bt-expansion")
     if not task.goal <= problem.reachable:

@@ -41,6 +41,7 @@ _ADD = attrgetter("add")
 _DEL = attrgetter("delete")
 _NEG_PRE = attrgetter("neg_pre")
 MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
+TRIE_WORK = 2048  # a trie query costs about a scan of this many sets (SubsetIndex.SCAN, measured)
 
 
 class SubsetIndex:
@@ -265,6 +266,7 @@ def bt_expansion(
     frontier_items: int = 10,
     mutex_after: int | None = MUTEX_AFTER,
     engine: Literal["auto", "bits", "sets"] = "auto",
+    max_work: int | None = None,
 ) -> ExpansionResult:
     """Plan a BT for ``problem.task`` with BT Expansion.
 
@@ -281,6 +283,11 @@ def bt_expansion(
     is most of the time on tiny problems). ``"auto"`` takes sets for at most ``_SET_ACTIONS`` actions
     and hands the search to the bitsets once it explores more than ``_SET_CONDITIONS`` conditions or
     reaches ``mutex_after`` expansions. Both give the same result.
+
+    ``max_work``: a deterministic bound on the search's cost, in pruning tests (each new condition
+    costs as many as there are explored conditions to scan, or ``TRIE_WORK`` once they are in the
+    trie); past it, ``limit reached``. The tiny searches on sets stay far below any useful bound
+    (at most ``_SET_CONDITIONS``² tests per action) and are not counted.
     """
     t0 = time.perf_counter()
     actions = problem.actions
@@ -296,12 +303,12 @@ def bt_expansion(
             return result_of(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
                            n_expanded, output, t0, sketch_lines, frontier_items)
     return _search_bits(problem, max_expanded, time_limit, output, cost_aware, sketch_lines, frontier_items,
-                        mutex_after, t0)
+                        mutex_after, t0, max_work)
 
 
 def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: float | None, output: str,
                  cost_aware: bool, sketch_lines: int, frontier_items: int, mutex_after: int | None,
-                 t0: float) -> ExpansionResult:
+                 t0: float, max_work: int | None = None) -> ExpansionResult:
     """BT Expansion over bitsets (see :func:`bt_expansion`). A function of its own: its nested
     helpers make cells that every call would otherwise create, the tiny searches on sets included."""
     actions = problem.actions
@@ -345,6 +352,7 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
     else:
         queue: deque[int] = deque([0])
     n_expanded = 0
+    work = 0
     status = PlanningStatus.SOLVED if solved_at >= 0 else PlanningStatus.UNSOLVABLE
 
     while solved_at < 0:
@@ -357,6 +365,7 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                 break
             ci = queue.popleft()
         if (max_expanded is not None and n_expanded >= max_expanded) or (
+            max_work is not None and work > max_work) or (
             time_limit is not None and time.perf_counter() - t0 > time_limit
         ):
             status = PlanningStatus.LIMIT
@@ -395,6 +404,7 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                 if mutex:
                     continue
             if trie is None:
+                work += len(masks)
                 pruned = False
                 for x in masks:  # inline: the common, small case
                     if x & cp == x:
@@ -402,8 +412,10 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                         break
                 if pruned:
                     continue
-            elif trie.has_subset_of(cp):
-                continue
+            else:
+                work += TRIE_WORK
+                if trie.has_subset_of(cp):
+                    continue
             masks.append(cp)
             if trie is not None:
                 trie.add(cp)

@@ -17,7 +17,7 @@ from cabto.plugins.interfaces import UnrealizableState, check_state_vocabulary
 from cabto.scene import Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.panda import DOWN, HOME, side
-from cabto.sim.pybullet.scene import WALL, ObjectSpec
+from cabto.sim.pybullet.scene import REACH_IN, REACH_OUT, WALL, ObjectSpec
 
 
 
@@ -296,10 +296,16 @@ class Arrangement:
         candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
         # then a systematic scan, so a crowded table's last free spot is found
         candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
+        # Within reach of an arm that works on this surface (the mobile robot drives to it instead).
+        bases = [] if self.spec.platform.value == "mobile" else \
+            [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, (surface,))]
         # Vessels are grasped from the side: room for the hand if possible, else a little less.
         for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):
             for xy in candidates:
                 if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
+                    continue
+                if bases and not any(REACH_IN <= math.hypot(xy[0] - b[0], xy[1] - b[1]) <= REACH_OUT
+                                     for b in bases):
                     continue
                 if o.kind == Kind.VESSEL and any(
                         not 0.47 < math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.75

@@ -19,6 +19,12 @@ from cabto.scene import CHESTS, FIXTURES, MOVABLE, Kind, classify, movable_size,
 #: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH}
 PARTICLE_RADIUS = 0.0065
+#: How far (m, from the arm's base) a top-down grasp reaches with a margin (the IK limit over the
+#: table is about 0.80 m, measured), and how close to the base it still works.
+REACH_OUT = 0.76
+REACH_IN = 0.26
+PLACE_PITCH = 0.13  # place centres in a grid, 7 cm squares with 6 cm between them
+ROW_PLACES = 5      # more places than this do not fit a row within reach: they go into a grid
 WALL = 0.006      # box wall thickness
 VESSEL_WALL = 0.007
 
@@ -128,9 +134,15 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     elif ts.platform == Platform.MOBILE:
         _lay_out_stations(ts, spec, kinds, tables, scene)
     else:
+        places_unhinted = [n for n, k in kinds.items() if k == Kind.PLACE and n not in (scene.get("places") or {})]
+        on_table = sum(1 for n, k in kinds.items() if k in MOVABLE)
         for k, n in enumerate(tables):
-            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.2, 0.36, 0.01), xy=(0.5, 0.8 * k),
-                                         rgba=(0.72, 0.6, 0.45, 1))
+            half, xy = (0.2, 0.36, 0.01), (0.5, 0.8 * k)
+            if k == 0 and (len(places_unhinted) > ROW_PLACES or on_table > 8):
+                # A crowded scene: the main table grows to what the arm reaches (places in a grid at
+                # the far side, the items' free spots nearer the base; see free_spot's reach test).
+                half, xy = (0.22, 0.5, 0.01), (0.48, 0.0)
+            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1))
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
         spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
@@ -141,9 +153,12 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     places = [n for n, k in kinds.items() if k == Kind.PLACE]
     hinted = scene.get("places", {}) or {}
     main = spec.objects[tables[0]] if tables else None
+    grid = _place_grid(main, [n for n in places if n not in hinted], spec) if main is not None else {}
     for k, n in enumerate(places):
         if n in hinted:
             xy = tuple(hinted[n])
+        elif n in grid:
+            xy = grid[n]
         elif main is not None:
             xy = (main.xy[0] + 0.08, main.xy[1] + (k - (len(places) - 1) / 2) * 0.15)
         else:
@@ -182,6 +197,33 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
         spec.observed_reach[name] = frozenset(on)
     return spec
+
+
+def _place_grid(table: ObjectSpec, names: list[str], spec: SceneSpec) -> dict[str, tuple[float, float]]:
+    """Positions for more places than fit a row (``ROW_PLACES``): rows across the table from its far
+    side towards the arm, each as wide as the arm reaches there (``REACH_OUT``), centred on the table;
+    a row nearest the arm is left for the items. ``{}`` when a row is enough (the layout of old)."""
+    if len(names) <= ROW_PLACES:
+        return {}
+    bx, by = next(iter(spec.arms.values()))
+    half_place = 0.035
+    x_far = table.xy[0] + table.half[0] - half_place - 0.025
+    out: dict[str, tuple[float, float]] = {}
+    rest = list(names)
+    x = x_far
+    while rest:
+        if x - half_place < table.xy[0] - table.half[0] + 0.12:  # keep a strip for the items
+            raise UnsupportedError(f"{len(names)} places do not fit on table {table.name!r} within the arm's "
+                                   "reach; give their positions in the task set's scene: places")
+        # half the row's width: on the table, and every centre within reach of the arm's base
+        wide = min(table.half[1] - half_place - 0.02,
+                   math.sqrt(max(0.0, (REACH_OUT - 0.02) ** 2 - (x - bx) ** 2)) - abs(table.xy[1] - by))
+        per_row = max(1, int(2 * wide / PLACE_PITCH) + 1)
+        row, rest = rest[:per_row], rest[per_row:]
+        for j, n in enumerate(row):
+            out[n] = (round(x, 4), round(table.xy[1] + (j - (len(row) - 1) / 2) * PLACE_PITCH, 4))
+        x -= PLACE_PITCH + 0.01
+    return out
 
 
 STAND_OFF = 0.5  # how far in front of a station the mobile robot stands
