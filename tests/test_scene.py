@@ -104,3 +104,102 @@ def test_a_dual_arm_scene_with_letter_arms_builds(cli, tmp_path):
     assert code == 0, err
     desc = json.loads(out)
     assert desc["arms"] == {"p": ["west"], "q": ["east"]}  # reach as the task set states it
+
+
+# -- scenes that grow (issue 19, part 1) ------------------------------------------------------------
+
+@pytest.mark.parametrize("k", [3, 6, 9, 12])
+def test_cover_k_places_lie_on_the_table_within_reach_without_overlaps(k):
+    from cabto.evaluation.scaled import cover_k
+    from cabto.sim.pybullet.scene import REACH_IN, REACH_OUT, build_spec
+
+    spec = build_spec(cover_k(k))
+    (bx, by), table = next(iter(spec.arms.values())), spec.objects["table"]
+    places = spec.of(Kind.PLACE)
+    assert len(places) == k
+    for q in places:
+        assert abs(q.xy[0] - table.xy[0]) + q.half[0] <= table.half[0], q
+        assert abs(q.xy[1] - table.xy[1]) + q.half[1] <= table.half[1], q
+        assert REACH_IN <= ((q.xy[0] - bx) ** 2 + (q.xy[1] - by) ** 2) ** 0.5 <= REACH_OUT, q
+    for i, q in enumerate(places):
+        for r in places[i + 1:]:
+            assert abs(q.xy[0] - r.xy[0]) > q.half[0] + r.half[0] or abs(q.xy[1] - r.xy[1]) > q.half[1] + r.half[1]
+
+
+def test_a_cover_12_scene_realises_the_states_its_sampler_draws():
+    """Twelve items and twelve places: every sampled state (items on places, on the table, held) is
+    put into the scene and observed as drawn; every free spot within the arm's reach."""
+    import math
+    import random
+
+    import pybullet as p
+
+    from cabto.core import parse_atom
+    from cabto.evaluation.scaled import cover_k
+    from cabto.io.taskset import dump_taskset
+    from cabto.plugins import PluginRegistry
+    from cabto.sim.pybullet.scene import REACH_OUT
+
+    ts = parse_taskset(dump_taskset(cover_k(12)), "cover-12.yaml")
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    try:
+        rng = random.Random(5)
+        for n in range(6):
+            items = rng.sample(range(12), 6)
+            want = frozenset(parse_atom(f"On(i{i}, p{j})") for i, j in zip(items, rng.sample(range(12), 6)))
+            if n % 2:
+                want |= {parse_atom(f"IsHolding(i{next(i for i in range(12) if i not in items)})")}
+            state = sim.sample_state(want, rng)
+            sim.reset(state)
+            assert want <= sim.observe() and state <= sim.observe()
+            for o in sim.movables():
+                x, y, _ = p.getBasePositionAndOrientation(sim.body(o.name), physicsClientId=sim.world.cid)[0]
+                assert math.hypot(x, y) <= REACH_OUT + 0.03, (o.name, x, y)
+    finally:
+        sim.close()
+
+
+def test_exploration_skips_typings_the_scene_rules_out():
+    """Storage's skills: no pick of a table or an arm, no placing of a surface; every typing the learner
+    explores has, at each parameter, an object the scene says the skill can act on there."""
+    from cabto.lm.sam import Learner
+    from cabto.policies.scripted import catalogue
+
+    ts = load_taskset(resolve_taskset_path("storage"))
+    kinds = classify(ts)
+    skills = catalogue(ts)
+    learner = Learner(ts, [("scripted", s) for s in skills])
+    by_type: dict[str, set[str]] = {}
+    for o in ts.objects:
+        by_type.setdefault(o.type, set()).add(o.name)
+    pick = next(s for s in skills if s.name == "pick")
+    assert {kinds[x] for x in pick.objects[1]} <= {Kind.ITEM, Kind.BOX, Kind.VESSEL}
+    for s in skills:
+        assert len(s.objects) == len(s.parameters), s.name
+        typings = learner.typings(s.name)
+        assert typings, s.name
+        for typing in typings:
+            for i, t in enumerate(typing):
+                assert by_type[t] & set(s.objects[i]), (s.name, typing, i)
+    held = {t for ty in learner.typings("pick") for t in ty[1:2]}
+    assert held and not held & {"surface", "left_arm", "right_arm"}
+
+
+@pytest.mark.parametrize("k", [6, pytest.param(12, marks=pytest.mark.slow)])
+def test_cover_k_grounds_with_every_goal_solvable_and_deploys(k, tmp_path):
+    """Cover with K items and K places, laid out by cabto alone (no scene hints): CSR 100%, and every
+    goal (one item; all K on their places; all K shifted by one) reached on the robot."""
+    from cabto.deploy import run_goals
+    from cabto.evaluation.scaled import cover_k
+    from cabto.grounding.pipeline import ground_taskset
+    from cabto.io.taskset import dump_taskset
+
+    path = tmp_path / f"cover-{k}.yaml"
+    path.write_text(dump_taskset(cover_k(k)))
+    run = ground_taskset(path, tmp_path / "out", jobs=2, entry_points=False)
+    assert run.report["metrics"]["csr"] == 1.0 and not run.report["fell_short"], run.report["fell_short"]
+    rep = run_goals(path, tmp_path / "out" / "system.json", seed=0, frames=False, entry_points=False)
+    assert [g["success"] for g in rep["goals"]] == [True, True, True], [g["reason"] for g in rep["goals"]]
+    moved = {a for g in rep["goals"] for a in g["final_state"] if a.startswith("On(") and ", p" in a}
+    assert len(moved) >= k  # the whole row of places was used, not one place

@@ -135,8 +135,14 @@ class Learner:
         if skill in self._typings:
             return self._typings[skill]
         cols = []
-        for p in self.skills[skill][1].parameters:
-            cols.append(sorted({o.type for o in self.ts.objects if self.ts.types.is_subtype(o.type, p.type)}))
+        sk = self.skills[skill][1]
+        allowed = getattr(sk, "objects", ())  # (a duck-typed plugin skill may lack it)
+        for i, p in enumerate(sk.parameters):
+            # the types of the objects the parameter can take, less those the scene rules out for it
+            # (Skill.objects: a table is never picked up, an arm never poured from)
+            cols.append(sorted({o.type for o in self.ts.objects if self.ts.types.is_subtype(o.type, p.type)
+                                and (i >= len(allowed) or not allowed[i]
+                                     or any(self.type_of.get(x) == o.type for x in allowed[i]))}))
         out = []
         for combo in itertools.product(*cols):
             if self.bindings(combo, limit=1):

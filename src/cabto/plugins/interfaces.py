@@ -51,6 +51,9 @@ class Skill:
 
     ``intent`` is one line saying what the skill is for ("pick up ?obj from
     ?place with ?arm"); ``parameters`` are typed with the task set's types.
+    ``objects``: per parameter, the objects the policy can act on there, as the scene shows them
+    (a pick's ``?x`` the graspable things, never a table or an arm); empty, or an empty tuple for a
+    parameter: any object of its type. Proposers explore no typing that these rule out.
     """
 
     name: str
@@ -58,6 +61,7 @@ class Skill:
     intent: str
     hyperparameters: tuple[HyperParameter, ...] = ()
     capabilities: frozenset[str] = frozenset()
+    objects: tuple[tuple[str, ...], ...] = ()
 
     def defaults(self) -> tuple[tuple[str, Any], ...]:
         return tuple((h.name, h.default) for h in self.hyperparameters)

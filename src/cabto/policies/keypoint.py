@@ -145,7 +145,7 @@ class KeypointPolicyType(PolicyType):
             hyper = _hyper()
             self._skills = taskset, [
                 Skill(s.name, s.parameters, s.intent + " (a keypoint program)",
-                      tuple(hyper[h] for h in TEMPLATES[s.name][1]), s.capabilities | {"program"})
+                      tuple(hyper[h] for h in TEMPLATES[s.name][1]), s.capabilities | {"program"}, s.objects)
                 for s in catalogue(taskset) if s.name in TEMPLATES]
         return self._skills[1]
 

@@ -76,6 +76,7 @@ def catalogue(ts) -> list[Skill]:
 
     arm_param = (Parameter("r", _lca(ts, arms)),) if len(arms) > 1 or (arms and ts.platform.value == "dual-arm") else ()
     x_type = _lca(ts, graspable)
+    arm_objs = (tuple(arms),) if arm_param else ()  # what each skill's parameters can be (Skill.objects)
     out: list[Skill] = []
     hyper = tuple(HYPER.values())
     on_any = supports("on", {"surface", "place", "item", "box"})
@@ -92,7 +93,8 @@ def catalogue(ts) -> list[Skill]:
             return
         params = arm_param + (x, Parameter("s", t))
         intent = INTENTS[name].format(x="?x", s="?s") + (" (?r is the arm)" if arm_param else "")
-        out.append(Skill(name, params, intent, hyper, frozenset({"physics"})))
+        out.append(Skill(name, params, intent, hyper, frozenset({"physics"}),
+                         arm_objs + (tuple(graspable), tuple(targets))))
 
     skill("pick", on_any + box_targets)
     skill("place", place_targets)
@@ -105,22 +107,25 @@ def catalogue(ts) -> list[Skill]:
     if chests and lid_roles:
         t = _lca(ts, chests)
         out.append(Skill("open", arm_param + (Parameter("c", t),), "open the lid or door of ?c", hyper,
-                         frozenset({"physics", "articulated"})))
+                         frozenset({"physics", "articulated"}), arm_objs + (tuple(chests),)))
         out.append(Skill("close", arm_param + (Parameter("c", t),), "close the lid or door of ?c", hyper,
-                         frozenset({"physics", "articulated"})))
+                         frozenset({"physics", "articulated"}), arm_objs + (tuple(chests),)))
     devices = sorted(n for n, k in kinds.items() if k in ("appliance", "switch"))
     if devices and {r for r in sem.roles.values()} & {"switchedon", "switchedoff"}:
         out.append(Skill("press", arm_param + (Parameter("d", _lca(ts, devices)),),
-                         "press the on/off button of ?d (it toggles)", hyper, frozenset({"physics"})))
+                         "press the on/off button of ?d (it toggles)", hyper, frozenset({"physics"}),
+                         arm_objs + (tuple(devices),)))
     vessels = sorted(n for n, k in kinds.items() if k == "vessel")
     fills = [n for n, r in sem.roles.items() if r in ("full", "halffull")]
+    surfaces = sorted(n for n, k in kinds.items() if k == "surface")
     if vessels and fills:
-        surf = _lca(ts, sorted(n for n, k in kinds.items() if k == "surface"))
+        surf = _lca(ts, surfaces)
         out.append(Skill("pour", arm_param + (Parameter("x", _lca(ts, vessels)), Parameter("to", _lca(ts, vessels)),
                                               Parameter("s", surf)),
                          "pour from the held ?x into ?to standing on ?s until ?to is half full"
                          + (" (?r is the arm)" if arm_param else ""),
-                         hyper + tuple(POUR_HYPER.values()), frozenset({"physics", "liquid"})))
+                         hyper + tuple(POUR_HYPER.values()), frozenset({"physics", "liquid"}),
+                         arm_objs + (tuple(vessels), tuple(vessels), tuple(surfaces))))
     holding2 = [n for n, r in sem.roles.items() if r == "holding" and sem.preds[n].arity == 2]
     sizes = movable_sizes(ts, classify(ts))
     big = [m for m in movables if too_big_for_one_gripper(sizes[m][0])]
@@ -130,11 +135,13 @@ def catalogue(ts) -> list[Skill]:
         for name, intent in (("lift_together", "the arms ?r and ?r2 lift ?x from ?s together"),
                              ("place_together", "the arms ?r and ?r2 put the ?x they hold together down on ?s")):
             out.append(Skill(name, (Parameter("r", r), Parameter("r2", r), Parameter("x", _lca(ts, big)),
-                                    Parameter("s", surf)), intent, hyper, frozenset({"physics", "dual-arm"})))
+                                    Parameter("s", surf)), intent, hyper, frozenset({"physics", "dual-arm"}),
+                             (tuple(arms), tuple(arms), tuple(big), tuple(surfaces))))
     if len(arms) >= 2 and holding2:
         r = arm_param[0].type if arm_param else _lca(ts, arms)
         out.append(Skill("handover", (Parameter("r", r), Parameter("r2", r), x),
-                         "the arm ?r hands the held ?x over to the arm ?r2", hyper, frozenset({"physics", "dual-arm"})))
+                         "the arm ?r hands the held ?x over to the arm ?r2", hyper, frozenset({"physics", "dual-arm"}),
+                         (tuple(arms), tuple(arms), tuple(graspable))))
     return out
 
 
