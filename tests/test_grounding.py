@@ -228,6 +228,7 @@ def test_ground_on_the_symbolic_simulator_through_the_cli(cli, tmp_path):
     assert code == 0, err
     rep = json.loads((tmp_path / "report.json").read_text())
     assert rep["settings"]["simulator"] == "symbolic" and rep["metrics"]["csr"] == 1.0
+    assert rep["dropped"] == []  # every grounded Cover action is usable from the initial state
 
 
 @pytest.mark.parametrize("args, message", [
@@ -346,3 +347,22 @@ def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
     ctx = ExecutionContext(action=good.name, model={}, policy={}, n_starts=5, outcomes=outcomes)
     fixed = refine(bad, [ctx])
     assert fixed is not None and fixed.add == good.add and fixed.pre == good.pre
+
+
+def test_an_action_no_reachable_state_allows_is_not_exported():
+    """Lifting an item off a place, in a domain that can never put one there: vacuous, and named."""
+    from cabto.core import ActionSchema, Parameter
+    from cabto.grounding.outputs import vacuous_actions
+
+    ts = load_taskset(builtin_taskset_dir() / "cover.yaml")
+    ref = bind_to_taskset(load_domain(reference_domain_path("cover")), ts).schemas
+    pick_place = next(s for s in ref if s.name == "PickFromPlace")
+    no_place = [s for s in ref if s.name != "PlaceOnPlace"]
+    assert vacuous_actions(ts.domain(ref), ts.tasks()) == {}
+    assert set(vacuous_actions(ts.domain(no_place), ts.tasks())) == {"PickFromPlace"}
+    lift = ActionSchema("LiftOffPlace", (Parameter("?x", "item"), Parameter("?p", "place")),
+                        frozenset({parse_atom("On(?x, ?p)")}), frozenset({parse_atom("IsHolding(?x)")}),
+                        frozenset({parse_atom("On(?x, ?p)")}))
+    why = vacuous_actions(ts.domain(no_place + [lift]), ts.tasks())
+    assert set(why) == {"PickFromPlace", "LiftOffPlace"} and "no state reachable" in why["LiftOffPlace"]
+    assert pick_place.name in why

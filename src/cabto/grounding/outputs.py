@@ -134,6 +134,8 @@ def report_md(rep: dict) -> str:
             acts = ", ".join(e["actions"]) + (", ..." if e["count"] > len(e["actions"]) else "")
             lines.append(f"| {acts} | {e['unit']} | {e['policy_type']} | {e['error']} | {e['where'] or '-'} "
                          f"| {e['count']} |")
+    if rep.get("dropped"):
+        lines += ["", "## Not exported to PDDL", ""] + [f"- {d['model']}: {d['why']}" for d in rep["dropped"]]
     if rep.get("unrun"):
         lines += ["", "## Checks that could not run", ""] + [f"- {u['model']}: {u['why']}" for u in rep["unrun"]]
     starts = rep["simulator"].get("unrealized_starts") or {}
@@ -171,6 +173,19 @@ def _lm_extra(stats: dict) -> str:
     return f" ({', '.join(parts)})" if parts else ""
 
 
+def vacuous_actions(domain, tasks) -> dict[str, str]:
+    """The actions whose preconditions hold in no state reachable from any task's initial state, even
+    with deletes ignored (so in no reachable state at all): a planner given other goals could use
+    them, the robot never can. Name -> why. Not exported to PDDL (the report lists them)."""
+    from cabto.planning.instantiate import instantiate
+
+    used: set[str] = set()
+    for task in tasks:
+        used |= {a.schema for a in instantiate(domain, task, distinct=True).actions}
+    return {s.name: "its preconditions hold in no state reachable from the initial state "
+                    "(not even with deletes ignored)" for s in domain.schemas if s.name not in used}
+
+
 def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:
     """Write the run directory, the report last; return the files written and the report."""
     from cabto.io.pddl import write_pddl
@@ -178,9 +193,11 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
     out = Path(out)
     ts = res.taskset
     domain = ts.domain(res.system.schemas)
+    dropped = vacuous_actions(domain, ts.tasks())
     written: list[Path] = []
     if "pddl" in exports:
-        written += write_pddl(domain, ts.tasks(), out)
+        kept = ts.domain(tuple(s for s in res.system.schemas if s.name not in dropped))
+        written += write_pddl(kept, ts.tasks(), out)
     if "bt" in exports:
         for g, r in res.plans.items():
             if r.tree is not None:
@@ -188,6 +205,7 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
                 written.append(write_atomic(out / "bt" / f"{g}.dot", to_dot(r.tree, g)))
     written.append(write_atomic(out / "system.json", system_to_json(ts.name, res.system)))
     rep = report_dict(res, **report_parts)
+    rep["dropped"] = [{"model": n, "why": why} for n, why in sorted(dropped.items())]
     written.append(write_atomic(out / "report.md", report_md(rep)))
     text = json.dumps(rep, indent=2, sort_keys=True) + "\n"
     written.append(write_atomic(out / "report.json", text))
