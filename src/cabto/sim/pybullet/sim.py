@@ -249,7 +249,8 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                 entry["position_m"] = [round(v, 3) for v in o.xy]
             if o.support:
                 entry["stands_on"] = o.support
-        out["arms"] = {a: sorted(spec.reach.get(a, ())) for a in spec.arms}
+        every = sorted(o.name for o in spec.of(Kind.SURFACE))  # an arm the task set does not name works on all
+        out["arms"] = {a: sorted(spec.reach[a]) if a in spec.reach else every for a in spec.arms}
         return out
 
     def robot(self):
