@@ -49,11 +49,15 @@ def test_the_tables_are_there(bench):
     dom = cover["domains"]
     assert dom["walk"]["f1"] > 0.9 and all(a["matches"] for a in dom["actions"].values())
     assert rep["settings"]["planner"] == "auto" and rep["settings"]["plan_time"] == 60.0
+    held = cover["heldout"]
+    assert held["goals"] == 10 and held["drawn_in"] == "reference domain"
+    assert held["planned"] >= 0.9 and held["reached"] >= 0.85, held["rows"]
+    assert rep["summary"]["heldout"]["goals"] == 10
     dep = cover["deploy"]
     assert len(dep) == 6 and all(r["success"] for r in dep if not r["disturb"])
     md = (bench / "a" / "report.md").read_text()
     for title in ("Table 1: high-level proposal", "Table 2: policy sampling", "Table 3: cross-level refinement",
-                  "Grounded vs reference domain", "Deployment"):
+                  "Grounded vs reference domain", "Deployment", "Held-out goals"):
         assert title in md
     assert "| cover | 100% | 100% |" in md
 

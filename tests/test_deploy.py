@@ -192,3 +192,59 @@ def test_an_action_that_keeps_failing_from_the_same_state_is_replanned_around(gr
     assert not any(a.startswith("A0_") for a in r.actions)
     assert len(r.failures) == SAME_FAILURES * len(r.excluded)
     assert all("no scripted skill named 'fly'" in f for f in r.failures) and r.ticks < 2000
+
+
+def test_held_out_goals_are_planned_through_the_exported_files_and_reached(grounded):
+    """Goals the task set does not name, drawn by walks in the reference domain: each written as a PDDL
+    problem beside the exported domain, planned by Fast Downward from the files, reached on the robot."""
+    from cabto.evaluation.heldout import draw_goals, heldout_rows, heldout_summary
+    from cabto.io.pddl import bind_to_taskset, load_domain, load_pddl
+    from cabto.io.taskset import reference_domain_path
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    ref = ts.domain(bind_to_taskset(load_domain(reference_domain_path("cover")), ts).schemas)
+    goals = draw_goals(ts, ref, 4, seed=0)
+    assert goals == draw_goals(ts, ref, 4, seed=0) and goals != draw_goals(ts, ref, 4, seed=1)
+    named = {g for _, g in ts.goals}
+    assert len(set(goals)) == 4 and all(1 <= len(g) <= 4 and g not in named for g in goals)
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    try:
+        rows = heldout_rows(ts, system, grounded.parent, goals[:3], sim=sim,
+                            policy_types={"scripted": reg.create("policy", "scripted")})
+    finally:
+        sim.close()
+    assert heldout_summary(rows) == {"goals": 3, "planned": 1.0, "reached": 1.0}, rows
+    for r, g in zip(rows, goals):
+        problem = grounded.parent / "heldout" / f"{r['goal']}.pddl"
+        read = load_pddl(grounded.parent / "domain.pddl", [problem]).tasks[0].goal  # PDDL is case-insensitive
+        assert {str(a).lower() for a in read} == {str(a).lower() for a in g}
+        assert r["plan_steps"] >= 1 and not r["deviations"]
+
+
+def test_an_action_that_does_other_than_its_model_says_is_reported(grounded):
+    """A placing model that also claims to empty place_c: the goal is still reached, and the run names
+    the action and the atom that did not become false."""
+    from dataclasses import replace
+
+    from cabto.core.system import BTSystem
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    acts = []
+    for a in system.actions:
+        if a.policy.skill == "place" and a.model.parameters[1].type == "place":
+            a = replace(a, model=replace(a.model, delete=a.model.delete | {parse_atom("IsEmpty(place_c)")}))
+        acts.append(a)
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    try:
+        r = deploy(ts, BTSystem(tuple(acts)), "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")},
+                   frames=False)
+    finally:
+        sim.close()
+    assert r.success
+    assert any(d.startswith("Place") and "should have become false but still hold: IsEmpty(place_c)" in d
+               for d in r.deviations), r.deviations

@@ -366,3 +366,51 @@ def test_an_action_no_reachable_state_allows_is_not_exported():
     why = vacuous_actions(ts.domain(no_place + [lift]), ts.tasks())
     assert set(why) == {"PickFromPlace", "LiftOffPlace"} and "no state reachable" in why["LiftOffPlace"]
     assert pick_place.name in why
+
+
+def test_failures_one_object_explains_are_suspects_and_chance_failures_are_not():
+    from cabto.grounding.loop import _suspect_arguments
+    from cabto.plugins.contexts import ExecutionContext, StartOutcome
+
+    def ctx(runs):
+        outs = [StartOutcome(args=list(a), start=[], final=[], consistent=ok) for a, ok in runs]
+        return ExecutionContext(action="PlaceTogether", model={}, policy={}, n_starts=len(outs),
+                                consistent_starts=sum(ok for _, ok in runs), outcomes=outs)
+
+    side = ("l", "r", "box", "left_table")
+    systematic = ctx([(("l", "r", "box", "center_table"), True), (side, False), (side, False),
+                      (("l", "r", "box", "box_board"), True), (("l", "r", "box", "center_table"), True)])
+    assert _suspect_arguments(systematic) == [side]
+    # one failure, but the same objects also succeeded: chance, nothing to confirm
+    chance = ctx([(("a", "place_a"), True), (("a", "place_b"), False), (("b", "place_b"), True),
+                  (("a", "place_c"), True)])
+    assert _suspect_arguments(chance) == []
+
+
+@pytest.mark.slow
+def test_two_arms_put_the_big_box_down_only_where_both_reach_and_held_out_goals_say_so(tmp_path):
+    """Storage: PlaceTogether passes its first checks at 4/5 with the failures on a side table; they are
+    confirmed, so the model is specialised to the surfaces both arms reach, and every held-out goal
+    the exported domain can plan is reached on the robot."""
+    from cabto.evaluation.heldout import draw_goals, heldout_rows
+    from cabto.grounding.pipeline import ground_taskset
+    from cabto.io.system_file import load_system
+    from cabto.io.taskset import resolve_taskset_path
+
+    run = ground_taskset(resolve_taskset_path("storage"), tmp_path, jobs=2, entry_points=False)
+    assert run.report["metrics"]["csr"] == 1.0
+    names = {a.model.name for a in run.result.system.actions}
+    assert {"PlaceTogether_box_board", "PlaceTogether_center_table"} <= names and "PlaceTogether" not in names
+    ts = load_taskset(resolve_taskset_path("storage"))
+    _, system = load_system(tmp_path / "system.json", ts)
+    ref = ts.domain(bind_to_taskset(load_domain(reference_domain_path("storage")), ts).schemas)
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    try:
+        rows = heldout_rows(ts, system, tmp_path, draw_goals(ts, ref, 10, seed=0), sim=sim,
+                            policy_types={"scripted": reg.create("policy", "scripted")})
+    finally:
+        sim.close()
+    planned = [r for r in rows if r["planned"]]
+    assert planned and all(r["reached"] for r in planned), [r["reason"] for r in planned if not r["reached"]]
+    assert all("unsolvable" in r["reason"] for r in rows if not r["planned"])  # honest: not claimed

@@ -21,8 +21,9 @@ def bench_cmd(
     lm_cache_only: bool = typer.Option(False, "--lm-cache-only"),
     trials: int = typer.Option(1, "--trials", "-k", min=1, help="Trials (seeds) per task set and setting."),
     seed: int = typer.Option(0, "--seed", help="First seed; trial k uses seed+k."),
-    tables: str = typer.Option(",".join(("proposal", "policies", "refinement", "domains", "deploy")), "--tables",
-                               help="Which tables: proposal, policies, refinement, domains, deploy."),
+    tables: str = typer.Option(",".join(("proposal", "policies", "refinement", "domains", "deploy", "heldout")),
+                               "--tables",
+                               help="Which tables: proposal, policies, refinement, domains, deploy, heldout."),
     policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy types compared in Table 2 "
                                                "(default: every installed one)."),
     defects: int = typer.Option(2, "--defects", min=0, help="Injected defects per kind and task set (Table 3)."),
@@ -38,6 +39,9 @@ def bench_cmd(
     planner: str = typer.Option("auto", "--planner", help="Planner of the completeness checks (auto or "
                                 "bt-expansion) and of deployment (also fast-downward or a plugin's planner)."),
     plan_time: float = typer.Option(60.0, "--plan-time", min=0.01, help="Seconds per planner call."),
+    heldout: int = typer.Option(10, "--heldout", min=0, help="Held-out goals per task set (the heldout table): "
+                                "goals the task set does not name, planned by Fast Downward on the exported "
+                                "files and run on the robot."),
     quiet: bool = typer.Option(False, "--quiet", "-q"),
 ) -> None:
     """Evaluate grounding the way the paper does (Tables 1-3), compare with the reference domains, deploy."""
@@ -65,7 +69,7 @@ def bench_cmd(
                       policy_types=list(dict.fromkeys(policy or ())) or None, defects=defects, n_starts=starts,
                       jobs=jobs, executor=executor, ray_address=ray_address, unit_timeout=unit_timeout,
                       retries=retries, resume=resume, entry_points=True, images=images, planner=planner,
-                      plan_time=plan_time)
+                      plan_time=plan_time, heldout=heldout)
     with status_to_stderr(quiet, soft_wrap=True):
         rep = run_bench(cfg, out)
     s = rep["summary"]

@@ -78,6 +78,7 @@ class SimulatedEnvironment:
             self.run.actions.append(action.name)
             self.done.append(action)
             self._finish()
+            self._compare(action)
             return Status.SUCCESS
         except PolicyFailure as e:
             self.run.failures.append(f"{action.name}: {e.reason}")
@@ -87,6 +88,19 @@ class SimulatedEnvironment:
             return Status.FAILURE
         self.refresh()
         return Status.RUNNING
+
+    def _compare(self, action: GroundAction) -> None:
+        """Record where the world after ``action`` differs from what its model said (the action did
+        something other than its model: the figure that tells whether the models can be trusted)."""
+        missing = sorted(action.add - self.observed)
+        stale = sorted((action.delete - action.add) & self.observed)
+        if missing or stale:
+            said = []
+            if missing:
+                said.append("expected but not observed: " + ", ".join(map(str, missing)))
+            if stale:
+                said.append("should have become false but still hold: " + ", ".join(map(str, stale)))
+            self.run.deviations.append(f"{action.name}: {'; '.join(said)}")
 
     def _finish(self) -> None:
         self.running, self._gen = None, None

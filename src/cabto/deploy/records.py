@@ -31,6 +31,7 @@ class GoalRun:
     disturbances: list[Disturbance] = field(default_factory=list)
     final_state: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)  # what deployment did differently from what was asked
+    deviations: list[str] = field(default_factory=list)  # completed actions whose outcome differed from the model
     images: dict[str, bytes] = field(default_factory=dict, repr=False)  # name -> PNG
 
     @property
@@ -43,4 +44,4 @@ class GoalRun:
                 "actions": self.actions, "preempted": self.preempted, "failures": self.failures,
                 "replans": self.replans, "excluded": self.excluded, "recoveries": self.recoveries,
                 "disturbances": [d.__dict__ for d in self.disturbances], "final_state": self.final_state,
-                "notes": self.notes, "images": image_paths or {}}
+                "notes": self.notes, "deviations": self.deviations, "images": image_paths or {}}

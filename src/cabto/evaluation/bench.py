@@ -37,7 +37,7 @@ from cabto.core.atoms import Atom
 from cabto.errors import CabtoError
 from cabto.status import progress_logger
 
-TABLES = ("proposal", "policies", "refinement", "domains", "deploy")
+TABLES = ("proposal", "policies", "refinement", "domains", "deploy", "heldout")
 DEFECTS = ("missing-precondition", "unverified-add", "stale-delete")
 
 
@@ -63,6 +63,7 @@ class BenchConfig:
     images: bool = True
     planner: str = "auto"  # completeness checks (auto or bt-expansion) and deployment (any registered planner)
     plan_time: float = 60.0  # seconds per planner call
+    heldout: int = 10  # held-out goals per task set (the heldout table)
 
 
 def _mean(xs) -> float:
@@ -332,6 +333,32 @@ class Bench:
         self.media.setdefault(name, {})["frames"] = frames
         return rows
 
+    def heldout(self, name: str, ts) -> dict | None:
+        """Goals the task set does not name, planned on the exported files and run on the robot
+        (:mod:`cabto.evaluation.heldout`); drawn by walks in the reference domain where there is one."""
+        from cabto.evaluation.heldout import draw_goals, heldout_rows, heldout_summary
+        from cabto.io.pddl import bind_to_taskset, load_domain
+        from cabto.io.taskset import reference_domain_path
+        from cabto.plugins.registry import PluginRegistry
+
+        if self.best is None or not self.best.result.complete or self.cfg.heldout < 1:
+            return None
+        system = self.best.result.system
+        ref = reference_domain_path(ts.name)
+        walk = ts.domain(bind_to_taskset(load_domain(ref), ts).schemas) if ref is not None and Path(ref).exists() \
+            else ts.domain(system.schemas)
+        goals = draw_goals(ts, walk, self.cfg.heldout, seed=self.cfg.seed)
+        reg = PluginRegistry(entry_points=self.cfg.entry_points)
+        types = {n: reg.create("policy", n) for n in {a.policy.type for a in system.actions}}
+        sim = reg.create("simulator", "pybullet")
+        try:
+            rows = heldout_rows(ts, system, self.out / "runs" / name / "feedback" / "trial-0", goals, sim=sim,
+                                policy_types=types, seed=self.cfg.seed, plan_time=self.cfg.plan_time, say=self.say)
+        finally:
+            sim.close()
+        return {**heldout_summary(rows), "drawn_in": "reference domain" if ref is not None else "grounded models",
+                "rows": rows}
+
     def check_images(self, name: str, ts) -> dict:
         """Before/after images of one consistency-check start of every action (for report.html)."""
         from cabto.plugins.registry import PluginRegistry
@@ -378,6 +405,8 @@ class Bench:
                 entry["domains"] = self.domains(ts.name, ts)
             if "deploy" in self.cfg.tables:
                 entry["deploy"] = self.deploy(ts.name, ts)
+            if "heldout" in self.cfg.tables:
+                entry["heldout"] = self.heldout(ts.name, ts)
             media = self.media.setdefault(ts.name, {})
             if self.best is not None:
                 media["trees"] = {g: r.tree for g, r in self.best.result.plans.items() if r.tree is not None}
@@ -432,6 +461,10 @@ def summary(report: dict) -> dict:
     if dep:
         out["deploy"] = {"undisturbed": _mean(r["success"] for r in dep if not r["disturb"]),
                          "disturbed": _mean(r["success"] for r in dep if r["disturb"])}
+    held = [e["heldout"] for e in report["tasksets"].values() if e.get("heldout")]
+    if held:
+        out["heldout"] = {"planned": _mean(h["planned"] for h in held), "reached": _mean(h["reached"] for h in held),
+                          "goals": sum(h["goals"] for h in held)}
     dom = [e["domains"] for e in report["tasksets"].values() if e.get("domains")]
     if dom:
         out["domains"] = {"walk_f1": _mean(d["walk"]["f1"] for d in dom)}

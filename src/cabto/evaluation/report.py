@@ -74,6 +74,21 @@ def tables(report: dict) -> list[tuple[str, list[str], list[list[str]]]]:
     if rows:
         out.append(("Deployment (goal reached, undisturbed / with one disturbance)",
                     ["task set", "goal", "undisturbed", "disturbed", "recoveries", "sim s"], rows))
+    rows = []
+    for name, e in ts.items():
+        h = e.get("heldout")
+        if not h:
+            continue
+        rows.append([name, str(h["goals"]), _pct(h["planned"]), _pct(h["reached"]), ""])
+        for r in h["rows"]:
+            if not (r["planned"] and r["reached"]) or r["deviations"]:
+                why = "; ".join(r["deviations"] + r["failures"][:2]) or r["reason"]
+                rows.append([name, r["goal"], ", ".join(r["atoms"]), "reached" if r["reached"] else "not reached",
+                             why])
+    if rows:
+        out.append(("Held-out goals (planned by Fast Downward on the exported files, run on the robot; each "
+                    "miss and each action that did other than its model said)",
+                    ["task set", "goals / goal", "planned / atoms", "reached", "what differed"], rows))
     return out
 
 

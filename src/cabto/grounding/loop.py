@@ -148,6 +148,29 @@ def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple
     return skills[best] if best else None
 
 
+CONFIRM_STARTS = 3  # starts of a confirmation check (see Cabto._confirm)
+
+
+def _suspect_arguments(ctx) -> list[tuple[str, ...]]:
+    """The argument tuples of the inconsistent starts whose failure one argument's object explains:
+    every start with that object at that position failed, and some start with another object there
+    succeeded."""
+    runs = ctx.outcomes
+    out: list[tuple[str, ...]] = []
+    for i in range(len(runs[0].args) if runs else 0):
+        by_obj: dict[str, list[bool]] = {}
+        for o in runs:
+            by_obj.setdefault(o.args[i], []).append(o.consistent)
+        if not any(any(oks) for oks in by_obj.values()):
+            continue
+        for obj, oks in sorted(by_obj.items()):
+            if not any(oks):
+                for o in runs:
+                    if o.args[i] == obj and tuple(o.args) not in out:
+                        out.append(tuple(o.args))
+    return out
+
+
 def plan_goals(taskset, schemas, config: GroundingConfig) -> dict[str, ExpansionResult]:
     """The completeness check: every goal planned with ``schemas`` by the configured planner (``auto``:
     BT Expansion, and at scale a classical plan regressed into a BT; ``bt-expansion``: it alone)."""
@@ -258,9 +281,12 @@ class Cabto:
                                        self.wants_images))
                 meta.append((m, depth, key, n, policy))
             results = self._timed("sampling", self.runner.run, units)
+            systematic = self._confirm(meta, results)
             queue = []
             for (m, depth, key, n, policy), ctx in zip(meta, results):
-                ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate
+                ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate and key not in systematic
+                if key in systematic:
+                    ctx = systematic[key]  # the check and its confirmation together, for the refinement
                 res.attempts.append(Attempt(m.name, n + 1, policy, ctx.rate, ok, ctx))
                 history[key].append(ctx)
                 self.say("sampling", f"{m.name} attempt {n + 1}: " + (
@@ -282,6 +308,32 @@ class Cabto:
                             if model_key(refined) not in failed and model_key(refined) not in history:
                                 self.origin[refined.name] = self.origin.get(m.name, m.name)
                                 queue.append((refined, depth + 1))
+
+    def _confirm(self, meta, results) -> dict[str, Any]:
+        """Checks passed with failures concentrated on one argument's object (every start with it
+        inconsistent, some start with another object consistent) are run again with those arguments:
+        a failure that repeats (at most one of ``CONFIRM_STARTS`` consistent) is the action's, not
+        chance (two arms cannot put the big box down on a table only one of them reaches), and the
+        check is not accepted; the refinement then sees both. Returns model key -> the merged context."""
+        units, owners = [], []
+        for (m, depth, key, n, policy), ctx in zip(meta, results):
+            if not ctx.outcomes or ctx.failure or ctx.rate >= 1.0 or ctx.rate < self.cfg.min_rate:
+                continue
+            suspects = _suspect_arguments(ctx)
+            if suspects:
+                units.append(CheckUnit(m, policy, CONFIRM_STARTS, derive_seed(self.cfg.seed, "confirm", key, n),
+                                       self.wants_images, tuple(suspects) * (4 * CONFIRM_STARTS)))
+                owners.append((key, m, ctx))
+        if not units:
+            return {}
+        out = {}
+        for (key, m, ctx), again in zip(owners, self._timed("sampling", self.runner.run, units)):
+            if again.outcomes and not again.failure and again.consistent_starts * CONFIRM_STARTS <= len(again.outcomes):
+                self.say("sampling", f"{m.name}: the failures with {', '.join(map(str, sorted(set(again.outcomes[0].args))))} "
+                         f"repeat ({again.consistent_starts}/{len(again.outcomes)} consistent): not accepted")
+                out[key] = ctx.model_copy(update={"outcomes": ctx.outcomes + again.outcomes,
+                                                  "consistent_starts": ctx.consistent_starts + again.consistent_starts})
+        return out
 
     def _refine(self, m: ActionSchema, ctxs, plans, res: GroundingResult) -> list[ActionSchema]:
         pt_name, skill = skill_of(m, self.skills)

@@ -88,6 +88,7 @@ class CheckUnit:
     n_starts: int = 5
     seed: int = 0
     images: bool = False  # before/after PNGs in the outcomes (for vision LMs)
+    bindings: tuple[tuple[str, ...], ...] = ()  # the argument tuples to check, in order (empty: drawn)
 
 
 def unit_key(unit: Probe | CheckUnit) -> str:
@@ -101,6 +102,8 @@ def unit_key(unit: Probe | CheckUnit) -> str:
                 "policy": [unit.policy.type, unit.policy.skill, [list(p) for p in unit.policy.params]]}
         if unit.images:
             body["images"] = True
+        if unit.bindings:
+            body["bindings"] = [list(b) for b in unit.bindings]
     return hashlib.sha256(json.dumps(body, sort_keys=True, default=str).encode()).hexdigest()
 
 
@@ -225,7 +228,8 @@ class Worker:
         if isinstance(unit, Probe):
             return self.probe(unit)
         return check_consistency(unit.model, self.policy_type(unit.policy.type), unit.policy, self.sim, self.taskset,
-                     n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps, images=unit.images)
+                     n_starts=unit.n_starts, seed=unit.seed, max_steps=self.spec.max_steps, images=unit.images,
+                     bindings=[tuple(b) for b in unit.bindings] if unit.bindings else None)
 
     def run_guarded(self, unit: Probe | CheckUnit) -> Transition | ExecutionContext | UnitFailure:
         """:meth:`run`, with an exception raised by plugin code turned into a :class:`UnitFailure`
