@@ -414,3 +414,26 @@ def test_two_arms_put_the_big_box_down_only_where_both_reach_and_held_out_goals_
     planned = [r for r in rows if r["planned"]]
     assert planned and all(r["reached"] for r in planned), [r["reason"] for r in planned if not r["reached"]]
     assert all("unsolvable" in r["reason"] for r in rows if not r["planned"])  # honest: not claimed
+
+
+def test_failures_a_missing_precondition_explains_are_not_accepted():
+    """Placing on a place: the one failure is the start where the place was not empty (4/5 is above
+    min_rate, but IsEmpty(?s) tells the failure from the successes)."""
+    from cabto.core import ActionSchema
+    from cabto.grounding.loop import _missing_precondition
+    from cabto.plugins.contexts import ExecutionContext, StartOutcome
+
+    m = ActionSchema.from_dict({"name": "Place", "parameters": [["?x", "item"], ["?s", "place"]],
+                                "pre": ["IsHolding(?x)"], "add": ["On(?x, ?s)", "IsHandEmpty()"],
+                                "del": ["IsHolding(?x)", "IsEmpty(?s)"]})
+
+    def run(x, s, empty, ok, extra=()):
+        start = [f"IsHolding({x})", "On(b, table)", *extra] + ([f"IsEmpty({s})"] if empty else [])
+        return StartOutcome(args=[x, s], start=start, final=[], consistent=ok)
+
+    outs = [run("a", "place_a", True, True), run("a", "place_b", True, True, ["IsEmpty(place_c)"]),
+            run("c", "place_a", True, True), run("a", "place_c", False, False), run("b", "place_b", True, True)]
+    ctx = ExecutionContext(action="Place", model={}, policy={}, n_starts=5, consistent_starts=4, outcomes=outs)
+    assert [str(a) for a in _missing_precondition(m, ctx)] == ["IsEmpty(?s)"]
+    flaky = outs[:3] + [run("a", "place_c", True, False), outs[4]]
+    assert _missing_precondition(m, ctx.model_copy(update={"outcomes": flaky})) == []

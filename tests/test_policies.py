@@ -269,3 +269,25 @@ def test_grounding_loop_drives_keypoint_policies(tmp_path):
     assert run.result.complete and run.report["metrics"]["csr"] == 1.0
     assert {a.policy.type for a in run.result.system.actions} == {"keypoint"}
     assert all("program" in dict(a.policy.params) for a in run.result.system.actions)
+
+
+def test_an_item_dropped_against_a_closed_door_is_inconsistent_whatever_the_model_says():
+    """PutIn into a closed container: the item ends on, in and held by nothing. A model that claims only
+    that the hand is empty again is met by every observed atom, yet the item left the modelled world."""
+    from cabto.core import ActionSchema
+
+    ts = load_taskset(resolve_taskset_path("tidy_home"))
+    model = ActionSchema.from_dict({"name": "PutIn_IsClosed", "parameters": [["?x", "item"], ["?s", "container"]],
+                                    "pre": ["IsClosed(?s)", "IsHolding(?x)"], "add": ["IsHandEmpty()"],
+                                    "del": ["IsHolding(?x)"], "description": "skill: put_in"})
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    try:
+        ctx = check(model, reg.create("policy", "scripted"), PolicyRef("scripted", "put_in"), sim, ts, n_starts=3)
+    finally:
+        sim.close()
+    assert len(ctx.outcomes) == 3 and ctx.consistent_starts == 0
+    for o in ctx.outcomes:
+        assert not o.missing_adds and not o.remaining_deletes and not o.unexpected  # the model "explains" it
+        assert o.error.endswith("ended on, in and held by nothing (it left the modelled world)") and o.args[0] in o.error

@@ -151,6 +151,28 @@ def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple
 CONFIRM_STARTS = 3  # starts of a confirmation check (see Cabto._confirm)
 
 
+def _missing_precondition(m: ActionSchema, ctx) -> list:
+    """Atoms over the model's parameters that hold in every consistent start and in no inconsistent
+    one, and that the model does not require: a precondition it lacks explains its failures (placing
+    on a place that is not empty), so its check is not accepted, however high its rate."""
+    from cabto.core.atoms import Atom, parse_atom
+
+    params = [p.name for p in m.parameters]
+    good, bad = [], []
+    for o in ctx.outcomes:
+        binding = dict(zip(o.args, params))
+        lifted = set()
+        for text in o.start:
+            a = parse_atom(text)
+            if all(x in binding for x in a.args):
+                lifted.add(Atom(a.predicate, tuple(binding[x] for x in a.args)))
+        (good if o.consistent else bad).append(lifted)
+    if not good or not bad:
+        return []
+    common = set.intersection(*good) - set(m.pre)
+    return sorted(a for a in common if not any(a in b for b in bad))
+
+
 def _suspect_arguments(ctx) -> list[tuple[str, ...]]:
     """The argument tuples of the inconsistent starts whose failure one argument's object explains:
     every start with that object at that position failed, and some start with another object there
@@ -284,7 +306,11 @@ class Cabto:
             systematic = self._confirm(meta, results)
             queue = []
             for (m, depth, key, n, policy), ctx in zip(meta, results):
-                ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate and key not in systematic
+                explained = _missing_precondition(m, ctx) if ctx.outcomes and ctx.rate < 1.0 else []
+                ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate and key not in systematic and not explained
+                if explained and ctx.rate >= self.cfg.min_rate:
+                    self.say("sampling", f"{m.name}: its failures are the starts without "
+                             f"{', '.join(map(str, explained))}: a missing precondition, not accepted")
                 if key in systematic:
                     ctx = systematic[key]  # the check and its confirmation together, for the refinement
                 res.attempts.append(Attempt(m.name, n + 1, policy, ctx.rate, ok, ctx))

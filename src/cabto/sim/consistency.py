@@ -23,6 +23,7 @@ from cabto.core.actions import ActionSchema
 from cabto.core.system import PolicyRef, policy_args
 from cabto.plugins.contexts import ExecutionContext, StartOutcome, atom_names, model_dict
 from cabto.plugins.interfaces import PolicyFailure, PolicyType, Simulator, UnrealizableState
+from cabto.scene.roles import predicate_roles
 
 
 def sample_bindings(model: ActionSchema, taskset, rng: random.Random):
@@ -50,6 +51,7 @@ def check_consistency(model: ActionSchema, policy_type: PolicyType, policy: Poli
                            policy={"type": policy.type, "skill": policy.skill, "params": dict(policy.params)},
                            n_starts=n_starts)
     ctx.unverified = unverified_effects(model, observable)
+    roles = predicate_roles(taskset)
     gen = iter(bindings) if bindings is not None else sample_bindings(model, taskset, rng)
     for _ in range(n_starts):
         start = args = None
@@ -69,7 +71,8 @@ def check_consistency(model: ActionSchema, policy_type: PolicyType, policy: Poli
                 ctx.unrealizable.append(f"{g.name}")
         if start is None or args is None:
             continue
-        ctx.outcomes.append(_run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images))
+        ctx.outcomes.append(_run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images,
+                                 roles))
     ctx.consistent_starts = sum(o.consistent for o in ctx.outcomes)
     ctx.unrealizable = sorted(set(ctx.unrealizable))
     ctx.time_s = round(time.perf_counter() - t0, 4)
@@ -82,7 +85,20 @@ def unverified_effects(model: ActionSchema, observable: frozenset[str]) -> list[
             + [f"del {a}" for a in sorted(model.delete - model.add) if a.predicate not in observable])
 
 
-def _run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images) -> StartOutcome:
+def placed(state, roles: dict[str, str]) -> set[str]:
+    """The objects ``state`` puts somewhere: on or in something, or held."""
+    out = set()
+    for a in state:
+        role = roles.get(a.predicate)
+        if role in ("on", "in") and len(a.args) == 2:
+            out.add(a.args[0])
+        elif role == "holding" and a.args:
+            out.add(a.args[-1])
+    return out
+
+
+def _run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images,
+         roles: dict[str, str] | None = None) -> StartOutcome:
     before_png = base64.b64encode(sim.render()).decode() if images else None
     steps0 = sim.steps
     error = None
@@ -99,6 +115,13 @@ def _run(model, g, args, policy_type, policy, sim, start, observable, max_steps,
     changed_up = final - start - add
     changed_down = (start - final) - delete
     unexpected = [f"+{a}" for a in sorted(changed_up)] + [f"-{a}" for a in sorted(changed_down)]
+    # An object that was on, in or held before and is observed nowhere after has left the modelled world
+    # (an item dropped against a closed door, knocked off the table): inconsistent, whatever the model
+    # says, for no model over these predicates can describe where it went. Said only of a run the
+    # model would otherwise explain (one it does not is inconsistent already, and keeps its account).
+    lost = sorted(placed(start, roles) - placed(final, roles)) if roles else []
+    if lost and error is None and not missing and not remaining and not unexpected:
+        error = f"{', '.join(lost)} ended on, in and held by nothing (it left the modelled world)"
     return StartOutcome(
         args=list(args), start=atom_names(start), final=atom_names(final), missing_adds=atom_names(missing),
         remaining_deletes=atom_names(remaining), unexpected=unexpected, error=error, steps=sim.steps - steps0,
