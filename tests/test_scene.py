@@ -203,3 +203,26 @@ def test_cover_k_grounds_with_every_goal_solvable_and_deploys(k, tmp_path):
     assert [g["success"] for g in rep["goals"]] == [True, True, True], [g["reason"] for g in rep["goals"]]
     moved = {a for g in rep["goals"] for a in g["final_state"] if a.startswith("On(") and ", p" in a}
     assert len(moved) >= k  # the whole row of places was used, not one place
+
+
+def test_a_crowded_dual_arm_scene_grows_its_side_tables_outwards_and_is_realised():
+    """Twelve boxes on one arm's table: the side tables grow away from the middle (their inner edges
+    stay where the paper's scene has them, so neither arm reaches more of the other's table), and
+    the initial state with every box on the left table is built and observed."""
+    from cabto.evaluation.scaled import handover_k
+    from cabto.plugins import PluginRegistry
+    from cabto.sim.pybullet.scene import build_spec
+
+    small, big = build_spec(load_taskset(resolve_taskset_path("handover"))), build_spec(handover_k(12))
+    for name in ("left_table", "right_table"):
+        a, b = small.objects[name], big.objects[name]
+        assert b.half[0] * b.half[1] > 1.5 * a.half[0] * a.half[1]
+        assert abs(abs(b.xy[1]) - b.half[1] - (abs(a.xy[1]) - a.half[1])) < 1e-9  # the inner edge stays
+    ts = handover_k(12)
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        sim.reset(ts.init)
+        assert ts.init <= sim.observe()
+    finally:
+        sim.close()

@@ -27,6 +27,23 @@ def cover_k(k: int) -> TaskSet:
     return replace(base, name=f"cover-{k}", objects=objects, init=init, goals=goals, scene={}).validate()
 
 
+def handover_k(k: int) -> TaskSet:
+    """Handover with ``k`` boxes on the left table (dual-arm: each arm reaches only its own table);
+    goals: one box to the right table (``one``), every box to the right table (``all``), the first
+    box held by the right arm and the last on the right table (``swap``)."""
+    base = load_taskset(builtin_taskset_dir() / "handover.yaml")
+    boxes = [f"box{j}" for j in range(k)]
+    objects = tuple(o for o in base.objects if o.type != "item") + tuple(
+        Object(b, "item", f"small box {b} on the left table") for b in boxes)
+    init = frozenset({a for a in base.init if a.predicate != "On" or a.args[0].endswith("franka")}
+                     | {Atom("On", (b, "left_table")) for b in boxes})
+    goals = (("one", frozenset({Atom("On", (boxes[0], "right_table"))})),
+             ("all", frozenset(Atom("On", (b, "right_table")) for b in boxes)),
+             ("swap", frozenset({Atom("IsHolding", ("right_franka", boxes[0])),
+                                 Atom("On", (boxes[-1], "right_table"))})))
+    return replace(base, name=f"handover-{k}", objects=objects, init=init, goals=goals).validate()
+
+
 def blocks_n(n: int) -> TaskSet:
     """Blocks with ``n`` blocks in one tower b0 on b1 on ... on the table; goal ``reversed``: the
     tower upside down (b{n-1} on ... on b0 on the table)."""

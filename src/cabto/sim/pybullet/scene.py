@@ -24,6 +24,7 @@ PARTICLE_RADIUS = 0.0065
 REACH_OUT = 0.76
 REACH_IN = 0.26
 PLACE_PITCH = 0.13  # place centres in a grid, 7 cm squares with 6 cm between them
+CROWDED_MOVABLES = 6  # more movable objects than this: a dual-arm scene's side tables grow
 ROW_PLACES = 5      # more places than this do not fit a row within reach: they go into a grid
 WALL = 0.006      # box wall thickness
 VESSEL_WALL = 0.007
@@ -117,6 +118,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     boards = [n for n in surfaces if n in init_support]  # a surface that stands on another one
     tables = [n for n in surfaces if n not in boards]
     if ts.platform == Platform.DUAL_ARM:
+        crowded = sum(1 for k in kinds.values() if k in MOVABLE) > CROWDED_MOVABLES
         slots = {1.0: (0.45, spacing / 2 + 0.12), 0.0: (0.55, 0.0), -1.0: (0.45, -spacing / 2 - 0.12)}
         used: dict[float, int] = {}
         for n in tables:
@@ -127,6 +129,11 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
             wet = any(init_support.get(m) == n and kinds[m] == Kind.VESSEL for m in kinds)
             half = (0.18, 0.28, 0.01) if carries else (0.2, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
+            if crowded and not carries and not wet and side:
+                # Room for every movable of the scene (all may end up here): the table grows outwards,
+                # its inner edge where it was, so the other arm reaches no more of it than before.
+                half = (0.16, 0.28, 0.01)
+                y = side * (abs(y) - 0.16 + half[1])
             x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
             spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                          rgba=(0.72, 0.6, 0.45, 1))
