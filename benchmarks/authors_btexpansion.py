@@ -53,25 +53,27 @@ def _after(state: set, a: AuthorsAction) -> set:
     return (state | a.add) - a.del_set
 
 
+def _walk(prefix: str, state: set, n: int, rng: random.Random, states: list, actions: list, jump: bool) -> None:
+    """``n`` actions generated along a walk from ``state`` (new states recorded); with ``jump``, the
+    walk moves to a random recorded state after each action (the authors' second loop)."""
+    for k in range(n):
+        a = AuthorsAction.from_state(f"{prefix}{k}", state, n, rng)
+        actions.append(a)
+        state = _after(state, a)
+        if state not in states:
+            states.append(state)
+        if jump:
+            state = rng.sample(states, 1)[0]
+
+
 def authors_problem(n: int, rng: random.Random) -> tuple[set, set, list[AuthorsAction]]:
     """(start, goal, actions) as the authors' benchmark draws them (depth = iterations = n)."""
     start = {i for i in range(n) if rng.random() > 0.5}
-    states, actions, state = [start], [], start
-    for k in range(n):
-        a = AuthorsAction.from_state(f"a{k}", state, n, rng)
-        actions.append(a)
-        state = _after(state, a)
-        if state not in states:
-            states.append(state)
+    states: list[set] = [start]
+    actions: list[AuthorsAction] = []
+    _walk("a", start, n, rng, states, actions, jump=False)
     goal = states[-1]
-    state = start
-    for k in range(n):
-        a = AuthorsAction.from_state(f"b{k}", state, n, rng)
-        actions.append(a)
-        state = _after(state, a)
-        if state not in states:
-            states.append(state)
-        state = rng.sample(states, 1)[0]
+    _walk("b", start, n, rng, states, actions, jump=True)
     return start, goal, actions
 
 

@@ -121,5 +121,5 @@ def test_bench_refuses_unknown_tables_and_executors(cli, tmp_path):
     code, _, err = cli("bench", "cover", "--executor", "threads", "--out", tmp_path)
     assert code == 2 and "--executor" in err
     code, _, err = cli("bench", "cover", "--planner", "nope", "--out", tmp_path)
-    assert code == 2 and "unknown planner 'nope'" in err
+    assert code == 2 and "no planner named 'nope'" in err
     assert not (tmp_path / "report.json").exists()

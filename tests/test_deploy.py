@@ -82,7 +82,7 @@ def test_bad_goal_atoms_and_planners_are_clear_errors(grounded, cli):
                           (["--goal-atoms", "On(a, place_a),"], "an empty atom"),
                           (["--goal-atoms", "On(a)"], "On(a)"),
                           (["--goal-atoms", "On(a, place_a)", "--planner", "nope"],
-                           "--planner: unknown planner 'nope'; available: auto")]:
+                           "--planner: no planner named 'nope' (available: auto")]:
         code, _, err = cli("run", "cover", "--system", grounded, *args)
         assert code == 1 and message in err and "Traceback" not in err, (args, err)
 
@@ -248,3 +248,18 @@ def test_an_action_that_does_other_than_its_model_says_is_reported(grounded):
     assert r.success
     assert any(d.startswith("Place") and "should have become false but still hold: IsEmpty(place_c)" in d
                for d in r.deviations), r.deviations
+
+
+def test_a_replan_that_must_leave_out_an_action_uses_auto_and_says_so(grounded):
+    from cabto.bt.nodes import execute
+    from cabto.deploy.goals import plan_goal
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    domain, task = ts.domain(system.schemas), ts.task("easy")
+    fd = PluginRegistry(entry_points=False).create("planner", "fast-downward")
+    plain = plan_goal(domain, task, planner=fd)
+    assert plain.solved and not plain.note
+    first = execute(plain.tree, ts.init).actions[0].name  # picking a up from the table: the only way
+    again = plan_goal(domain, task, exclude=frozenset({first}), planner=fd)
+    assert again.note.startswith("replanned by auto") and again.status == "unsolvable"  # left out, proven

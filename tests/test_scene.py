@@ -226,3 +226,13 @@ def test_a_crowded_dual_arm_scene_grows_its_side_tables_outwards_and_is_realised
         assert ts.init <= sim.observe()
     finally:
         sim.close()
+
+
+def test_more_places_than_the_arm_reaches_is_an_error_naming_the_hint():
+    from cabto.errors import UnsupportedError
+    from cabto.evaluation.scaled import cover_k
+    from cabto.sim.pybullet.scene import build_spec
+
+    with pytest.raises(UnsupportedError, match=r"40 places do not fit on table 'table' within the arm's reach; "
+                                               r"give their positions in the task set's scene: places"):
+        build_spec(cover_k(40))

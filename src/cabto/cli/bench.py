@@ -48,6 +48,7 @@ def bench_cmd(
     from cabto.evaluation.bench import TABLES, BenchConfig, run_bench
     from cabto.grounding.executor import EXECUTORS
     from cabto.io.taskset import resolve_taskset_path
+    from cabto.plugins.registry import PluginError
     from cabto.status import status_to_stderr
 
     if executor not in EXECUTORS:
@@ -59,9 +60,10 @@ def bench_cmd(
     names = list(tasksets or ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"])
     paths = [str(resolve_taskset_path(t)) for t in names]
     reg = registry()
-    if planner not in reg.names("planner"):
-        raise typer.BadParameter(f"unknown planner {planner!r}; expected one of {', '.join(reg.names('planner'))}",
-                                 param_hint="--planner")
+    try:
+        reg.get("planner", planner)
+    except PluginError as e:
+        raise typer.BadParameter(e.message, param_hint="--planner") from None
     lm, lm_options = lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
     console = err_console()
 

@@ -13,26 +13,16 @@ from cabto.core.system import BTSystem
 from cabto.deploy.disturbances import disturb_world
 from cabto.deploy.environment import SimulatedEnvironment
 from cabto.deploy.records import Disturbance, GoalRun
-from cabto.errors import CabtoError, InputError
+from cabto.errors import CabtoError, InputError, ModelError
 from cabto.io.system_file import load_system
-from cabto.plugins.interfaces import Simulator, UnrealizableState
+from cabto.plugins.interfaces import PlanOutcome, Simulator, UnrealizableState
+from cabto.plugins.registry import PluginError
 
 PLAN_TIME = 60.0  # seconds per planner call, the CLI's default (``--plan-time``)
 
 
-class GoalPlan:
-    """What deployment needs of a planner's answer: whether it solved, its status, its BT."""
-
-    def __init__(self, status: str, tree, note: str = ""):
-        self.status, self.tree, self.note = status, tree, note
-
-    @property
-    def solved(self) -> bool:
-        return self.status == "solved"
-
-
 def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozenset(), *,
-              planner=None, time_limit: float = PLAN_TIME) -> GoalPlan:
+              planner=None, time_limit: float = PLAN_TIME) -> PlanOutcome:
     """The reactive BT of ``task`` over the grounded models. ``planner``: a registered planner
     (``None``: the default, ``auto``, which plans on the ground problem); ``exclude``: ground actions
     given up on. A planner that takes a domain and a task cannot leave out single ground actions, so
@@ -43,8 +33,7 @@ def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozens
     from cabto.planning.instantiate import instantiate
 
     if planner is not None and not exclude:
-        out = planner.plan(domain, task, time_limit=time_limit, max_expanded=200_000, full_tree=full)
-        return GoalPlan(out.status, out.tree)
+        return planner.plan(domain, task, time_limit=time_limit, max_expanded=200_000, full_tree=full)
     problem = instantiate(domain, task, distinct=True)
     if exclude:
         problem = replace(problem, actions=tuple(a for a in problem.actions if a.name not in exclude))
@@ -52,33 +41,38 @@ def plan_goal(domain, task, full: bool = True, exclude: frozenset[str] = frozens
                     time_limit=time_limit)
     note = "replanned by auto: the chosen planner cannot leave out single ground actions" \
         if planner is not None else ""
-    return GoalPlan(res.status.value, res.tree, note)
+    return PlanOutcome(res.status.value, res.tree, res.expanded, note=note)
+
+
+def add_goals(taskset, goals: list[frozenset[Atom]], prefix: str):
+    """``taskset`` with ``goals`` added, named ``PREFIX-1``, ``PREFIX-2``... (a name the task set
+    already uses gets a ``_``); returns it and the new names."""
+    from dataclasses import replace
+
+    names = []
+    for i in range(1, len(goals) + 1):
+        name = f"{prefix}-{i}"
+        while name in taskset.goal_names:
+            name += "_"
+        names.append(name)
+    return replace(taskset, goals=taskset.goals + tuple(zip(names, goals))), names
 
 
 def with_goals(taskset, goal_texts: list[str]):
     """``taskset`` with one more goal per text (atoms separated by commas or ``&``, e.g.
     ``"On(a, place_b), On(c, place_d)"``), named ``atoms-1``, ``atoms-2``...; returns it and the new
     names. Each goal is checked against the task set's objects and predicates."""
-    from dataclasses import replace
-
     from cabto.core.atoms import parse_atom, split_atoms
-    from cabto.errors import ModelError
-
-    goals = list(taskset.goals)
-    names = []
-    for i, text in enumerate(goal_texts, 1):
-        name = f"atoms-{i}"
-        while name in taskset.goal_names:
-            name += "_"
+    goals = []
+    for text in goal_texts:
         try:
             atoms = frozenset(parse_atom(t) for t in split_atoms(text))
             for a in sorted(atoms):
                 taskset.vocabulary.check_atom(a, repr(text))
         except ModelError as e:
             raise InputError(str(e), field="--goal-atoms") from None
-        goals.append((name, atoms))
-        names.append(name)
-    return replace(taskset, goals=tuple(goals)), names
+        goals.append(atoms)
+    return add_goals(taskset, goals, "atoms")
 
 
 def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str, Any], seed: int = 0,
@@ -206,16 +200,18 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
     if not system.actions:
         raise InputError("the system has no actions (was the grounding incomplete?)", file=str(system_path))
     for g in goals or []:
-        if g not in ts.goal_names:  # an unknown goal is a clear error before anything runs
-            raise InputError(f"task set {ts.name!r} has no goal {g!r} (goals: {', '.join(ts.goal_names)})",
-                             field="--goal")
+        try:
+            ts.goal(g)  # an unknown goal is a clear error before anything runs
+        except ModelError as e:
+            raise InputError(str(e), field="--goal") from None
     extra: list[str] = []
     if goal_atoms:
         ts, extra = with_goals(ts, goal_atoms)
     reg = PluginRegistry(entry_points=entry_points)
-    if planner not in reg.names("planner"):
-        raise InputError(f"unknown planner {planner!r}; available: {', '.join(reg.names('planner'))}",
-                         field="--planner")
+    try:
+        reg.get("planner", planner)  # an unknown planner too (the registry says what is installed)
+    except PluginError as e:
+        raise InputError(e.message, field="--planner") from None
     bt_planner = None if planner == "auto" else reg.create("planner", planner)
     types = {}
     for t in sorted({a.policy.type for a in system.actions}):

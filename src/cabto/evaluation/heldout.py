@@ -12,7 +12,6 @@ reached, and every completed action whose observed outcome differed from its mod
 from __future__ import annotations
 
 import random
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -53,6 +52,7 @@ def heldout_rows(ts, system, export_dir: str | Path, goals: list[frozenset[Atom]
                  seed: int = 0, plan_time: float = 60.0, say=None) -> list[dict[str, Any]]:
     """Plan each goal through the exported files with Fast Downward, and run it on the robot."""
     from cabto.deploy import deploy
+    from cabto.deploy.goals import add_goals
     from cabto.errors import CabtoError
     from cabto.io.files import write_atomic
     from cabto.io.pddl import load_pddl, task_to_pddl
@@ -67,8 +67,8 @@ def heldout_rows(ts, system, export_dir: str | Path, goals: list[frozenset[Atom]
     writer = ts.domain(tuple(s for s in system.schemas if s.name.lower() in names))
     planner = ClassicalPlanner("fast-downward")
     rows = []
-    for i, goal in enumerate(goals, 1):
-        name = f"heldout-{i}"
+    with_goals, names = add_goals(ts, goals, "heldout")
+    for name, goal in zip(names, goals):
         atoms = sorted(map(str, goal))
         if say:
             say("heldout", f"{ts.name}: {name} = {', '.join(atoms)}")
@@ -88,9 +88,8 @@ def heldout_rows(ts, system, export_dir: str | Path, goals: list[frozenset[Atom]
             rows.append(row)
             continue
         row["planned"], row["plan_steps"] = True, len(found.plan)
-        with_goal = replace(ts, goals=ts.goals + ((name, goal),))
-        sim.load(with_goal, seed=seed)
-        r = deploy(with_goal, system, name, sim=sim, policy_types=policy_types, seed=seed, frames=False,
+        sim.load(with_goals, seed=seed)
+        r = deploy(with_goals, system, name, sim=sim, policy_types=policy_types, seed=seed, frames=False,
                    planner=planner, plan_time=plan_time)
         row.update(reached=r.success, reason=r.reason, deviations=r.deviations, failures=r.failures,
                    actions=len(r.actions))

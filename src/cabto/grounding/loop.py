@@ -155,18 +155,13 @@ def _missing_precondition(m: ActionSchema, ctx) -> list:
     """Atoms over the model's parameters that hold in every consistent start and in no inconsistent
     one, and that the model does not require: a precondition it lacks explains its failures (placing
     on a place that is not empty), so its check is not accepted, however high its rate."""
-    from cabto.core.atoms import Atom, parse_atom
+    from cabto.core.atoms import parse_atoms
+    from cabto.lm.sam import lift
 
     params = [p.name for p in m.parameters]
     good, bad = [], []
     for o in ctx.outcomes:
-        binding = dict(zip(o.args, params))
-        lifted = set()
-        for text in o.start:
-            a = parse_atom(text)
-            if all(x in binding for x in a.args):
-                lifted.add(Atom(a.predicate, tuple(binding[x] for x in a.args)))
-        (good if o.consistent else bad).append(lifted)
+        (good if o.consistent else bad).append(set(lift(parse_atoms(o.start), dict(zip(o.args, params)))))
     if not good or not bad:
         return []
     common = set.intersection(*good) - set(m.pre)

@@ -354,6 +354,10 @@ class PlanOutcome:
     method: str = ""  # how it was found, when a planner has several routes (``auto``)
     note: str = ""
 
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
 
 class Planner(ABC):
     """A BT planner: a task in, a BT (or a reason there is none) out."""
