@@ -152,3 +152,30 @@ def test_parameter_inequality_round_trips_and_binds_planners(tmp_path):
     bad = text.replace("(not (= ?r ?r2))", "(= ?r ?r2)")
     with pytest.raises(UnsupportedError, match="equality"):
         parse_domain(bad)
+
+
+def test_two_fast_downward_runs_at_once_from_one_folder_do_not_mix_their_tasks(tmp_path, monkeypatch):
+    """The Fast Downward driver writes output.sas to the working directory; cabto's engine keeps it in
+    each call's own temporary directory, so runs at once (two processes in one folder) plan their own
+    tasks: each plan uses its own domain's actions, and nothing is left in the folder."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from cabto.io.pddl import up_env
+
+    engine = up_env().factory.engine("fast-downward")()
+    cmd = engine._base_cmd(str(tmp_path / "call" / "plan.txt"))
+    assert cmd[cmd.index("--sas-file") + 1] == str(tmp_path / "call" / "output.sas")
+    monkeypatch.chdir(tmp_path)
+    with ProcessPoolExecutor(2) as pool:
+        results = list(pool.map(_plan_names, ["cover", "blocks", "cover", "blocks", "tidy_home", "cover"]))
+    for name, actions, schemas in results:
+        assert actions and set(actions) <= schemas, name
+    assert not list(tmp_path.iterdir())
+
+
+def _plan_names(name):
+    from cabto.planning.compile import solve_classical
+
+    ts, dom = reference(name)
+    res = solve_classical(dom, ts.tasks()[-1])
+    return name, [a.schema for a in res.plan], {s.name for s in dom.schemas}

@@ -39,6 +39,9 @@ def up_env():
 
     env = get_environment()
     env.credits_stream = None  # UP prints an engine banner to stdout otherwise
+    if "fast-downward" in env.factory.engines and not getattr(env, "_cabto_isolated_fd", False):
+        env.factory._add_engine("fast-downward", "cabto.io.pddl.fd_engine", "IsolatedFastDownward")
+        env._cabto_isolated_fd = True  # (see fd_engine: the translator's output.sas per call)
     # PDDL keeps actions and predicates in separate namespaces (tyreworld has
     # both an action and a predicate `open`); UP warns about it, needlessly.
     env.error_used_name = False
