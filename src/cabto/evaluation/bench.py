@@ -290,6 +290,7 @@ class Bench:
 
     def domains(self, name: str, ts) -> dict | None:
         from cabto.evaluation.compare import compare_domains
+        from cabto.grounding.outputs import exported_domain
         from cabto.io.pddl import bind_to_taskset, load_domain
         from cabto.io.taskset import reference_domain_path
 
@@ -297,7 +298,7 @@ class Bench:
         if self.best is None or ref is None or not Path(ref).exists():
             return None
         reference = bind_to_taskset(load_domain(ref), ts)
-        learned = ts.domain(self.best.result.system.schemas)
+        learned = exported_domain(ts, self.best.result.system.schemas)[0]  # what --export pddl writes
         return compare_domains(learned, reference, ts.tasks()[0], seed=self.cfg.seed)
 
     def deploy(self, name: str, ts) -> list[dict]:

@@ -43,6 +43,7 @@ def compare_domains(learned, reference, task, walks: int = 40, length: int = 8, 
     """The comparison of domain ``learned`` with ``reference`` on ``task`` (its objects and init)."""
     la, ra = _ground(learned, task), _ground(reference, task)
     ref_eff = [(_effects(r), r) for r in ra]
+    params = {s.name: [p.name for p in s.parameters] for s in learned.schemas}
     per: dict[str, dict] = {}
     for a in la:
         ea = _effects(a)
@@ -50,11 +51,16 @@ def compare_domains(learned, reference, task, walks: int = 40, length: int = 8, 
                                             len(a.pre & er[1].pre) / max(1, len(a.pre | er[1].pre))),
                    default=None)
         entry = per.setdefault(a.schema, {"n": 0, "pre_p": 0.0, "pre_r": 0.0, "eff_p": 0.0, "eff_r": 0.0,
-                                          "matches": Counter()})
+                                          "matches": Counter(), "differs": Counter()})
         entry["n"] += 1
         if best is None:
             continue
         r = best[1]
+        names = dict(zip(a.args, params.get(a.schema, ())))
+        for kind, atoms in (("pre_missing", {("", x) for x in r.pre - a.pre}),
+                            ("pre_extra", {("", x) for x in a.pre - r.pre}),
+                            ("eff_missing", best[0] - ea), ("eff_extra", ea - best[0])):
+            entry["differs"].update((kind, sign + _lifted(x, names)) for sign, x in atoms)
         pp, pr = _pr(a.pre, r.pre)
         ep, er = _pr(ea, best[0])
         entry["pre_p"] += pp
@@ -67,13 +73,33 @@ def compare_domains(learned, reference, task, walks: int = 40, length: int = 8, 
         n = e["n"]
         actions[name] = {"matches": e["matches"].most_common(1)[0][0] if e["matches"] else None, "instances": n,
                          "pre_precision": round(e["pre_p"] / n, 3), "pre_recall": round(e["pre_r"] / n, 3),
-                         "eff_precision": round(e["eff_p"] / n, 3), "eff_recall": round(e["eff_r"] / n, 3)}
+                         "eff_precision": round(e["eff_p"] / n, 3), "eff_recall": round(e["eff_r"] / n, 3),
+                         # the atoms (over the learned action's parameters) that differ from the closest
+                         # reference action in at least half of the instances
+                         "differs": {k: sorted(x for (k2, x), c in e["differs"].items() if k2 == k and 2 * c >= n)
+                                     for k in ("pre_missing", "pre_extra", "eff_missing", "eff_extra")}}
     rng = random.Random(seed)
     recall = _walk_score(ra, la, task.init, walks, length, rng)
     precision = _walk_score(la, ra, task.init, walks, length, rng)
     return {"actions": actions, "ground_actions": {"learned": len(la), "reference": len(ra)},
             "walk": {"recall": round(recall, 3), "precision": round(precision, 3),
                      "f1": round(_f1(precision, recall), 3), "walks": walks, "length": length}}
+
+
+def _lifted(atom, names: dict[str, str]) -> str:
+    return f"{atom.predicate}({', '.join(names.get(x, x) for x in atom.args)})"
+
+
+def differences(entry: dict) -> str:
+    """One line: what an action of :func:`compare_domains` lacks and has besides against its closest
+    reference action (preconditions; effects signed, + added and - deleted)."""
+    d = entry.get("differs") or {}
+    parts = []
+    for label, pre, eff in (("lacks", "pre_missing", "eff_missing"), ("extra", "pre_extra", "eff_extra")):
+        items = ([f"pre {', '.join(d[pre])}"] if d.get(pre) else []) + ([f"eff {', '.join(d[eff])}"] if d.get(eff) else [])
+        if items:
+            parts.append(f"{label}: {'; '.join(items)}")
+    return " | ".join(parts) or "–"
 
 
 def _walk_score(src: list[GroundAction], dst: list[GroundAction], init, walks: int, length: int,

@@ -9,6 +9,7 @@ import html
 from typing import Any
 
 from cabto.bt.nodes import Action, Condition, Node, Sequence
+from cabto.evaluation.compare import differences
 
 
 def _pct(x) -> str:
@@ -57,12 +58,14 @@ def tables(report: dict) -> list[tuple[str, list[str], list[list[str]]]]:
             continue
         for a, m in d["actions"].items():
             rows.append([name, a, m["matches"] or "–", f"{m['pre_precision']:.2f} / {m['pre_recall']:.2f}",
-                         f"{m['eff_precision']:.2f} / {m['eff_recall']:.2f}"])
+                         f"{m['eff_precision']:.2f} / {m['eff_recall']:.2f}", differences(m)])
         w = d["walk"]
-        rows.append([name, "exploration walks", "", f"P {w['precision']:.2f}", f"R {w['recall']:.2f} F1 {w['f1']:.2f}"])
+        rows.append([name, "exploration walks", "", f"P {w['precision']:.2f}", f"R {w['recall']:.2f} F1 {w['f1']:.2f}",
+                     ""])
     if rows:
-        out.append(("Grounded vs reference domain (precision / recall)",
-                    ["task set", "action", "closest reference", "preconditions", "effects"], rows))
+        out.append(("Grounded vs reference domain (precision / recall; what differs: − the reference has it, "
+                    "+ only the grounded action)",
+                    ["task set", "action", "closest reference", "preconditions", "effects", "differs"], rows))
     rows = []
     for name, e in ts.items():
         dep = e.get("deploy") or []

@@ -136,6 +136,11 @@ def report_md(rep: dict) -> str:
                          f"| {e['count']} |")
     if rep.get("dropped"):
         lines += ["", "## Not exported to PDDL", ""] + [f"- {d['model']}: {d['why']}" for d in rep["dropped"]]
+    if rep.get("static_preconditions_dropped"):
+        lines += ["", "## Static preconditions not exported", "",
+                  "True in the initial state, changed by no action, and implied wherever the action's other "
+                  "preconditions can hold (the action applies in the same reachable states without them):", ""]
+        lines += [f"- {d['model']}: {', '.join(d['atoms'])}" for d in rep["static_preconditions_dropped"]]
     if rep.get("unrun"):
         lines += ["", "## Checks that could not run", ""] + [f"- {u['model']}: {u['why']}" for u in rep["unrun"]]
     starts = rep["simulator"].get("unrealized_starts") or {}
@@ -177,13 +182,61 @@ def vacuous_actions(domain, tasks) -> dict[str, str]:
     """The actions whose preconditions hold in no state reachable from any task's initial state, even
     with deletes ignored (so in no reachable state at all): a planner given other goals could use
     them, the robot never can. Name -> why. Not exported to PDDL (the report lists them)."""
-    from cabto.planning.instantiate import instantiate
-
     used: set[str] = set()
-    for task in tasks:
+    for task in _distinct_inits(tasks):
         used |= {a.schema for a in instantiate(domain, task, distinct=True).actions}
     return {s.name: "its preconditions hold in no state reachable from the initial state "
                     "(not even with deletes ignored)" for s in domain.schemas if s.name not in used}
+
+
+def _distinct_inits(tasks) -> list:
+    """One task per initial state (grounding does not depend on the goal)."""
+    return list({frozenset(t.init): t for t in tasks}.values())
+
+
+def _instances(domain, tasks) -> list[frozenset]:
+    return [frozenset((a.schema, a.args) for a in instantiate(domain, t, distinct=True).actions) for t in tasks]
+
+
+def static_preconditions(domain, tasks) -> tuple[tuple, dict[str, list[str]]]:
+    """The schemas with the static atoms that say nothing dropped from their preconditions, and what
+    was dropped (name -> atoms).
+
+    A precondition atom is *static* when no action adds or deletes its predicate, so it holds exactly
+    where the initial state says. It is dropped when dropping it leaves every task's relaxed-reachable
+    ground actions exactly as they were: then it holds wherever the action's other preconditions can
+    hold, and the action applies in the same reachable states with or without it (a nullary fact of
+    the initial state such as ``BigBoxNeedTwoFrankaHoldTogether()``, or ``CanGrasp(?r, ?x)`` where the
+    other preconditions already pin ?x to the arm's bottle). A static atom that does restrict the
+    bindings (the consistency evidence needed it) stays."""
+    from dataclasses import replace
+
+    fluent = {a.predicate for s in domain.schemas for a in s.add | s.delete}
+    tasks = _distinct_inits(tasks)
+    base = _instances(domain, tasks)
+    schemas = list(domain.schemas)
+    dropped: dict[str, list[str]] = {}
+    for i in range(len(schemas)):
+        for atom in sorted(schemas[i].pre):
+            if atom.predicate in fluent:
+                continue
+            trial = list(schemas)
+            trial[i] = replace(schemas[i], pre=schemas[i].pre - {atom})
+            if _instances(replace(domain, schemas=tuple(trial)), tasks) == base:
+                schemas = trial
+                dropped.setdefault(schemas[i].name, []).append(str(atom))
+    return tuple(schemas), dropped
+
+
+def exported_domain(ts, schemas) -> tuple[Any, dict[str, str], dict[str, list[str]]]:
+    """The domain ``--export pddl`` writes for the grounded ``schemas``: vacuous actions left out and
+    static atoms that say nothing dropped from the preconditions (both equivalent on every state
+    reachable from the task set's initial state). Also returns what was dropped and why."""
+    domain = ts.domain(tuple(schemas))
+    vacuous = vacuous_actions(domain, ts.tasks())
+    kept = ts.domain(tuple(s for s in schemas if s.name not in vacuous))
+    simpler, statics = static_preconditions(kept, ts.tasks())
+    return ts.domain(simpler), vacuous, statics
 
 
 def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:
@@ -193,10 +246,9 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
     out = Path(out)
     ts = res.taskset
     domain = ts.domain(res.system.schemas)
-    dropped = vacuous_actions(domain, ts.tasks())
+    kept, dropped, statics = exported_domain(ts, res.system.schemas)
     written: list[Path] = []
     if "pddl" in exports:
-        kept = ts.domain(tuple(s for s in res.system.schemas if s.name not in dropped))
         written += write_pddl(kept, ts.tasks(), out)
     if "bt" in exports:
         for g, r in res.plans.items():
@@ -206,6 +258,7 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
     written.append(write_atomic(out / "system.json", system_to_json(ts.name, res.system)))
     rep = report_dict(res, **report_parts)
     rep["dropped"] = [{"model": n, "why": why} for n, why in sorted(dropped.items())]
+    rep["static_preconditions_dropped"] = [{"model": n, "atoms": a} for n, a in sorted(statics.items())]
     written.append(write_atomic(out / "report.md", report_md(rep)))
     text = json.dumps(rep, indent=2, sort_keys=True) + "\n"
     written.append(write_atomic(out / "report.json", text))
