@@ -20,6 +20,7 @@ import random
 import statistics
 import sys
 import time
+from dataclasses import replace
 
 os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 
@@ -27,7 +28,10 @@ TASKSETS = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
             "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
-            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour", "TakeOut": "pick",
+            "PlaceTogetherOnCenterTable": "place_together(?l, ?r, ?b, center_table)",
+            "PutOnCenterTable": "place(?r, ?x, center_table)",
+            "PlaceTogetherOnBoxBoard": "place_together(?l, ?r, ?b, box_board)", "PourHalf": "pour", "PourRest": "pour",
+            "PourHalfTopUp": "pour", "PourRestTopUp": "pour", "PourHalfOverflow": "pour", "PourRestOverflow": "pour", "TakeOut": "pick",
             "Open": "open", "Close": "close", "SwitchOn": "press", "SwitchOff": "press", "SwitchOnAppliance": "press"}
 
 _cache: dict = {}
@@ -46,7 +50,9 @@ def _setup(name: str, seed: int = 0):
         sim.load(ts, seed=seed)
         pt = reg.create("policy", "scripted")
         skills = {s.name: s for s in pt.skills(ts)}
-        models = {s.name: s for s in bind_to_taskset(load_domain(reference_domain_path(name)), ts).schemas}
+        # each reference model described with the skill call that realizes it (constants included)
+        models = {s.name: replace(s, description=f"skill: {SKILL_OF[s.name]}")
+                  for s in bind_to_taskset(load_domain(reference_domain_path(name)), ts).schemas}
         _cache[name] = (ts, sim, pt, skills, models)
     return _cache[name]
 
@@ -75,7 +81,7 @@ def unit(job: tuple[str, str, int, int]) -> dict:
 
     name, action, n, seed = job
     ts, sim, pt, skills, models = _setup(name)
-    pol = pt.sample(skills[SKILL_OF[action]], random.Random(0))
+    pol = pt.sample(skills[SKILL_OF[action].split("(")[0]], random.Random(0))
     t0 = time.perf_counter()
     ctx = check(models[action], pt, pol, sim, ts, n_starts=n, seed=seed,
                 bindings=reachable_bindings(sim, ts, models[action], n, seed))

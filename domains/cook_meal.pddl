@@ -1,5 +1,7 @@
 ; Reference ("expert-designed") action models for task set T7 Cook Meal.
-; An appliance is switched on only with its door closed.
+; An appliance is switched on only with its door closed. Food is taken out of
+; an open appliance (TakeOut; not in the paper's reference, shown in PyBullet
+; by tests/test_pybullet.py).
 ; Ground truth for tests and evaluation; never read by the grounding algorithms.
 (define (domain cook_meal)
   (:requirements :strips :typing)
@@ -20,6 +22,10 @@
     :parameters (?x - item ?a - appliance)
     :precondition (and (IsHolding ?x) (IsOpened ?a))
     :effect (and (In ?x ?a) (IsHandEmpty) (not (IsHolding ?x))))
+  (:action TakeOut
+    :parameters (?x - item ?a - appliance)
+    :precondition (and (IsHandEmpty) (In ?x ?a) (IsOpened ?a))
+    :effect (and (IsHolding ?x) (not (IsHandEmpty)) (not (In ?x ?a))))
   (:action Open
     :parameters (?a - appliance)
     :precondition (and (IsHandEmpty) (IsClosed ?a))

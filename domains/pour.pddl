@@ -1,6 +1,9 @@
 ; Reference ("expert-designed") action models for task set T5 Pour.
 ; A robot reaches the table it stands at (On ?r ?s); a full bottle pours half
-; into an empty cup, a half-full one pours the rest.
+; into an empty cup, a half-full one pours the rest. The pour moves half a bottle:
+; into a half-full cup it fills the cup (TopUp), into a full one it spills
+; (Overflow). The paper's reference has only the two pours into an empty cup;
+; tests/test_pybullet.py shows the other four in PyBullet.
 ; Ground truth for tests and evaluation; never read by the grounding algorithms.
 (define (domain pour)
   (:requirements :strips :typing)
@@ -28,4 +31,24 @@
     :parameters (?r - robot ?from - vessel ?to - cup ?s - surface)
     :precondition (and (CupNeedGraspAndSupport) (IsHolding ?r ?from) (IsHalfFull ?from)
                        (IsEmpty ?to) (On ?r ?s) (On ?to ?s))
-    :effect (and (IsEmpty ?from) (IsHalfFull ?to) (not (IsHalfFull ?from)) (not (IsEmpty ?to)))))
+    :effect (and (IsEmpty ?from) (IsHalfFull ?to) (not (IsHalfFull ?from)) (not (IsEmpty ?to))))
+  (:action PourHalfTopUp
+    :parameters (?r - robot ?from - vessel ?to - cup ?s - surface)
+    :precondition (and (CupNeedGraspAndSupport) (IsHolding ?r ?from) (IsFull ?from)
+                       (IsHalfFull ?to) (On ?r ?s) (On ?to ?s))
+    :effect (and (IsHalfFull ?from) (IsFull ?to) (not (IsFull ?from)) (not (IsHalfFull ?to))))
+  (:action PourRestTopUp
+    :parameters (?r - robot ?from - vessel ?to - cup ?s - surface)
+    :precondition (and (CupNeedGraspAndSupport) (IsHolding ?r ?from) (IsHalfFull ?from)
+                       (IsHalfFull ?to) (On ?r ?s) (On ?to ?s))
+    :effect (and (IsEmpty ?from) (IsFull ?to) (not (IsHalfFull ?from)) (not (IsHalfFull ?to))))
+  (:action PourHalfOverflow
+    :parameters (?r - robot ?from - vessel ?to - cup ?s - surface)
+    :precondition (and (CupNeedGraspAndSupport) (IsHolding ?r ?from) (IsFull ?from)
+                       (IsFull ?to) (On ?r ?s) (On ?to ?s))
+    :effect (and (IsHalfFull ?from) (not (IsFull ?from))))
+  (:action PourRestOverflow
+    :parameters (?r - robot ?from - vessel ?to - cup ?s - surface)
+    :precondition (and (CupNeedGraspAndSupport) (IsHolding ?r ?from) (IsHalfFull ?from)
+                       (IsFull ?to) (On ?r ?s) (On ?to ?s))
+    :effect (and (IsEmpty ?from) (not (IsHalfFull ?from)))))

@@ -13,6 +13,7 @@ from cabto.errors import UnsupportedError
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
 from cabto.plugins import PluginRegistry, UnrealizableState
+from cabto.plugins.interfaces import PolicyFailure
 from cabto.sim.consistency import check_consistency as check
 
 BUILT = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"]
@@ -22,7 +23,10 @@ BUILT = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_me
 SKILL_OF = {"PickFromSurface": "pick", "PickFromPlace": "pick", "PlaceOnPlace": "place", "PlaceOnSurface": "place",
             "Pick": "pick", "Unstack": "pick", "PutDown": "place", "Stack": "stack", "Put": "place",
             "Handover": "handover", "PutIn": "put_in", "LiftTogether": "lift_together",
-            "PlaceTogether": "place_together", "PourHalf": "pour", "PourRest": "pour", "TakeOut": "pick",
+            "PlaceTogetherOnCenterTable": "place_together(?l, ?r, ?b, center_table)",
+            "PutOnCenterTable": "place(?r, ?x, center_table)",
+            "PlaceTogetherOnBoxBoard": "place_together(?l, ?r, ?b, box_board)", "PourHalf": "pour", "PourRest": "pour",
+            "PourHalfTopUp": "pour", "PourRestTopUp": "pour", "PourHalfOverflow": "pour", "PourRestOverflow": "pour", "TakeOut": "pick",
             "Open": "open", "Close": "close", "SwitchOn": "press", "SwitchOff": "press", "SwitchOnAppliance": "press"}
 
 
@@ -53,7 +57,9 @@ def sims(registry):
 
 
 def reference(ts):
-    return {s.name: s for s in bind_to_taskset(load_domain(reference_domain_path(ts.name)), ts).schemas}
+    """The reference models, each described with the skill call that realizes it (SKILL_OF)."""
+    return {s.name: replace(s, description=f"skill: {SKILL_OF[s.name]}") if s.name in SKILL_OF else s
+            for s in bind_to_taskset(load_domain(reference_domain_path(ts.name)), ts).schemas}
 
 
 def policy_for(registry, ts, skill):
@@ -271,6 +277,23 @@ def test_lids_and_buttons(sims):
     assert not {a for a in sim.observe() if a.args == ("oven",) and a.predicate in ("IsOpened", "IsClosed")}
 
 
+def test_an_appliance_with_its_door_open_does_not_switch_on_and_a_full_gripper_presses_nothing(registry, sims):
+    """What the cook_meal reference says and the simulator now shows: the oven's interlock keeps it
+    off while its door is open (it still switches off), and the press needs an empty gripper."""
+    ts, sim = sims("cook_meal")
+    pt, pol = policy_for(registry, ts, "press")
+    on_off = reference(ts)["SwitchOnAppliance"]
+    open_door = replace(on_off, pre=(on_off.pre - A("IsClosed(?a)")) | A("IsOpened(?a)"))
+    ctx = check(open_door, pt, pol, sim, ts, n_starts=1, seed=0, bindings=[("oven",)])
+    assert ctx.outcomes[0].missing_adds == ["IsSwitchedOn(oven)"] and ctx.outcomes[0].error is None, ctx.to_text()
+    ctx = check(reference(ts)["SwitchOff"], pt, pol, sim, ts, n_starts=1, seed=0, bindings=[("oven",)])
+    assert ctx.consistent, ctx.to_text()
+    off = reference(ts)["SwitchOn"]
+    holding = replace(off, pre=(off.pre - A("IsHandEmpty()")) | A("IsHolding(pie)"))
+    ctx = check(holding, pt, pol, sim, ts, n_starts=1, seed=0, bindings=[("light",)])
+    assert "needs an empty gripper" in ctx.outcomes[0].error and A("IsHolding(pie)") <= sim.observe()
+
+
 def test_things_inside_a_chest(sims):
     ts, sim = sims("tidy_home")
     state = sim.sample_state(A("In(book, fridge)", "In(pen, fridge)", "IsClosed(fridge)"), random.Random(1))
@@ -292,20 +315,83 @@ def test_render_is_a_png(sims):
                                          {"cover": ["PickFromSurface", "PickFromPlace", "PlaceOnPlace", "PlaceOnSurface"],
                                           "blocks": ["Pick", "Unstack", "PutDown", "Stack"],
                                           "handover": ["Pick", "Put", "Handover"],
-                                          "storage": ["PutIn", "LiftTogether", "PlaceTogether"],
-                                          "pour": [],
+                                          "storage": ["PutIn", "LiftTogether", "Handover", "Pick", "Put",
+                                                      "PutOnCenterTable",
+                                                      "PlaceTogetherOnCenterTable", "PlaceTogetherOnBoxBoard"],
+                                          "pour": ["PourHalfTopUp", "PourRestTopUp", "PourHalfOverflow",
+                                                   "PourRestOverflow"],
                                           "tidy_home": ["Pick", "Put", "PutIn", "TakeOut", "Open", "Close"],
-                                          "cook_meal": ["PutIn", "Open", "Close", "SwitchOnAppliance", "SwitchOn",
+                                          "cook_meal": ["PutIn", "TakeOut", "Open", "Close", "SwitchOnAppliance", "SwitchOn",
                                                         "SwitchOff"]}[n]])
 def test_each_skill_realizes_its_reference_model(registry, sims, name, action):
     ts, sim = sims(name)
     model = reference(ts)[action]
-    pt, pol = policy_for(registry, ts, SKILL_OF[action])
+    pt, pol = policy_for(registry, ts, SKILL_OF[action].split("(")[0])
+    pour = [("left_franka", "left_milk", "left_cup", "left_table"), ("right_franka", "right_milk", "right_cup", "right_table")]
     bindings = {"LiftTogether": [("left_franka", "right_franka", "center_big_box", "center_table")],
-                "PlaceTogether": [("left_franka", "right_franka", "center_big_box", "box_board")]}.get(action)
+                **{a: pour for a in ("PourHalfTopUp", "PourRestTopUp", "PourHalfOverflow", "PourRestOverflow")},
+                "Handover": [("left_franka", "right_franka", "left_lego")] if name == "storage" else None,
+                "PlaceTogetherOnCenterTable": [("left_franka", "right_franka", "center_big_box")],
+                "PlaceTogetherOnBoxBoard": [("left_franka", "right_franka", "center_big_box")]}.get(action)
     ctx = check(model, pt, pol, sim, ts, n_starts=2, seed=11, bindings=bindings and bindings * 2)
     assert len(ctx.outcomes) == 2 and ctx.consistent, ctx.to_text()
     assert all(o.steps > 0 for o in ctx.outcomes)
+
+
+def test_two_arms_place_together_only_where_both_reach(registry, sims):
+    """Why the storage reference places the big box on the center table or the box board only: each
+    arm works at its own side table and the center table (the task set's reach), so a side table is
+    outside the other arm's workspace."""
+    from cabto.core import Parameter
+
+    ts, sim = sims("storage")
+    pt, pol = policy_for(registry, ts, "place_together")
+    on_center = reference(ts)["PlaceTogetherOnCenterTable"]
+    anywhere = replace(on_center, name="PlaceTogether", parameters=on_center.parameters + (Parameter("?s", "surface"),),
+                       add=A("On(?b, ?s)", "IsHandEmpty(?l)", "IsHandEmpty(?r)"), description="skill: place_together")
+    box = ("left_franka", "right_franka", "center_big_box")
+    ctx = check(anywhere, pt, pol, sim, ts, n_starts=4, seed=0,
+                bindings=[box + ("left_table",), box + ("right_table",)] * 2)
+    # a side table is outside the other arm's workspace (the task set's reach: the edge of its IK reach,
+    # where a placement there would succeed now and then)
+    assert len(ctx.outcomes) == 4 and ctx.consistent_starts == 0, ctx.to_text()
+    assert all("outside" in o.error and "workspace" in o.error for o in ctx.outcomes), ctx.to_text()
+    ctx = check(anywhere, pt, pol, sim, ts, n_starts=1, seed=5, bindings=[box + ("center_table",)])
+    assert ctx.consistent, ctx.to_text()
+
+
+def test_an_arm_puts_down_where_it_reaches_but_may_not_reach_what_stands_on_the_shared_table(registry, sims):
+    """Storage's center table is shared: an arm puts an item down at a spot it reaches (6 of 6), but an
+    item standing there may be beyond its reach (why the reference has no picking from it)."""
+    ts, sim = sims("storage")
+    ref = reference(ts)
+    both = [("right_franka", "right_lego"), ("left_franka", "left_lego")] * 3
+    pt, pol = policy_for(registry, ts, "place")
+    ctx = check(ref["PutOnCenterTable"], pt, pol, sim, ts, n_starts=6, seed=11, bindings=both)
+    assert ctx.consistent_starts == 6, ctx.to_text()
+    pt, pol = policy_for(registry, ts, "pick")
+    anywhere = replace(ref["Pick"], pre=ref["Pick"].pre - A("On(?r, ?s)"), description="skill: pick")
+    ctx = check(anywhere, pt, pol, sim, ts, n_starts=6, seed=11, bindings=[b + ("center_table",) for b in both])
+    failed = [o for o in ctx.outcomes if not o.consistent]
+    assert failed and all("out of reach" in o.error for o in failed), ctx.to_text()
+
+
+def test_an_arm_works_only_at_its_own_table(registry, sims):
+    """Pour: On(left_franka, left_table) is the left arm's workspace; the right arm's bottle and table
+    are outside it (even where the IK would stretch to the table's edge), and nothing moves."""
+    from cabto.core import PolicyRef
+
+    ts, sim = sims("pour")
+    pt = registry.create("policy", "scripted")
+    skills = {s.name: s for s in pt.skills(ts)}
+    for skill, args, why in (("pick", ("left_franka", "right_milk", "right_table"), "right_milk is on right_table"),
+                             ("pick", ("right_franka", "left_milk", "left_table"), "left_milk is on left_table")):
+        sim.reset(ts.init)
+        before = sim.observe()
+        with pytest.raises(PolicyFailure, match=f"{why}, outside {args[0]}'s workspace"):
+            for _ in pt.execute(sim, PolicyRef("scripted", skill, skills[skill].defaults()), args, 6000):
+                pass
+        assert sim.observe() == before
 
 
 def test_policy_arguments_are_checked(registry, sims):

@@ -54,6 +54,9 @@ class Skill:
     ``objects``: per parameter, the objects the policy can act on there, as the scene shows them
     (a pick's ``?x`` the graspable things, never a table or an arm); empty, or an empty tuple for a
     parameter: any object of its type. Proposers explore no typing that these rule out.
+    ``reach``: for each arm that works only at some surfaces (its own table on a two-arm platform),
+    the arm and those surfaces; an arm not listed works everywhere. Proposers try the skill on what
+    stands there (the policy fails elsewhere).
     """
 
     name: str
@@ -62,6 +65,7 @@ class Skill:
     hyperparameters: tuple[HyperParameter, ...] = ()
     capabilities: frozenset[str] = frozenset()
     objects: tuple[tuple[str, ...], ...] = ()
+    reach: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     def defaults(self) -> tuple[tuple[str, Any], ...]:
         return tuple((h.name, h.default) for h in self.hyperparameters)

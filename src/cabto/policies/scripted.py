@@ -14,12 +14,13 @@ action model is for the consistency check to observe.
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 from typing import Iterator
 
 from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
-from cabto.scene import Semantics, classify, movable_sizes, too_big_for_one_gripper
+from cabto.scene import Semantics, arm_reach, classify, movable_sizes, too_big_for_one_gripper
 
 HYPER = {
     "approach": HyperParameter("approach", 0.10, 0.06, 0.18, "height above the grasp or drop pose (m)"),
@@ -137,11 +138,22 @@ def catalogue(ts) -> list[Skill]:
             out.append(Skill(name, (Parameter("r", r), Parameter("r2", r), Parameter("x", _lca(ts, big)),
                                     Parameter("s", surf)), intent, hyper, frozenset({"physics", "dual-arm"}),
                              (tuple(arms), tuple(arms), tuple(big), tuple(surfaces))))
-    if len(arms) >= 2 and holding2:
+    # The handover presents the object on its side between the arms: a vessel would pour out its
+    # liquid (measured: a full bottle arrives empty), so vessels are not handed over; a spill is no
+    # behaviour to plan with.
+    handed = [g for g in graspable if kinds.get(g) != "vessel"]
+    if len(arms) >= 2 and holding2 and handed:
         r = arm_param[0].type if arm_param else _lca(ts, arms)
-        out.append(Skill("handover", (Parameter("r", r), Parameter("r2", r), x),
+        out.append(Skill("handover", (Parameter("r", r), Parameter("r2", r), Parameter("x", _lca(ts, handed))),
                          "the arm ?r hands the held ?x over to the arm ?r2", hyper, frozenset({"physics", "dual-arm"}),
-                         (tuple(arms), tuple(arms), tuple(graspable))))
+                         (tuple(arms), tuple(arms), tuple(handed))))
+    if len(arms) >= 2:  # each arm works at its own surfaces (and the boards on them): Skill.reach
+        reach = arm_reach(ts, kinds)
+        boards = {a.args[0]: a.args[1] for a in ts.init if len(a.args) == 2
+                  and kinds.get(a.args[0]) == "surface" and kinds.get(a.args[1]) == "surface"}
+        spans = tuple((arm, tuple(sorted(reach[arm] | {b for b, t in boards.items() if t in reach[arm]})))
+                      for arm in arms if reach[arm] != frozenset(surfaces))
+        out = [replace(s, reach=spans) for s in out]
     return out
 
 

@@ -4,9 +4,9 @@ physical facts). Simulators build their worlds from it; policy types build skill
 from it."""
 
 from cabto.scene.kinds import CHESTS, FIXTURES, MOVABLE, Kind, classify, declared_kinds, explain_kinds, words
-from cabto.scene.roles import ROLES, predicate_roles, role_of
+from cabto.scene.roles import ROLES, arm_reach, predicate_roles, role_of
 from cabto.scene.semantics import Facts, Semantics
 from cabto.scene.sizes import GRIPPER_OPENING, movable_size, movable_sizes, too_big_for_one_gripper
 
-__all__ = ["CHESTS", "FIXTURES", "GRIPPER_OPENING", "MOVABLE", "ROLES", "Facts", "Kind", "Semantics", "classify", "declared_kinds", "explain_kinds",
+__all__ = ["CHESTS", "FIXTURES", "GRIPPER_OPENING", "MOVABLE", "ROLES", "Facts", "arm_reach", "Kind", "Semantics", "classify", "declared_kinds", "explain_kinds",
            "movable_size", "movable_sizes", "predicate_roles", "role_of", "too_big_for_one_gripper", "words"]

@@ -72,3 +72,18 @@ def role_of(pred: Predicate) -> str | None:
 def predicate_roles(ts: TaskSet) -> dict[str, str]:
     """Each recognized predicate's physical role ("on", "in", "holding", ...), by name or meaning."""
     return {p.name: r for p in ts.predicates if (r := role_of(p)) is not None}
+
+
+def arm_reach(ts: TaskSet, kinds: dict) -> dict[str, frozenset[str]]:
+    """Each arm's surfaces: the ``scene: reach`` hint, else the surfaces ``On(arm, s)`` of the initial
+    state names (the paper's convention: a robot stands at the table it works at), else every surface.
+    ``kinds``: object -> kind (its value or the :class:`~cabto.scene.kinds.Kind`)."""
+    roles = predicate_roles(ts)
+    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
+    surfaces = frozenset(n for n, k in kind.items() if k == "surface")
+    hints = ts.scene_dict().get("reach", {}) or {}
+    out = {}
+    for arm in sorted(n for n, k in kind.items() if k == "arm"):
+        on = {a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (arm,)}
+        out[arm] = frozenset(hints[arm]) if hints.get(arm) else frozenset(on) or surfaces
+    return out

@@ -275,8 +275,9 @@ class Arrangement:
                 return True
         return False
 
-    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None):
-        """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none)."""
+    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None):
+        """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none);
+        with ``arm``, one that arm reaches (else one some arm working on the surface reaches)."""
         s = self.spec.objects[surface]
         if occupied is None:
             occupied = {}
@@ -297,7 +298,7 @@ class Arrangement:
         # then a systematic scan, so a crowded table's last free spot is found
         candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
         # Within reach of an arm that works on this surface (the mobile robot drives to it instead).
-        bases = [] if self.spec.platform.value == "mobile" else \
+        bases = [] if self.spec.platform.value == "mobile" else [arm.base] if arm is not None else \
             [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, (surface,))]
         # Vessels are grasped from the side: room for the hand if possible, else a little less.
         for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):

@@ -20,9 +20,17 @@ from cabto.sim.pybullet.panda import down
 from cabto.sim.pybullet.vessels import drop_vessel, pick_vessel
 
 
+def require_graspable(sim, arm, x: str) -> None:
+    """The task set's own word on what an arm can grasp (a static ``CanGrasp``-like predicate), which
+    the state sampler honours too: an arm does not take hold of what the task set says it cannot."""
+    if arm.name in sim.kinds and not sim.semantics.graspable(arm.name, x):
+        raise PolicyFailure(f"the task set says {arm.name} cannot grasp {x}")
+
+
 def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if arm.held is not None:
         raise PolicyFailure(f"{arm.name} already holds {sim.world.name_of(arm.held)}")
+    require_graspable(sim, arm, x)
     yield from navigate(sim, arm, s)
     body = sim.body(x)
     (px, py, pz), orn = pose(sim, x)
@@ -64,7 +72,7 @@ def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if t.kind == Kind.PLACE:
         xy = t.xy
     elif t.kind == Kind.SURFACE:
-        xy = sim.free_spot(s, o)
+        xy = sim.free_spot(s, o, arm=arm)  # within this arm's reach (a shared table: not the far side)
         if xy is None:
             raise PolicyFailure(f"there is no free spot on {s}")
     else:
@@ -73,7 +81,7 @@ def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
         spots = [xy]
         if t.kind == Kind.SURFACE:  # a few other free spots, in case the carry path to one is blocked
             for _ in range(12):
-                other = sim.free_spot(s, o)
+                other = sim.free_spot(s, o, arm=arm)
                 if other is not None and all(math.dist(other, q) > 0.03 for q in spots):
                     spots.append(other)
         yield from drop_vessel(sim, arm, x, spots, sim.top(s), hp)

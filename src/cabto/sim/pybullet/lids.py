@@ -94,6 +94,9 @@ def press(sim, arm, d: str, hp) -> Iterator[int]:
     """Push the device's button down with the closed fingers and let it spring back."""
     if d not in sim.buttons:
         raise PolicyFailure(f"{d} has no button")
+    if arm.held is not None:  # the closed fingers are the tip that pushes; a held thing is in the way
+        raise PolicyFailure(f"{arm.name or 'the arm'} holds {sim.world.name_of(arm.held)}: pressing a button "
+                            "needs an empty gripper")
     yield from navigate(sim, arm, d)
     body, joint = sim.buttons[d]
     top = p.getLinkState(body, joint, computeForwardKinematics=True, physicsClientId=sim.world.cid)[4]

@@ -186,7 +186,42 @@ class PyBulletRobot(Robot):
                 raise PolicyFailure(f"{arms[0]} and {arms[1]} are one arm; this skill needs two different arms")
         else:
             actor = self.sim.arm_for(arms[0] if arms else None)
+        for arm in actor if n_arms == 2 else (actor,):
+            for name in objects:
+                self._require_reach(arm, name)
         return function(self.sim, actor, *objects, dict(hyperparameters))
+
+    def _table_of(self, name: str) -> str | None:
+        """The table (a surface standing on nothing) that ``name`` is or stands on, by position;
+        None for what an arm holds or what stands on no table."""
+        sim = self.sim
+        o = sim.spec.objects.get(name)
+        if o is None:
+            return None
+        if o.kind == Kind.SURFACE:
+            while o.support and o.support in sim.spec.objects:
+                o = sim.spec.objects[o.support]
+            return o.name
+        body = self._body(name)
+        if any(a.held == body for a in sim.arms.values()):
+            return None
+        (x, y, _), _ = self._pose(name)
+        for t in sim.spec.of(Kind.SURFACE):
+            if not t.support and abs(x - t.xy[0]) <= t.half[0] + 0.02 and abs(y - t.xy[1]) <= t.half[1] + 0.02:
+                return t.name
+        return None
+
+    def _require_reach(self, arm, name: str) -> None:
+        """With two or more arms, an arm works only at the tables the task set gives it (the surfaces
+        ``On(arm, s)`` names, or the ``scene: reach`` hint; :func:`cabto.scene.arm_reach`): another
+        arm's table is outside its workspace, even where the kinematics would stretch to its edge."""
+        sim = self.sim
+        reach = sim.spec.reach.get(arm.name)
+        if len(sim.arms) < 2 or not reach:
+            return
+        where = self._table_of(name)
+        if where is not None and where not in {self._table_of(s) for s in reach}:
+            raise PolicyFailure(f"{name} is on {where}, outside {arm.name}'s workspace ({', '.join(sorted(reach))})")
 
     # -- bookkeeping ------------------------------------------------------------------
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import UnsupportedError
-from cabto.scene import CHESTS, FIXTURES, MOVABLE, Kind, classify, movable_size, predicate_roles, words
+from cabto.scene import CHESTS, FIXTURES, MOVABLE, Kind, arm_reach, classify, movable_size, predicate_roles, words
 
 #: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH}
@@ -197,10 +197,10 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     spec.particles = sum(level.get(roles.get(a.predicate, ""), 0) for a in ts.init if a.args and a.args[0] in vessels)
     if vessels and not spec.particles:
         spec.particles = spec.capacity
+    reach = arm_reach(ts, kinds)
     for name in arms:
         on = {a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (name,)}
-        hint = (scene.get("reach", {}) or {}).get(name)
-        spec.reach[name] = frozenset(hint) if hint else frozenset(on) or frozenset(surfaces)
+        spec.reach[name] = reach[name]
         # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
         spec.observed_reach[name] = frozenset(on)
     return spec

@@ -180,12 +180,16 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             w.add(o.name, b)
 
     def _latch(self) -> None:
-        """After every step: a button pushed past 60% of its travel toggles its device once."""
+        """After every step: a button pushed past 60% of its travel toggles its device once. An
+        appliance with a door has an interlock: with the door not shut it does not switch on (it
+        does switch off)."""
         cid = self.world.cid
         for name, (b, j) in self.buttons.items():
             down = p.getJointState(b, j, physicsClientId=cid)[0] < -0.6 * FX.BUTTON_TRAVEL
             if down and not self._pressed[name]:
-                self._set_switch(name, not self.switched[name])
+                interlocked = name in self.chests and self.lid_angle(name) > LID_SHUT
+                if self.switched[name] or not interlocked:
+                    self._set_switch(name, not self.switched[name])
             self._pressed[name] = down
 
     def _set_switch(self, name: str, on: bool) -> None:

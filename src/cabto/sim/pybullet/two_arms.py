@@ -10,6 +10,7 @@ import pybullet as p
 from cabto.plugins.interfaces import PolicyFailure
 from cabto.scene import Kind
 from cabto.sim.pybullet.approach import pose
+from cabto.sim.pybullet.grasping import require_graspable
 from cabto.sim.pybullet.panda import down, line_path, move_together
 
 
@@ -20,6 +21,7 @@ def handover(sim, arms, x: str, hp) -> Iterator[int]:
         raise PolicyFailure(f"{giver.name} does not hold {x}")
     if receiver.held is not None:
         raise PolicyFailure(f"{receiver.name} already holds {sim.world.name_of(receiver.held)}")
+    require_graspable(sim, receiver, x)
     side = 1.0 if giver.base[1] > receiver.base[1] else -1.0  # +1: the giver is on the left (+y)
     mid = ((giver.base[0] + receiver.base[0]) / 2 + 0.5, (giver.base[1] + receiver.base[1]) / 2, sim.spec.table_z + 0.3)
     # Giver: gripper pointing at the receiver, fingers closing vertically (on what was the top and bottom).
