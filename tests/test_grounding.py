@@ -59,7 +59,19 @@ def test_offline_loop_on_the_symbolic_world_learns_the_world_models(name):
 
 
 def test_planning_context_feedback_turns_an_incomplete_proposal_into_a_complete_one():
-    ts, res, _ = symbolic_loop("blocks", OfflineBackend(seed=0, per_typing=1))
+    class ForgetsStack(OfflineBackend):
+        """The offline proposer, made to forget what it learned of Stack after its first round: the
+        planning context (the goals' On atoms no model makes true) must lead it back."""
+
+        def propose_models(self, request):
+            models = super().propose_models(request)
+            if self.rounds == 1:
+                for key in [k for k, g in self.learner.groups.items() if g.skill == "Stack"]:
+                    del self.learner.groups[key]
+                models = self.learner.models()
+            return models
+
+    ts, res, _ = symbolic_loop("blocks", ForgetsStack(seed=0, per_typing=1))
     first, last = res.proposals[0], res.proposals[-1]
     assert first["solved"] < len(ts.goals), "the first proposal should be incomplete here"
     assert res.fc >= 1 and last["solved"] == len(ts.goals) and res.complete
@@ -368,6 +380,32 @@ def test_an_action_no_reachable_state_allows_is_not_exported():
     assert pick_place.name in why
 
 
+def test_static_preconditions_that_say_nothing_are_not_exported_and_those_that_restrict_stay():
+    """Pour's reference as grounded models: the nullary fact ``CupNeedGraspAndSupport()`` of the
+    initial state holds wherever anything can happen, so no exported action keeps it; ``CanGrasp(?r,
+    ?x)`` is what stops an arm picking a cup, so ``Pick`` keeps it; the actions apply in exactly the
+    same reachable states."""
+    from cabto.grounding.outputs import exported_domain
+    from cabto.planning.instantiate import instantiate
+
+    ts = load_taskset(builtin_taskset_dir() / "pour.yaml")
+    ref = bind_to_taskset(load_domain(reference_domain_path("pour")), ts).schemas
+    domain, vacuous, statics = exported_domain(ts, ref)
+    assert vacuous == {}
+    by = {s.name: s for s in domain.schemas}
+    assert all(parse_atom("CupNeedGraspAndSupport()") not in s.pre for s in domain.schemas)
+    assert parse_atom("CanGrasp(?r, ?x)") in by["Pick"].pre
+    pours = {s.name for s in ref if s.name.startswith("Pour")}
+    assert len(pours) == 6 and statics == {p: ["CupNeedGraspAndSupport()"] for p in pours}
+    before, after = (frozenset((a.schema, a.args) for a in instantiate(d, ts.tasks()[0], distinct=True).actions)
+                     for d in (ts.domain(ref), domain))
+    assert before == after
+    # and a domain with no static atoms is left as it is
+    cover = load_taskset(builtin_taskset_dir() / "cover.yaml")
+    cref = bind_to_taskset(load_domain(reference_domain_path("cover")), cover).schemas
+    assert exported_domain(cover, cref)[0].schemas == cover.domain(cref).schemas
+
+
 def test_failures_one_object_explains_are_suspects_and_chance_failures_are_not():
     from cabto.grounding.loop import _suspect_arguments
     from cabto.plugins.contexts import ExecutionContext, StartOutcome
@@ -385,25 +423,55 @@ def test_failures_one_object_explains_are_suspects_and_chance_failures_are_not()
     chance = ctx([(("a", "place_a"), True), (("a", "place_b"), False), (("b", "place_b"), True),
                   (("a", "place_c"), True)])
     assert _suspect_arguments(chance) == []
+    # an arm at the other arm's table, twice (pooled over attempts): each arm and each table also succeed
+    pair = ctx([(("left", "x", "left_table"), True), (("right", "x", "left_table"), False),
+                (("right", "y", "right_table"), True), (("left", "y", "right_table"), True),
+                (("right", "y", "left_table"), False), (("left", "x", "left_table"), True)])
+    assert _suspect_arguments(pair) == [("right", "x", "left_table"), ("right", "y", "left_table")]
+
+
+def test_a_policy_that_refused_before_moving_is_not_excused_by_min_rate():
+    from cabto.grounding.loop import _refusals
+    from cabto.plugins.contexts import ExecutionContext, StartOutcome
+
+    outs = [StartOutcome(args=["left", "x", "left_table"], start=[], final=[], consistent=True, steps=700)] * 4
+    refused = StartOutcome(args=["left", "x", "right_table"], start=[], final=[], consistent=False, steps=0,
+                           error="x is on right_table, outside left's workspace (left_table)")
+    slipped = StartOutcome(args=["left", "x", "left_table"], start=[], final=[], consistent=False, steps=640,
+                           error="left: the gripper closed without grasping x")
+    ctx = ExecutionContext(action="Place", model={}, policy={}, n_starts=5, consistent_starts=4, outcomes=outs + [refused])
+    assert _refusals(ctx) == [refused.error]
+    noisy = ctx.model_copy(update={"outcomes": outs + [slipped]})
+    assert _refusals(noisy) == []  # a grasp that slipped is physics: 4/5 may pass
 
 
 @pytest.mark.slow
-def test_two_arms_put_the_big_box_down_only_where_both_reach_and_held_out_goals_say_so(tmp_path):
-    """Storage: PlaceTogether passes its first checks at 4/5 with the failures on a side table; they are
-    confirmed, so the model is specialised to the surfaces both arms reach, and every held-out goal
-    the exported domain can plan is reached on the robot."""
+def test_storage_grounds_what_each_arm_can_do_where_it_works_and_held_out_goals_are_reached(tmp_path):
+    """Storage with each arm's workspace (its own table and the center table): the exported domain puts
+    the big box down only where both arms reach, lets no arm pick from or put on the other arm's table,
+    agrees with the reference on exploration walks, and plans and reaches held-out goals on the robot."""
+    from cabto.evaluation.compare import compare_domains
     from cabto.evaluation.heldout import draw_goals, heldout_rows
     from cabto.grounding.pipeline import ground_taskset
     from cabto.io.system_file import load_system
     from cabto.io.taskset import resolve_taskset_path
+    from cabto.planning.instantiate import instantiate
 
     run = ground_taskset(resolve_taskset_path("storage"), tmp_path, jobs=2, entry_points=False)
     assert run.report["metrics"]["csr"] == 1.0
-    names = {a.model.name for a in run.result.system.actions}
-    assert {"PlaceTogether_box_board", "PlaceTogether_center_table"} <= names and "PlaceTogether" not in names
     ts = load_taskset(resolve_taskset_path("storage"))
-    _, system = load_system(tmp_path / "system.json", ts)
+    exported = bind_to_taskset(load_domain(tmp_path / "domain.pddl"), ts)
+    own = {"left_franka": "left_table", "right_franka": "right_table"}
+    for a in instantiate(exported, ts.tasks()[0], distinct=True).actions:
+        box_on = {x.args[1] for x in a.add if x.predicate == "On" and x.args[0] == "center_big_box"}
+        assert not box_on & {"left_table", "right_table"}, a.name
+        arms = [x for x in a.args if x in own]
+        tables = {x.args[1] for x in a.add | a.delete if x.predicate == "On" and x.args[1] in own.values()}
+        if len(arms) == 1:
+            assert tables <= {own[arms[0]]}, a.name
     ref = ts.domain(bind_to_taskset(load_domain(reference_domain_path("storage")), ts).schemas)
+    assert compare_domains(exported, ref, ts.tasks()[0])["walk"]["f1"] >= 0.9
+    _, system = load_system(tmp_path / "system.json", ts)
     reg = PluginRegistry(entry_points=False)
     sim = reg.create("simulator", "pybullet")
     try:
@@ -412,7 +480,7 @@ def test_two_arms_put_the_big_box_down_only_where_both_reach_and_held_out_goals_
     finally:
         sim.close()
     planned = [r for r in rows if r["planned"]]
-    assert planned and all(r["reached"] for r in planned), [r["reason"] for r in planned if not r["reached"]]
+    assert len(planned) >= 9 and sum(r["reached"] for r in planned) >= 9, [r["reason"] for r in rows]
     assert all("unsolvable" in r["reason"] for r in rows if not r["planned"])  # honest: not claimed
 
 

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from cabto.core import parse_atom
 from cabto.errors import InputError
 from cabto.io.taskset import builtin_taskset_names, load_taskset, parse_taskset, resolve_taskset_path
 from cabto.scene import Kind, classify, explain_kinds
@@ -184,6 +185,33 @@ def test_exploration_skips_typings_the_scene_rules_out():
                 assert by_type[t] & set(s.objects[i]), (s.name, typing, i)
     held = {t for ty in learner.typings("pick") for t in ty[1:2]}
     assert held and not held & {"surface", "left_arm", "right_arm"}
+
+
+def test_each_arm_works_at_the_surfaces_the_task_set_gives_it_and_exploration_goes_there():
+    """Pour: each arm stands at its own table (On(arm, table)), so the skills carry that reach; the
+    learner binds an arm to its own table, puts what a probe acts on there, and moves a probed object
+    out of a whole state that has it at the other table. A single-arm set has no reach to respect."""
+    from cabto.lm.sam import Learner
+    from cabto.policies.scripted import catalogue
+    from cabto.scene import arm_reach
+
+    ts = load_taskset(resolve_taskset_path("pour"))
+    assert arm_reach(ts, classify(ts)) == {"left_franka": {"left_table"}, "right_franka": {"right_table"}}
+    skills = catalogue(ts)
+    assert all(dict(s.reach) == {"left_franka": ("left_table",), "right_franka": ("right_table",)} for s in skills)
+    learner = Learner(ts, [("scripted", s) for s in skills])
+    for _ in range(30):
+        r, x, s = learner._args("pick", ("left_arm", "bottle", "surface"))
+        assert s == "left_table"
+    probe = learner._probe("pick", ("left_franka", "right_milk", "left_table"))
+    assert parse_atom("On(right_milk, left_table)") in probe.required
+    state = learner._relocated("pick", ("left_franka", "right_milk", "left_table"), ts.init)
+    assert parse_atom("On(right_milk, left_table)") in state and parse_atom("On(right_milk, right_table)") not in state
+    assert state - {parse_atom("On(right_milk, left_table)")} == ts.init - {parse_atom("On(right_milk, right_table)")}
+    cover = load_taskset(resolve_taskset_path("cover"))
+    assert all(s.reach == () for s in catalogue(cover))
+    storage = load_taskset(resolve_taskset_path("storage"))  # the scene: reach hint, boards on those tables
+    assert dict(catalogue(storage)[0].reach)["left_franka"] == ("box_board", "center_table", "left_table")
 
 
 @pytest.mark.parametrize("k", [6, pytest.param(12, marks=pytest.mark.slow)])

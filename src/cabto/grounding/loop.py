@@ -31,6 +31,7 @@ plugin registry; their work runs as units through a
 from __future__ import annotations
 
 import json
+import itertools
 import random
 import time
 import zlib
@@ -168,22 +169,50 @@ def _missing_precondition(m: ActionSchema, ctx) -> list:
     return sorted(a for a in common if not any(a in b for b in bad))
 
 
+def _bearing_on(model: ActionSchema, outcomes, taskset) -> list:
+    """The starts of a parent model's checks that are starts of ``model`` too (a refinement with the
+    same parameters: its types fit the objects, its preconditions held): evidence the refined model
+    inherits, so a split that keeps the parent's failures where they were is confirmed there."""
+    from cabto.core.atoms import parse_atoms
+
+    types = {o.name: o.type for o in taskset.objects}
+    out = []
+    for o in outcomes:
+        if len(o.args) != len(model.parameters) or not all(
+                taskset.types.is_subtype(types.get(x, ""), p.type) for x, p in zip(o.args, model.parameters)):
+            continue
+        if model.ground(list(o.args)).pre <= frozenset(parse_atoms(o.start)):
+            out.append(o)
+    return out
+
+
+def _refusals(ctx) -> list[str]:
+    """The failures of starts in which the policy refused before the robot moved (the arm cannot work
+    at that table, there is no room there): no chance of physics, the robot cannot do what the model
+    allows there, so ``min_rate`` does not excuse them."""
+    return [o.error for o in ctx.outcomes if not o.consistent and o.error and o.steps == 0]
+
+
 def _suspect_arguments(ctx) -> list[tuple[str, ...]]:
-    """The argument tuples of the inconsistent starts whose failure one argument's object explains:
-    every start with that object at that position failed, and some start with another object there
-    succeeded."""
+    """The argument tuples of the inconsistent starts whose failure one argument's object, or the
+    objects of two arguments together, explain: every start with that object (pair) at that position
+    (pair) failed, and some start with another object (pair) there succeeded; a pair must have failed
+    at least twice. A pair: an arm at a table the other arm works at fails, while each arm and each
+    table succeed elsewhere."""
     runs = ctx.outcomes
     out: list[tuple[str, ...]] = []
-    for i in range(len(runs[0].args) if runs else 0):
-        by_obj: dict[str, list[bool]] = {}
+    width = len(runs[0].args) if runs else 0
+    positions = [(i,) for i in range(width)] + list(itertools.combinations(range(width), 2))
+    for pos in positions:
+        by_obj: dict[tuple[str, ...], list[bool]] = {}
         for o in runs:
-            by_obj.setdefault(o.args[i], []).append(o.consistent)
+            by_obj.setdefault(tuple(o.args[i] for i in pos), []).append(o.consistent)
         if not any(any(oks) for oks in by_obj.values()):
             continue
         for obj, oks in sorted(by_obj.items()):
-            if not any(oks):
-                for o in runs:
-                    if o.args[i] == obj and tuple(o.args) not in out:
+            if not any(oks) and len(oks) >= len(pos):  # a pair: failed at least twice (else any one
+                for o in runs:                          # failure would be a pair no other start has)
+                    if tuple(o.args[i] for i in pos) == obj and tuple(o.args) not in out:
                         out.append(tuple(o.args))
     return out
 
@@ -227,6 +256,7 @@ class Cabto:
         if not self.skills:
             raise CabtoError("no skills: no installed policy type offers a skill for this task set and simulator")
         self.timers: dict[str, float] = {"proposal": 0.0, "planning": 0.0, "sampling": 0.0, "refinement": 0.0}
+        self._inherited: dict[str, list] = {}  # refined model key -> its parent's starts that bear on it
 
     def _timed(self, phase: str, fn, *a, **kw):
         t0 = time.perf_counter()
@@ -298,14 +328,19 @@ class Cabto:
                                        self.wants_images))
                 meta.append((m, depth, key, n, policy))
             results = self._timed("sampling", self.runner.run, units)
-            systematic = self._confirm(meta, results)
+            systematic = self._confirm(meta, results, history)
             queue = []
             for (m, depth, key, n, policy), ctx in zip(meta, results):
                 explained = _missing_precondition(m, ctx) if ctx.outcomes and ctx.rate < 1.0 else []
-                ok = bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate and key not in systematic and not explained
+                refused = _refusals(ctx)
+                ok = (bool(ctx.outcomes) and ctx.rate >= self.cfg.min_rate and key not in systematic and not explained
+                      and not refused)
                 if explained and ctx.rate >= self.cfg.min_rate:
                     self.say("sampling", f"{m.name}: its failures are the starts without "
                              f"{', '.join(map(str, explained))}: a missing precondition, not accepted")
+                elif refused and ctx.rate >= self.cfg.min_rate:
+                    self.say("sampling", f"{m.name}: the policy refused before moving in a start the model "
+                             f"allows ({refused[0]}): not accepted")
                 if key in systematic:
                     ctx = systematic[key]  # the check and its confirmation together, for the refinement
                 res.attempts.append(Attempt(m.name, n + 1, policy, ctx.rate, ok, ctx))
@@ -327,20 +362,28 @@ class Cabto:
                     if depth < self.cfg.max_refinements and ctx.outcomes:
                         for refined in self._refine(m, history[key], plans, res):
                             if model_key(refined) not in failed and model_key(refined) not in history:
+                                self._inherited[model_key(refined)] = _bearing_on(
+                                    refined, [o for c in history[key] for o in c.outcomes], self.ts)
                                 self.origin[refined.name] = self.origin.get(m.name, m.name)
                                 queue.append((refined, depth + 1))
 
-    def _confirm(self, meta, results) -> dict[str, Any]:
+    def _confirm(self, meta, results, history=None) -> dict[str, Any]:
         """Checks passed with failures concentrated on one argument's object (every start with it
         inconsistent, some start with another object consistent) are run again with those arguments:
         a failure that repeats (at most one of ``CONFIRM_STARTS`` consistent) is the action's, not
         chance (two arms cannot put the big box down on a table only one of them reaches), and the
-        check is not accepted; the refinement then sees both. Returns model key -> the merged context."""
+        check is not accepted; the refinement then sees both. The starts of the model's earlier
+        attempts count too: a check that passes because its five starts missed the table where every
+        earlier attempt failed is confirmed there. Returns model key -> the merged context."""
         units, owners = [], []
         for (m, depth, key, n, policy), ctx in zip(meta, results):
-            if not ctx.outcomes or ctx.failure or ctx.rate >= 1.0 or ctx.rate < self.cfg.min_rate:
+            if not ctx.outcomes or ctx.failure or ctx.rate < self.cfg.min_rate:
                 continue
-            suspects = _suspect_arguments(ctx)
+            earlier = [o for c in (history or {}).get(key, ()) for o in c.outcomes] + \
+                self._inherited.get(key, [])
+            if ctx.rate >= 1.0 and all(o.consistent for o in earlier):
+                continue
+            suspects = _suspect_arguments(ctx.model_copy(update={"outcomes": earlier + ctx.outcomes}))
             if suspects:
                 units.append(CheckUnit(m, policy, CONFIRM_STARTS, derive_seed(self.cfg.seed, "confirm", key, n),
                                        self.wants_images, tuple(suspects) * (4 * CONFIRM_STARTS)))

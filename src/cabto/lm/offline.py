@@ -65,6 +65,11 @@ class OfflineBackend(LMBackend):
             lr.targeted(explore, [a for a in wanted if not _produced(lr, a)])
             lr.generalize(explore)
             lr.drop_one(explore)
+            # the typings still without a model, from the states the models learned since produce
+            # (taking a book out of the fridge needs one put in first): the domain is for other goals too
+            lr.discover(explore, self.per_typing)
+            lr.generalize(explore)
+            lr.drop_one(explore)  # what that found is tested like the rest (no precondition by chance)
             lr.generalize(explore)
         else:
             unsupported = {parse_atom(a) for ctx in request.feedback.values() for a in ctx.unsupported}
@@ -84,7 +89,7 @@ class OfflineBackend(LMBackend):
         return None  # the policy type's own sampler, guided by the execution contexts
 
     def refine_model(self, request: RefinementRequest) -> ActionSchema | None:
-        return refine(request.model, request.execution)
+        return refine(request.model, request.execution, request.taskset)
 
     def stats(self) -> dict:
         lr = self.learner
@@ -97,7 +102,7 @@ def _produced(lr: Learner, atom: Atom) -> bool:
     return any(a.predicate == atom.predicate for g in lr.groups.values() for a in g.add)
 
 
-def refine(model: ActionSchema, contexts) -> ActionSchema | None:
+def refine(model: ActionSchema, contexts, taskset=None) -> ActionSchema | None:
     """Cross-level refinement from execution contexts (the paper's Eq. 5, without a VLM).
     Preconditions are judged on the runs of the policies that did about as well as the best.
 
@@ -109,6 +114,10 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
     - No start consistent, but the runs that finished agree on one effect:
       the effect is wrong (an unverified add, a stale or missing delete).
       Take the observed effect.
+    - Neither, and a parameter's type spans several declared types that all
+      failed somewhere (a model merged across the left and the right arm):
+      one model per declared type, each checked and refined on its own
+      (:func:`_split_types`; needs ``taskset``).
     - Neither, but one argument's objects split the starts into reliably
       consistent and mostly not: one specialization per reliable object,
       with the object as a constant (:func:`_specialize`).
@@ -158,7 +167,7 @@ def refine(model: ActionSchema, contexts) -> ActionSchema | None:
                 break
         if chosen and len(g) >= 4 * len(b):
             return replace(model, pre=model.pre | chosen)
-        return _specialize(model, judged)
+        return (_split_types(model, judged, taskset) if taskset is not None else None) or _specialize(model, judged)
     if not good and effects:
         votes: dict[tuple, int] = {}
         for e in effects:
@@ -210,6 +219,25 @@ def _never_happens(model: ActionSchema, contexts) -> ActionSchema | None:
     if not drop_add and not drop_del:
         return None
     return replace(model, add=model.add - drop_add, delete=model.delete - drop_del)
+
+
+def _split_types(model: ActionSchema, contexts, taskset) -> list[ActionSchema] | None:
+    """A parameter typed with a common supertype of several declared types, each of which failed in
+    some start and succeeded in another: one model per declared type. The failures depend on more than
+    the type (an arm at another arm's table), so each part goes on to its own check and refinement."""
+    runs = [o for ctx in contexts for o in ctx.outcomes]
+    type_of = {o.name: o.type for o in taskset.objects}
+    for i, p in enumerate(model.parameters):
+        by_type: dict[str, list[bool]] = {}
+        for o in runs:
+            by_type.setdefault(type_of.get(o.args[i], p.type), []).append(o.consistent)
+        if len(by_type) < 2 or any(t == p.type for t in by_type):
+            continue
+        if all(any(oks) and not all(oks) for oks in by_type.values()):
+            return [replace(model, name=f"{model.name}_{t}",
+                            parameters=tuple(replace(q, type=t) if q.name == p.name else q for q in model.parameters))
+                    for t in sorted(by_type)]
+    return None
 
 
 def _specialize(model: ActionSchema, contexts) -> list[ActionSchema] | None:

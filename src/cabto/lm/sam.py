@@ -26,6 +26,7 @@ the skill catalogue, and what the simulator reports.
 from __future__ import annotations
 
 import itertools
+from collections import Counter
 import random
 import re
 from dataclasses import dataclass, field
@@ -124,6 +125,14 @@ class Learner:
         self.probes = 0
         self.informative = 0
         self.uninformative = 0
+        # Skill.reach: arm -> the surfaces it works at, per skill; and the predicate that says where
+        # an arm stands (On(arm, table) in the initial state), which also says where things stand
+        self._reach = {s.name: {arm: frozenset(ss) for arm, ss in getattr(s, "reach", ())} for _, s in skills}
+        spans = {(arm, x) for r in self._reach.values() for arm, ss in r.items() for x in ss}
+        stands = Counter(a.predicate for a in taskset.init if len(a.args) == 2 and tuple(a.args) in spans)
+        self._stands_on = stands.most_common(1)[0][0] if stands else None
+        self._located = {a.args[0]: a.args[1] for a in sorted(taskset.init)
+                         if a.predicate == self._stands_on and len(a.args) == 2}
 
     # -- the catalogue ---------------------------------------------------------------
 
@@ -171,8 +180,61 @@ class Learner:
 
     def _probe(self, skill: str, args, required=frozenset(), forbidden=frozenset()) -> Probe:
         self._seed += 1
-        return Probe(self.skills[skill][0], skill, tuple(args), frozenset(required), frozenset(forbidden),
-                     self._seed)
+        required = frozenset(required) | self._within_reach(skill, args, required, forbidden)
+        return Probe(self.skills[skill][0], skill, tuple(args), required, frozenset(forbidden), self._seed)
+
+    def _arm_span(self, skill: str, args) -> frozenset[str] | None:
+        """The surfaces every arm among ``args`` works at (Skill.reach); None when no arm is limited."""
+        reach = self._reach.get(skill) or {}
+        spans = [reach[a] for a in args if a in reach]
+        return frozenset.intersection(*spans) if spans else None
+
+    def _within_reach(self, skill: str, args, required, forbidden) -> frozenset[Atom]:
+        """Where the start puts the probe's objects that nothing else places: on a surface the acting
+        arms work at (where the object stood initially, if that is one). A probe of an arm on what
+        stands at another arm's table only shows the policy refusing."""
+        span = self._arm_span(skill, args)
+        if not span or self._stands_on is None:
+            return frozenset()
+        named = {x for a in set(required) | set(forbidden) for x in a.args}
+        out = set()
+        for x in args:
+            where = self._located.get(x)
+            if x in named or where is None or x in self._reach.get(skill, {}) or x in span:
+                continue
+            choices = sorted(s for s in span if self.ts.types.is_subtype(self.type_of.get(s, ""),
+                                                                        self.type_of.get(where, "")))
+            if where not in span and not choices:
+                continue
+            out.add(Atom(self._stands_on, (x, where if where in span else self.rng.choice(choices))))
+        return frozenset(out)
+
+    def _relocated(self, skill: str, args, state: frozenset[Atom]) -> frozenset[Atom]:
+        """``state`` (a plausible whole state) with the probe's objects that stand at another arm's
+        table moved to one the acting arms work at."""
+        span = self._arm_span(skill, args)
+        if not span or self._stands_on is None or not args:
+            return state
+        moved = set(state)
+        for a in state:
+            x = a.args[0] if a.predicate == self._stands_on and len(a.args) == 2 else None
+            if x not in args or x in self._reach.get(skill, {}) or a.args[1] in span:
+                continue
+            choices = sorted(s for s in span if self.type_of.get(s) == self.type_of.get(a.args[1]))
+            if choices:
+                moved.discard(a)
+                moved.add(Atom(self._stands_on, (x, self.rng.choice(choices))))
+        return frozenset(moved)
+
+    def _reachable_args(self, skill: str, pool: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
+        """The bindings whose surfaces the acting arms work at (all of them if none is)."""
+        reach = self._reach.get(skill)
+        if not reach:
+            return pool
+        every = frozenset().union(*reach.values())
+        ok = [b for b in pool if (span := self._arm_span(skill, b)) is None
+              or all(x in span for x in b if x in every)]
+        return ok or pool
 
     def lifted(self, t: Transition) -> tuple[frozenset, frozenset, frozenset] | None:
         """(pre-state, add, delete) of an informative transition, lifted; ``None`` otherwise."""
@@ -195,8 +257,8 @@ class Learner:
             target = (aimed or {}).get(t.probe.seed)
             if got is None:
                 self.uninformative += t.before is not None
-                if target in self.groups:
-                    self.groups[target].aimed += 1
+                if target in self.groups and t.before is not None:  # a probe that found no start
+                    self.groups[target].aimed += 1                   # says nothing of the group
                 continue
             self.informative += 1
             pre, add, delete = got
@@ -224,7 +286,7 @@ class Learner:
     def _args(self, skill: str, typing, pre=frozenset(), containing: Iterable[str] = ()) -> tuple[str, ...] | None:
         """Random arguments of ``typing`` under which the static atoms of ``pre`` hold, preferring
         arguments under which every atom of ``pre`` has been seen true in some state."""
-        pool = self.bindings(typing, containing=containing)
+        pool = self._reachable_args(skill, self.bindings(typing, containing=containing))
         ps = self.params(skill)
         ok = [b for b in pool if self._static_ok(bind_atoms(pre, ps, b))]
         seen = [b for b in ok if bind_atoms(pre, ps, b) <= self.seen]
@@ -275,6 +337,13 @@ class Learner:
             out.append(state)
         return out
 
+    def _changed_for(self, walks: list[frozenset[Atom]], args) -> list[frozenset[Atom]]:
+        """The walk states in which something about ``args`` differs from the initial state, if any:
+        a skill that does nothing from the initial state (closing what is closed) may from there."""
+        objs = set(args or ())
+        moved = [w for w in walks if any(objs & set(a.args) for a in w ^ self.ts.init)]
+        return moved or walks
+
     def discover(self, explore: Explore, per_typing: int = 6) -> int:
         """Every skill typing that has no group yet, from four kinds of start in turn: the initial
         state or one a short walk with the learned models reaches from it, random, the preconditions
@@ -290,7 +359,8 @@ class Learner:
                 for i in range(per_typing):
                     req: frozenset[Atom] = frozenset()
                     if i % 4 == 0:
-                        args, req = self._args(skill, typing), self.rng.choice(walks)
+                        args = self._args(skill, typing)
+                        req = self._relocated(skill, args, self.rng.choice(self._changed_for(walks, args)))
                     elif i % 4 == 1 and same:
                         g = self.rng.choice(same)
                         args = self._args(skill, typing, g.pre)
@@ -300,6 +370,10 @@ class Learner:
                     else:
                         args = self._args(skill, typing)
                         borrowed = self._requirements(skill, args) if i % 4 == 3 else []
+                        # the borrowed states that relate most of the probe's objects first (a book in
+                        # the fridge, for taking the book out of the fridge)
+                        most = max((len(set(args) & {x for a in r for x in a.args}) for r in borrowed), default=0)
+                        borrowed = [r for r in borrowed if len(set(args) & {x for a in r for x in a.args}) == most]
                         req = self.rng.choice(borrowed) if borrowed else frozenset()
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
@@ -371,7 +445,7 @@ class Learner:
                     continue
                 g.tested[q] = g.tested.get(q, 0) + 1
                 ps = self.params(g.skill)
-                for _ in range(SLACK):
+                for _ in range(SLACK + 1):  # one more than it takes: a run that spills has another effect
                     args = self._args(g.skill, g.typing, pre)
                     if args is not None:
                         probes.append(self._probe(g.skill, args, bind_atoms(pre - {q}, ps, args), bind_atoms({q}, ps, args)))
