@@ -340,6 +340,34 @@ def test_an_unseen_dual_arm_task_set_needs_and_learns_a_handover(cli, tmp_path):
     assert any(step.startswith("Handover(") for step in rep["metrics"]["goals"]["across"]["plan"])
 
 
+@pytest.mark.slow
+def test_an_unseen_two_arm_set_lifts_a_crate_onto_a_pallet_and_deploys(cli, tmp_path):
+    """Arms named by letters, Grips/Free/RestsOn, a crate only two arms lift and a pallet on the table
+    between the arms: grounded with every goal solvable, the crate put on the pallet together (the
+    model specialised to the pallet), no arm working at the other arm's bench, and every goal reached
+    on the robot."""
+    from conftest import DATA
+
+    code, _, err = cli("ground", DATA / "unseen_pallet.yaml", "--out", tmp_path / "g", "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "g" / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0
+    assert any(s.startswith("PlaceTogether") and "pallet" in s for s in rep["metrics"]["goals"]["easy"]["plan"])
+    ts = load_taskset(DATA / "unseen_pallet.yaml")
+    from cabto.io.pddl import bind_to_taskset as bind
+    from cabto.planning.instantiate import instantiate
+
+    bench = {"arm_a": "bench_b", "arm_b": "bench_a"}  # the other arm's bench
+    for a in instantiate(bind(load_domain(tmp_path / "g" / "domain.pddl"), ts), ts.tasks()[0], distinct=True).actions:
+        arms = [x for x in a.args if x in bench]
+        assert len(arms) != 1 or bench[arms[0]] not in {x for atom in a.add | a.delete for x in atom.args}, a.name
+    code, out, err = cli("run", DATA / "unseen_pallet.yaml", "--system", tmp_path / "g" / "system.json",
+                         "--out", tmp_path / "r")
+    assert code == 0, err
+    run = json.loads((tmp_path / "r" / "run.json").read_text())
+    assert run["goals"] and all(g["success"] for g in run["goals"]), run["goals"]
+
+
 def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
     """An unverified add (the paper's Table 3): the starts that looked consistent had the atom true
     already, the others missed it; no finished run made it true. Refinement drops it."""

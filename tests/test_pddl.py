@@ -179,3 +179,21 @@ def _plan_names(name):
     ts, dom = reference(name)
     res = solve_classical(dom, ts.tasks()[-1])
     return name, [a.schema for a in res.plan], {s.name for s in dom.schemas}
+
+
+def test_a_domain_with_constants_is_written_byte_for_byte_alike_in_every_process():
+    """UP's writer keeps constants in a set; their order followed the process's string hashing."""
+    import os
+    import subprocess
+    import sys
+
+    code = ("from cabto.io.taskset import load_taskset, builtin_taskset_dir\n"
+            "from cabto.io.pddl import bind_to_taskset, load_domain\n"
+            "from cabto.io.pddl.writing import domain_to_pddl\n"
+            "from cabto.io.taskset import reference_domain_path\n"
+            "ts = load_taskset(builtin_taskset_dir() / 'storage.yaml')\n"
+            "print(domain_to_pddl(ts.domain(bind_to_taskset(load_domain(reference_domain_path('storage')), ts).schemas)))\n")
+    texts = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                            env={**os.environ, "PYTHONHASHSEED": str(seed)}).stdout for seed in (1, 2, 3, 4)}
+    assert len(texts) == 1
+    assert "box_board center_table - surface" in texts.pop()  # the task set's order of objects

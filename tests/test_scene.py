@@ -214,6 +214,35 @@ def test_each_arm_works_at_the_surfaces_the_task_set_gives_it_and_exploration_go
     assert dict(catalogue(storage)[0].reach)["left_franka"] == ("box_board", "center_table", "left_table")
 
 
+def test_an_unseen_two_arm_scene_is_read_from_roles_types_and_where_the_arms_stand():
+    """Arms named by letters and typed ``manipulator``, a ``Free`` beside ``Grips``, a crate and a pallet:
+    ``Free`` is the hand being empty (its argument holds things), the crate a big box only two arms
+    lift, the pallet a board on the table between the arms (its type is that of the benches, and it
+    stands on one), each bench on the side of the arm that stands at it, and the table no arm stands
+    at shared by both. The initial state is what the simulator shows."""
+    from cabto.plugins import PluginRegistry
+    from cabto.scene import arm_reach, predicate_roles
+    from cabto.scene.sizes import movable_sizes, too_big_for_one_gripper
+
+    ts = load_taskset(DATA / "unseen_pallet.yaml")
+    kinds = classify(ts)
+    assert predicate_roles(ts) == {"Grips": "holding", "Free": "handempty", "RestsOn": "on"}
+    assert (kinds["crate"], kinds["pallet"], kinds["wrench"]) == (Kind.BOX, Kind.SURFACE, Kind.ITEM)
+    assert too_big_for_one_gripper(movable_sizes(ts, kinds)["crate"][0])
+    assert arm_reach(ts, kinds) == {"arm_a": {"bench_a", "floor_table", "pallet"},
+                                    "arm_b": {"bench_b", "floor_table", "pallet"}}
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        ay, by = sim.spec.objects["bench_a"].xy[1], sim.spec.objects["bench_b"].xy[1]
+        assert ay * sim.spec.arms["arm_a"][1] > 0 and by * sim.spec.arms["arm_b"][1] > 0  # each on its arm's side
+        assert sim.spec.objects["pallet"].support == "floor_table"
+        sim.reset(ts.init)
+        assert sim.observe() == ts.init
+    finally:
+        sim.close()
+
+
 @pytest.mark.parametrize("k", [6, pytest.param(12, marks=pytest.mark.slow)])
 def test_cover_k_grounds_with_every_goal_solvable_and_deploys(k, tmp_path):
     """Cover with K items and K places, laid out by cabto alone (no scene hints): CSR 100%, and every

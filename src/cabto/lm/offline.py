@@ -167,7 +167,10 @@ def refine(model: ActionSchema, contexts, taskset=None) -> ActionSchema | None:
                 break
         if chosen and len(g) >= 4 * len(b):
             return replace(model, pre=model.pre | chosen)
-        return (_split_types(model, judged, taskset) if taskset is not None else None) or _specialize(model, judged)
+        # a consistent start of a weaker policy still shows the object can work (its failures say little)
+        shown = [o for c in contexts if not any(c is j for j in judged) for o in c.outcomes if o.consistent]
+        return (_split_types(model, judged, taskset) if taskset is not None else None) or \
+            _specialize(model, judged, shown)
     if not good and effects:
         votes: dict[tuple, int] = {}
         for e in effects:
@@ -240,13 +243,13 @@ def _split_types(model: ActionSchema, contexts, taskset) -> list[ActionSchema] |
     return None
 
 
-def _specialize(model: ActionSchema, contexts) -> list[ActionSchema] | None:
+def _specialize(model: ActionSchema, contexts, shown=()) -> list[ActionSchema] | None:
     """When no atom tells the consistent starts from the others but an argument does (two arms can
     put the big box down only where both reach, and no predicate says where that is), specialize
     the model to the objects with which that argument was consistent (at least 80% of at least two
     starts), given some object with which it mostly failed: one model per object, the object a
-    constant."""
-    runs = [o for ctx in contexts for o in ctx.outcomes]
+    constant. ``shown``: consistent starts of weaker policies, counted for their objects too."""
+    runs = [o for ctx in contexts for o in ctx.outcomes] + list(shown)
     best = None
     for i, p in enumerate(model.parameters):
         by_obj: dict[str, list[bool]] = {}

@@ -34,6 +34,10 @@ MOVABLE = (Kind.ITEM, Kind.BOX, Kind.VESSEL)
 _WORD = re.compile(r"[a-z]+")
 
 
+#: What a surface is called or typed as.
+SURFACE_WORDS = frozenset({"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench", "pallet"})
+
+
 def words(*texts: str) -> set[str]:
     """The lower-case words of ``texts`` (``big_box`` is two words)."""
     out: set[str] = set()
@@ -93,6 +97,9 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
     declared = declared_kinds(ts)
     _check_declarations(ts, declared)
     holders = holder_types(ts)
+    # the types of what things rest on and that never moves (a bench): an object of such a type that
+    # stands on one of them is a board on a table (a pallet on the floor table), not an item
+    table_types = {o.type for o in ts.objects if o.name in supports and o.name not in movers}
     out: dict[str, tuple[Kind, str]] = {}
     for o in ts.objects:
         if o.name in declared:
@@ -105,14 +112,16 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             kind, why = Kind.ARM, f"called or typed as an arm ({', '.join(sorted(tw & {'robot', 'arm', 'franka', 'panda', 'gripper'}))})"
         elif types & holders:
             kind, why = Kind.ARM, f"its type {sorted(types & holders)[0]} is the holder of a holding predicate"
-        elif o.name in movers and not (o.name in supports and tw & {"board", "table", "surface", "shelf", "bench"}):
+        elif o.name in movers and o.name in supports and o.type in table_types and o.type not in holders:
+            kind, why = Kind.SURFACE, f"stands on a surface, and its type {o.type} is that of the surfaces"
+        elif o.name in movers and not (o.name in supports and tw & SURFACE_WORDS):
             if w & {"cup", "bottle", "glass", "mug", "jug", "vessel", "milk"} or "vessel" in types:
                 kind, why = Kind.VESSEL, "moves (On/In/held) and is called a vessel"
-            elif o.name in containers:
-                kind, why = Kind.BOX, "moves, and things are in it"
+            elif o.name in containers or tw & {"crate", "carton"}:
+                kind, why = Kind.BOX, "moves, and things are in it" if o.name in containers else "moves, called a crate"
             else:
                 kind, why = Kind.ITEM, "moves (first argument of On/In, or held)"
-        elif tw & {"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench"}:
+        elif tw & SURFACE_WORDS:
             kind, why = Kind.SURFACE, "called or typed as a surface"
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
             kind, why = Kind.APPLIANCE, "called or typed as an appliance"
@@ -120,7 +129,7 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             kind, why = Kind.DOOR, "called or typed as something with a door"
         elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
             kind, why = Kind.SWITCH, "called or typed as a switch"
-        elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray"}:
+        elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray", "crate", "carton"}:
             kind, why = Kind.BOX, "things are in it, or called a container"
         elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
                 (w & {"marked", "square"} and o.name not in supports):

@@ -70,20 +70,36 @@ def role_of(pred: Predicate) -> str | None:
 
 
 def predicate_roles(ts: TaskSet) -> dict[str, str]:
-    """Each recognized predicate's physical role ("on", "in", "holding", ...), by name or meaning."""
-    return {p.name: r for p in ts.predicates if (r := role_of(p)) is not None}
+    """Each recognized predicate's physical role ("on", "in", "holding", ...), by name or meaning. An
+    "empty" one about the holder of a two-argument holding predicate (``Free(manipulator)`` beside
+    ``Grips(manipulator, thing)``) is the holder's hand being empty."""
+    out = {p.name: r for p in ts.predicates if (r := role_of(p)) is not None}
+    holders = {p.params[0].type for p in ts.predicates if out.get(p.name) == "holding" and p.arity == 2}
+    for p in ts.predicates:
+        if out.get(p.name) == "empty" and p.arity == 1 and p.params[0].type in holders:
+            out[p.name] = "handempty"
+    return out
 
 
 def arm_reach(ts: TaskSet, kinds: dict) -> dict[str, frozenset[str]]:
     """Each arm's surfaces: the ``scene: reach`` hint, else the surfaces ``On(arm, s)`` of the initial
-    state names (the paper's convention: a robot stands at the table it works at), else every surface.
+    state names (the paper's convention: a robot stands at the table it works at) and those no arm
+    stands at (a table between the arms is shared; another arm's table is not), else every surface.
     ``kinds``: object -> kind (its value or the :class:`~cabto.scene.kinds.Kind`)."""
     roles = predicate_roles(ts)
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     surfaces = frozenset(n for n, k in kind.items() if k == "surface")
     hints = ts.scene_dict().get("reach", {}) or {}
+    arms = sorted(n for n, k in kind.items() if k == "arm")
+    stands = {arm: frozenset(a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (arm,))
+              for arm in arms}
+    claimed = frozenset().union(*stands.values()) if stands else frozenset()
+    # a surface standing on a claimed table (a board on it) belongs to that table's arm
+    support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2
+               and a.args[0] in surfaces and a.args[1] in surfaces}
+    shared = frozenset(s for s in surfaces - claimed if support.get(s) not in claimed)
     out = {}
-    for arm in sorted(n for n, k in kind.items() if k == "arm"):
-        on = {a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (arm,)}
-        out[arm] = frozenset(hints[arm]) if hints.get(arm) else frozenset(on) or surfaces
+    for arm in arms:
+        own = stands[arm] | {s for s in surfaces if support.get(s) in stands[arm]}
+        out[arm] = frozenset(hints[arm]) if hints.get(arm) else (frozenset(own) | shared) if own else surfaces
     return out

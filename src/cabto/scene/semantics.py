@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.core.types import Predicate
-from cabto.scene.roles import role_of
+from cabto.scene.roles import predicate_roles
 
 
 @dataclass
@@ -59,8 +59,9 @@ class Semantics:
         in_goals = {a.predicate for _, g in ts.goals for a in g}
         self.roles: dict[str, str] = {}
         self.static: dict[str, frozenset[Atom]] = {}
+        roles = predicate_roles(ts)
         for pred in ts.predicates:
-            role = role_of(pred)
+            role = roles.get(pred.name)
             if role is not None:
                 self.roles[pred.name] = role
             elif pred.name not in in_goals:

@@ -90,7 +90,30 @@ def domain_to_pddl(domain: Domain) -> str:
     pb = to_up_problem(domain)
     text = writer(pb, domain).get_domain()
     text = drop_object_self_subtype(text)
+    text = _ordered_constants(text, [o.name for o in domain.constants])
     return rename_header(text, "domain", domain.name, domain.name)
+
+
+def _ordered_constants(text: str, order: list[str]) -> str:
+    """The ``(:constants ...)`` block with each type's names in ``order`` (the domain's). UP's writer
+    keeps a domain's constants in a set, so their order followed the process's string hashing and
+    two runs of one grounding wrote different bytes. Written by hand: the writer has no option."""
+    rank = {n.lower(): i for i, n in enumerate(order)}
+    lines = text.split("\n")
+    inside = False
+    for i, line in enumerate(lines):
+        if line.strip().startswith("(:constants"):
+            inside = True
+            continue
+        if inside:
+            if line.strip() == ")":
+                break
+            names, sep, typ = line.partition(" - ")
+            if sep:
+                indent = names[:len(names) - len(names.lstrip())]
+                ordered = sorted(names.split(), key=lambda n: (rank.get(n.lower(), len(rank)), n))
+                lines[i] = f"{indent}{' '.join(ordered)}{sep}{typ}"
+    return "\n".join(lines)
 
 
 def task_to_pddl(domain: Domain, task: Task) -> str:

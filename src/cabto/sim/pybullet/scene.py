@@ -121,8 +121,12 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         crowded = sum(1 for k in kinds.values() if k in MOVABLE) > CROWDED_MOVABLES
         slots = {1.0: (0.45, spacing / 2 + 0.12), 0.0: (0.55, 0.0), -1.0: (0.45, -spacing / 2 - 0.12)}
         used: dict[float, int] = {}
+        at = {a.args[1]: a.args[0] for a in sorted(ts.init) if roles.get(a.predicate) == "on"
+              and len(a.args) == 2 and kinds.get(a.args[0]) == Kind.ARM}  # table -> the arm standing at it
         for n in tables:
             side = _surface_side(n, descs[n])
+            if not side and n in at and at[n] in arm_xy:  # the arm's own table, on its side
+                side = 1.0 if arm_xy[at[n]][1] > 0 else -1.0
             k = used.get(side, 0)
             used[side] = k + 1
             x, y = slots[side]
