@@ -368,6 +368,26 @@ def test_an_unseen_two_arm_set_lifts_a_crate_onto_a_pallet_and_deploys(cli, tmp_
     assert run["goals"] and all(g["success"] for g in run["goals"]), run["goals"]
 
 
+@pytest.mark.slow
+def test_an_unseen_lab_bench_pours_from_a_beaker_into_a_flask_and_deploys(cli, tmp_path):
+    """Glassware, Brimming/HalfFilled/Dry and a meaning "holds no water": the flask and the beaker are
+    vessels (a fill level is said of their type), the levels are read from the meanings, and the wide
+    beaker pours into the narrow flask on the robot (its centre placed over the flask, not the grasp
+    point; its first tilt short of where it flows)."""
+    from conftest import DATA
+
+    code, _, err = cli("ground", DATA / "unseen_lab.yaml", "--out", tmp_path / "g", "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "g" / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0
+    code, out, err = cli("run", DATA / "unseen_lab.yaml", "--system", tmp_path / "g" / "system.json",
+                         "--out", tmp_path / "r")
+    assert code == 0, err
+    run = json.loads((tmp_path / "r" / "run.json").read_text())
+    assert all(g["success"] for g in run["goals"]), run["goals"]
+    assert any(a.startswith("Pour") for a in run["goals"][0]["actions"])
+
+
 def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
     """An unverified add (the paper's Table 3): the starts that looked consistent had the atom true
     already, the others missed it; no finished run made it true. Refinement drops it."""

@@ -243,6 +243,19 @@ def test_an_unseen_two_arm_scene_is_read_from_roles_types_and_where_the_arms_sta
         sim.close()
 
 
+def test_fill_levels_are_read_from_meanings_and_make_their_type_a_vessel():
+    """The lab bench: "holds no water" is a level, not a grasp; "full of water" is full; a flask (and
+    anything of the type a fill level is said of) is a vessel, the rack an item."""
+    from cabto.scene import predicate_roles
+
+    ts = load_taskset(DATA / "unseen_lab.yaml")
+    roles = predicate_roles(ts)
+    assert (roles["Brimming"], roles["HalfFilled"], roles["Dry"], roles["Carrying"]) == ("full", "halffull", "empty",
+                                                                                        "holding")
+    kinds = classify(ts)
+    assert (kinds["beaker"], kinds["flask"], kinds["rack"]) == (Kind.VESSEL, Kind.VESSEL, Kind.ITEM)
+
+
 @pytest.mark.parametrize("k", [6, pytest.param(12, marks=pytest.mark.slow)])
 def test_cover_k_grounds_with_every_goal_solvable_and_deploys(k, tmp_path):
     """Cover with K items and K places, laid out by cabto alone (no scene hints): CSR 100%, and every

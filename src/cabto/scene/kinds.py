@@ -34,6 +34,10 @@ MOVABLE = (Kind.ITEM, Kind.BOX, Kind.VESSEL)
 _WORD = re.compile(r"[a-z]+")
 
 
+#: What a vessel (a container of liquid) is called.
+VESSEL_WORDS = frozenset({"cup", "bottle", "glass", "mug", "jug", "vessel", "milk", "pitcher", "kettle", "flask",
+                          "beaker", "carafe", "decanter", "tumbler", "teapot"})
+
 #: What a surface is called or typed as.
 SURFACE_WORDS = frozenset({"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench", "pallet"})
 
@@ -100,6 +104,10 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
     # the types of what things rest on and that never moves (a bench): an object of such a type that
     # stands on one of them is a board on a table (a pallet on the floor table), not an item
     table_types = {o.type for o in ts.objects if o.name in supports and o.name not in movers}
+    # what a fill level is said of holds liquid (HalfFilled(glassware): a flask is a vessel)
+    roles = predicate_roles(ts)
+    vessel_types = {p.params[0].type for p in ts.predicates if p.arity == 1 and roles.get(p.name) in ("full", "halffull")
+                    and p.params[0].type != "object"}
     out: dict[str, tuple[Kind, str]] = {}
     for o in ts.objects:
         if o.name in declared:
@@ -115,8 +123,10 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
         elif o.name in movers and o.name in supports and o.type in table_types and o.type not in holders:
             kind, why = Kind.SURFACE, f"stands on a surface, and its type {o.type} is that of the surfaces"
         elif o.name in movers and not (o.name in supports and tw & SURFACE_WORDS):
-            if w & {"cup", "bottle", "glass", "mug", "jug", "vessel", "milk"} or "vessel" in types:
+            if w & VESSEL_WORDS or "vessel" in types:
                 kind, why = Kind.VESSEL, "moves (On/In/held) and is called a vessel"
+            elif types & vessel_types:
+                kind, why = Kind.VESSEL, f"moves, and a fill level is said of its type {sorted(types & vessel_types)[0]}"
             elif o.name in containers or tw & {"crate", "carton"}:
                 kind, why = Kind.BOX, "moves, and things are in it" if o.name in containers else "moves, called a crate"
             else:

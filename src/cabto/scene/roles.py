@@ -34,6 +34,7 @@ ROLES.update({
     "grasped": "holding", "held": "holding", "carrying": "holding", "carries": "holding",
     "gripperfree": "handempty", "handfree": "handempty", "armfree": "handempty", "freehand": "handempty",
     "vacant": "empty", "unoccupied": "empty", "free": "empty",
+    "brimming": "full", "filled": "full", "halffilled": "halffull",
 })
 
 # When the name says nothing, the predicate's meaning may: first match wins, so "holds nothing"
@@ -41,12 +42,15 @@ ROLES.update({
 _MEANING_RULES = [
     (0, r"\b(holds|holding|carries|grasps) nothing\b|\b(gripper|hand|arm)s? (is|are) (empty|free)\b", "handempty"),
     (1, r"\bnothing (lies|stands|rests|sits|is) (on|in)\b|\b(vacant|unoccupied)\b", "empty"),
+    # a vessel's levels, before "holds": "holds no water" is a level, not a grasp
+    (1, r"\bhalf[ -]full\b|\bhalf[ -]filled\b", "halffull"),
+    (1, r"\b(holds|contains|has) no (water|liquid|milk|juice|tea|coffee)\b|\bis (empty|dry)\b", "empty"),
+    (1, r"\b(is )?full( of| to the brim)?\b|\bbrimming\b", "full"),
     (None, r"\b(holds|holding|is holding|grasps|carries)\b", "holding"),
     (2, r"\b(lies|stands|rests|sits|is placed|is) (on|upon|at|atop)\b", "on"),
     (2, r"\b(inside|lies in|is in|contained in)\b", "in"),
     (1, r"\bswitched on|turned on|powered on\b", "switchedon"),
     (1, r"\bswitched off|turned off|powered off\b", "switchedoff"),
-    (1, r"\bhalf[ -]full\b", "halffull"),
     (1, r"\b(is )?open(ed)?\b", "open"),
     (1, r"\b(is )?(closed|shut)\b", "closed"),
 ]

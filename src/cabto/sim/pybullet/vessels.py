@@ -111,9 +111,15 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     rim = p.getAABB(sim.body(to), physicsClientId=sim.world.cid)[1][2]
     here, here_orn = arm.ee_pose()
     (sx, sy, sz), _ = pose(sim, x)
-    grip_above = here[2] - sz  # the grasp point relative to the source's centre
+    # where the source's centre sits in the hand (a wide vessel ends up deeper in the fingers than
+    # the grasp point): the hand is placed so that the centre, not the grasp point, is where the
+    # pour wants it (about the hand's pointing axis, along which the tilt turns, it stays put)
+    inv_p, inv_o = p.invertTransform(here, here_orn)
+    in_hand = p.multiplyTransforms(inv_p, inv_o, (sx, sy, sz), (0, 0, 0, 1))[0]
     tilt = math.radians(hp["tilt"])
-    first = min(math.radians(60.0), tilt)
+    # the quick first tilt stops short of where the liquid reaches the lip: a short, full vessel (a
+    # beaker) flows much earlier than a bottle, and flowing while turning fast flings it past the cup
+    first = min(math.radians(60.0), tilt, _flow_angle(sim, x) - math.radians(8.0))
     # The source's centre stays put while it tilts towards the cup about the arm's pointing
     # direction: beside the cup, high enough that the tilted source clears the rim. The whole way
     # there is planned before moving (carried upright along Cartesian lines, then the first tilt);
@@ -127,8 +133,10 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
         sign = 1.0 if (sx - cx) * normal[0] + (sy - cy) * normal[1] <= 0 else -1.0
         reach_out = src.half[2] * math.sin(tilt) + POUR_SETBACK
         lowest = src.half[2] * abs(math.cos(tilt)) + src.half[0] * math.sin(tilt)
-        hold = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
-                rim + hp["pour_height"] + lowest + grip_above)
+        centre = (cx - sign * normal[0] * reach_out, cy - sign * normal[1] * reach_out,
+                  rim + hp["pour_height"] + lowest)
+        off = p.multiplyTransforms((0, 0, 0), side(yaw), in_hand, (0, 0, 0, 1))[0]
+        hold = (centre[0] - off[0], centre[1] - off[1], centre[2] - off[2])
         high = max(here[2], hold[2] + 0.08)
         try:
             paths = line_paths(arm, [((here[0], here[1], high), here_orn),
@@ -173,6 +181,23 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle * 0.45)), 3.0, settle=0)
     yield from arm.move_joints(arm.ik(hold, side(yaw, 0.0)), 2.0, settle=0)
     yield from sim.world.run(40)  # let the last drops land
+
+
+def _flow_angle(sim, x: str) -> float:
+    """About the tilt (rad) at which the liquid in the upright vessel ``x`` reaches its lip: the
+    surface rises by the inner half-width times the tangent of the tilt at the lip's side."""
+    from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL
+
+    o = sim.spec.objects[x]
+    cid = sim.world.cid
+    pos, orn = p.getBasePositionAndOrientation(sim.body(x), physicsClientId=cid)
+    inv_p, inv_o = p.invertTransform(pos, orn)
+    tops = [p.multiplyTransforms(inv_p, inv_o, p.getBasePositionAndOrientation(b, physicsClientId=cid)[0],
+                                 (0, 0, 0, 1))[0][2] for b in sim._particles_inside().get(x, [])]
+    if not tops:
+        return math.radians(90.0)
+    free = o.half[2] - (max(tops) + PARTICLE_RADIUS)
+    return max(math.radians(18.0), math.atan2(max(free, 0.0), min(o.half[0], o.half[1]) - VESSEL_WALL))
 
 
 def _lip_turn(sim, arm, x: str, yaw: float, sign: float, start: float, goal: float,
