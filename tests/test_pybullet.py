@@ -211,6 +211,31 @@ def test_vessels_are_picked_and_put_upright(registry, sims):
     assert sim.fill_counts()["left_milk"] == sim.spec.capacity
 
 
+def test_a_mobile_robot_pours_milk_from_a_jug_into_a_mug_and_turns_it_back_upright(registry):
+    """The unseen kitchen (mobile base): a real pick, then the pour; the turn back is solved step by step
+    near the last configuration (one IK solution for the upright pose lay across the wrist's limit and
+    swung the jug down through the mug)."""
+    from pathlib import Path
+
+    from cabto.core import PolicyRef
+
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_kitchen.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        pt = registry.create("policy", "scripted")
+        skills = {s.name: s for s in pt.skills(ts)}
+        sim.reset(ts.init)
+        for name, args in (("pick", ("jug", "counter")), ("pour", ("jug", "mug", "counter"))):
+            for _ in pt.execute(sim, PolicyRef("scripted", name, skills[name].defaults()), args, 12000):
+                pass
+        counts, cap = sim.fill_counts(), sim.spec.capacity
+        assert counts["mug"] >= cap // 4 and counts["jug"] >= cap // 4, counts  # both about half full
+        assert A("HalfOfMilk(mug)", "Atop(mug, counter)", "Holds(jug)") <= sim.observe()
+    finally:
+        sim.close()
+
+
 def test_pouring_half_a_bottle(registry, sims):
     ts, sim = sims("pour")
     pt, pol = policy_for(registry, ts, "pour")

@@ -176,11 +176,37 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     # into the cup instead of being flung past it (turning about the centre swung it away at
     # speed). Then upright at the centre.
     if angle > POUR_STOP:
-        yield from arm.move_path(_lip_turn(sim, arm, x, yaw, sign, angle, POUR_STOP), 2.0, settle=0)
+        turn = _lip_turn(sim, arm, x, yaw, sign, angle, POUR_STOP)
+        if turn:
+            yield from arm.move_path(turn, 2.0, settle=0)
         angle = POUR_STOP
-    yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle * 0.45)), 3.0, settle=0)
-    yield from arm.move_joints(arm.ik(hold, side(yaw, 0.0)), 2.0, settle=0)
+    back = _upright(arm, hold, yaw, sign, angle)
+    if back:
+        yield from arm.move_path(back, 2.5, settle=0)
+    else:
+        yield from arm.move_joints(arm.ik(hold, side(yaw, 0.0)), 2.0, settle=0)
     yield from sim.world.run(40)  # let the last drops land
+
+
+#: The most a joint may turn (rad) between two waypoints of a turn of 4 degrees: more is a flip.
+MAX_STEP_JOINT = 0.6
+
+
+def _upright(arm, hold, yaw: float, sign: float, angle: float) -> list[list[float]]:
+    """Joint waypoints that turn the held vessel from ``angle`` back to upright about the hand, each
+    solved near the last (a single IK solution for the end pose may lie across a joint limit)."""
+    n = max(2, int(math.ceil(angle / math.radians(6.0))))
+    path: list[list[float]] = []
+    with arm.trial():
+        prev = arm.joints()
+        for k in range(1, n + 1):
+            q = arm.ik(hold, side(yaw, -sign * angle * (1 - k / n)), near=True)
+            if max(abs(a - b) for a, b in zip(q, prev)) > 2 * MAX_STEP_JOINT:
+                break
+            path.append(q)
+            arm.put(q)
+            prev = q
+    return path
 
 
 def _flow_angle(sim, x: str) -> float:
@@ -215,10 +241,14 @@ def _lip_turn(sim, arm, x: str, yaw: float, sign: float, start: float, goal: flo
     n = max(1, int(math.ceil(abs(goal - start) / step)))
     path: list[list[float]] = []
     with arm.trial():
+        prev = arm.joints()
         for k in range(1, n + 1):
             orn = side(yaw, -sign * (start + (goal - start) * k / n))
             off = p.multiplyTransforms((0, 0, 0), orn, lip_in_hand, (0, 0, 0, 1))[0]
             q = arm.ik((lip[0] - off[0], lip[1] - off[1], lip[2] - off[2]), orn, near=True)
+            if max(abs(a - b) for a, b in zip(q, prev)) > MAX_STEP_JOINT:
+                break  # the IK flipped a joint (a wrist at its limit): moving there swings the vessel round
             path.append(q)
             arm.put(q)
+            prev = q
     return path
