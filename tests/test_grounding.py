@@ -478,6 +478,34 @@ def test_failures_one_object_explains_are_suspects_and_chance_failures_are_not()
     assert _suspect_arguments(pair) == [("right", "x", "left_table"), ("right", "y", "left_table")]
 
 
+def test_refinement_splits_a_model_merged_across_two_arms_before_specialising_to_constants():
+    """Placing with either arm on any surface: each arm works at its own table and the shared one and
+    fails at the other's, so no atom tells success from failure (the arm does not stand at the center
+    table, where most successes were) and no one surface does either: one model per arm type, each refined on its own."""
+    from dataclasses import replace
+
+    from cabto.plugins.contexts import ExecutionContext, StartOutcome
+
+    ts = load_taskset(_path("storage"))
+    place = reference_models("storage")["Put"]
+    model = replace(place, name="Place", pre=place.pre - {parse_atom("On(?r, ?s)")})
+    stands = ["On(left_franka, left_table)", "On(right_franka, right_table)"]
+    runs = [(r, s, ok) for r, own, other in (("left_franka", "left_table", "right_table"),
+                                             ("right_franka", "right_table", "left_table"))
+            for s, ok in ((own, True), ("center_table", True), ("center_table", True), ("center_table", True),
+                          (other, False))]
+    outs = [StartOutcome(args=[r, "left_lego", s], start=stands + [f"IsHolding({r}, left_lego)"],
+                         final=stands + ([f"On(left_lego, {s})", f"IsHandEmpty({r})"] if ok else
+                                         [f"IsHolding({r}, left_lego)"]),
+                         consistent=ok, steps=500 if ok else 0) for r, s, ok in runs]
+    ctx = ExecutionContext(action="Place", model={}, policy={}, n_starts=10, consistent_starts=8, outcomes=outs)
+    out = refine(model, [ctx], ts)
+    assert [(m.name, m.parameters[0].type) for m in out] == [("Place_left_arm", "left_arm"),
+                                                           ("Place_right_arm", "right_arm")]
+    assert all(m.pre == model.pre and m.add == model.add for m in out)
+    assert refine(model, [ctx]) != out  # without the task set's types there is nothing to split by
+
+
 def test_a_policy_that_refused_before_moving_is_not_excused_by_min_rate():
     from cabto.grounding.loop import _refusals
     from cabto.plugins.contexts import ExecutionContext, StartOutcome

@@ -30,8 +30,8 @@ plugin registry; their work runs as units through a
 
 from __future__ import annotations
 
-import json
 import itertools
+import json
 import random
 import time
 import zlib
@@ -367,7 +367,7 @@ class Cabto:
                                 self.origin[refined.name] = self.origin.get(m.name, m.name)
                                 queue.append((refined, depth + 1))
 
-    def _confirm(self, meta, results, history=None) -> dict[str, Any]:
+    def _confirm(self, meta, results, history: dict[str, list]) -> dict[str, Any]:
         """Checks passed with failures concentrated on one argument's object (every start with it
         inconsistent, some start with another object consistent) are run again with those arguments:
         a failure that repeats (at most one of ``CONFIRM_STARTS`` consistent) is the action's, not
@@ -379,8 +379,7 @@ class Cabto:
         for (m, depth, key, n, policy), ctx in zip(meta, results):
             if not ctx.outcomes or ctx.failure or ctx.rate < self.cfg.min_rate:
                 continue
-            earlier = [o for c in (history or {}).get(key, ()) for o in c.outcomes] + \
-                self._inherited.get(key, [])
+            earlier = [o for c in history.get(key, ()) for o in c.outcomes] + self._inherited.get(key, [])
             if ctx.rate >= 1.0 and all(o.consistent for o in earlier):
                 continue
             suspects = _suspect_arguments(ctx.model_copy(update={"outcomes": earlier + ctx.outcomes}))

@@ -26,9 +26,9 @@ the skill catalogue, and what the simulator reports.
 from __future__ import annotations
 
 import itertools
-from collections import Counter
 import random
 import re
+from collections import Counter
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, Sequence
 
@@ -202,12 +202,16 @@ class Learner:
             where = self._located.get(x)
             if x in named or where is None or x in self._reach.get(skill, {}) or x in span:
                 continue
-            choices = sorted(s for s in span if self.ts.types.is_subtype(self.type_of.get(s, ""),
-                                                                        self.type_of.get(where, "")))
-            if where not in span and not choices:
-                continue
-            out.add(Atom(self._stands_on, (x, where if where in span else self.rng.choice(choices))))
+            there = where if where in span else self._surface_in(span, where)
+            if there is not None:
+                out.add(Atom(self._stands_on, (x, there)))
         return frozenset(out)
+
+    def _surface_in(self, span: frozenset[str], instead_of: str) -> str | None:
+        """A random surface of ``span`` of the type of ``instead_of`` (None if there is none)."""
+        choices = sorted(s for s in span if self.ts.types.is_subtype(self.type_of.get(s, ""),
+                                                                    self.type_of.get(instead_of, "")))
+        return self.rng.choice(choices) if choices else None
 
     def _relocated(self, skill: str, args, state: frozenset[Atom]) -> frozenset[Atom]:
         """``state`` (a plausible whole state) with the probe's objects that stand at another arm's
@@ -220,10 +224,10 @@ class Learner:
             x = a.args[0] if a.predicate == self._stands_on and len(a.args) == 2 else None
             if x not in args or x in self._reach.get(skill, {}) or a.args[1] in span:
                 continue
-            choices = sorted(s for s in span if self.type_of.get(s) == self.type_of.get(a.args[1]))
-            if choices:
+            there = self._surface_in(span, a.args[1])
+            if there is not None:
                 moved.discard(a)
-                moved.add(Atom(self._stands_on, (x, self.rng.choice(choices))))
+                moved.add(Atom(self._stands_on, (x, there)))
         return frozenset(moved)
 
     def _reachable_args(self, skill: str, pool: list[tuple[str, ...]]) -> list[tuple[str, ...]]:
@@ -372,8 +376,8 @@ class Learner:
                         borrowed = self._requirements(skill, args) if i % 4 == 3 else []
                         # the borrowed states that relate most of the probe's objects first (a book in
                         # the fridge, for taking the book out of the fridge)
-                        most = max((len(set(args) & {x for a in r for x in a.args}) for r in borrowed), default=0)
-                        borrowed = [r for r in borrowed if len(set(args) & {x for a in r for x in a.args}) == most]
+                        overlap = [len(set(args) & {x for a in r for x in a.args}) for r in borrowed]
+                        borrowed = [r for r, k in zip(borrowed, overlap) if k == max(overlap)]
                         req = self.rng.choice(borrowed) if borrowed else frozenset()
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
