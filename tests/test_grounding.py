@@ -388,6 +388,46 @@ def test_an_unseen_lab_bench_pours_from_a_beaker_into_a_flask_and_deploys(cli, t
     assert any(a.startswith("Pour") for a in run["goals"][0]["actions"])
 
 
+def _ground_and_deploy(cli, tmp_path, path, seeds=(0,)):
+    code, _, err = cli("ground", path, "--out", tmp_path / "g", "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "g" / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0
+    runs = []
+    for seed in seeds:
+        code, out, err = cli("run", path, "--system", tmp_path / "g" / "system.json", "--seed", str(seed),
+                             "--out", tmp_path / f"r{seed}")
+        assert code == 0, err
+        run = json.loads((tmp_path / f"r{seed}" / "run.json").read_text())
+        assert all(g["success"] for g in run["goals"]), run["goals"]
+        runs.append(run)
+    return rep, runs
+
+
+def test_an_unseen_filing_cabinet_files_two_folders_into_its_drawer_and_deploys(cli, tmp_path):
+    """A drawer (a prismatic joint) in words the code has not seen: Free(), Carrying, Lies, Filed,
+    PulledOut/PushedIn; it grounds and the robot files both folders and slides the drawer shut."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_filing.yaml")
+    hard = next(g for g in run["goals"] if g["goal"] == "hard")
+    assert {"Filed(invoices, cabinet)", "Filed(receipts, cabinet)", "PushedIn(cabinet)"} <= set(hard["final_state"])
+    assert any(a.startswith("Open") for a in hard["actions"]) and any(a.startswith("Close") for a in hard["actions"])
+
+
+@pytest.mark.slow
+def test_an_unseen_mobile_kitchen_heats_a_bowl_and_pours_milk_and_deploys(cli, tmp_path):
+    """The issue's mobile kitchen: a bowl goes In the microwave (an appliance with a door, an interior
+    and a button), which is started; milk is poured from a jug into a mug (half full) at the counter.
+    Grounds with CSR 100 % and every goal is reached on the robot for three layout seeds."""
+    from conftest import DATA
+
+    rep, runs = _ground_and_deploy(cli, tmp_path, DATA / "unseen_kitchen.yaml", seeds=(0, 1, 2))
+    for run in runs:
+        hard = next(g for g in run["goals"] if g["goal"] == "hard")
+        assert {"Inside(bowl, microwave)", "Running(microwave)", "HalfOfMilk(mug)"} <= set(hard["final_state"])
+
+
 def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
     """An unverified add (the paper's Table 3): the starts that looked consistent had the atom true
     already, the others missed it; no finished run made it true. Refinement drops it."""

@@ -1,9 +1,12 @@
 """The PyBullet simulator (real physics, DIRECT mode): observation, reset, skills, consistency checks."""
 
+import contextlib
+import math
 import random
 import subprocess
 import sys
 from dataclasses import replace
+from pathlib import Path
 
 import pybullet as p
 import pytest
@@ -11,10 +14,11 @@ import pytest
 from cabto.core import parse_atom
 from cabto.errors import UnsupportedError
 from cabto.io.pddl import bind_to_taskset, load_domain
-from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
+from cabto.io.taskset import load_taskset, parse_taskset, reference_domain_path, resolve_taskset_path
 from cabto.plugins import PluginRegistry, UnrealizableState
 from cabto.plugins.interfaces import PolicyFailure
 from cabto.sim.consistency import check_consistency as check
+from cabto.sim.pybullet import fixtures as FX
 
 BUILT = ["cover", "blocks", "handover", "storage", "pour", "tidy_home", "cook_meal"]
 
@@ -232,6 +236,66 @@ def test_a_mobile_robot_pours_milk_from_a_jug_into_a_mug_and_turns_it_back_uprig
         counts, cap = sim.fill_counts(), sim.spec.capacity
         assert counts["mug"] >= cap // 4 and counts["jug"] >= cap // 4, counts  # both about half full
         assert A("HalfOfMilk(mug)", "Atop(mug, counter)", "Holds(jug)") <= sim.observe()
+    finally:
+        sim.close()
+
+
+def _run_skills(registry, ts, sim, steps):
+    from cabto.core import PolicyRef
+
+    pt = registry.create("policy", "scripted")
+    skills = {s.name: s for s in pt.skills(ts)}
+    for name, *args in steps:
+        for _ in pt.execute(sim, PolicyRef("scripted", name, skills[name].defaults()), tuple(args), 12000):
+            pass
+
+
+def test_a_mobile_robot_carries_a_full_jug_to_another_table_without_spilling(registry):
+    # driving with a held vessel: it is brought in upright along lines, not swung home in joint space
+    # (which emptied the jug), and a mug standing beside the jug is picked without knocking it over
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_kitchen.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        sim.reset(ts.init)
+        _run_skills(registry, ts, sim, [("pick", "mug", "counter"), ("place", "mug", "dining_table"),
+                                        ("pick", "jug", "counter"), ("pour", "jug", "mug", "dining_table")])
+        assert A("Atop(mug, dining_table)", "HalfOfMilk(mug)", "HalfOfMilk(jug)", "Holds(jug)") <= sim.observe()
+        assert sum(sim.fill_counts().values()) == sim.spec.capacity  # nothing spilled on the way
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize("platform", ["single-arm", "mobile"])
+def test_a_drawer_slides_open_and_shut_and_what_is_in_it_rides_with_it(registry, platform):
+    text = (Path(__file__).resolve().parent / "data" / "unseen_filing.yaml").read_text()
+    ts = parse_taskset(text.replace("platform: single-arm", f"platform: {platform}"), "filing.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        assert sim.spec.objects["cabinet"].kind.value == "drawer"
+        sim.reset(ts.init)
+        _run_skills(registry, ts, sim, [("open", "cabinet")])
+        assert A("PulledOut(cabinet)") <= sim.observe()
+        assert sim.lid_angle("cabinet") > 0.9 * FX.DrawerGeometry(sim.spec.objects["cabinet"].half).travel
+        _run_skills(registry, ts, sim, [("pick", "invoices", "desk"), ("put_in", "invoices", "cabinet")])
+        assert A("Filed(invoices, cabinet)", "PulledOut(cabinet)", "Free()") <= sim.observe()
+        out = p.getBasePositionAndOrientation(sim.body("invoices"), physicsClientId=sim.world.cid)[0]
+        _run_skills(registry, ts, sim, [("close", "cabinet")])
+        assert A("Filed(invoices, cabinet)", "PushedIn(cabinet)") <= sim.observe()
+        shut = p.getBasePositionAndOrientation(sim.body("invoices"), physicsClientId=sim.world.cid)[0]
+        travel = FX.DrawerGeometry(sim.spec.objects["cabinet"].half).travel
+        assert math.dist(out[:2], shut[:2]) == pytest.approx(travel, abs=0.03)  # it rode in with the drawer
+        # a shut drawer takes nothing in: the folder lands on the cabinet's top, not in it
+        _run_skills(registry, ts, sim, [("pick", "receipts", "desk")])
+        with contextlib.suppress(PolicyFailure):
+            _run_skills(registry, ts, sim, [("put_in", "receipts", "cabinet")])
+        assert not A("Filed(receipts, cabinet)") <= sim.observe()
+        # and one that is pulled out again gives back what is in it
+        sim.reset(A("Free()", "Filed(invoices, cabinet)", "PushedIn(cabinet)", "Lies(receipts, desk)",
+                    "Lies(stapler, desk)"))
+        _run_skills(registry, ts, sim, [("open", "cabinet"), ("pick", "invoices", "cabinet")])
+        assert A("Carrying(invoices)", "PulledOut(cabinet)") <= sim.observe()
     finally:
         sim.close()
 

@@ -306,3 +306,105 @@ def test_more_places_than_the_arm_reaches_is_an_error_naming_the_hint():
     with pytest.raises(UnsupportedError, match=r"40 places do not fit on table 'table' within the arm's reach; "
                                                r"give their positions in the task set's scene: places"):
         build_spec(cover_k(40))
+
+
+# -- declared geometry (issue 19, part 2) -----------------------------------------------------------
+
+GEOMETRY = (COVER
+            .replace("a: {type: item, description: a small red cube}",
+                     "a: {type: item, size: [0.03, 0.05, 0.036], colour: pink, position: [0.45, -0.2], "
+                     "description: a small red cube}")
+            .replace("b: {type: item, description: a small green cube}",
+                     "b: {type: item, kind: box, size: 0.08, colour: [0.1, 0.2, 0.3], description: a small green cube}")
+            .replace("place_c: {type: place, description: a marked square on the table labelled C}",
+                     "place_c: {type: place, size: [0.1, 0.09, 0.02], position: [0.6, 0.2], "
+                     "description: a marked square on the table labelled C}"))
+
+
+def test_declared_geometry_is_validated_kept_and_round_trips():
+    from cabto.io.taskset import dump_taskset, taskset_json_schema
+    from cabto.scene import declared_geometry
+
+    ts = parse_taskset(GEOMETRY, "cover.yaml")
+    geo = declared_geometry(ts)
+    assert geo["a"].size == (0.03, 0.05, 0.036) and geo["a"].position == (0.45, -0.2)
+    assert geo["a"].rgba == (0.95, 0.55, 0.7, 1.0)  # pink
+    assert geo["b"].size == (0.08, 0.08, 0.08) and geo["b"].rgba == (0.1, 0.2, 0.3, 1.0)
+    assert "c" not in geo
+    assert declared_geometry(parse_taskset(dump_taskset(ts), "again.yaml")) == geo
+    props = taskset_json_schema()["$defs"]["ObjectSpec"]["properties"]
+    assert {"kind", "size", "colour", "position"} <= set(props)
+
+
+@pytest.fixture
+def registry_sim():
+    from cabto.plugins import PluginRegistry
+
+    made = []
+
+    def make(ts):
+        sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+        made.append(sim)
+        sim.load(ts, seed=0)
+        return sim
+    yield make
+    for sim in made:
+        sim.close()
+
+
+def test_pybullet_builds_what_the_task_set_declares(registry_sim):
+    import pybullet as p
+
+    from cabto.scene import movable_sizes
+
+    ts = parse_taskset(GEOMETRY, "cover.yaml")
+    assert movable_sizes(ts, classify(ts))["b"][0] == (0.04, 0.04, 0.04)
+    sim = registry_sim(ts)
+    cid = sim.world.cid
+
+    def extents(name):
+        lo, hi = p.getAABB(sim.body(name), physicsClientId=cid)
+        return [h - low for low, h in zip(lo, hi)]
+
+    def rgba(name):
+        return tuple(round(v, 3) for v in p.getVisualShapeData(sim.body(name), physicsClientId=cid)[0][7])
+
+    assert extents("a") == pytest.approx([0.03, 0.05, 0.036], abs=0.003)
+    assert rgba("a") == (0.95, 0.55, 0.7, 1.0)
+    assert extents("b") == pytest.approx([0.08, 0.08, 0.08], abs=0.003)  # an open box of that size
+    assert rgba("b") == (0.1, 0.2, 0.3, 1.0)
+    assert p.getVisualShapeData(sim.body("place_c"), physicsClientId=cid)[0][3][:2] == \
+        pytest.approx((0.1, 0.09), abs=1e-6)  # a marked area (no collision shape): its visual box
+    assert p.getBasePositionAndOrientation(sim.body("place_c"), physicsClientId=cid)[0][:2] == \
+        pytest.approx((0.6, 0.2), abs=1e-6)
+    # a movable's declared position is where the initial state puts it
+    assert p.getBasePositionAndOrientation(sim.body("a"), physicsClientId=cid)[0][:2] == \
+        pytest.approx((0.45, -0.2), abs=0.005)
+    # undeclared objects keep their nominal geometry
+    assert extents("c") == pytest.approx([0.04, 0.04, 0.04], abs=0.003)
+
+
+def test_a_declared_position_off_what_the_object_stands_on_is_an_error_naming_it(cli, tmp_path):
+    path = tmp_path / "off_table.yaml"
+    path.write_text(GEOMETRY.replace("position: [0.45, -0.2]", "position: [1.5, -0.2]"))
+    code, out, err = cli("scene", path)
+    assert code == 1 and "Traceback" not in err
+    assert f"{path}: objects.a.position: a at [1.5, -0.2] is not on table, which spans x " in err
+
+
+def test_an_arm_declares_no_geometry(cli, tmp_path):
+    path = tmp_path / "arm_size.yaml"
+    path.write_text(LETTER_ARMS.replace("p: {type: agent, description: the first Franka arm}",
+                                        "p: {type: agent, size: 0.3, description: the first Franka arm}"))
+    code, out, err = cli("scene", path)
+    assert code == 1 and "objects.p.size: p is an arm: the platform decides its size" in err
+
+
+def test_a_scene_whose_initial_state_cannot_be_built_is_a_clear_error(cli, tmp_path):
+    path = tmp_path / "nowhere.yaml"
+    text = COVER.replace("  table: {type: surface, description: the table in front of the robot}\n", "")
+    text = text.replace("  - On(a, table)\n  - On(b, table)\n  - On(c, table)\n", "")
+    path.write_text(text)
+    code, out, err = cli("scene", path)
+    assert code == 1 and "Traceback" not in err
+    assert f"{path}: init: simulator 'pybullet' cannot realise the initial state: " in err

@@ -3,8 +3,6 @@ name: unseen_kitchen
 description: >-
   Unseen vocabulary (a mobile kitchen): a bowl of leftovers goes into the
   microwave, which is then started, and milk is poured from a jug into a mug.
-  The robot pours it (tests/test_pybullet.py); grounding it is not complete
-  yet (issue 19: placing a held full vessel on the mobile base spills it).
 platform: mobile
 types:
   food: object

@@ -20,18 +20,36 @@ def scene_cmd(
 ) -> None:
     """Each object's kind and the evidence for it, positions and sizes, each arm's reach, each
     predicate's role; --png renders the initial scene."""
+    from cabto.errors import InputError
     from cabto.io.files import write_atomic
+    from cabto.io.taskset import resolve_taskset_path
+    from cabto.plugins.interfaces import UnrealizableState
 
     ts = load_taskset_arg(taskset)
     simulator = registry().create("simulator", sim)
-    desc = simulator.describe(ts)
-    if png is not None:
+    where = str(resolve_taskset_path(taskset))
+    try:
+        desc = simulator.describe(ts)
+    except InputError as e:  # a declaration the scene contradicts: say in which file
+        raise e.located(file=where) from None
+    # The initial state is built too (as `cabto ground` would): a scene that cannot be is said here.
+    try:
         simulator.load(ts, seed=0)
-        try:
+    except InputError as e:
+        simulator.close()
+        raise e.located(file=where) from None
+    except UnrealizableState as e:
+        simulator.close()
+        atoms = ", ".join(map(str, e.atoms))
+        raise InputError(f"simulator {sim!r} cannot realise the initial state: {e.reason}"
+                         + (f" ({atoms})" if atoms else "") + "; check what each object stands on, or "
+                         "declare its kind: or position:", file=where, field="init") from None
+    try:
+        if png is not None:
             write_atomic(png, simulator.render(640, 480))
-        finally:
-            simulator.close()
-        desc["image"] = str(png)
+            desc["image"] = str(png)
+    finally:
+        simulator.close()
     if as_json:
         typer.echo(json.dumps(desc, indent=2))
         return

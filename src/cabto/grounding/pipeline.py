@@ -37,6 +37,8 @@ def build_worker(spec: WorkerSpec) -> Worker:
     realise is one clear error naming the atoms (before any worker starts)."""
     try:
         return Worker(spec)
+    except InputError as e:  # a declaration the scene contradicts: say in which file
+        raise e.located(file=str(spec.taskset)) from None
     except UnrealizableState as e:
         atoms = ", ".join(map(str, e.atoms))
         raise InputError(f"simulator {spec.simulator!r} cannot realise the initial state: {e.reason}"

@@ -13,7 +13,7 @@ Atoms are written as in the paper: ``On(a, table)``, ``IsHandEmpty()``.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Optional, Union
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
@@ -36,6 +36,7 @@ from cabto.core.types import default_param_names
 from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
 from cabto.io.yamlfile import dotted, line_of, load_yaml
+from cabto.scene.geometry import parse_colour, parse_position, parse_size
 from cabto.scene.kinds import Kind
 
 FORMAT_VERSION = 1
@@ -51,6 +52,31 @@ class ObjectSpec(BaseModel):
                                  "place, item, box, vessel, door, appliance or switch. Without it the kind is "
                                  "inferred from the type, name, description and the atoms (`cabto scene` shows "
                                  "how); a declared kind always wins.")
+    size: Optional[Union[float, list[float]]] = Field(
+        None, description="Its size for simulators: [x, y, z] extents in metres, or one number for a cube; "
+        "without it a nominal size from its kind and words.")
+    colour: Optional[Union[str, list[float]]] = Field(
+        None, description="Its colour: a name (red, green, blue, yellow, orange, purple, white, black, brown, "
+        "grey, pink) or [r, g, b] in 0..1.")
+    position: Optional[list[float]] = Field(
+        None, description="Where it stands: [x, y] in metres in the simulator's world frame (the first arm's "
+        "base at the origin, x away from it over the table); the height follows from what it stands on. "
+        "On the mobile platform a table's or fixture's position is its station.")
+
+    @field_validator("size")
+    @classmethod
+    def _size(cls, v):
+        return None if v is None else list(parse_size(v))
+
+    @field_validator("colour")
+    @classmethod
+    def _colour(cls, v):
+        return None if v is None else list(parse_colour(v))
+
+    @field_validator("position")
+    @classmethod
+    def _position(cls, v):
+        return None if v is None else list(parse_position(v))
 
 
 class PredicateSpec(BaseModel):
@@ -146,6 +172,7 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
 
     objects = []
     kinds: dict[str, str] = {}  # declared kinds: kept with the scene hints (scene: kinds:)
+    geometry: dict[str, dict] = {}  # declared size, colour, position (scene: geometry:)
     for name, o in spec.objects.items():
         if not NAME_RE.match(str(name)):
             raise fail(f"object name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
@@ -156,6 +183,9 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         objects.append(Object(str(name), o.type, o.description))
         if o.kind is not None:
             kinds[str(name)] = o.kind.value
+        g = {k: v for k, v in (("size", o.size), ("colour", o.colour), ("position", o.position)) if v is not None}
+        if g:
+            geometry[str(name)] = g
 
     preds = []
     for name, p in spec.predicates.items():
@@ -192,8 +222,25 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
             raise fail(f"goal {gname!r} is empty", ("goals", gname))
         goals.append((str(gname), atoms(texts, ("goals", gname), f"goal {gname!r}")))
     scene = dict(spec.scene)
+    names = {o.name for o in objects}
+    for name, g in (scene.get("geometry") or {}).items():  # given as a scene hint directly
+        path = ("scene", "geometry", name)
+        if str(name) not in names:
+            raise fail(f"geometry of {name!r}, which is not an object of the task set", path)
+        if not isinstance(g, dict):
+            raise fail("expected a mapping of size, colour and position", path)
+        for key in sorted(set(map(str, g)) - {"size", "colour", "position"}):
+            raise fail(f"unknown field {key!r}; an object's geometry has size, colour and position", path + (key,))
+        for key, parse in (("size", parse_size), ("colour", parse_colour), ("position", parse_position)):
+            if g.get(key) is not None:
+                try:
+                    parse(g[key])
+                except ValueError as e:
+                    raise fail(str(e), path + (key,)) from None
     if kinds:
         scene["kinds"] = {**(scene.get("kinds") or {}), **kinds}
+    if geometry:
+        scene["geometry"] = {**(scene.get("geometry") or {}), **geometry}
     ts = TaskSet(
         spec.name, types, tuple(preds), tuple(objects), init, tuple(goals),
         spec.platform, spec.description, scene,

@@ -83,7 +83,7 @@ def catalogue(ts) -> list[Skill]:
     on_any = supports("on", {"surface", "place", "item", "box"})
     place_targets = supports("on", {"surface", "place"})
     stack_targets = supports("on", {"item"})
-    box_targets = supports("in", {"box", "door", "appliance"})
+    box_targets = supports("in", {"box", "door", "drawer", "appliance"})
     if x_type is None:
         return out
     x = Parameter("x", x_type)
@@ -103,7 +103,7 @@ def catalogue(ts) -> list[Skill]:
         skill("stack", stack_targets)
     if box_targets:
         skill("put_in", box_targets)
-    chests = sorted(n for n, k in kinds.items() if k in ("door", "appliance"))
+    chests = sorted(n for n, k in kinds.items() if k in ("door", "drawer", "appliance"))
     lid_roles = {r for r in sem.roles.values()} & {"open", "closed"}
     if chests and lid_roles:
         t = _lca(ts, chests)

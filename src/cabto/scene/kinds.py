@@ -23,12 +23,14 @@ class Kind(str, Enum):
     BOX = "box"              # an open container items are put in
     VESSEL = "vessel"        # a cup or bottle with liquid
     DOOR = "door"            # a container with a hinged door (cabinet, fridge)
+    DRAWER = "drawer"        # a cabinet with a drawer that slides open and shut
     APPLIANCE = "appliance"  # a door and an on/off button (oven, microwave)
     SWITCH = "switch"        # an on/off button (light, radio)
 
 
-FIXTURES = (Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH)
-CHESTS = (Kind.DOOR, Kind.APPLIANCE)
+FIXTURES = (Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH)
+#: Fixtures things are put in, that open and close (a hinged lid or door, or a drawer).
+CHESTS = (Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE)
 MOVABLE = (Kind.ITEM, Kind.BOX, Kind.VESSEL)
 
 _WORD = re.compile(r"[a-z]+")
@@ -135,6 +137,8 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             kind, why = Kind.SURFACE, "called or typed as a surface"
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
             kind, why = Kind.APPLIANCE, "called or typed as an appliance"
+        elif w & {"drawer", "drawers"} and not tw & {"oven", "microwave", "fridge", "door"}:
+            kind, why = Kind.DRAWER, "called, typed or described as a drawer"
         elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe"}:
             kind, why = Kind.DOOR, "called or typed as something with a door"
         elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
@@ -157,7 +161,7 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
 #: What a declared kind cannot do: be held (``holding``), hold (``holder``), rest on or in something.
 _CANNOT = {
     Kind.ARM: {"held"}, Kind.SURFACE: {"held"}, Kind.PLACE: {"held", "rests"},
-    Kind.DOOR: {"held", "rests"}, Kind.APPLIANCE: {"held", "rests"}, Kind.SWITCH: {"held", "rests"},
+    Kind.DOOR: {"held", "rests"}, Kind.DRAWER: {"held", "rests"}, Kind.APPLIANCE: {"held", "rests"}, Kind.SWITCH: {"held", "rests"},
     Kind.ITEM: {"holds"}, Kind.BOX: {"holds"}, Kind.VESSEL: {"holds"},
 }
 

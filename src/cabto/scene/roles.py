@@ -75,13 +75,13 @@ def role_of(pred: Predicate) -> str | None:
 
 def predicate_roles(ts: TaskSet) -> dict[str, str]:
     """Each recognized predicate's physical role ("on", "in", "holding", ...), by name or meaning. An
-    "empty" one about the holder of a two-argument holding predicate (``Free(manipulator)`` beside
-    ``Grips(manipulator, thing)``) is the holder's hand being empty."""
+    "empty" one without arguments, or about the holder of a two-argument holding predicate
+    (``Free(manipulator)`` beside ``Grips(manipulator, thing)``), is the hand being empty."""
     out = {p.name: r for p in ts.predicates if (r := role_of(p)) is not None}
     holders = {p.params[0].type for p in ts.predicates if out.get(p.name) == "holding" and p.arity == 2}
     for p in ts.predicates:
-        if out.get(p.name) == "empty" and p.arity == 1 and p.params[0].type in holders:
-            out[p.name] = "handempty"
+        if out.get(p.name) == "empty" and (p.arity == 0 or p.arity == 1 and p.params[0].type in holders):
+            out[p.name] = "handempty"  # ``Free()``: nothing but the hand can be empty without an argument
     return out
 
 

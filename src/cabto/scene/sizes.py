@@ -7,6 +7,7 @@ builds them; they decide, for example, which objects only two arms can carry.
 from __future__ import annotations
 
 from cabto.core.tasks import TaskSet
+from cabto.scene.geometry import declared_geometry
 from cabto.scene.kinds import MOVABLE, Kind, words
 
 #: The Franka Panda opens 8 cm (every platform's arm); leave a little room.
@@ -44,12 +45,19 @@ def movable_size(kind: Kind, w: set[str], size_hint: float | None) -> tuple[tupl
 
 
 def movable_sizes(ts: TaskSet, kinds: dict[str, Kind]) -> dict[str, tuple[tuple[float, float, float], float]]:
-    """:func:`movable_size` of every movable object of ``ts`` (its words: name and description)."""
+    """:func:`movable_size` of every movable object of ``ts`` (its words: name and description), or
+    the size the task set declares for it."""
     scene = ts.scene_dict()
     hint = scene.get("item_size") or scene.get("block_size")
     descs = {o.name: o.description for o in ts.objects}
-    return {n: movable_size(k, words(n, descs[n]), float(hint) if hint else None)
-            for n, k in kinds.items() if k in MOVABLE}
+    declared = declared_geometry(ts)
+    out = {}
+    for n, k in kinds.items():
+        if k in MOVABLE:
+            half, mass = movable_size(k, words(n, descs[n]), float(hint) if hint else None)
+            g = declared.get(n)
+            out[n] = (g.half, mass) if g is not None and g.half is not None else (half, mass)
+    return out
 
 
 def too_big_for_one_gripper(half: tuple[float, float, float]) -> bool:

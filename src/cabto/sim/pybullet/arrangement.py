@@ -128,15 +128,23 @@ class Arrangement:
                                                                             and roles.get(b.predicate) == r])
         cid = self.world.cid
         for name, body in self.chests.items():
-            p.resetJointState(body, 0, 1.35 if door.get(name) == "open" else 0.0, 0.0, physicsClientId=cid)
+            p.resetJointState(body, 0, self.open_position(name) if door.get(name) == "open" else 0.0, 0.0,
+                              physicsClientId=cid)
         for name, (body, j) in self.buttons.items():
             p.resetJointState(body, j, 0.0, 0.0, physicsClientId=cid)
             self._pressed[name] = False
             self._set_switch(name, on.get(name, False))
 
     def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
-        """Two spots on the bottom of a chest, side by side (world frame, on the bottom's top face)."""
+        """Two spots on the bottom of a chest, side by side (world frame, on the bottom's top face); in
+        a drawer, in its part that is out of the carcass when it is open."""
         o = self.spec.objects[name]
+        if o.kind == Kind.DRAWER:
+            g = FX.DrawerGeometry(o.half)
+            (cx, _, cz), (ix, iy, iz) = g.box_centre, g.inner
+            x = max(cx - ix + 0.03, o.half[0] - g.travel / 2)  # mid-way out of the carcass when open
+            pos, orn = self.drawer_frame(name)
+            return [p.multiplyTransforms(pos, orn, (x, sy * iy / 2, cz - iz), (0, 0, 0, 1))[0] for sy in (1, -1)]
         ix, iy, _ = FX.ChestGeometry(o.half, False).inner
         pos, orn = p.getBasePositionAndOrientation(self.chests[name], physicsClientId=self.world.cid)
         return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1)]
@@ -260,12 +268,12 @@ class Arrangement:
         placed[o.name] = center
 
     @staticmethod
-    def _corridor_blocked(arm, xy, taken, strict: bool) -> bool:
+    def _corridor_blocked(base, xy, taken, strict: bool) -> bool:
         """Whether something stands where a side-grasping hand (about 20 cm wide) and its wrist come
-        in from ``arm``'s base towards ``xy`` (the last 25 cm)."""
+        in from an arm's ``base`` (x, y) towards ``xy`` (the last 25 cm)."""
         if not strict:
             return False
-        yaw = math.atan2(xy[1] - arm.base[1], xy[0] - arm.base[0])
+        yaw = math.atan2(xy[1] - base[1], xy[0] - base[0])
         ux, uy = math.cos(yaw), math.sin(yaw)
         for tx, ty, thx, thy in taken:
             rx, ry = tx - xy[0], ty - xy[1]
@@ -297,9 +305,16 @@ class Arrangement:
         candidates += [(s.xy[0] + self.rng.uniform(-mx, mx), s.xy[1] + self.rng.uniform(-my, my)) for _ in range(60)]
         # then a systematic scan, so a crowded table's last free spot is found
         candidates += [(s.xy[0] + mx * (i / 4 - 1), s.xy[1] + my * (j / 4 - 1)) for i in range(9) for j in range(9)]
-        # Within reach of an arm that works on this surface (the mobile robot drives to it instead).
-        bases = [] if self.spec.platform.value == "mobile" else [arm.base] if arm is not None else \
-            [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, (surface,))]
+        # Within reach of an arm that works on this surface; the mobile robot works on it from the
+        # stand pose in front of its station (it drives there), wherever it is now.
+        if self.spec.platform.value == "mobile":
+            stand = self._stand_of(surface)
+            bases = [stand] if stand is not None else []
+            vessel_bases = bases
+        else:
+            bases = [arm.base] if arm is not None else \
+                [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, (surface,))]
+            vessel_bases = [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())]
         # Vessels are grasped from the side: room for the hand if possible, else a little less.
         for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):
             for xy in candidates:
@@ -309,14 +324,24 @@ class Arrangement:
                                      for b in bases):
                     continue
                 if o.kind == Kind.VESSEL and any(
-                        not 0.47 < math.hypot(xy[0] - a.base[0], xy[1] - a.base[1]) < 0.75
-                        or self._corridor_blocked(a, xy, taken, gap == 0.12)
-                        for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())):
+                        not 0.47 < math.hypot(xy[0] - b[0], xy[1] - b[1]) < 0.75
+                        or self._corridor_blocked(b, xy, taken, gap == 0.12)
+                        for b in vessel_bases):
                     continue  # room between the arm's base and the vessel, and within reach
                 if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap
                        for tx, ty, thx, thy in taken):
                     return xy
         return None
+
+    def _stand_of(self, surface: str) -> tuple[float, float] | None:
+        """Where the mobile robot stands to work on ``surface`` (its station's stand pose)."""
+        seen = set()
+        while surface not in self.spec.stands:
+            seen.add(surface)
+            surface = self.spec.objects[surface].support
+            if surface is None or surface in seen:
+                return None
+        return self.spec.stands[surface][:2]
 
     # -- sampling ------------------------------------------------------------------------------
 

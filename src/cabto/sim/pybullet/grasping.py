@@ -38,7 +38,16 @@ def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if o.kind == Kind.VESSEL:
         yield from pick_vessel(sim, arm, x, hp)
         return
-    orient = down(grasp_yaw(orn))
+    yaw = grasp_yaw(orn)
+    if sim.spec.objects.get(s) is not None and sim.spec.objects[s].kind == Kind.DRAWER:
+        # In a drawer the hand (20 cm across its fingers) fits between the carcass and the front
+        # plate only turned with its width along the drawer's: of the two grasps along the object's
+        # faces, the one turned nearer a quarter turn from the drawer's yaw (``down(a)`` spreads the
+        # hand along ``a``'s normal)
+        def off(a: float) -> float:
+            return abs((a - sim.spec.objects[s].yaw) % math.pi - math.pi / 2)
+        yaw = min((yaw, yaw + math.pi / 2), key=off)
+    orient = down(yaw)
     grasp_z = grasp_height(sim, x, hp["grasp_offset"])
     yield from arm.open_gripper()
     yield from arm.move_to((px, py, grasp_z + hp["approach"]), orient, hp["speed"])

@@ -1,4 +1,4 @@
-"""Fixtures: opening and closing a lid or door by its handle, pressing a device's button."""
+"""Fixtures: opening and closing a lid, door or drawer by its handle, pressing a device's button."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from typing import Iterator
 import pybullet as p
 
 from cabto.plugins.interfaces import PolicyFailure
+from cabto.scene import Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.navigation import navigate
 from cabto.sim.pybullet.panda import down
@@ -26,6 +27,12 @@ def _handle_at(sim, name: str, angle: float) -> tuple[float, float, float]:
     return _chest_point(sim, name, local)
 
 
+def _drawer_handle_at(sim, name: str, out: float) -> tuple[float, float, float]:
+    """The handle bar's centre when the drawer is ``out`` metres out."""
+    hx, _, hz = FX.DrawerGeometry(sim.spec.objects[name].half).handle
+    return _chest_point(sim, name, (hx + out, 0.0, hz))
+
+
 def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
     if c not in sim.chests:
         raise PolicyFailure(f"{c} has no lid or door")
@@ -39,10 +46,13 @@ def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
     # bar stands off the lid's edge, so the fingers stay clear of the lid as it turns.
     orient = down(o.yaw + math.pi / 2)
 
-    def hand(a: float):
-        return _handle_at(sim, c, a), orient
+    drawer = o.kind == Kind.DRAWER
+    at = (lambda q: _drawer_handle_at(sim, c, q)) if drawer else (lambda q: _handle_at(sim, c, q))
 
-    h = _handle_at(sim, c, start)
+    def hand(q: float):
+        return at(q), orient
+
+    h = at(start)
     yield from arm.open_gripper()
     arm.finger_target = 0.022  # half open: the back finger must fit between the bar and the lid
     yield from arm.move_to((h[0], h[1], h[2] + hp["approach"]), orient, hp["speed"])
@@ -56,7 +66,7 @@ def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
         raise PolicyFailure(f"{arm.name}: the gripper closed without grasping the handle of {c}")
     try:
         arm.attach_point(sim.chests[c], 0)
-        yield from _turn_lid(sim, arm, hand, start, goal)
+        yield from _turn_lid(sim, arm, hand, start, goal, 0.02 if drawer else math.radians(8))
     finally:
         arm.release()
         arm.finger_target = 0.025  # open, but not so wide that the back finger touches the lid
@@ -69,8 +79,10 @@ def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
     yield from arm.home()
 
 
-def _turn_lid(sim, arm, hand, start: float, goal: float) -> Iterator[int]:
-    n = max(2, int(abs(goal - start) / math.radians(8)))
+def _turn_lid(sim, arm, hand, start: float, goal: float, step: float) -> Iterator[int]:
+    """Move the grasped handle from joint position ``start`` to ``goal`` (a lid's angle or a
+    drawer's travel), through IK waypoints ``step`` apart."""
+    n = max(2, int(abs(goal - start) / step))
     path = []
     with arm.trial():
         for k in range(1, n + 1):
@@ -82,7 +94,11 @@ def _turn_lid(sim, arm, hand, start: float, goal: float) -> Iterator[int]:
 
 
 def open_(sim, arm, c: str, hp) -> Iterator[int]:
-    # 1.35 rad is well past "open" (1 rad); the lid's friction holds it there
+    # 1.35 rad is well past "open" (1 rad); the lid's friction holds it there. A drawer comes all
+    # the way out (its joint's limit stops it).
+    if c in sim.chests and sim.spec.objects[c].kind == Kind.DRAWER:
+        yield from _move_lid(sim, arm, c, FX.DrawerGeometry(sim.spec.objects[c].half).travel, hp)
+        return
     yield from _move_lid(sim, arm, c, min(FX.LID_MAX, 1.35), hp)
 
 

@@ -6,6 +6,7 @@ import math
 from typing import Iterator
 
 from cabto.plugins.interfaces import PolicyFailure
+from cabto.scene import Kind
 
 
 def station_of(sim, name: str) -> str | None:
@@ -33,5 +34,43 @@ def navigate(sim, arm, target: str) -> Iterator[int]:
     x, y, yaw = sim.spec.stands[station]
     if math.hypot(arm.base[0] - x, arm.base[1] - y) < 0.01 and abs(arm.yaw - yaw) < 0.01:
         return
-    yield from arm.home()
+    if arm.held is not None and _holds_vessel(sim, arm):
+        yield from _carry_pose(arm)
+    else:
+        yield from arm.home()
     yield from arm.drive_to(x, y, yaw)
+
+
+#: Where a held vessel is carried while the base drives: this far (m) out from the base, at
+#: least this high above it, hand orientation unchanged.
+CARRY_REACH = 0.42
+CARRY_HEIGHT = 0.35
+
+
+def _holds_vessel(sim, arm) -> bool:
+    return any(o.kind == Kind.VESSEL and sim.body(o.name) == arm.held for o in sim.spec.objects.values())
+
+
+def _carry_pose(arm) -> Iterator[int]:
+    """Bring a held vessel in towards the base (and up, as far as the wrist allows) along one
+    Cartesian line, upright: the joint-space move home tilts it on the way and spills what it
+    holds (measured: a full jug arrived empty). A side grasp far out often leaves the wrist near
+    a limit that allows no lift at all; then it only comes in."""
+    from cabto.sim.pybullet.panda import line_path
+
+    pos, orn = arm.ee_pose()
+    dx, dy = pos[0] - arm.base[0], pos[1] - arm.base[1]
+    r = math.hypot(dx, dy)
+    f = min(1.0, CARRY_REACH / r) if r > 1e-6 else 1.0
+    inward = (arm.base[0] + dx * f, arm.base[1] + dy * f)
+    high = max(pos[2], arm.base[2] + CARRY_HEIGHT)
+    for xy, z in ((inward, high), (inward, pos[2] + 0.05), (inward, pos[2]), (pos[:2], pos[2] + 0.05)):
+        target = (xy[0], xy[1], z)
+        if math.dist(target, pos) < 0.005:
+            return
+        try:
+            path = line_path(arm, target, orn)
+        except PolicyFailure:
+            continue
+        yield from arm.move_path(path, 1.2)
+        return

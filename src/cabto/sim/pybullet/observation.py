@@ -15,8 +15,6 @@ from cabto.scene import Facts, Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.scene import WALL, ObjectSpec
 
-LID_OPEN = 1.0     # rad: a lid open at least this far is open
-LID_SHUT = 0.08    # rad: within this of shut is closed
 REST_TOL = 0.012  # how far (m) a bottom may float above a support and still rest on it
 
 
@@ -89,13 +87,21 @@ class Observation:
                 f.support[o.name] = sup
         f.fill = self.fill_counts()
         for name in self.chests:
-            a = self.lid_angle(name)
-            f.door[name] = "open" if a >= LID_OPEN else "closed" if a <= LID_SHUT else None
+            f.door[name] = self.door_state(name)
         f.switched = dict(self.switched)
         return f
 
     def _container_of(self, o: ObjectSpec, pos, poses) -> str | None:
         for name, body in self.chests.items():
+            if self.spec.objects[name].kind == Kind.DRAWER:  # in the sliding drawer's box
+                g = FX.DrawerGeometry(self.spec.objects[name].half)
+                dpos, dorn = self.drawer_frame(name)
+                inv_p, inv_o = p.invertTransform(dpos, dorn)
+                rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))
+                (cx, _, cz), (ix, iy, iz) = g.box_centre, g.inner
+                if abs(rel[0] - cx) < ix and abs(rel[1]) < iy and -iz < rel[2] - cz < iz + 0.01:
+                    return name
+                continue
             cpos, corn = p.getBasePositionAndOrientation(body, physicsClientId=self.world.cid)
             inv_p, inv_o = p.invertTransform(cpos, corn)
             rel, _ = p.multiplyTransforms(inv_p, inv_o, pos, (0, 0, 0, 1))

@@ -35,7 +35,7 @@ def _options(sim, x: str) -> list[tuple[str, str]]:
                     and not (sim.kinds.get(x) == "vessel" and k != "surface")
                     and sem.fits(pred, (x, s))]
         elif role == "in":
-            out += [("in", c) for c, k in sim.kinds.items() if k in ("box", "door", "appliance") and c != x
+            out += [("in", c) for c, k in sim.kinds.items() if k in ("box", "door", "drawer", "appliance") and c != x
                     and sem.fits(pred, (x, c))]
         elif role == "holding":
             arms = [a for a in sim.facts_arms() if sem.fits(pred, (x,) if pred.arity == 1 else (a, x))
@@ -132,7 +132,7 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
             return False
         if how == "on" and k in ("place", "item", "box") and n > 1:
             return False
-        if how == "in" and n > (2 if sim.kinds.get(t) in ("door", "appliance") else 4):
+        if how == "in" and n > (2 if sim.kinds.get(t) in ("door", "drawer", "appliance") else 4):
             return False
     # Room on surfaces: footprints must fit; something bigger than its surface stands alone.
     spec = sim.spec.objects

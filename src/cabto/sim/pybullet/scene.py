@@ -13,11 +13,15 @@ import math
 from dataclasses import dataclass, field
 
 from cabto.core.tasks import Platform, TaskSet
-from cabto.errors import UnsupportedError
-from cabto.scene import CHESTS, FIXTURES, MOVABLE, Kind, arm_reach, classify, movable_size, predicate_roles, words
+from cabto.errors import InputError, UnsupportedError
+from cabto.sim.pybullet.fixtures import DRAWER_TRAVEL
+from cabto.scene import (
+    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, classify, declared_geometry, movable_size, predicate_roles,
+    words,
+)
 
 #: The kinds this simulator builds.
-BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.APPLIANCE, Kind.SWITCH}
+BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH}
 PARTICLE_RADIUS = 0.0065
 #: How far (m, from the arm's base) a top-down grasp reaches with a margin (the IK limit over the
 #: table is about 0.80 m, measured), and how close to the base it still works.
@@ -63,11 +67,6 @@ class SceneSpec:
         return [o for o in self.objects.values() if o.kind == kind]
 
 
-COLOURS = {
-    "red": (0.85, 0.15, 0.15, 1), "green": (0.2, 0.7, 0.25, 1), "blue": (0.2, 0.35, 0.85, 1),
-    "yellow": (0.9, 0.8, 0.15, 1), "orange": (0.95, 0.55, 0.1, 1), "purple": (0.55, 0.25, 0.7, 1),
-    "white": (0.95, 0.95, 0.95, 1), "black": (0.1, 0.1, 0.1, 1), "brown": (0.55, 0.35, 0.2, 1),
-}
 PALETTE = list(COLOURS.values())
 
 
@@ -88,6 +87,18 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         raise UnsupportedError(f"task set {ts.name!r}: the PyBullet simulator cannot build "
                                + ", ".join(f"{n} ({k})" for n, k in unbuilt) + " yet")
     scene = ts.scene_dict()
+    geo = declared_geometry(ts)
+    for n, g in geo.items():
+        if kinds.get(n) == Kind.ARM:
+            field = "size" if g.size else "position" if g.position else "colour"
+            raise InputError(f"{n} is an arm: the platform decides its size, colour and position",
+                             field=f"objects.{n}.{field}")
+    # declared positions are hints like the scene's own (places:, items:, stations:), and win over them
+    scene = dict(scene)
+    for key, ks in (("places", (Kind.PLACE,)), ("items", MOVABLE), ("stations", (Kind.SURFACE,) + FIXTURES)):
+        pos = {n: g.position for n, g in geo.items() if g.position is not None and kinds.get(n) in ks}
+        if pos:
+            scene[key] = {**(scene.get(key) or {}), **pos}
     descs = {o.name: o.description for o in ts.objects}
     table_z = float(scene.get("table_height", 0.0) or 0.0)
     arms = [n for n, k in kinds.items() if k == Kind.ARM]
@@ -139,11 +150,11 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 half = (0.16, 0.28, 0.01)
                 y = side * (abs(y) - 0.16 + half[1])
             x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
-            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
-                                         rgba=(0.72, 0.6, 0.45, 1))
+            spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
+                                                   rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
     elif ts.platform == Platform.MOBILE:
-        _lay_out_stations(ts, spec, kinds, tables, scene)
+        _lay_out_stations(ts, spec, kinds, tables, scene, geo)
     else:
         places_unhinted = [n for n, k in kinds.items() if k == Kind.PLACE and n not in (scene.get("places") or {})]
         on_table = sum(1 for n, k in kinds.items() if k in MOVABLE)
@@ -153,12 +164,19 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 # A crowded scene: the main table grows to what the arm reaches (places in a grid at
                 # the far side, the items' free spots nearer the base; see free_spot's reach test).
                 half, xy = (0.22, 0.5, 0.01), (0.48, 0.0)
-            spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1))
+            spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1)),
+                                        geo.get(n))
+        _lay_out_fixtures(spec, kinds, geo)
+    fixtures = [n for n, k in kinds.items() if k in FIXTURES]
+    if ts.platform == Platform.DUAL_ARM and fixtures:
+        raise UnsupportedError(f"task set {ts.name!r}: the PyBullet simulator builds fixtures ("
+                               + ", ".join(f"{n} ({kinds[n].value})" for n in fixtures)
+                               + ") on the single-arm and mobile platforms only, not yet on the dual-arm one")
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
-        spec.objects[n] = ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
-                                     xy=(base.xy[0], base.xy[1] - base.half[1] + 0.1 + 0.2 * k),
-                                     rgba=(0.4, 0.3, 0.2, 1))
+        spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
+                                               xy=(base.xy[0], base.xy[1] - base.half[1] + 0.1 + 0.2 * k),
+                                               rgba=(0.4, 0.3, 0.2, 1)), geo.get(n))
 
     # Places: marked squares on the (first) table, at hinted or evenly spread positions.
     places = [n for n, k in kinds.items() if k == Kind.PLACE]
@@ -174,8 +192,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             xy = (main.xy[0] + 0.08, main.xy[1] + (k - (len(places) - 1) / 2) * 0.15)
         else:
             raise UnsupportedError(f"task set {ts.name!r}: place {n!r} needs a table to lie on")
-        spec.objects[n] = ObjectSpec(n, Kind.PLACE, half=(0.035, 0.035, 0.0005), xy=xy,  # type: ignore[arg-type]
-                                     support=main.name if main else None, rgba=(0.3, 0.3, 0.3, 1))
+        spec.objects[n] = _declared(ObjectSpec(n, Kind.PLACE, half=(0.035, 0.035, 0.0005), xy=xy,  # type: ignore[arg-type]
+                                               support=main.name if main else None, rgba=(0.3, 0.3, 0.3, 1)),
+                                    geo.get(n))
 
     # Open boxes and items.
     size_hint = scene.get("item_size") or scene.get("block_size")
@@ -189,11 +208,25 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         sup = init_support.get(n)
         if sup is None or sup not in spec.objects and sup not in kinds:
             sup = tables[0] if tables else None
-        spec.objects[n] = ObjectSpec(n, k, half=half, support=sup, rgba=colour, mass=mass)
+        spec.objects[n] = _declared(ObjectSpec(n, k, half=half, support=sup, rgba=colour, mass=mass), geo.get(n))
     # Positions: hinted ones are preferred spots; the others are chosen free at reset time.
     for o in spec.objects.values():
         if o.kind in MOVABLE:
             o.xy = tuple(item_hints[o.name]) if o.name in item_hints else None  # type: ignore[assignment]
+    for n, g in geo.items():  # a declared position must be on what the object stands on
+        o, sup = spec.objects.get(n), spec.objects.get(init_support.get(n, ""))
+        if g.position is None or o is None or o.kind not in MOVABLE + (Kind.PLACE,) or sup is None \
+                or sup.kind not in (Kind.SURFACE, Kind.PLACE):
+            continue
+        if o.kind == Kind.PLACE:
+            sup = spec.objects.get(o.support or "")
+            if sup is None:
+                continue
+        if abs(g.position[0] - sup.xy[0]) > sup.half[0] or abs(g.position[1] - sup.xy[1]) > sup.half[1]:
+            lo = (round(sup.xy[0] - sup.half[0], 3), round(sup.xy[1] - sup.half[1], 3))
+            hi = (round(sup.xy[0] + sup.half[0], 3), round(sup.xy[1] + sup.half[1], 3))
+            raise InputError(f"{n} at {list(g.position)} is not on {sup.name}, which spans x {lo[0]}..{hi[0]}, "
+                             f"y {lo[1]}..{hi[1]}", field=f"objects.{n}.position")
     # Liquid: particles per full vessel, and as many in the world as the initial state holds.
     spec.capacity = int(scene.get("particles_per_bottle", 12) or 12)
     vessels = [n for n, k in kinds.items() if k == Kind.VESSEL]
@@ -238,9 +271,89 @@ def _place_grid(table: ObjectSpec, names: list[str], spec: SceneSpec) -> dict[st
 
 
 STAND_OFF = 0.5  # how far in front of a station the mobile robot stands
+STATION_PITCH = 0.75  # m between neighbouring stations on the circle (more than nine stations widen it)
 
 
-def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene) -> None:
+def _declared(o: ObjectSpec, g) -> ObjectSpec:
+    """``o`` with the size, colour and position its task set declares."""
+    if g is None:
+        return o
+    if g.position is not None:
+        o.xy = g.position
+    if g.half is not None:
+        if o.kind == Kind.PLACE:
+            o.half = (g.half[0], g.half[1], o.half[2])  # a marked area: flat whatever is declared
+        else:
+            o.half = g.half
+    if g.rgba is not None:
+        o.rgba = g.rgba
+    return o
+
+
+#: Half extents (m) of each fixture kind: a chest with a lid or door, a drawer cabinet, a switch post.
+FIXTURE_HALF = {Kind.DOOR: (0.12, 0.2, 0.08), Kind.APPLIANCE: (0.12, 0.2, 0.08), Kind.DRAWER: (0.15, 0.17, 0.08),
+                Kind.SWITCH: (0.06, 0.06, 0.1)}
+FIXTURE_RGBA = {Kind.DOOR: (0.85, 0.85, 0.8, 1), Kind.APPLIANCE: (0.85, 0.85, 0.8, 1), Kind.DRAWER: (0.55, 0.6, 0.65, 1),
+                Kind.SWITCH: (0.6, 0.6, 0.6, 1)}
+#: How far (m) from the arm's base a fixed arm's fixture stands (its front facing the base): the
+#: handle (a lid's front edge; a drawer's, shut and pulled out) within reach of a grasp from above.
+FIXTURE_RADIUS = {Kind.DOOR: 0.62, Kind.APPLIANCE: 0.62, Kind.DRAWER: 0.8, Kind.SWITCH: 0.5}
+
+
+def _fixture(n: str, k: Kind, xy, facing: float, g) -> ObjectSpec:
+    return _declared(ObjectSpec(n, k, half=FIXTURE_HALF[k], xy=xy, yaw=facing, rgba=FIXTURE_RGBA[k]), g)
+
+
+def _footprint(o: ObjectSpec) -> list[tuple[float, float]]:
+    """Points covering what a fixture takes of the floor, its drawer pulled out included."""
+    hx, hy = o.half[0], o.half[1]
+    front = hx + (DRAWER_TRAVEL * 2 * hx + 0.08 if o.kind == Kind.DRAWER else 0.06)
+    c, s = math.cos(o.yaw), math.sin(o.yaw)
+    pts = []
+    for i in range(7):
+        for j in range(5):
+            lx, ly = -hx + (hx + front) * i / 6, -hy + 2 * hy * j / 4
+            pts.append((o.xy[0] + c * lx - s * ly, o.xy[1] + s * lx + c * ly))
+    return pts
+
+
+def _lay_out_fixtures(spec: SceneSpec, kinds, geo) -> None:
+    """Fixed single arm: each fixture beside the tables, its front facing the arm at the distance
+    its handle needs (``FIXTURE_RADIUS``), at the first side angle where it (with its drawer
+    pulled out) overlaps no table and no other fixture."""
+    base = next(iter(spec.arms.values()))
+    taken = [o for o in spec.objects.values() if o.kind == Kind.SURFACE]
+    for n, k in kinds.items():
+        if k not in FIXTURES:
+            continue
+        g = geo.get(n)
+        chosen = None
+        spots = [g.position] if g is not None and g.position is not None else []
+        r = FIXTURE_RADIUS[k]
+        spots += [(base[0] + r * math.cos(math.radians(a)), base[1] + r * math.sin(math.radians(a)))
+                  for a in (80, -80, 100, -100, 120, -120, 140, -140, 160, -160, 180)]
+        for xy in spots:
+            o = _fixture(n, k, xy, math.atan2(base[1] - xy[1], base[0] - xy[0]), g)
+            o.xy = xy  # a declared position is only the first choice
+            if not any(abs(px - t.xy[0]) < t.half[0] + 0.02 and abs(py - t.xy[1]) < t.half[1] + 0.02
+                       for t in taken if t.kind == Kind.SURFACE for px, py in _footprint(o)) and \
+                    not any(_overlap(o, t) for t in taken if t.kind in FIXTURES):
+                chosen = o
+                break
+        if chosen is None:
+            raise UnsupportedError(f"no room beside the tables for {n} ({k.value}); give its position: in the "
+                                   "task set")
+        spec.objects[n] = chosen
+        taken.append(chosen)
+
+
+def _overlap(a: ObjectSpec, b: ObjectSpec) -> bool:
+    """Whether two fixtures' footprints come within 3 cm of each other (point sets)."""
+    pb = _footprint(b)
+    return any(math.dist(u, v) < 0.05 for u in _footprint(a) for v in pb)
+
+
+def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene, geo) -> None:
     """Mobile platform: tables and fixtures stand at stations around the room, fronts facing its
     centre; the robot drives to a stand pose in front of each."""
     hinted = scene.get("stations", {}) or {}
@@ -251,19 +364,21 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene) -> N
             x, y = (float(v) for v in hinted[n])
         else:
             a = 2 * math.pi * free.index(n) / max(1, len(free))
-            x, y = 1.1 * math.cos(a), 1.1 * math.sin(a)
+            # the circle grows with the stations so that neighbours stay STATION_PITCH apart
+            radius = max(1.1, STATION_PITCH * len(free) / (2 * math.pi))
+            x, y = radius * math.cos(a), radius * math.sin(a)
         r = math.hypot(x, y) or 1.0
         facing = math.atan2(-y, -x)  # the front looks at the room's centre
         k = kinds[n]
         if k == Kind.SURFACE:
-            o = ObjectSpec(n, k, half=(0.2, 0.2, 0.01), xy=(x, y), rgba=(0.72, 0.6, 0.45, 1))
-        elif k in CHESTS:
-            o = ObjectSpec(n, k, half=(0.12, 0.2, 0.08), xy=(x, y), yaw=facing, rgba=(0.85, 0.85, 0.8, 1))
+            o = _declared(ObjectSpec(n, k, half=(0.2, 0.2, 0.01), xy=(x, y), rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         else:
-            o = ObjectSpec(n, k, half=(0.06, 0.06, 0.1), xy=(x, y), yaw=facing)
+            o = _fixture(n, k, (x, y), facing, geo.get(n))
         spec.objects[n] = o
         ux, uy = x / r, y / r
-        off = o.half[0] + 0.4 if k in CHESTS else STAND_OFF  # room to grasp the lid's handle head-on
+        # room to grasp the lid's handle head-on; a drawer's comes a long way out towards the robot
+        off = o.half[0] + (0.4 + DRAWER_TRAVEL * 2 * o.half[0] if k == Kind.DRAWER else 0.4) if k in CHESTS \
+            else STAND_OFF
         spec.stands[n] = (x - ux * off, y - uy * off, math.atan2(uy, ux))
     spec.camera = ((0.0, -0.3, 3.2), (0.0, 0.0, 0.0))
 

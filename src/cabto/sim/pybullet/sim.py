@@ -145,6 +145,8 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         elif o.kind in CHESTS or o.kind == Kind.SWITCH:
             if o.kind == Kind.SWITCH:
                 urdf = FX.switch_urdf(o.half)
+            elif o.kind == Kind.DRAWER:
+                urdf = FX.drawer_urdf(FX.DrawerGeometry(o.half), o.rgba)
             else:
                 urdf = FX.chest_urdf(FX.ChestGeometry(o.half, button=o.kind == Kind.APPLIANCE), o.rgba)
             lift = FX.COUNTER if o.kind in CHESTS else 0.0  # chests stand on a counter, at the arm's height
@@ -153,8 +155,9 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             w.add(o.name, b)
             if o.kind in CHESTS:
                 self.chests[o.name] = b
-                # joint friction holds the lid where it is left
-                p.setJointMotorControl2(b, 0, p.VELOCITY_CONTROL, targetVelocity=0, force=0.8, physicsClientId=cid)
+                # joint friction holds the lid (or drawer) where it is left
+                p.setJointMotorControl2(b, 0, p.VELOCITY_CONTROL, targetVelocity=0,
+                                        force=4.0 if o.kind == Kind.DRAWER else 0.8, physicsClientId=cid)
             if o.kind in (Kind.APPLIANCE, Kind.SWITCH):
                 joint = p.getNumJoints(b, physicsClientId=cid) - 1
                 self.buttons[o.name] = (b, joint)
@@ -187,7 +190,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         for name, (b, j) in self.buttons.items():
             down = p.getJointState(b, j, physicsClientId=cid)[0] < -0.6 * FX.BUTTON_TRAVEL
             if down and not self._pressed[name]:
-                interlocked = name in self.chests and self.lid_angle(name) > LID_SHUT
+                interlocked = name in self.chests and self.door_state(name) != "closed"
                 if self.switched[name] or not interlocked:
                     self._set_switch(name, not self.switched[name])
             self._pressed[name] = down
@@ -199,7 +202,27 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                             physicsClientId=self.world.cid)
 
     def lid_angle(self, name: str) -> float:
+        """The position of a chest's joint: its lid's angle (rad), or how far its drawer is out (m)."""
         return p.getJointState(self.chests[name], 0, physicsClientId=self.world.cid)[0]
+
+    def door_state(self, name: str) -> str | None:
+        """``open``, ``closed`` or neither (ajar) for a chest's lid, door or drawer."""
+        q = self.lid_angle(name)
+        if self.spec.objects[name].kind == Kind.DRAWER:
+            travel = FX.DrawerGeometry(self.spec.objects[name].half).travel
+            return "open" if q >= FX.DRAWER_OPEN * travel else "closed" if q <= FX.DRAWER_SHUT else None
+        return "open" if q >= LID_OPEN else "closed" if q <= LID_SHUT else None
+
+    def open_position(self, name: str) -> float:
+        """Where a reset puts a chest's joint when the state says it is open."""
+        if self.spec.objects[name].kind == Kind.DRAWER:
+            return FX.DrawerGeometry(self.spec.objects[name].half).travel
+        return 1.35
+
+    def drawer_frame(self, name: str):
+        """(position, orientation) of a drawer's sliding link (the carcass frame when shut)."""
+        s = p.getLinkState(self.chests[name], 0, computeForwardKinematics=True, physicsClientId=self.world.cid)
+        return s[4], s[5]
 
     def _particle(self, i: int) -> int:
         cid = self.world.cid

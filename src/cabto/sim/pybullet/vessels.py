@@ -10,7 +10,12 @@ import pybullet as p
 from cabto.plugins.interfaces import PolicyFailure
 from cabto.scene import Kind
 from cabto.sim.pybullet.approach import corridor_clear, pose, side_yaw, sweeps_clear
+from cabto.sim.pybullet.navigation import navigate
 from cabto.sim.pybullet.panda import line_paths, side
+
+
+#: The lowest (m, above the vessel's bottom) a side grasp closes.
+VESSEL_GRASP_MIN = 0.05
 
 
 def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
@@ -20,13 +25,41 @@ def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
     yaw = side_yaw(arm, (px, py), sim, (x,))
     orient = side(yaw)
     back = (math.cos(yaw) * hp["approach"], math.sin(yaw) * hp["approach"])
-    z = pz + hp["grasp_offset"]
+    # At mid-height, but not so low that the wrist (wider than the fingers) scrapes what the vessel
+    # stands on: a short cup grasped at 3.6 cm dragged the forearm over the table and missed.
+    bottom = p.getAABB(body, physicsClientId=sim.world.cid)[0][2]
+    z = max(pz + hp["grasp_offset"], min(bottom + VESSEL_GRASP_MIN, pz + sim.spec.objects[x].half[2] * 0.6))
     yield from arm.open_gripper()
-    yield from arm.move_to((px - back[0], py - back[1], z + 0.12), orient, hp["speed"])
+    pre = (px - back[0], py - back[1], z + 0.12)
+    # The joint-space swing to the pose beside the vessel can sweep the hand through a neighbour
+    # standing close by (measured: a mug's pick knocked over the full jug beside it); then the hand
+    # turns sideways and goes over to the pose high above along lines, and comes down.
+    others = [sim.body(m.name) for m in sim.movables() if m.name != x]
+    ways = [[arm.ik(pre, orient)]]
+    if others and not sweeps_clear(arm, _swept(arm.joints(), ways[0]), others, margin=0.01):
+        top = max(p.getAABB(b, physicsClientId=sim.world.cid)[1][2] for b in others)
+        try:
+            lines = line_paths(arm, [((pre[0], pre[1], max(pre[2], top + 0.12)), orient), (pre, orient)])
+            ways.insert(0, lines[0] + lines[1])
+        except PolicyFailure:
+            pass
+    way = next((w for w in ways if sweeps_clear(arm, _swept(arm.joints(), w), others, margin=0.01)), ways[-1])
+    yield from arm.move_path(way, hp["speed"] if len(way) == 1 else 1.2)
     yield from arm.move_line((px - back[0], py - back[1], z), orient)
     yield from arm.move_line((px, py, z), orient)
     yield from arm.close_gripper(body)
     yield from arm.move_line((px, py, z + hp["lift"]), orient)
+
+
+def _swept(q0, path, step: float = 0.1) -> list[list[float]]:
+    """The configurations a joint-space move from ``q0`` along ``path`` passes through, no joint
+    turning more than ``step`` (rad) between two of them (what :func:`sweeps_clear` must see)."""
+    out, prev = [], list(q0)
+    for q in path:
+        n = max(1, int(math.ceil(max(abs(a - b) for a, b in zip(prev, q)) / step)))
+        out += [[a + (b - a) * k / n for a, b in zip(prev, q)] for k in range(1, n + 1)]
+        prev = list(q)
+    return out
 
 
 def drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
@@ -93,6 +126,8 @@ POUR_SETBACK = 0.03
 #: Particles short of the amount at which the tilting stops: the ones in the spout still come out
 #: while it turns back.
 POUR_LEAD = 3
+#: Degrees the source turns back when the liquid starts to flow, or flows fast.
+POUR_BACK_OFF = 4.0
 #: Below this tilt (rad) nothing flows out of a half-full source: the turn back about the spout's
 #: lip goes this far.
 POUR_STOP = math.radians(85.0)
@@ -105,6 +140,7 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     src, dst = sim.spec.objects[x], sim.spec.objects[to]
     if src.kind != Kind.VESSEL or dst.kind != Kind.VESSEL:
         raise PolicyFailure(f"pouring needs two vessels ({x} into {to})")
+    yield from navigate(sim, arm, to)  # the mobile robot carries the source to the cup's station
     cap = sim.spec.capacity
     target = int(hp["amount"] * cap)
     (cx, cy, cz), _ = pose(sim, to)
@@ -155,7 +191,7 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     # to flow, then a few degrees at a time, holding the angle while liquid flows, until enough left.
     angle = first
     yield from arm.move_joints(first_q, 1.5, settle=4)
-    last, still, waited = before[x], 0, 0
+    last, still, waited, flowed = before[x], 0, 0, False
     drain = target >= before[x] - 1  # the amount is all there is: pour until nothing is left
     while waited < 1600:
         yield from sim.world.run(8)
@@ -165,11 +201,18 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
         if now == 0 or not drain and (before[x] - now + rate >= target - POUR_LEAD or now <= 1):
             break
         if now < last:
+            if not drain and (last == before[x] or rate >= 2) and angle > first:
+                # The liquid has just started to flow (or flows fast): what is at the lip follows
+                # in a rush (a tall full jug emptied 7 more into a mug after the first 3), so back
+                # off a little and let it come out slowly
+                angle = max(first, angle - math.radians(POUR_BACK_OFF))
+                yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.5, settle=0)
             last, still = now, 0
+            flowed = True
             continue
         still += 8
         if still >= 32 and angle < tilt:
-            angle = min(tilt, angle + math.radians(5.0))
+            angle = min(tilt, angle + math.radians(2.5 if flowed else 5.0))
             yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.0, settle=0)
             still = 0
     # Turn back about the spout's lip first: it stays where it is, so what is in the spout drops

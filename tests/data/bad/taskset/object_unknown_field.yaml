@@ -5,7 +5,7 @@ types:
   item: object
   surface: object
 objects:
-  a: {type: item, description: a cube, colour: red}
+  a: {type: item, description: a cube, weight: 2}
   table: {type: surface, description: a table}
 predicates:
   On: {args: [item, surface], meaning: the item is on the surface}

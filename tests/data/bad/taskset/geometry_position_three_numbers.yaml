@@ -1,0 +1,17 @@
+version: 1
+name: mini
+platform: single-arm
+types:
+  item: object
+  surface: object
+objects:
+  a: {type: item, position: [0.5, 0.1, 0.2], description: a cube}
+  table: {type: surface, description: a table}
+predicates:
+  On: {args: [item, surface], meaning: the item is on the surface}
+  IsHandEmpty: {args: [], meaning: the hand is empty}
+init:
+  - IsHandEmpty()
+  - On(a, table)
+goals:
+  easy: ["On(a, table)"]
