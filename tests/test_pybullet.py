@@ -300,6 +300,26 @@ def test_a_drawer_slides_open_and_shut_and_what_is_in_it_rides_with_it(registry,
         sim.close()
 
 
+def test_a_pick_between_close_neighbours_opens_its_fingers_where_there_is_room(registry):
+    # b and c stand 2.2 cm either side of a along y: fingers opening along y would come down on them
+    text = resolve_taskset_path("cover").read_text().replace(
+        "items: {a: [0.4, -0.15], b: [0.4, 0.0], c: [0.4, 0.15]}", "items: {a: [0.45, 0.0], b: [0.45, 0.062], c: [0.45, -0.062]}")
+    ts = parse_taskset(text, "cover.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        sim.reset(ts.init)
+        where = {n: p.getBasePositionAndOrientation(sim.body(n), physicsClientId=sim.world.cid)[0] for n in "bc"}
+        assert math.dist(where["b"][:2], where["c"][:2]) == pytest.approx(0.124, abs=1e-3)
+        _run_skills(registry, ts, sim, [("pick", "a", "table")])
+        assert A("IsHolding(a)", "On(b, table)", "On(c, table)") <= sim.observe()
+        for n in "bc":
+            now = p.getBasePositionAndOrientation(sim.body(n), physicsClientId=sim.world.cid)[0]
+            assert math.dist(now, where[n]) < 0.003, n  # untouched
+    finally:
+        sim.close()
+
+
 def test_pouring_half_a_bottle(registry, sims):
     ts, sim = sims("pour")
     pt, pol = policy_for(registry, ts, "pour")

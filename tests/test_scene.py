@@ -408,3 +408,43 @@ def test_a_scene_whose_initial_state_cannot_be_built_is_a_clear_error(cli, tmp_p
     code, out, err = cli("scene", path)
     assert code == 1 and "Traceback" not in err
     assert f"{path}: init: simulator 'pybullet' cannot realise the initial state: " in err
+
+
+# -- the mobile platform at scale ---------------------------------------------------------------------
+
+@pytest.mark.parametrize("k", [4, 12, 16])
+def test_mobile_stations_stand_around_the_room_apart_and_each_is_reached_from_its_stand(k):
+    import math
+
+    from cabto.evaluation.scaled import stations_k
+    from cabto.sim.pybullet.scene import STATION_PITCH, build_spec
+
+    spec = build_spec(stations_k(k))
+    tables = spec.of(Kind.SURFACE)
+    assert len(tables) == k and set(spec.stands) == {t.name for t in tables}
+    for i, t in enumerate(tables):
+        for u in tables[i + 1:]:
+            assert math.dist(t.xy, u.xy) >= min(STATION_PITCH, 2 * 1.1 * math.sin(math.pi / k)) - 1e-6
+            # footprints apart (tables are axis-aligned squares)
+            assert abs(t.xy[0] - u.xy[0]) > t.half[0] + u.half[0] or abs(t.xy[1] - u.xy[1]) > t.half[1] + u.half[1]
+        sx, sy, yaw = spec.stands[t.name]
+        # the stand faces its table, half a metre in front of it, inside the ring of tables
+        assert math.dist((sx, sy), t.xy) == pytest.approx(0.5, abs=1e-6)
+        assert math.cos(yaw - math.atan2(t.xy[1] - sy, t.xy[0] - sx)) == pytest.approx(1.0)
+
+
+@pytest.mark.slow
+def test_a_mobile_robot_at_twelve_stations_grounds_and_carries_every_item_round(tmp_path):
+    from cabto.deploy import run_goals
+    from cabto.evaluation.scaled import stations_k
+    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.pipeline import ground_taskset
+    from cabto.io.taskset import dump_taskset
+
+    path = tmp_path / "stations-12.yaml"
+    path.write_text(dump_taskset(stations_k(12)))
+    run = ground_taskset(path, tmp_path / "g", config=GroundingConfig(seed=0), jobs=2, entry_points=False)
+    assert run.report["metrics"]["csr"] == 1.0
+    rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
+    assert all(g["success"] for g in rep["goals"]), rep["goals"]
+    assert len(next(g for g in rep["goals"] if g["goal"] == "round")["actions"]) >= 24  # 12 picks, 12 places

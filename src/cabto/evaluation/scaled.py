@@ -44,6 +44,27 @@ def handover_k(k: int) -> TaskSet:
     return replace(base, name=f"handover-{k}", objects=objects, init=init, goals=goals).validate()
 
 
+def stations_k(k: int) -> TaskSet:
+    """The mobile platform with ``k`` tables around the room, an item on each; goals: one item to the
+    next table (``one``), every item to the next table round (``round``), every item onto the first
+    table (``gather``). Its own vocabulary (no reference domain)."""
+    from cabto.core import Parameter, Platform, Predicate, TypeHierarchy
+
+    items, tables = [f"item{j}" for j in range(k)], [f"table{j}" for j in range(k)]
+    types = TypeHierarchy.from_mapping({"item": "object", "table": "object"})
+    preds = (Predicate("IsHandEmpty", (), "the gripper holds nothing"),
+             Predicate("IsHolding", (Parameter("x", "item"),), "the gripper holds the item"),
+             Predicate("On", (Parameter("x", "item"), Parameter("s", "table")), "the item stands on the table"))
+    objects = tuple(Object(n, "item", f"a small cube {n}") for n in items) + tuple(
+        Object(n, "table", f"table {n}, one station of the room") for n in tables)
+    init = frozenset({Atom("IsHandEmpty", ())} | {Atom("On", (i, t)) for i, t in zip(items, tables)})
+    goals = (("one", frozenset({Atom("On", (items[0], tables[1 % k]))})),
+             ("round", frozenset(Atom("On", (i, tables[(j + 1) % k])) for j, i in enumerate(items))),
+             ("gather", frozenset(Atom("On", (i, tables[0])) for i in items)))
+    return TaskSet(f"stations-{k}", types, preds, objects, init, goals, Platform.MOBILE,
+                   f"A mobile robot and {k} tables around the room, an item on each.", {}).validate()
+
+
 def blocks_n(n: int) -> TaskSet:
     """Blocks with ``n`` blocks in one tower b0 on b1 on ... on the table; goal ``reversed``: the
     tower upside down (b{n-1} on ... on b0 on the table)."""

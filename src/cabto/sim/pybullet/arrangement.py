@@ -315,9 +315,17 @@ class Arrangement:
             bases = [arm.base] if arm is not None else \
                 [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, (surface,))]
             vessel_bases = [a.base for a in self.arms.values() if surface in self.spec.reach.get(a.name, ())]
-        # Vessels are grasped from the side: room for the hand if possible, else a little less.
-        for gap in ((0.12, 0.07) if o.kind == Kind.VESSEL else (0.02,)):
-            for xy in candidates:
+        # Vessels are grasped from the side: room for the hand if possible, else a little less. Other
+        # things: room for a finger beside them if possible (a pick between two neighbours 2 cm away
+        # on both sides pushed one over), else 2 cm.
+        gaps = (0.12, 0.07) if o.kind == Kind.VESSEL else (0.035, 0.02)
+        passes = [(gap, candidates) for gap in gaps]
+        if prefer and o.kind != Kind.VESSEL:
+            # A preferred spot (a hint, or the layout the sampler just chose) is kept wherever it is
+            # valid at all; only the free choice looks for the roomier spots first.
+            passes.insert(0, (gaps[-1], candidates[:1]))
+        for gap, tried in passes:
+            for xy in tried:
                 if abs(xy[0] - s.xy[0]) > mx + 1e-9 or abs(xy[1] - s.xy[1]) > my + 1e-9:
                     continue
                 if bases and not any(REACH_IN <= math.hypot(xy[0] - b[0], xy[1] - b[1]) <= REACH_OUT

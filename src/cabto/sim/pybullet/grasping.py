@@ -40,21 +40,49 @@ def pick(sim, arm, x: str, s: str, hp) -> Iterator[int]:
         return
     yaw = grasp_yaw(orn)
     if sim.spec.objects.get(s) is not None and sim.spec.objects[s].kind == Kind.DRAWER:
-        # In a drawer the hand (20 cm across its fingers) fits between the carcass and the front
-        # plate only turned with its width along the drawer's: of the two grasps along the object's
-        # faces, the one turned nearer a quarter turn from the drawer's yaw (``down(a)`` spreads the
-        # hand along ``a``'s normal)
+        # In a drawer, of the two grasps along the object's faces the one whose fingers open along
+        # the drawer's axis (``down(a)`` opens them along ``a + pi/2``): turned the other way the
+        # hand came down on the carcass's front edge (measured on the mobile base)
         def off(a: float) -> float:
             return abs((a - sim.spec.objects[s].yaw) % math.pi - math.pi / 2)
         yaw = min((yaw, yaw + math.pi / 2), key=off)
-    orient = down(yaw)
     grasp_z = grasp_height(sim, x, hp["grasp_offset"])
+    yaw = _clear_grasp(sim, x, (px, py), grasp_z, yaw)
+    orient = down(yaw)
     yield from arm.open_gripper()
     yield from arm.move_to((px, py, grasp_z + hp["approach"]), orient, hp["speed"])
     yield from arm.move_line((px, py, grasp_z), orient)
     yield from arm.close_gripper(body)
     yield from arm.move_line((px, py, grasp_z + hp["lift"]), orient)
     yield from arm.home()
+
+
+#: How far (m) from the grasp point an open finger reaches (the Panda opens 8 cm; a finger is 1 cm thick).
+FINGER_REACH = 0.05
+
+
+def _clear_grasp(sim, x: str, xy, z: float, yaw: float) -> float:
+    """Of the two top-down grasps along ``x``'s faces, ``yaw`` unless its open fingers come down on a
+    neighbour and the other one's do not (a pick on a crowded table pushed the next box over):
+    ``down(a)`` opens the fingers along ``a + pi/2``."""
+    def clearance(a: float) -> float:
+        d = (math.cos(a + math.pi / 2), math.sin(a + math.pi / 2))
+        tips = [(xy[0] + s * FINGER_REACH * d[0], xy[1] + s * FINGER_REACH * d[1]) for s in (1, -1)]
+        gap = float("inf")
+        for m in sim.movables():
+            if m.name == x:
+                continue
+            lo, hi = p.getAABB(sim.body(m.name), physicsClientId=sim.world.cid)
+            if hi[2] < z - 0.005:  # below the fingertips (what x stands on)
+                continue
+            for tx, ty in tips:
+                gap = min(gap, math.hypot(max(lo[0] - tx, 0.0, tx - hi[0]), max(lo[1] - ty, 0.0, ty - hi[1])))
+        return gap
+    here = clearance(yaw)
+    if here >= 0.01:
+        return yaw
+    other = yaw + math.pi / 2
+    return other if clearance(other) > here else yaw
 
 
 def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
