@@ -448,3 +448,22 @@ def test_a_mobile_robot_at_twelve_stations_grounds_and_carries_every_item_round(
     rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
     assert all(g["success"] for g in rep["goals"]), rep["goals"]
     assert len(next(g for g in rep["goals"] if g["goal"] == "round")["actions"]) >= 24  # 12 picks, 12 places
+
+
+@pytest.mark.slow
+def test_two_arms_hand_twelve_boxes_across_a_crowded_table_without_knocking_one_off(tmp_path):
+    """Handover-12: the left arm picks each box from a crowded table (neighbours a few centimetres
+    away) and hands it over; every goal, all twelve boxes across included, is reached."""
+    from cabto.deploy import run_goals
+    from cabto.evaluation.scaled import handover_k
+    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.pipeline import ground_taskset
+    from cabto.io.taskset import dump_taskset
+
+    path = tmp_path / "handover-12.yaml"
+    path.write_text(dump_taskset(handover_k(12)))
+    run = ground_taskset(path, tmp_path / "g", config=GroundingConfig(seed=0), jobs=2, entry_points=False)
+    assert run.report["metrics"]["csr"] == 1.0
+    rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
+    assert all(g["success"] for g in rep["goals"]), [(g["goal"], g["reason"]) for g in rep["goals"]]
+    assert len(next(g for g in rep["goals"] if g["goal"] == "all")["actions"]) == 36  # pick, hand over, place
