@@ -415,6 +415,16 @@ def test_an_unseen_filing_cabinet_files_two_folders_into_its_drawer_and_deploys(
     assert any(a.startswith("Open") for a in hard["actions"]) and any(a.startswith("Close") for a in hard["actions"])
 
 
+def test_an_unseen_workshop_with_three_tables_around_one_arm_grounds_and_deploys(cli, tmp_path):
+    """A workbench in front of the arm, a shelf on its left and a rack on its right (their words say
+    which side), tools tidied between them, in words the code has not seen."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_workshop.yaml")
+    hard = next(g for g in run["goals"] if g["goal"] == "hard")
+    assert {"StoredOn(hammer, rack)", "StoredOn(wrench, shelf)", "StoredOn(chisel, rack)"} <= set(hard["final_state"])
+
+
 @pytest.mark.slow
 def test_an_unseen_mobile_kitchen_heats_a_bowl_and_pours_milk_and_deploys(cli, tmp_path):
     """The issue's mobile kitchen: a bowl goes In the microwave (an appliance with a door, an interior

@@ -467,3 +467,54 @@ def test_two_arms_hand_twelve_boxes_across_a_crowded_table_without_knocking_one_
     rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
     assert all(g["success"] for g in rep["goals"]), [(g["goal"], g["reason"]) for g in rep["goals"]]
     assert len(next(g for g in rep["goals"] if g["goal"] == "all")["actions"]) == 36  # pick, hand over, place
+
+
+def test_tables_beside_a_fixed_arm_go_on_the_side_their_words_say_within_reach():
+    import math
+
+    from cabto.sim.pybullet.scene import REACH_OUT, build_spec
+
+    from conftest import DATA
+
+    spec = build_spec(load_taskset(DATA / "unseen_workshop.yaml"))
+    bench, shelf, rack = (spec.objects[n] for n in ("workbench", "shelf", "rack"))
+    assert shelf.xy[1] > 0 > rack.xy[1]  # "on the arm's left" / "on the arm's right"
+    tables = (bench, shelf, rack)
+    for i, t in enumerate(tables):
+        # most of each table within the arm's reach: its centre and its nearest half
+        assert math.hypot(*t.xy) < REACH_OUT
+        for u in tables[i + 1:]:
+            assert abs(t.xy[0] - u.xy[0]) > t.half[0] + u.half[0] or abs(t.xy[1] - u.xy[1]) > t.half[1] + u.half[1]
+
+
+def test_fixtures_beside_a_fixed_arm_face_it_and_keep_clear_of_its_tables():
+    import math
+
+    from cabto.sim.pybullet.scene import _footprint, build_spec
+
+    from conftest import DATA
+
+    text = (DATA / "unseen_filing.yaml").read_text().replace(
+        "  desk: {type: furniture, description: the office desk}\n",
+        "  desk: {type: furniture, description: the office desk}\n"
+        "  side: {type: furniture, description: a side table on the left}\n"
+        "  safe: {type: storage, description: a safe with a door}\n")
+    ts = parse_taskset(text, "filing.yaml")
+    spec = build_spec(ts)
+    tables = [spec.objects[n] for n in ("desk", "side")]
+    for name, kind in (("cabinet", Kind.DRAWER), ("safe", Kind.DOOR)):
+        f = spec.objects[name]
+        assert f.kind is kind
+        assert math.cos(f.yaw - math.atan2(-f.xy[1], -f.xy[0])) == pytest.approx(1.0)  # its front faces the arm
+        for px, py in _footprint(f):  # the drawer pulled out included
+            assert all(abs(px - t.xy[0]) >= t.half[0] or abs(py - t.xy[1]) >= t.half[1] for t in tables)
+
+
+def test_more_tables_than_fit_around_one_arm_is_an_error_naming_the_hint(cli, tmp_path):
+    extra = "".join(f"  t{i}: {{type: surface, description: table {i}}}\n" for i in range(5))
+    path = tmp_path / "tables.yaml"
+    path.write_text(COVER.replace("  table: {type: surface, description: the table in front of the robot}\n",
+                                  "  table: {type: surface, description: the table in front of the robot}\n" + extra))
+    code, out, err = cli("scene", path)
+    assert code == 1 and "Traceback" not in err
+    assert "6 tables do not fit around one fixed arm (at most 5); give their positions: in the task set" in err

@@ -139,8 +139,8 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             kind, why = Kind.APPLIANCE, "called or typed as an appliance"
         elif w & {"drawer", "drawers"} and not tw & {"oven", "microwave", "fridge", "door"}:
             kind, why = Kind.DRAWER, "called, typed or described as a drawer"
-        elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe"}:
-            kind, why = Kind.DOOR, "called or typed as something with a door"
+        elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe", "safe", "locker"} or "door" in w:
+            kind, why = Kind.DOOR, "called, typed or described as something with a door"
         elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
             kind, why = Kind.SWITCH, "called or typed as a switch"
         elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray", "crate", "carton"}:

@@ -158,8 +158,20 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     else:
         places_unhinted = [n for n, k in kinds.items() if k == Kind.PLACE and n not in (scene.get("places") or {})]
         on_table = sum(1 for n, k in kinds.items() if k in MOVABLE)
-        for k, n in enumerate(tables):
-            half, xy = (0.2, 0.36, 0.01), (0.5, 0.8 * k)
+        free = [n for n in tables if n not in geo or geo[n].position is None]  # laid out here
+        if len(free) > len(SIDE_TABLES) + 1:
+            raise UnsupportedError(f"task set {ts.name!r}: {len(free)} tables do not fit around one fixed arm "
+                                   f"(at most {len(SIDE_TABLES) + 1}); give their positions: in the task set")
+        slots = list(SIDE_TABLES)
+        for n in tables:
+            k = free.index(n) if n in free else 0
+            if k == 0:
+                half, xy = (0.2, 0.36, 0.01), (0.5, 0.0)
+            else:  # the next side slot, on the side the table's words say if they say one
+                side = _surface_side(n, descs[n])
+                slot = next((t for t in slots if side * t[1][1] > 0), slots[0])
+                slots.remove(slot)
+                half, xy = slot
             if k == 0 and (len(places_unhinted) > ROW_PLACES or on_table > 8):
                 # A crowded scene: the main table grows to what the arm reaches (places in a grid at
                 # the far side, the items' free spots nearer the base; see free_spot's reach test).
@@ -289,6 +301,11 @@ def _declared(o: ObjectSpec, g) -> ObjectSpec:
         o.rgba = g.rgba
     return o
 
+
+#: Tables beyond the first around a fixed single arm (half extents, centre): to its left and right,
+#: then behind it on either side, each within the arm's reach (``REACH_OUT``) over most of it.
+SIDE_TABLES = (((0.18, 0.18, 0.01), (0.05, 0.6)), ((0.18, 0.18, 0.01), (0.05, -0.6)),
+               ((0.18, 0.18, 0.01), (-0.42, 0.42)), ((0.18, 0.18, 0.01), (-0.42, -0.42)))
 
 #: Half extents (m) of each fixture kind: a chest with a lid or door, a drawer cabinet, a switch post.
 FIXTURE_HALF = {Kind.DOOR: (0.12, 0.2, 0.08), Kind.APPLIANCE: (0.12, 0.2, 0.08), Kind.DRAWER: (0.15, 0.17, 0.08),
