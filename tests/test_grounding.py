@@ -425,6 +425,17 @@ def test_an_unseen_workshop_with_three_tables_around_one_arm_grounds_and_deploys
     assert {"StoredOn(hammer, rack)", "StoredOn(wrench, shelf)", "StoredOn(chisel, rack)"} <= set(hard["final_state"])
 
 
+def test_an_unseen_dairy_fills_a_glass_to_the_level_each_goal_asks_and_deploys(cli, tmp_path):
+    """Brim/Half/Dry of cream ("holds no cream" is a level, whatever the liquid): half full in one
+    pour, full in two, the jug emptied; every goal reached on the robot."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_dairy.yaml")
+    final = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
+    assert "Half(glass)" in final["half"] and "Brim(glass)" in final["full"] and "Dry(jug)" in final["emptied"]
+    assert sum(a.startswith("Pour") for a in next(g for g in run["goals"] if g["goal"] == "full")["actions"]) == 2
+
+
 @pytest.mark.slow
 def test_an_unseen_mobile_kitchen_heats_a_bowl_and_pours_milk_and_deploys(cli, tmp_path):
     """The issue's mobile kitchen: a bowl goes In the microwave (an appliance with a door, an interior

@@ -107,6 +107,19 @@ def test_a_dual_arm_scene_with_letter_arms_builds(cli, tmp_path):
     assert desc["arms"] == {"p": ["west"], "q": ["east"]}  # reach as the task set states it
 
 
+def test_a_dual_arm_set_with_letter_arms_grounds_and_deploys(cli, tmp_path):
+    # the issue's case: arms typed `agent`, named by letters, described as "the first Franka arm"
+    path = tmp_path / "letter_relay.yaml"
+    path.write_text(LETTER_ARMS)
+    code, out, err = cli("ground", path, "--out", tmp_path / "g", "-q", "--jobs", "2")
+    assert code == 0, err
+    assert json.loads((tmp_path / "g" / "report.json").read_text())["metrics"]["csr"] == 1.0
+    code, out, err = cli("run", path, "--system", tmp_path / "g" / "system.json", "--out", tmp_path / "r")
+    assert code == 0, err
+    run = json.loads((tmp_path / "r" / "run.json").read_text())
+    assert run["goals"][0]["success"] and any(a.startswith("Handover") for a in run["goals"][0]["actions"])
+
+
 # -- scenes that grow (issue 19, part 1) ------------------------------------------------------------
 
 @pytest.mark.parametrize("k", [3, 6, 9, 12])

@@ -44,7 +44,9 @@ _MEANING_RULES = [
     (1, r"\bnothing (lies|stands|rests|sits|is) (on|in)\b|\b(vacant|unoccupied)\b", "empty"),
     # a vessel's levels, before "holds": "holds no water" is a level, not a grasp
     (1, r"\bhalf[ -]full\b|\bhalf[ -]filled\b", "halffull"),
-    (1, r"\b(holds|contains|has) no (water|liquid|milk|juice|tea|coffee)\b|\bis (empty|dry)\b", "empty"),
+    # "holds no cream", "contains no sand": empty, whatever it would hold (a vessel's level or a
+    # container's contents; the object's kind tells which)
+    (1, r"\b(holds|contains|has) no [a-z]+\b|\bis (empty|dry)\b", "empty"),
     (1, r"\b(is )?full( of| to the brim)?\b|\bbrimming\b", "full"),
     (None, r"\b(holds|holding|is holding|grasps|carries)\b", "holding"),
     (2, r"\b(lies|stands|rests|sits|is placed|is) (on|upon|at|atop)\b", "on"),
