@@ -1,6 +1,7 @@
 """The scene as a first-class thing: declared kinds, inference from roles, `cabto scene`."""
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -531,3 +532,31 @@ def test_more_tables_than_fit_around_one_arm_is_an_error_naming_the_hint(cli, tm
     code, out, err = cli("scene", path)
     assert code == 1 and "Traceback" not in err
     assert "6 tables do not fit around one fixed arm (at most 5); give their positions: in the task set" in err
+
+
+@pytest.mark.parametrize("k", [3, 6, 12])
+def test_places_on_a_two_arm_platform_lie_on_the_table_their_words_say_within_that_arms_reach(k):
+    import math
+
+    from cabto.core import Object, TypeHierarchy
+    from cabto.evaluation.scaled import handover_k
+    from cabto.sim.pybullet.scene import REACH_OUT, build_spec
+
+    # Handover-K's boxes, and K marked squares: the first half "on the left table", the rest "on the right"
+    ts = handover_k(k)
+    ts = replace(ts, types=TypeHierarchy.from_mapping({**dict(ts.types.parents), "place": "object"}),
+                 objects=ts.objects + tuple(Object(f"p{j}", "place", "a marked square on the "
+                                                   + ("left" if j < k / 2 else "right") + " table")
+                                            for j in range(k)))
+    spec = build_spec(ts)
+    for j in range(k):
+        q = spec.objects[f"p{j}"]
+        table = spec.objects[q.support]
+        assert q.support == ("left_table" if j < k / 2 else "right_table")
+        assert abs(q.xy[0] - table.xy[0]) + q.half[0] <= table.half[0] + 1e-9
+        assert abs(q.xy[1] - table.xy[1]) + q.half[1] <= table.half[1] + 1e-9
+        arm = spec.arms["left_franka" if j < k / 2 else "right_franka"]
+        assert math.dist(q.xy, arm) <= REACH_OUT
+        for i in range(j):
+            r = spec.objects[f"p{i}"]
+            assert abs(q.xy[0] - r.xy[0]) > q.half[0] + r.half[0] or abs(q.xy[1] - r.xy[1]) > q.half[1] + r.half[1]

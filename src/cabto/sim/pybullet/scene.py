@@ -134,17 +134,22 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         used: dict[float, int] = {}
         at = {a.args[1]: a.args[0] for a in sorted(ts.init) if roles.get(a.predicate) == "on"
               and len(a.args) == 2 and kinds.get(a.args[0]) == Kind.ARM}  # table -> the arm standing at it
+        sides = {}
         for n in tables:
             side = _surface_side(n, descs[n])
             if not side and n in at and at[n] in arm_xy:  # the arm's own table, on its side
                 side = 1.0 if arm_xy[at[n]][1] > 0 else -1.0
+            sides[n] = side
+        place_table = _assign_places(kinds, descs, sides, scene, geo)
+        for n in tables:
+            side = sides[n]
             k = used.get(side, 0)
             used[side] = k + 1
             x, y = slots[side]
             carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
             wet = any(init_support.get(m) == n and kinds[m] == Kind.VESSEL for m in kinds)
             half = (0.18, 0.28, 0.01) if carries else (0.2, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
-            if crowded and not carries and not wet and side:
+            if (crowded or n in place_table.values()) and not carries and not wet and side:
                 # Room for every movable of the scene (all may end up here): the table grows outwards,
                 # its inner edge where it was, so the other arm reaches no more of it than before.
                 half = (0.16, 0.28, 0.01)
@@ -153,6 +158,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                                    rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
+        bases = {n: arm_xy[at[n]] if at.get(n) in arm_xy else min(arm_xy.values(), key=lambda b: abs(b[1] - sides[n]))
+                 for n in tables}
     elif ts.platform == Platform.MOBILE:
         _lay_out_stations(ts, spec, kinds, tables, scene, geo)
     else:
@@ -190,11 +197,20 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                                                xy=(base.xy[0], base.xy[1] - base.half[1] + 0.1 + 0.2 * k),
                                                rgba=(0.4, 0.3, 0.2, 1)), geo.get(n))
 
-    # Places: marked squares on the (first) table, at hinted or evenly spread positions.
+    # Places: marked squares on the (first) table, at hinted or evenly spread positions; on the
+    # dual-arm platform spread over the tables (as their words say, else in turn), in a grid each.
     places = [n for n, k in kinds.items() if k == Kind.PLACE]
     hinted = scene.get("places", {}) or {}
     main = spec.objects[tables[0]] if tables else None
-    grid = _place_grid(main, [n for n in places if n not in hinted], spec) if main is not None else {}
+    if ts.platform == Platform.DUAL_ARM:
+        grid = {}
+        for t in tables:
+            on_t = [n for n in places if place_table.get(n) == t]
+            if on_t:
+                grid.update(_place_grid(spec.objects[t], on_t, bases[t], always=True, strip=0.06))
+    else:
+        grid = _place_grid(main, [n for n in places if n not in hinted], next(iter(spec.arms.values()))) \
+            if main is not None else {}
     for k, n in enumerate(places):
         if n in hinted:
             xy = tuple(hinted[n])
@@ -204,9 +220,10 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             xy = (main.xy[0] + 0.08, main.xy[1] + (k - (len(places) - 1) / 2) * 0.15)
         else:
             raise UnsupportedError(f"task set {ts.name!r}: place {n!r} needs a table to lie on")
+        table = place_table.get(n) if ts.platform == Platform.DUAL_ARM else None
         spec.objects[n] = _declared(ObjectSpec(n, Kind.PLACE, half=(0.035, 0.035, 0.0005), xy=xy,  # type: ignore[arg-type]
-                                               support=main.name if main else None, rgba=(0.3, 0.3, 0.3, 1)),
-                                    geo.get(n))
+                                               support=table or (main.name if main else None),
+                                               rgba=(0.3, 0.3, 0.3, 1)), geo.get(n))
 
     # Open boxes and items.
     size_hint = scene.get("item_size") or scene.get("block_size")
@@ -255,20 +272,41 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     return spec
 
 
-def _place_grid(table: ObjectSpec, names: list[str], spec: SceneSpec) -> dict[str, tuple[float, float]]:
-    """Positions for more places than fit a row (``ROW_PLACES``): rows across the table from its far
-    side towards the arm, each as wide as the arm reaches there (``REACH_OUT``), centred on the table;
-    a row nearest the arm is left for the items. ``{}`` when a row is enough (the layout of old)."""
-    if len(names) <= ROW_PLACES:
+def _assign_places(kinds, descs, sides: dict[str, float], scene, geo) -> dict[str, str]:
+    """Dual-arm platform: the table each place (without a hinted or declared position) lies on: the
+    one on the side its words say (left, right, centre), else the first table. (Not the tables in
+    turn: no atom says which arm reaches a place, so a model learned for one arm's places would
+    claim the other arm's too.)"""
+    hinted = scene.get("places", {}) or {}
+    tables = list(sides)
+    first = tables[0] if tables else None
+    out = {}
+    for n, k in kinds.items():
+        if k != Kind.PLACE or n in hinted or (geo.get(n) is not None and geo[n].position is not None) or not tables:
+            continue
+        w = words(n, descs[n])
+        side = 1.0 if "left" in w else -1.0 if "right" in w else 0.0 if w & {"centre", "center", "middle"} else None
+        match = [t for t in tables if sides[t] == side] if side is not None else []
+        out[n] = match[0] if match else first
+    return out
+
+
+def _place_grid(table: ObjectSpec, names: list[str], base, always: bool = False,
+                strip: float = 0.12) -> dict[str, tuple[float, float]]:
+    """Positions for more places than fit a row (``ROW_PLACES``), or for all with ``always``: rows
+    across the table from its far side towards the arm at ``base``, each as wide as the arm reaches
+    there (``REACH_OUT``), centred on the table; a ``strip`` nearest the arm is left for the items.
+    ``{}`` when a row is enough (the layout of old)."""
+    if len(names) <= ROW_PLACES and not always:
         return {}
-    bx, by = next(iter(spec.arms.values()))
+    bx, by = base
     half_place = 0.035
     x_far = table.xy[0] + table.half[0] - half_place - 0.025
     out: dict[str, tuple[float, float]] = {}
     rest = list(names)
     x = x_far
     while rest:
-        if x - half_place < table.xy[0] - table.half[0] + 0.12:  # keep a strip for the items
+        if x - half_place < table.xy[0] - table.half[0] + strip:  # keep a strip for the items
             raise UnsupportedError(f"{len(names)} places do not fit on table {table.name!r} within the arm's "
                                    "reach; give their positions in the task set's scene: places")
         # half the row's width: on the table, and every centre within reach of the arm's base
