@@ -560,3 +560,31 @@ def test_places_on_a_two_arm_platform_lie_on_the_table_their_words_say_within_th
         for i in range(j):
             r = spec.objects[f"p{i}"]
             assert abs(q.xy[0] - r.xy[0]) > q.half[0] + r.half[0] or abs(q.xy[1] - r.xy[1]) > q.half[1] + r.half[1]
+
+
+def test_each_arms_skills_reach_the_places_on_its_own_table():
+    from cabto.evaluation.scaled import dual_cover_k
+    from cabto.plugins import PluginRegistry
+
+    ts = dual_cover_k(3)
+    skills = {s.name: s for s in PluginRegistry(entry_points=False).create("policy", "scripted").skills(ts)}
+    reach = dict(skills["place"].reach)
+    assert set(reach["right_franka"]) == {"right_table", "p0", "p1", "p2"}
+    assert set(reach["left_franka"]) == {"left_table"}
+
+
+@pytest.mark.slow
+def test_two_arms_hand_items_over_onto_places_on_the_other_arms_table_and_deploy(tmp_path):
+    from cabto.deploy import run_goals
+    from cabto.evaluation.scaled import dual_cover_k
+    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.pipeline import ground_taskset
+    from cabto.io.taskset import dump_taskset
+
+    path = tmp_path / "dual-cover-3.yaml"
+    path.write_text(dump_taskset(dual_cover_k(3)))
+    run = ground_taskset(path, tmp_path / "g", config=GroundingConfig(seed=0), jobs=2, entry_points=False)
+    assert run.report["metrics"]["csr"] == 1.0
+    rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
+    assert all(g["success"] for g in rep["goals"]), [(g["goal"], g["reason"]) for g in rep["goals"]]
+    assert sum(a.startswith("Handover") for a in next(g for g in rep["goals"] if g["goal"] == "all")["actions"]) == 3

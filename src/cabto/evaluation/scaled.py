@@ -65,6 +65,34 @@ def stations_k(k: int) -> TaskSet:
                    f"A mobile robot and {k} tables around the room, an item on each.", {}).validate()
 
 
+def dual_cover_k(k: int) -> TaskSet:
+    """Cover on the dual-arm platform: ``k`` items on the left arm's table, ``k`` marked places on the
+    right arm's (their descriptions say so), so that every item is handed over; goals: one item on
+    its place (``one``), every item on its place (``all``). Its own vocabulary (no reference domain)."""
+    from cabto.core import Parameter, Platform, Predicate, TypeHierarchy
+
+    items, places = [f"i{j}" for j in range(k)], [f"p{j}" for j in range(k)]
+    types = TypeHierarchy.from_mapping({"robot": "object", "item": "object", "location": "object",
+                                        "place": "location", "surface": "location"})
+    preds = (Predicate("IsHandEmpty", (Parameter("r", "robot"),), "the robot's gripper holds nothing"),
+             Predicate("IsHolding", (Parameter("r", "robot"), Parameter("x", "item")), "the robot holds the item"),
+             Predicate("IsEmpty", (Parameter("p", "place"),), "nothing stands on the place"),
+             Predicate("On", (Parameter("x", "object"), Parameter("s", "location")),
+                       "the item rests on the place or surface; a robot stands at its table"))
+    objects = (Object("left_franka", "robot", "the left Franka arm"), Object("right_franka", "robot", "the right Franka arm"),
+               Object("left_table", "surface", "the table on the left"),
+               Object("right_table", "surface", "the table on the right"))
+    objects += tuple(Object(i, "item", f"a small cube {i}") for i in items)
+    objects += tuple(Object(p, "place", f"a marked square {p} on the right table") for p in places)
+    init = {Atom("IsHandEmpty", ("left_franka",)), Atom("IsHandEmpty", ("right_franka",)),
+            Atom("On", ("left_franka", "left_table")), Atom("On", ("right_franka", "right_table"))}
+    init |= {Atom("On", (i, "left_table")) for i in items} | {Atom("IsEmpty", (p,)) for p in places}
+    goals = (("one", frozenset({Atom("On", (items[0], places[0]))})),
+             ("all", frozenset(Atom("On", (i, p)) for i, p in zip(items, places))))
+    return TaskSet(f"dual-cover-{k}", types, preds, objects, frozenset(init), goals, Platform.DUAL_ARM,
+                   f"Two arms, {k} items on the left table and {k} places on the right one.", {}).validate()
+
+
 def blocks_n(n: int) -> TaskSet:
     """Blocks with ``n`` blocks in one tower b0 on b1 on ... on the table; goal ``reversed``: the
     tower upside down (b{n-1} on ... on b0 on the table)."""

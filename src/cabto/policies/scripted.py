@@ -20,7 +20,7 @@ from typing import Iterator
 from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
-from cabto.scene import Semantics, arm_reach, classify, movable_sizes, too_big_for_one_gripper
+from cabto.scene import Semantics, arm_reach, classify, movable_sizes, place_tables, too_big_for_one_gripper
 
 HYPER = {
     "approach": HyperParameter("approach", 0.10, 0.06, 0.18, "height above the grasp or drop pose (m)"),
@@ -151,7 +151,10 @@ def catalogue(ts) -> list[Skill]:
         reach = arm_reach(ts, kinds)
         boards = {a.args[0]: a.args[1] for a in ts.init if len(a.args) == 2
                   and kinds.get(a.args[0]) == "surface" and kinds.get(a.args[1]) == "surface"}
-        spans = tuple((arm, tuple(sorted(reach[arm] | {b for b, t in boards.items() if t in reach[arm]})))
+        # and the marked places on them (where the simulator lays them out: cabto.scene.place_tables)
+        places = place_tables(ts, kinds)
+        spans = tuple((arm, tuple(sorted(reach[arm] | {b for b, t in boards.items() if t in reach[arm]}
+                                         | {q for q, t in places.items() if t in reach[arm]})))
                       for arm in arms if reach[arm] != frozenset(surfaces))
         out = [replace(s, reach=spans) for s in out]
     return out

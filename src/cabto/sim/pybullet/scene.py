@@ -16,8 +16,8 @@ from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError, UnsupportedError
 from cabto.sim.pybullet.fixtures import DRAWER_TRAVEL
 from cabto.scene import (
-    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, classify, declared_geometry, movable_size, predicate_roles,
-    words,
+    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, classify, declared_geometry, movable_size, place_tables,
+    predicate_roles, table_sides, words,
 )
 
 #: The kinds this simulator builds.
@@ -134,13 +134,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         used: dict[float, int] = {}
         at = {a.args[1]: a.args[0] for a in sorted(ts.init) if roles.get(a.predicate) == "on"
               and len(a.args) == 2 and kinds.get(a.args[0]) == Kind.ARM}  # table -> the arm standing at it
-        sides = {}
-        for n in tables:
-            side = _surface_side(n, descs[n])
-            if not side and n in at and at[n] in arm_xy:  # the arm's own table, on its side
-                side = 1.0 if arm_xy[at[n]][1] > 0 else -1.0
-            sides[n] = side
-        place_table = _assign_places(kinds, descs, sides, scene, geo)
+        sides = table_sides(ts, kinds)  # the arm's own table on its side, unless its words say
+        place_table = place_tables(ts, kinds)
         for n in tables:
             side = sides[n]
             k = used.get(side, 0)
@@ -270,25 +265,6 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
         spec.observed_reach[name] = frozenset(on)
     return spec
-
-
-def _assign_places(kinds, descs, sides: dict[str, float], scene, geo) -> dict[str, str]:
-    """Dual-arm platform: the table each place (without a hinted or declared position) lies on: the
-    one on the side its words say (left, right, centre), else the first table. (Not the tables in
-    turn: no atom says which arm reaches a place, so a model learned for one arm's places would
-    claim the other arm's too.)"""
-    hinted = scene.get("places", {}) or {}
-    tables = list(sides)
-    first = tables[0] if tables else None
-    out = {}
-    for n, k in kinds.items():
-        if k != Kind.PLACE or n in hinted or (geo.get(n) is not None and geo[n].position is not None) or not tables:
-            continue
-        w = words(n, descs[n])
-        side = 1.0 if "left" in w else -1.0 if "right" in w else 0.0 if w & {"centre", "center", "middle"} else None
-        match = [t for t in tables if sides[t] == side] if side is not None else []
-        out[n] = match[0] if match else first
-    return out
 
 
 def _place_grid(table: ObjectSpec, names: list[str], base, always: bool = False,
