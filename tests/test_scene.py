@@ -447,40 +447,39 @@ def test_mobile_stations_stand_around_the_room_apart_and_each_is_reached_from_it
         assert math.cos(yaw - math.atan2(t.xy[1] - sy, t.xy[0] - sx)) == pytest.approx(1.0)
 
 
-@pytest.mark.slow
-def test_a_mobile_robot_at_twelve_stations_grounds_and_carries_every_item_round(tmp_path):
+
+def _ground_and_run(tmp_path, ts):
+    """Ground a generated task set (offline, seed 0, two workers), check CSR 100 %, deploy every goal."""
     from cabto.deploy import run_goals
-    from cabto.evaluation.scaled import stations_k
     from cabto.grounding.loop import GroundingConfig
     from cabto.grounding.pipeline import ground_taskset
     from cabto.io.taskset import dump_taskset
 
-    path = tmp_path / "stations-12.yaml"
-    path.write_text(dump_taskset(stations_k(12)))
+    path = tmp_path / f"{ts.name}.yaml"
+    path.write_text(dump_taskset(ts))
     run = ground_taskset(path, tmp_path / "g", config=GroundingConfig(seed=0), jobs=2, entry_points=False)
     assert run.report["metrics"]["csr"] == 1.0
     rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
-    assert all(g["success"] for g in rep["goals"]), rep["goals"]
-    assert len(next(g for g in rep["goals"] if g["goal"] == "round")["actions"]) >= 24  # 12 picks, 12 places
+    assert all(g["success"] for g in rep["goals"]), [(g["goal"], g["reason"]) for g in rep["goals"]]
+    return {g["goal"]: g for g in rep["goals"]}
+
+
+@pytest.mark.slow
+def test_a_mobile_robot_at_twelve_stations_grounds_and_carries_every_item_round(tmp_path):
+    from cabto.evaluation.scaled import stations_k
+
+    goals = _ground_and_run(tmp_path, stations_k(12))
+    assert len(goals["round"]["actions"]) >= 24  # 12 picks, 12 places
 
 
 @pytest.mark.slow
 def test_two_arms_hand_twelve_boxes_across_a_crowded_table_without_knocking_one_off(tmp_path):
     """Handover-12: the left arm picks each box from a crowded table (neighbours a few centimetres
     away) and hands it over; every goal, all twelve boxes across included, is reached."""
-    from cabto.deploy import run_goals
     from cabto.evaluation.scaled import handover_k
-    from cabto.grounding.loop import GroundingConfig
-    from cabto.grounding.pipeline import ground_taskset
-    from cabto.io.taskset import dump_taskset
 
-    path = tmp_path / "handover-12.yaml"
-    path.write_text(dump_taskset(handover_k(12)))
-    run = ground_taskset(path, tmp_path / "g", config=GroundingConfig(seed=0), jobs=2, entry_points=False)
-    assert run.report["metrics"]["csr"] == 1.0
-    rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
-    assert all(g["success"] for g in rep["goals"]), [(g["goal"], g["reason"]) for g in rep["goals"]]
-    assert len(next(g for g in rep["goals"] if g["goal"] == "all")["actions"]) == 36  # pick, hand over, place
+    goals = _ground_and_run(tmp_path, handover_k(12))
+    assert len(goals["all"]["actions"]) == 36  # pick, hand over, place
 
 
 def test_tables_beside_a_fixed_arm_go_on_the_side_their_words_say_within_reach():
@@ -575,16 +574,7 @@ def test_each_arms_skills_reach_the_places_on_its_own_table():
 
 @pytest.mark.slow
 def test_two_arms_hand_items_over_onto_places_on_the_other_arms_table_and_deploy(tmp_path):
-    from cabto.deploy import run_goals
     from cabto.evaluation.scaled import dual_cover_k
-    from cabto.grounding.loop import GroundingConfig
-    from cabto.grounding.pipeline import ground_taskset
-    from cabto.io.taskset import dump_taskset
 
-    path = tmp_path / "dual-cover-3.yaml"
-    path.write_text(dump_taskset(dual_cover_k(3)))
-    run = ground_taskset(path, tmp_path / "g", config=GroundingConfig(seed=0), jobs=2, entry_points=False)
-    assert run.report["metrics"]["csr"] == 1.0
-    rep = run_goals(path, tmp_path / "g" / "system.json", seed=0, frames=False, entry_points=False)
-    assert all(g["success"] for g in rep["goals"]), [(g["goal"], g["reason"]) for g in rep["goals"]]
-    assert sum(a.startswith("Handover") for a in next(g for g in rep["goals"] if g["goal"] == "all")["actions"]) == 3
+    goals = _ground_and_run(tmp_path, dual_cover_k(3))
+    assert sum(a.startswith("Handover") for a in goals["all"]["actions"]) == 3

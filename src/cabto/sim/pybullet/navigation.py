@@ -7,6 +7,7 @@ from typing import Iterator
 
 from cabto.plugins.interfaces import PolicyFailure
 from cabto.scene import Kind
+from cabto.sim.pybullet.panda import line_path
 
 
 def station_of(sim, name: str) -> str | None:
@@ -56,8 +57,6 @@ def _carry_pose(arm) -> Iterator[int]:
     Cartesian line, upright: the joint-space move home tilts it on the way and spills what it
     holds (measured: a full jug arrived empty). A side grasp far out often leaves the wrist near
     a limit that allows no lift at all; then it only comes in."""
-    from cabto.sim.pybullet.panda import line_path
-
     pos, orn = arm.ee_pose()
     dx, dy = pos[0] - arm.base[0], pos[1] - arm.base[1]
     r = math.hypot(dx, dy)

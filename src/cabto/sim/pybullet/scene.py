@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError, UnsupportedError
-from cabto.sim.pybullet.fixtures import DRAWER_TRAVEL
 from cabto.scene import (
     CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, classify, declared_geometry, movable_size, place_tables,
-    predicate_roles, table_sides, words,
+    predicate_roles, side_of, table_sides, words,
 )
+from cabto.sim.pybullet.fixtures import DRAWER_TRAVEL
 
 #: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH}
@@ -70,15 +70,6 @@ class SceneSpec:
 PALETTE = list(COLOURS.values())
 
 
-def _surface_side(name: str, desc: str) -> float:
-    w = words(name, desc)
-    if "left" in w:
-        return 1.0
-    if "right" in w:
-        return -1.0
-    return 0.0
-
-
 def build_spec(ts: TaskSet) -> SceneSpec:
     """Lay out the scene of ``ts`` (deterministic: no randomness here)."""
     kinds = classify(ts)
@@ -107,7 +98,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         if len(arms) != 2:
             raise UnsupportedError(f"task set {ts.name!r}: a dual-arm scene needs exactly two arm objects, "
                                    f"found {len(arms)}")
-        arms.sort(key=lambda n: -_surface_side(n, descs[n]) or 0)
+        arms.sort(key=lambda n: -side_of(n, descs[n]) or 0)
         arm_xy = {arms[0]: (0.0, spacing / 2), arms[1]: (0.0, -spacing / 2)}
     else:
         if len(arms) > 1:
@@ -170,7 +161,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             if k == 0:
                 half, xy = (0.2, 0.36, 0.01), (0.5, 0.0)
             else:  # the next side slot, on the side the table's words say if they say one
-                side = _surface_side(n, descs[n])
+                side = side_of(n, descs[n])
                 slot = next((t for t in slots if side * t[1][1] > 0), slots[0])
                 slots.remove(slot)
                 half, xy = slot
