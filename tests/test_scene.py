@@ -505,14 +505,8 @@ def test_fixtures_beside_a_fixed_arm_face_it_and_keep_clear_of_its_tables():
 
     from cabto.sim.pybullet.scene import _footprint, build_spec
 
-    from conftest import DATA
-
-    text = (DATA / "unseen_filing.yaml").read_text().replace(
-        "  desk: {type: furniture, description: the office desk}\n",
-        "  desk: {type: furniture, description: the office desk}\n"
-        "  side: {type: furniture, description: a side table on the left}\n"
-        "  safe: {type: storage, description: a safe with a door}\n")
-    ts = parse_taskset(text, "filing.yaml")
+    ts = _filing_with("  side: {type: furniture, description: a side table on the left}\n"
+                      "  safe: {type: storage, description: a safe with a door}\n")
     spec = build_spec(ts)
     tables = [spec.objects[n] for n in ("desk", "side")]
     for name, kind in (("cabinet", Kind.DRAWER), ("safe", Kind.DOOR)):
@@ -578,3 +572,45 @@ def test_two_arms_hand_items_over_onto_places_on_the_other_arms_table_and_deploy
 
     goals = _ground_and_run(tmp_path, dual_cover_k(3))
     assert sum(a.startswith("Handover") for a in goals["all"]["actions"]) == 3
+
+
+def _filing_with(extra: str):
+    """The unseen filing cabinet with more objects beside its desk."""
+    text = (DATA / "unseen_filing.yaml").read_text().replace(
+        "  desk: {type: furniture, description: the office desk}\n",
+        "  desk: {type: furniture, description: the office desk}\n" + extra)
+    return parse_taskset(text, "filing.yaml")
+
+
+def test_a_declared_fixture_position_is_where_it_stands():
+    from cabto.sim.pybullet.scene import build_spec
+
+    text = (DATA / "unseen_filing.yaml").read_text().replace("cabinet: {type: storage,",
+                                                             "cabinet: {type: storage, position: [0.3, 0.62],")
+    spec = build_spec(parse_taskset(text, "filing.yaml"))
+    cab = spec.objects["cabinet"]
+    assert cab.xy == (0.3, 0.62)  # not the first free side angle the layout would choose
+    assert build_spec(load_taskset(DATA / "unseen_filing.yaml")).objects["cabinet"].xy != cab.xy
+
+
+def test_fixtures_with_no_room_beside_the_tables_are_an_error_naming_the_hint():
+    from cabto.errors import UnsupportedError
+    from cabto.sim.pybullet.scene import build_spec
+
+    many = "".join(f"  safe{i}: {{type: storage, description: a safe with a door}}\n" for i in range(12))
+    with pytest.raises(UnsupportedError) as e:
+        build_spec(_filing_with(many))
+    assert "no room beside the tables for safe" in str(e.value) and "give its position: in the task set" in str(e.value)
+
+
+def test_fixtures_on_the_dual_arm_platform_are_refused_clearly(cli, tmp_path):
+    from cabto.io.taskset import dump_taskset
+
+    text = LETTER_ARMS.replace("  widget: {type: load, description: a small widget}\n",
+                               "  widget: {type: load, description: a small widget}\n"
+                               "  locker: {type: bench, kind: door, description: a locker}\n")
+    path = tmp_path / "dual_locker.yaml"
+    path.write_text(dump_taskset(parse_taskset(text, "dual_locker.yaml")))
+    code, out, err = cli("scene", path)
+    assert code == 1 and "Traceback" not in err
+    assert "builds fixtures (locker (door)) on the single-arm and mobile platforms only" in err

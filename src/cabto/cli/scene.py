@@ -40,10 +40,8 @@ def scene_cmd(
         raise e.located(file=where) from None
     except UnrealizableState as e:
         simulator.close()
-        atoms = ", ".join(map(str, e.atoms))
-        raise InputError(f"simulator {sim!r} cannot realise the initial state: {e.reason}"
-                         + (f" ({atoms})" if atoms else "") + "; check what each object stands on, or "
-                         "declare its kind: or position:", file=where, field="init") from None
+        raise e.init_error(sim, where, "check what each object stands on, or declare its kind: or "
+                           "position:") from None
     try:
         if png is not None:
             write_atomic(png, simulator.render(640, 480))

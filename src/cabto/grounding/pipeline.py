@@ -40,9 +40,7 @@ def build_worker(spec: WorkerSpec) -> Worker:
     except InputError as e:  # a declaration the scene contradicts: say in which file
         raise e.located(file=str(spec.taskset)) from None
     except UnrealizableState as e:
-        atoms = ", ".join(map(str, e.atoms))
-        raise InputError(f"simulator {spec.simulator!r} cannot realise the initial state: {e.reason}"
-                         + (f" ({atoms})" if atoms else ""), file=spec.taskset, field="init") from None
+        raise e.init_error(spec.simulator, spec.taskset) from None
 
 
 def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSettings | None = None, *,

@@ -42,16 +42,11 @@ from cabto.scene.kinds import Kind
 FORMAT_VERSION = 1
 
 
-class ObjectSpec(BaseModel):
-    """An object of the scene."""
+class GeometrySpec(BaseModel):
+    """What an object looks like, for simulators (each part optional); an object's own fields, or an
+    entry of the ``scene: geometry:`` hint."""
 
     model_config = ConfigDict(extra="forbid")
-    type: str = Field(description="The object's type (declared under `types`, or `object`).")
-    description: str = Field("", description="A short natural-language description, for LM prompts.")
-    kind: Optional[Kind] = Field(None, description="What the object is physically, for simulators: arm, surface, "
-                                 "place, item, box, vessel, door, appliance or switch. Without it the kind is "
-                                 "inferred from the type, name, description and the atoms (`cabto scene` shows "
-                                 "how); a declared kind always wins.")
     size: Optional[Union[float, list[float]]] = Field(
         None, description="Its size for simulators: [x, y, z] extents in metres, or one number for a cube; "
         "without it a nominal size from its kind and words.")
@@ -77,6 +72,18 @@ class ObjectSpec(BaseModel):
     @classmethod
     def _position(cls, v):
         return None if v is None else list(parse_position(v))
+
+
+class ObjectSpec(GeometrySpec):
+    """An object of the scene."""
+
+    model_config = ConfigDict(extra="forbid")
+    type: str = Field(description="The object's type (declared under `types`, or `object`).")
+    description: str = Field("", description="A short natural-language description, for LM prompts.")
+    kind: Optional[Kind] = Field(None, description="What the object is physically, for simulators: arm, surface, "
+                                 "place, item, box, vessel, door, drawer, appliance or switch. Without it the "
+                                 "kind is inferred from the type, name, description and the atoms (`cabto scene` "
+                                 "shows how); a declared kind always wins.")
 
 
 class PredicateSpec(BaseModel):
@@ -124,11 +131,11 @@ def taskset_json_schema() -> dict[str, Any]:
     return TaskSetFile.model_json_schema()
 
 
-def _pydantic_error(e: ValidationError, file: str, lines: dict) -> InputError:
+def _pydantic_error(e: ValidationError, file: str, lines: dict, prefix: tuple = ()) -> InputError:
     err = e.errors()[0]
-    loc = tuple(err["loc"])
+    loc = prefix + tuple(err["loc"])
     # `objects.a.ObjectSpec.type`: drop the union-branch names pydantic inserts.
-    clean = tuple(p for p in loc if p not in ("ObjectSpec", "str"))
+    clean = tuple(p for p in loc if p not in ("ObjectSpec", "GeometrySpec", "str"))
     msg = err["msg"]
     if err["type"] == "missing":
         msg = "required field is missing"
@@ -227,16 +234,10 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         path = ("scene", "geometry", name)
         if str(name) not in names:
             raise fail(f"geometry of {name!r}, which is not an object of the task set", path)
-        if not isinstance(g, dict):
-            raise fail("expected a mapping of size, colour and position", path)
-        for key in sorted(set(map(str, g)) - {"size", "colour", "position"}):
-            raise fail(f"unknown field {key!r}; an object's geometry has size, colour and position", path + (key,))
-        for key, parse in (("size", parse_size), ("colour", parse_colour), ("position", parse_position)):
-            if g.get(key) is not None:
-                try:
-                    parse(g[key])
-                except ValueError as e:
-                    raise fail(str(e), path + (key,)) from None
+        try:
+            GeometrySpec.model_validate(g)
+        except ValidationError as e:
+            raise _pydantic_error(e, file, lines, path) from None
     if kinds:
         scene["kinds"] = {**(scene.get("kinds") or {}), **kinds}
     if geometry:

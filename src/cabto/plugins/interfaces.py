@@ -90,6 +90,14 @@ class UnrealizableState(Exception):
         self.reason = reason
         self.atoms = tuple(atoms)
 
+    def init_error(self, simulator: str, file: str, hint: str = ""):
+        """The user's error when this is the task set's initial state: one line naming the atoms."""
+        from cabto.errors import InputError
+
+        atoms = ", ".join(map(str, self.atoms))
+        return InputError(f"simulator {simulator!r} cannot realise the initial state: {self.reason}"
+                          + (f" ({atoms})" if atoms else "") + (f"; {hint}" if hint else ""), file=file, field="init")
+
 
 def check_state_vocabulary(taskset: "TaskSet", state) -> None:
     """Raise :class:`UnrealizableState` for atoms of ``state`` that the task set cannot express

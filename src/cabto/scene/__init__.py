@@ -5,7 +5,8 @@ from it."""
 
 from cabto.scene.geometry import COLOURS, Geometry, declared_geometry
 from cabto.scene.kinds import CHESTS, FIXTURES, MOVABLE, Kind, classify, declared_kinds, explain_kinds, words
-from cabto.scene.roles import ROLES, arm_reach, place_tables, predicate_roles, role_of, side_of, table_sides
+from cabto.scene.layout import place_tables, side_of, table_sides
+from cabto.scene.roles import ROLES, arm_reach, predicate_roles, role_of
 from cabto.scene.semantics import Facts, Semantics
 from cabto.scene.sizes import GRIPPER_OPENING, movable_size, movable_sizes, too_big_for_one_gripper
 

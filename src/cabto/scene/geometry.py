@@ -43,15 +43,6 @@ class Geometry:
     def half(self) -> tuple[float, float, float] | None:
         return None if self.size is None else (self.size[0] / 2, self.size[1] / 2, self.size[2] / 2)
 
-    def as_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {}
-        if self.size is not None:
-            out["size"] = list(self.size)
-        if self.rgba is not None:
-            out["colour"] = list(self.rgba)
-        if self.position is not None:
-            out["position"] = list(self.position)
-        return out
 
 
 def parse_size(value: Any) -> tuple[float, float, float]:

@@ -180,4 +180,5 @@ taskset/geometry_position_three_numbers.yaml: '{file}:8: objects.a.position: Val
 taskset/geometry_size_two_numbers.yaml: '{file}:8: objects.a.size: Value error, a size is a number (a cube''s edge) or [x, y, z], in metres'
 taskset/geometry_size_zero.yaml: '{file}:8: objects.a.size: Value error, a size''s extents must be more than 0 and at most 2.0 m, got [0.0]'
 taskset/geometry_unknown_colour.yaml: '{file}:8: objects.a.colour: Value error, unknown colour ''mauve''; use one of black, blue, brown, gray, green, grey, orange, pink, purple, red, white, yellow or [r, g, b] in 0..1'
-taskset/geometry_unknown_field.yaml: '{file}:20: scene.geometry.a.weight: unknown field ''weight''; an object''s geometry has size, colour and position'
+taskset/geometry_unknown_field.yaml: '{file}:20: scene.geometry.a.weight: unknown field'
+taskset/geometry_hint_bad_size.yaml: '{file}:20: scene.geometry.a.size: Value error, a size''s extents must be more than 0 and at most 2.0 m, got [0.1, -0.2, 0.1]'

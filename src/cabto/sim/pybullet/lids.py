@@ -94,12 +94,9 @@ def _turn_lid(sim, arm, hand, start: float, goal: float, step: float) -> Iterato
 
 
 def open_(sim, arm, c: str, hp) -> Iterator[int]:
-    # 1.35 rad is well past "open" (1 rad); the lid's friction holds it there. A drawer comes all
-    # the way out (its joint's limit stops it).
-    if c in sim.chests and sim.spec.objects[c].kind == Kind.DRAWER:
-        yield from _move_lid(sim, arm, c, FX.DrawerGeometry(sim.spec.objects[c].half).travel, hp)
-        return
-    yield from _move_lid(sim, arm, c, min(FX.LID_MAX, 1.35), hp)
+    # as far as a reset opens it: a lid well past "open" (its friction holds it there), a drawer all
+    # the way out (its joint's limit stops it)
+    yield from _move_lid(sim, arm, c, sim.open_position(c), hp)
 
 
 def close(sim, arm, c: str, hp) -> Iterator[int]:

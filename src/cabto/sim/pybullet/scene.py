@@ -18,7 +18,7 @@ from cabto.scene import (
     CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, classify, declared_geometry, movable_size, place_tables,
     predicate_roles, side_of, table_sides, words,
 )
-from cabto.sim.pybullet.fixtures import DRAWER_TRAVEL
+from cabto.sim.pybullet.fixtures import DrawerGeometry
 
 #: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH}
@@ -184,7 +184,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                                                rgba=(0.4, 0.3, 0.2, 1)), geo.get(n))
 
     # Places: marked squares on the (first) table, at hinted or evenly spread positions; on the
-    # dual-arm platform spread over the tables (as their words say, else in turn), in a grid each.
+    # dual-arm platform on the table their words say (else the first), in a grid each.
     places = [n for n, k in kinds.items() if k == Kind.PLACE]
     hinted = scene.get("places", {}) or {}
     main = spec.objects[tables[0]] if tables else None
@@ -329,7 +329,7 @@ def _fixture(n: str, k: Kind, xy, facing: float, g) -> ObjectSpec:
 def _footprint(o: ObjectSpec) -> list[tuple[float, float]]:
     """Points covering what a fixture takes of the floor, its drawer pulled out included."""
     hx, hy = o.half[0], o.half[1]
-    front = hx + (DRAWER_TRAVEL * 2 * hx + 0.08 if o.kind == Kind.DRAWER else 0.06)
+    front = hx + (DrawerGeometry(o.half).travel + 0.08 if o.kind == Kind.DRAWER else 0.06)
     c, s = math.cos(o.yaw), math.sin(o.yaw)
     pts = []
     for i in range(7):
@@ -342,26 +342,23 @@ def _footprint(o: ObjectSpec) -> list[tuple[float, float]]:
 def _lay_out_fixtures(spec: SceneSpec, kinds, geo) -> None:
     """Fixed single arm: each fixture beside the tables, its front facing the arm at the distance
     its handle needs (``FIXTURE_RADIUS``), at the first side angle where it (with its drawer
-    pulled out) overlaps no table and no other fixture."""
+    pulled out) overlaps no table and no other fixture; one with a declared position stands there."""
     base = next(iter(spec.arms.values()))
     taken = [o for o in spec.objects.values() if o.kind == Kind.SURFACE]
     for n, k in kinds.items():
         if k not in FIXTURES:
             continue
         g = geo.get(n)
-        chosen = None
-        spots = [g.position] if g is not None and g.position is not None else []
-        r = FIXTURE_RADIUS[k]
-        spots += [(base[0] + r * math.cos(math.radians(a)), base[1] + r * math.sin(math.radians(a)))
-                  for a in (80, -80, 100, -100, 120, -120, 140, -140, 160, -160, 180)]
-        for xy in spots:
-            o = _fixture(n, k, xy, math.atan2(base[1] - xy[1], base[0] - xy[0]), g)
-            o.xy = xy  # a declared position is only the first choice
-            if not any(abs(px - t.xy[0]) < t.half[0] + 0.02 and abs(py - t.xy[1]) < t.half[1] + 0.02
-                       for t in taken if t.kind == Kind.SURFACE for px, py in _footprint(o)) and \
-                    not any(_overlap(o, t) for t in taken if t.kind in FIXTURES):
-                chosen = o
-                break
+        declared = g is not None and g.position is not None
+        if declared:
+            spots = [g.position]
+        else:
+            r = FIXTURE_RADIUS[k]
+            spots = [(base[0] + r * math.cos(math.radians(a)), base[1] + r * math.sin(math.radians(a)))
+                     for a in (80, -80, 100, -100, 120, -120, 140, -140, 160, -160, 180)]
+        fits = (o for xy in spots for o in [_fixture(n, k, xy, math.atan2(base[1] - xy[1], base[0] - xy[0]), g)]
+                if declared or _clear_of(o, taken))
+        chosen = next(fits, None)
         if chosen is None:
             raise UnsupportedError(f"no room beside the tables for {n} ({k.value}); give its position: in the "
                                    "task set")
@@ -369,10 +366,17 @@ def _lay_out_fixtures(spec: SceneSpec, kinds, geo) -> None:
         taken.append(chosen)
 
 
-def _overlap(a: ObjectSpec, b: ObjectSpec) -> bool:
-    """Whether two fixtures' footprints come within 3 cm of each other (point sets)."""
-    pb = _footprint(b)
-    return any(math.dist(u, v) < 0.05 for u in _footprint(a) for v in pb)
+def _clear_of(o: ObjectSpec, taken: list[ObjectSpec]) -> bool:
+    """Whether fixture ``o``'s footprint keeps 2 cm from every table and 5 cm from every fixture of
+    ``taken`` (footprints as point sets)."""
+    mine = _footprint(o)
+    for t in taken:
+        if t.kind == Kind.SURFACE:
+            if any(abs(px - t.xy[0]) < t.half[0] + 0.02 and abs(py - t.xy[1]) < t.half[1] + 0.02 for px, py in mine):
+                return False
+        elif any(math.dist(u, v) < 0.05 for u in mine for v in _footprint(t)):
+            return False
+    return True
 
 
 def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene, geo) -> None:
@@ -399,7 +403,7 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene, geo)
         spec.objects[n] = o
         ux, uy = x / r, y / r
         # room to grasp the lid's handle head-on; a drawer's comes a long way out towards the robot
-        off = o.half[0] + (0.4 + DRAWER_TRAVEL * 2 * o.half[0] if k == Kind.DRAWER else 0.4) if k in CHESTS \
+        off = o.half[0] + 0.4 + (DrawerGeometry(o.half).travel if k == Kind.DRAWER else 0.0) if k in CHESTS \
             else STAND_OFF
         spec.stands[n] = (x - ux * off, y - uy * off, math.atan2(uy, ux))
     spec.camera = ((0.0, -0.3, 3.2), (0.0, 0.0, 0.0))

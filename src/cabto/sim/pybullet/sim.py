@@ -214,10 +214,11 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         return "open" if q >= LID_OPEN else "closed" if q <= LID_SHUT else None
 
     def open_position(self, name: str) -> float:
-        """Where a reset puts a chest's joint when the state says it is open."""
+        """Where a reset, and the open skill, put a chest's joint when it is open: a lid at 1.35 rad,
+        well past "open" (1 rad); a drawer all the way out."""
         if self.spec.objects[name].kind == Kind.DRAWER:
             return FX.DrawerGeometry(self.spec.objects[name].half).travel
-        return 1.35
+        return min(FX.LID_MAX, 1.35)
 
     def drawer_frame(self, name: str):
         """(position, orientation) of a drawer's sliding link (the carcass frame when shut)."""
