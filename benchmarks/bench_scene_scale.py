@@ -4,6 +4,8 @@
     python benchmarks/bench_scene_scale.py --k 3 12 --no-deploy
     python benchmarks/bench_scene_scale.py --scene stations   # the mobile robot at K tables
     python benchmarks/bench_scene_scale.py --scene handover   # two arms, K boxes to hand over
+    python benchmarks/bench_scene_scale.py --scene dual-cover # two arms, K places on the right table
+    python benchmarks/bench_scene_scale.py --scene dual-split # two arms, K places on both tables
 
 The task sets are generated like the paper's Cover (``cabto.evaluation.scaled.cover_k``: no scene
 hints, so the layout is cabto's own). Per K: grounding wall time, exploration probes and their
@@ -31,18 +33,20 @@ def main() -> None:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-deploy", action="store_true")
-    ap.add_argument("--scene", choices=["cover", "stations", "handover"], default="cover",
+    ap.add_argument("--scene", choices=["cover", "stations", "handover", "dual-cover", "dual-split"], default="cover",
                     help="cover: K items and K places (single arm); stations: K tables around the room (mobile); "
-                    "handover: K boxes on the left arm's table (dual arm)")
+                    "handover: K boxes on the left arm's table (dual arm); dual-cover: K items handed over onto K "
+                    "places on the right arm's table; dual-split: K places, half on each arm's table")
     args = ap.parse_args()
 
     from cabto.deploy import run_goals
-    from cabto.evaluation.scaled import cover_k, handover_k, stations_k
+    from cabto.evaluation.scaled import cover_k, dual_cover_k, dual_split_k, handover_k, stations_k
     from cabto.grounding.loop import GroundingConfig
     from cabto.grounding.pipeline import ground_taskset
     from cabto.io.taskset import dump_taskset
 
-    make = {"cover": cover_k, "stations": stations_k, "handover": handover_k}[args.scene]
+    make = {"cover": cover_k, "stations": stations_k, "handover": handover_k, "dual-cover": dual_cover_k,
+            "dual-split": dual_split_k}[args.scene]
     print(f"{args.scene}-K, offline proposer, PyBullet, --jobs {args.jobs}, seed {args.seed}")
     print(f"{'K':>3} {'ASR':>5} {'CSR':>5} {'acts':>5} {'probes':>7} {'no start':>9} {'checks':>7} "
           f"{'ground s':>9} {'planning s':>10} {'deployed':>9} {'robot actions':>14} {'deploy s':>9}")

@@ -69,11 +69,31 @@ def dual_cover_k(k: int) -> TaskSet:
     """Cover on the dual-arm platform: ``k`` items on the left arm's table, ``k`` marked places on the
     right arm's (their descriptions say so), so that every item is handed over; goals: one item on
     its place (``one``), every item on its place (``all``). Its own vocabulary (no reference domain)."""
+    return _dual_places(f"dual-cover-{k}", k, ["right"] * k, typed=False,
+                        description=f"Two arms, {k} items on the left table and {k} places on the right one.")
+
+
+def dual_split_k(k: int, *, typed: bool = True) -> TaskSet:
+    """The dual-arm platform with ``k`` items on the left arm's table and ``k`` marked places, the
+    first ceil(k/2) on the right arm's table, the rest on the left arm's (their descriptions say
+    which); goals as :func:`dual_cover_k`'s. With ``typed`` the places are typed by their side
+    (``right_place``, ``left_place``), the only way a STRIPS model can tell which arm reaches a
+    place; without it, they share one type."""
+    sides = ["right" if j < (k + 1) // 2 else "left" for j in range(k)]
+    return _dual_places(f"dual-split-{k}{'' if typed else '-untyped'}", k, sides, typed=typed,
+                        description=f"Two arms, {k} items on the left table, places on both tables.")
+
+
+def _dual_places(name: str, k: int, sides: list[str], *, typed: bool, description: str) -> TaskSet:
+    """Two arms at their tables, ``k`` items on the left table and ``k`` places, place j on the
+    ``sides[j]`` table (typed ``{side}_place`` when ``typed``); goals ``one`` and ``all``."""
     from cabto.core import Parameter, Platform, Predicate, TypeHierarchy
 
     items, places = [f"i{j}" for j in range(k)], [f"p{j}" for j in range(k)]
-    types = TypeHierarchy.from_mapping({"robot": "object", "item": "object", "location": "object",
-                                        "place": "location", "surface": "location"})
+    hierarchy = {"robot": "object", "item": "object", "location": "object", "place": "location",
+                 "surface": "location"}
+    if typed:
+        hierarchy |= {f"{side}_place": "place" for side in sorted(set(sides))}
     preds = (Predicate("IsHandEmpty", (Parameter("r", "robot"),), "the robot's gripper holds nothing"),
              Predicate("IsHolding", (Parameter("r", "robot"), Parameter("x", "item")), "the robot holds the item"),
              Predicate("IsEmpty", (Parameter("p", "place"),), "nothing stands on the place"),
@@ -83,14 +103,15 @@ def dual_cover_k(k: int) -> TaskSet:
                Object("left_table", "surface", "the table on the left"),
                Object("right_table", "surface", "the table on the right"))
     objects += tuple(Object(i, "item", f"a small cube {i}") for i in items)
-    objects += tuple(Object(p, "place", f"a marked square {p} on the right table") for p in places)
+    objects += tuple(Object(p, f"{side}_place" if typed else "place", f"a marked square {p} on the {side} table")
+                     for p, side in zip(places, sides))
     init = {Atom("IsHandEmpty", ("left_franka",)), Atom("IsHandEmpty", ("right_franka",)),
             Atom("On", ("left_franka", "left_table")), Atom("On", ("right_franka", "right_table"))}
     init |= {Atom("On", (i, "left_table")) for i in items} | {Atom("IsEmpty", (p,)) for p in places}
     goals = (("one", frozenset({Atom("On", (items[0], places[0]))})),
              ("all", frozenset(Atom("On", (i, p)) for i, p in zip(items, places))))
-    return TaskSet(f"dual-cover-{k}", types, preds, objects, frozenset(init), goals, Platform.DUAL_ARM,
-                   f"Two arms, {k} items on the left table and {k} places on the right one.", {}).validate()
+    return TaskSet(name, TypeHierarchy.from_mapping(hierarchy), preds, objects, frozenset(init), goals,
+                   Platform.DUAL_ARM, description, {}).validate()
 
 
 def blocks_n(n: int) -> TaskSet:

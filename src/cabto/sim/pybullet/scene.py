@@ -29,6 +29,7 @@ REACH_OUT = 0.76
 REACH_IN = 0.26
 PLACE_PITCH = 0.13  # place centres in a grid, 7 cm squares with 6 cm between them
 CROWDED_MOVABLES = 6  # more movable objects than this: a dual-arm scene's side tables grow
+DUAL_ROW_PLACES = 4  # places a row of a dual-arm table holds within reach (its width)
 ROW_PLACES = 5      # more places than this do not fit a row within reach: they go into a grid
 WALL = 0.006      # box wall thickness
 VESSEL_WALL = 0.007
@@ -137,8 +138,13 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             half = (0.18, 0.28, 0.01) if carries else (0.2, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
             if (crowded or n in place_table.values()) and not carries and not wet and side:
                 # Room for every movable of the scene (all may end up here): the table grows outwards,
-                # its inner edge where it was, so the other arm reaches no more of it than before.
-                half = (0.16, 0.28, 0.01)
+                # its inner edge where it was, so the other arm reaches no more of it than before;
+                # more places than two rows hold (DUAL_ROW_PLACES) make it deeper, for a third row,
+                # as do two rows of places beside more items than the strip nearest the arm holds.
+                n_places = sum(1 for t in place_table.values() if t == n)
+                n_items = sum(1 for m, t in init_support.items() if t == n and kinds.get(m) in MOVABLE)
+                deep = n_places > 2 * DUAL_ROW_PLACES or (n_places > DUAL_ROW_PLACES and n_items > CROWDED_MOVABLES)
+                half = (0.22 if deep else 0.16, 0.28, 0.01)
                 y = side * (abs(y) - 0.16 + half[1])
             x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
             spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
@@ -276,13 +282,16 @@ def _place_grid(table: ObjectSpec, names: list[str], base, always: bool = False,
         if x - half_place < table.xy[0] - table.half[0] + strip:  # keep a strip for the items
             raise UnsupportedError(f"{len(names)} places do not fit on table {table.name!r} within the arm's "
                                    "reach; give their positions in the task set's scene: places")
-        # half the row's width: on the table, and every centre within reach of the arm's base
-        wide = min(table.half[1] - half_place - 0.02,
-                   math.sqrt(max(0.0, (REACH_OUT - 0.02) ** 2 - (x - bx) ** 2)) - abs(table.xy[1] - by))
-        per_row = max(1, int(2 * wide / PLACE_PITCH) + 1)
+        # the row's span: on the table, and every centre within reach of the arm's base (a table
+        # beside the arm is reached further along its side nearer the arm)
+        margin = table.half[1] - half_place - 0.02
+        r = math.sqrt(max(0.0, (REACH_OUT - 0.02) ** 2 - (x - bx) ** 2))
+        lo, hi = max(table.xy[1] - margin, by - r), min(table.xy[1] + margin, by + r)
+        per_row = max(1, int((hi - lo) / PLACE_PITCH) + 1) if hi >= lo else 1
         row, rest = rest[:per_row], rest[per_row:]
+        mid = (lo + hi) / 2 if hi >= lo else table.xy[1]
         for j, n in enumerate(row):
-            out[n] = (round(x, 4), round(table.xy[1] + (j - (len(row) - 1) / 2) * PLACE_PITCH, 4))
+            out[n] = (round(x, 4), round(mid + (j - (len(row) - 1) / 2) * PLACE_PITCH, 4))
         x -= PLACE_PITCH + 0.01
     return out
 
