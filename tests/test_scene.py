@@ -614,3 +614,100 @@ def test_fixtures_on_the_dual_arm_platform_are_refused_clearly(cli, tmp_path):
     code, out, err = cli("scene", path)
     assert code == 1 and "Traceback" not in err
     assert "builds fixtures (locker (door)) on the single-arm and mobile platforms only" in err
+
+
+def test_a_handover_starts_from_what_a_pick_of_another_item_left_with_the_other_hand_as_it_began():
+    """Among a dozen items a pick was seen of one: a handover of another is tried from the state the
+    pick's group makes of that very item (held by the arm that picked), the other arm's hand empty
+    as initially; not from a binding that shares only the arm, nor with the other hand's state lost."""
+    from cabto.evaluation.scaled import dual_split_k
+    from cabto.lm.sam import Learner
+    from cabto.plugins.interfaces import Probe, Transition
+    from cabto.policies.scripted import catalogue
+
+    ts = dual_split_k(12)
+    learner = Learner(ts, [("scripted", s) for s in catalogue(ts)], seed=3)
+    lifted = {parse_atom("IsHolding(left_franka, i0)")}
+    gone = {parse_atom("On(i0, left_table)"), parse_atom("IsHandEmpty(left_franka)")}
+    probe = Probe("scripted", "pick", ("left_franka", "i0", "left_table"))
+    learner.observe([Transition(probe, ts.init, (ts.init - gone) | lifted)])
+    assert len(learner.groups) == 1
+    for item in ("i5", "i9", "i11"):
+        starts = learner._requirements("handover", ("left_franka", "right_franka", item))
+        assert starts, item
+        for start in starts:
+            assert parse_atom(f"IsHolding(left_franka, {item})") in start
+            assert parse_atom("IsHandEmpty(right_franka)") in start
+            assert parse_atom("IsHandEmpty(left_franka)") not in start
+            assert not any(a.predicate == "IsHolding" and a.args[1] != item for a in start)
+
+
+@pytest.mark.parametrize("make, k", [("dual_cover_k", 9), ("dual_cover_k", 12), ("dual_split_k", 12)])
+def test_a_dozen_places_on_a_two_arm_table_lie_on_it_within_that_arms_reach_without_overlaps(make, k):
+    """More places than two rows of a dual-arm table hold: the table grows deeper (a third row),
+    each row spans what lies both on the table and within the arm's reach."""
+    import math
+
+    from cabto.evaluation import scaled
+    from cabto.sim.pybullet.scene import REACH_OUT, build_spec
+
+    ts = getattr(scaled, make)(k)
+    spec = build_spec(ts)
+    places = [o for o in ts.objects if o.name.startswith("p")]
+    assert len(places) == k
+    for j, place in enumerate(places):
+        q = spec.objects[place.name]
+        side = "right" if place.description.endswith("on the right table") else "left"
+        table = spec.objects[q.support]
+        assert q.support == f"{side}_table"
+        assert abs(q.xy[0] - table.xy[0]) + q.half[0] <= table.half[0] + 1e-9
+        assert abs(q.xy[1] - table.xy[1]) + q.half[1] <= table.half[1] + 1e-9
+        assert math.dist(q.xy, spec.arms[f"{side}_franka"]) <= REACH_OUT
+        for other in places[:j]:
+            r = spec.objects[other.name]
+            assert abs(q.xy[0] - r.xy[0]) > q.half[0] + r.half[0] or abs(q.xy[1] - r.xy[1]) > q.half[1] + r.half[1]
+
+
+@pytest.mark.slow
+def test_two_arms_hand_a_dozen_items_onto_a_dozen_places_on_the_other_arms_table_and_deploy(tmp_path):
+    from cabto.evaluation.scaled import dual_cover_k
+
+    goals = _ground_and_run(tmp_path, dual_cover_k(12))
+    assert sum(a.startswith("Handover") for a in goals["all"]["actions"]) == 12
+
+
+@pytest.mark.slow
+def test_two_arms_share_a_dozen_items_between_places_on_both_tables_and_deploy(tmp_path):
+    """Half the places on each arm's table (typed by side): items for the right table are handed
+    over, the others placed by the left arm itself."""
+    from cabto.evaluation.scaled import dual_split_k
+
+    goals = _ground_and_run(tmp_path, dual_split_k(12))
+    assert sum(a.startswith("Handover") for a in goals["all"]["actions"]) == 6
+
+
+def test_a_start_the_simulator_arranged_once_can_be_borrowed_and_its_static_atom_tested():
+    """Pour's only pick seen so far began with the bottle drawn empty (IsEmpty never changed yet):
+    the simulator arranged that start, so a pour may start from what the pick left, and dropping
+    IsEmpty(?x) from the pick's preconditions is tried from a start where the bottle is not empty
+    (as initially). CanGrasp, true initially for every binding it is tried with, is not."""
+    from cabto.lm.sam import Learner
+    from cabto.plugins.interfaces import Probe, Transition
+    from cabto.policies.scripted import catalogue
+
+    ts = load_taskset(resolve_taskset_path("pour"))
+    learner = Learner(ts, [("scripted", s) for s in catalogue(ts)], seed=0)
+    before = (ts.init - {parse_atom("IsFull(left_milk)")}) | {parse_atom("IsEmpty(left_milk)")}
+    after = (before - {parse_atom("On(left_milk, left_table)"), parse_atom("IsHandEmpty(left_franka)")}) \
+        | {parse_atom("IsHolding(left_franka, left_milk)")}
+    learner.observe([Transition(Probe("scripted", "pick", ("left_franka", "left_milk", "left_table")), before, after)])
+    starts = learner._requirements("pour", ("left_franka", "left_milk", "left_cup", "left_table"))
+    assert starts and all(parse_atom("IsHolding(left_franka, left_milk)") in s for s in starts)
+    sent = []
+    learner.drop_one(lambda probes: sent.extend(probes) or [])
+    dropped = {a for pr in sent for a in pr.forbidden}
+    assert parse_atom("IsEmpty(left_milk)") in dropped
+    assert not any(a.predicate == "CanGrasp" for a in dropped)
+    for pr in sent:
+        if parse_atom("IsEmpty(left_milk)") in pr.forbidden:
+            assert parse_atom("IsEmpty(left_milk)") not in pr.required

@@ -284,8 +284,10 @@ class Learner:
     # -- exploration strategies -------------------------------------------------------
 
     def _static_ok(self, atoms: Iterable[Atom]) -> bool:
-        """Atoms of predicates never seen to change must hold initially (they cannot be arranged)."""
-        return all(a in self.ts.init for a in atoms if a.predicate not in self.changed_predicates)
+        """Atoms of predicates never seen to change must hold initially, or have been seen in a start
+        the simulator arranged (an empty bottle, drawn for a pick before any pour was learned):
+        others cannot be arranged."""
+        return all(a in self.seen for a in atoms if a.predicate not in self.changed_predicates)
 
     def _args(self, skill: str, typing, pre=frozenset(), containing: Iterable[str] = ()) -> tuple[str, ...] | None:
         """Random arguments of ``typing`` under which the static atoms of ``pre`` hold, preferring
@@ -306,17 +308,55 @@ class Learner:
             if not g.reliable:
                 continue
             if g.skill == skill:
-                cands = [bind_atoms(g.pre, ps, args)]
+                cands = [(bind_atoms(g.pre, ps, args),) * 2 + (frozenset(),)]
             else:
                 gps = self.params(g.skill)
-                pool = [b for b in self.bindings(g.typing) if set(b) & set(args)]
+                # the bindings that share the most objects with the probe's (holding the very item
+                # a handover passes on): among a dozen items, one sharing only the arm is the rule
+                pool = sorted({b for x in set(args) for b in self.bindings(g.typing, containing=(x,))})
+                shared = [len(set(b) & set(args)) for b in pool]
+                pool = [b for b, k in zip(pool, shared) if shared and k == max(shared)]
                 self.rng.shuffle(pool)
                 post = (g.pre - g.delete) | g.add
-                cands = [bind_atoms(post, gps, b) for b in pool[:3]]
-            for req in cands:
-                if req <= self.seen and self._static_ok(req) and not self.ts.vocabulary.invalid_atoms(req):
-                    out.append(req)
+                # (what a reliable group makes of a state seen before is plausible too, though never
+                # seen itself: picking the ninth of twelve items, when a probe picked another)
+                cands = ((bind_atoms(post, gps, b), bind_atoms(g.pre, gps, b), self._as_initially(args, b))
+                         for b in pool)
+            # the first three plausible ones of each group (a pick from the other arm's table is not)
+            kept = 0
+            for req, before, rest in cands:
+                if (req <= self.seen or before <= self.seen) and self._static_ok(req) \
+                        and not self.ts.vocabulary.invalid_atoms(req | rest):
+                    out.append(req | rest)
+                    kept += 1
+                    if kept == 3:
+                        break
         return out
+
+    def _borrowed_start(self, skill: str, typing, tries: int = 8) -> tuple[tuple[str, ...] | None, frozenset[Atom]]:
+        """Arguments of ``typing`` and a start borrowed for them (:meth:`_requirements`): of a few
+        random arguments, a start that relates the most of the probe's objects (a book in the
+        fridge, for taking the book out of the fridge; the very item a pick left held, for a
+        handover: among many items, random arguments rarely name the one a known start holds)."""
+        best, out, first = -1, [], None
+        for _ in range(tries):
+            args = self._args(skill, typing)
+            if args is None:
+                break
+            first = first or args
+            for r in self._requirements(skill, args):
+                k = len(set(args) & {x for a in r for x in a.args})
+                if k > best:
+                    best, out = k, []
+                if k == best and (args, r) not in out:
+                    out.append((args, r))
+        return self.rng.choice(out) if out else (first, frozenset())
+
+    def _as_initially(self, args, borrowed) -> frozenset[Atom]:
+        """The initial-state atoms among ``args`` about the objects a borrowed binding leaves out: the
+        arm a pick did not use has its hand empty, as at the start (a handover needs both)."""
+        others = set(args) - set(borrowed)
+        return frozenset(a for a in self.ts.init if a.args and set(a.args) <= set(args) and set(a.args) & others)
 
     def walk_states(self, n: int, max_len: int = 3) -> list[frozenset[Atom]]:
         """``n`` states reached from the initial state by short random walks with the models learned so
@@ -371,14 +411,10 @@ class Learner:
                         if args is None:
                             continue
                         req = bind_atoms(g.pre, self.params(skill), args)
+                    elif i % 4 == 3:
+                        args, req = self._borrowed_start(skill, typing)
                     else:
                         args = self._args(skill, typing)
-                        borrowed = self._requirements(skill, args) if i % 4 == 3 else []
-                        # the borrowed states that relate most of the probe's objects first (a book in
-                        # the fridge, for taking the book out of the fridge)
-                        overlap = [len(set(args) & {x for a in r for x in a.args}) for r in borrowed]
-                        borrowed = [r for r, k in zip(borrowed, overlap) if k == max(overlap)]
-                        req = self.rng.choice(borrowed) if borrowed else frozenset()
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
 
@@ -445,13 +481,16 @@ class Learner:
             pre = g.pre
             for q in sorted(pre):
                 again = (atoms is not None and atoms(q)) or (g.key, q) in pairs
-                if q.predicate not in self.changed_predicates or (q in g.tested and not again):
+                if q in g.tested and not again:
                     continue
                 g.tested[q] = g.tested.get(q, 0) + 1
                 ps = self.params(g.skill)
+                # an atom of a predicate never seen to change can be made false only where it is
+                # false initially (a bottle drawn empty once, for a pick that needs no empty bottle)
+                static = q.predicate not in self.changed_predicates
                 for _ in range(SLACK + 1):  # one more than it takes: a run that spills has another effect
                     args = self._args(g.skill, g.typing, pre)
-                    if args is not None:
+                    if args is not None and not (static and bind_atoms({q}, ps, args) <= self.ts.init):
                         probes.append(self._probe(g.skill, args, bind_atoms(pre - {q}, ps, args), bind_atoms({q}, ps, args)))
         return self.run(explore, probes)
 
