@@ -263,3 +263,16 @@ def test_a_replan_that_must_leave_out_an_action_uses_auto_and_says_so(grounded):
     first = execute(plain.tree, ts.init).actions[0].name  # picking a up from the table: the only way
     again = plan_goal(domain, task, exclude=frozenset({first}), planner=fd)
     assert again.note.startswith("replanned by auto") and again.status == "unsolvable"  # left out, proven
+
+
+def test_an_initial_state_the_scene_cannot_show_is_a_clear_error_of_cabto_run(grounded, cli, tmp_path):
+    """The task set the system was grounded for, with an object in two places at once: one line naming
+    the file, the field and the atoms; no traceback and no run.json."""
+    path = tmp_path / "cover.yaml"
+    path.write_text(resolve_taskset_path("cover").read_text().replace("  - On(c, table)\n",
+                                                                      "  - On(c, table)\n  - On(a, place_b)\n"))
+    code, _, err = cli("run", path, "--system", grounded, "--out", tmp_path / "run")
+    assert code == 1 and "Traceback" not in err, err
+    assert (f"{path}: init: simulator 'pybullet' cannot realise the initial state: an object cannot be in two "
+            "places at once (On(a, place_b), On(a, table)); laid out with --seed 0") in err
+    assert not (tmp_path / "run").exists()

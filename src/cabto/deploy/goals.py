@@ -220,7 +220,10 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
     results = []
     try:
         for g in (goals or []) + extra if (goals or extra) else list(ts.goal_names):
-            sim.load(ts, seed=seed)
+            try:
+                sim.load(ts, seed=seed)
+            except UnrealizableState as e:  # the scene of this seed: the user's error, no traceback
+                raise e.init_error(simulator, str(taskset_path), f"laid out with --seed {seed}") from None
             results.append(deploy(ts, system, g, sim=sim, policy_types=types, seed=seed, disturb=disturb,
                                   frames=frames, planner=bt_planner, plan_time=plan_time))
     finally:
