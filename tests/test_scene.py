@@ -619,7 +619,7 @@ def test_fixtures_on_the_dual_arm_platform_are_refused_clearly(cli, tmp_path):
 def test_a_handover_starts_from_what_a_pick_of_another_item_left_with_the_other_hand_as_it_began():
     """Among a dozen items a pick was seen of one: a handover of another is tried from the state the
     pick's group makes of that very item (held by the arm that picked), the other arm's hand empty
-    as initially; not from a binding that shares only the arm, nor with the other hand's state lost."""
+    as initially, first; not from a binding that shares only the arm, nor with the other hand's state lost."""
     from cabto.evaluation.scaled import dual_split_k
     from cabto.lm.sam import Learner
     from cabto.plugins.interfaces import Probe, Transition
@@ -633,9 +633,13 @@ def test_a_handover_starts_from_what_a_pick_of_another_item_left_with_the_other_
     learner.observe([Transition(probe, ts.init, (ts.init - gone) | lifted)])
     assert len(learner.groups) == 1
     for item in ("i5", "i9", "i11"):
-        starts = learner._requirements("handover", ("left_franka", "right_franka", item))
-        assert starts, item
-        for start in starts:
+        args = ("left_franka", "right_franka", item)
+        starts = learner._requirements("handover", args)
+        # exploration tries those relating the most of the probe's objects
+        overlap = [len(set(args) & {x for a in r for x in a.args}) for r in starts]
+        best = [r for r, k in zip(starts, overlap) if k == max(overlap, default=0)]
+        assert best, item
+        for start in best:
             assert parse_atom(f"IsHolding(left_franka, {item})") in start
             assert parse_atom("IsHandEmpty(right_franka)") in start
             assert parse_atom("IsHandEmpty(left_franka)") not in start
@@ -711,3 +715,47 @@ def test_a_start_the_simulator_arranged_once_can_be_borrowed_and_its_static_atom
     for pr in sent:
         if parse_atom("IsEmpty(left_milk)") in pr.forbidden:
             assert parse_atom("IsEmpty(left_milk)") not in pr.required
+
+
+def test_a_handover_start_among_a_dozen_items_and_a_table_full_of_places_is_realised():
+    """Dual-Cover-12: the left arm holding one item, the right hand empty. Free draws of the eleven
+    others rarely fit (stacks, the right table full of places); the sampler falls back to keeping
+    most of them where they began, and the state is laid out and observed as drawn."""
+    import random
+
+    from cabto.evaluation.scaled import dual_cover_k
+    from cabto.io.taskset import dump_taskset
+    from cabto.plugins import PluginRegistry
+
+    ts = parse_taskset(dump_taskset(dual_cover_k(12)), "dual-cover-12.yaml")
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    try:
+        for item, seed in (("i4", 1), ("i9", 2)):
+            want = frozenset(map(parse_atom, (f"IsHolding(left_franka, {item})", "IsHandEmpty(right_franka)",
+                                              "On(left_franka, left_table)")))
+            state = sim.sample_state(want, random.Random(seed))
+            sim.reset(state)
+            assert want <= sim.observe() and state <= sim.observe()
+    finally:
+        sim.close()
+
+
+def test_a_place_on_the_shared_table_starts_from_what_a_pick_at_the_arms_own_table_left():
+    """Storage: the left arm was seen picking its lego from its own table. A place on the center
+    table (both arms reach it) borrows that pick's outcome, the arm still at its own table; not a
+    pick from the center table, which no arm stands at."""
+    from cabto.lm.sam import Learner
+    from cabto.plugins.interfaces import Probe, Transition
+    from cabto.policies.scripted import catalogue
+
+    ts = load_taskset(resolve_taskset_path("storage"))
+    learner = Learner(ts, [("scripted", s) for s in catalogue(ts)], seed=0)
+    after = (ts.init - {parse_atom("On(left_lego, left_table)"), parse_atom("IsHandEmpty(left_franka)")}) \
+        | {parse_atom("IsHolding(left_franka, left_lego)")}
+    learner.observe([Transition(Probe("scripted", "pick", ("left_franka", "left_lego", "left_table")), ts.init, after)])
+    starts = learner._requirements("place", ("left_franka", "left_lego", "center_table"))
+    held = [s for s in starts if parse_atom("IsHolding(left_franka, left_lego)") in s]
+    assert held
+    for s in held:
+        assert parse_atom("On(left_franka, left_table)") in s and parse_atom("On(left_franka, center_table)") not in s

@@ -307,50 +307,44 @@ class Learner:
         for g in sorted(self.groups.values(), key=_order):
             if not g.reliable:
                 continue
+            closest = []
             if g.skill == skill:
-                cands = [(bind_atoms(g.pre, ps, args),) * 2 + (frozenset(),)]
+                cands = [bind_atoms(g.pre, ps, args)]
             else:
                 gps = self.params(g.skill)
-                # the bindings that share the most objects with the probe's (holding the very item
-                # a handover passes on): among a dozen items, one sharing only the arm is the rule
-                pool = sorted({b for x in set(args) for b in self.bindings(g.typing, containing=(x,))})
-                shared = [len(set(b) & set(args)) for b in pool]
-                pool = [b for b, k in zip(pool, shared) if shared and k == max(shared)]
+                pool = [b for b in self.bindings(g.typing) if set(b) & set(args)]
                 self.rng.shuffle(pool)
                 post = (g.pre - g.delete) | g.add
-                # (what a reliable group makes of a state seen before is plausible too, though never
-                # seen itself: picking the ninth of twelve items, when a probe picked another)
-                cands = ((bind_atoms(post, gps, b), bind_atoms(g.pre, gps, b), self._as_initially(args, b))
-                         for b in pool)
-            # the first three plausible ones of each group (a pick from the other arm's table is not)
-            kept = 0
-            for req, before, rest in cands:
-                if (req <= self.seen or before <= self.seen) and self._static_ok(req) \
-                        and not self.ts.vocabulary.invalid_atoms(req | rest):
-                    out.append(req | rest)
-                    kept += 1
-                    if kept == 3:
-                        break
+                cands = [bind_atoms(post, gps, b) for b in pool[:3]]
+                closest = self._closest_posts(g, args)
+            for req in cands + closest:
+                if req not in out and (req <= self.seen or req in closest) and self._static_ok(req) \
+                        and not self.ts.vocabulary.invalid_atoms(req):
+                    out.append(req)
         return out
 
-    def _borrowed_start(self, skill: str, typing, tries: int = 8) -> tuple[tuple[str, ...] | None, frozenset[Atom]]:
-        """Arguments of ``typing`` and a start borrowed for them (:meth:`_requirements`): of a few
-        random arguments, a start that relates the most of the probe's objects (a book in the
-        fridge, for taking the book out of the fridge; the very item a pick left held, for a
-        handover: among many items, random arguments rarely name the one a known start holds)."""
-        best, out, first = -1, [], None
-        for _ in range(tries):
-            args = self._args(skill, typing)
-            if args is None:
+    def _closest_posts(self, g, args, n: int = 3) -> list[frozenset[Atom]]:
+        """What group ``g`` makes of a seen state under the bindings that share the most objects with
+        ``args`` (up to ``n``, all sharing as many as the first plausible one), completed with the
+        initial atoms of the objects of ``args`` the binding leaves out: the very item a pick left
+        held and the other arm's hand empty as it began, for a handover. Among a dozen items the
+        random bindings above rarely hold the item a probe names; and what a reliable group makes
+        of a state seen before is plausible, though never seen itself."""
+        gps = self.params(g.skill)
+        post = (g.pre - g.delete) | g.add
+        pool = sorted({b for x in set(args) for b in self.bindings(g.typing, containing=(x,))},
+                      key=lambda b: (-len(set(b) & set(args)), b))
+        out, most = [], None
+        for b in pool:
+            k = len(set(b) & set(args))
+            if most is not None and k < most:
                 break
-            first = first or args
-            for r in self._requirements(skill, args):
-                k = len(set(args) & {x for a in r for x in a.args})
-                if k > best:
-                    best, out = k, []
-                if k == best and (args, r) not in out:
-                    out.append((args, r))
-        return self.rng.choice(out) if out else (first, frozenset())
+            if bind_atoms(g.pre, gps, b) <= self.seen:
+                out.append(bind_atoms(post, gps, b) | self._as_initially(args, b))
+                most = k
+                if len(out) == n:
+                    break
+        return out
 
     def _as_initially(self, args, borrowed) -> frozenset[Atom]:
         """The initial-state atoms among ``args`` about the objects a borrowed binding leaves out: the
@@ -411,10 +405,14 @@ class Learner:
                         if args is None:
                             continue
                         req = bind_atoms(g.pre, self.params(skill), args)
-                    elif i % 4 == 3:
-                        args, req = self._borrowed_start(skill, typing)
                     else:
                         args = self._args(skill, typing)
+                        borrowed = self._requirements(skill, args) if i % 4 == 3 else []
+                        # the borrowed states that relate most of the probe's objects first (a book in
+                        # the fridge, for taking the book out of the fridge)
+                        overlap = [len(set(args) & {x for a in r for x in a.args}) for r in borrowed]
+                        borrowed = [r for r, k in zip(borrowed, overlap) if k == max(overlap)]
+                        req = self.rng.choice(borrowed) if borrowed else frozenset()
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
 

@@ -76,13 +76,20 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     if cannot:
         raise UnrealizableState("an arm is asked to be where it does not reach", cannot)
     boards = {o.name: o.support for o in sim.spec.objects.values() if o.kind.value == "surface" and o.support}
-    for _ in range(tries):
+    # In a crowded scene free draws of every object rarely fit (a dozen items, a table full of places):
+    # the later draws keep most unconstrained objects where the initial state has them (realisable
+    # by definition), so the required atoms about a few objects still get a start.
+    initially = sim.relations(sim.ts.init)[0]
+    for n in range(tries):
         rel = dict(fixed)
         for x in rng.sample(movables, len(movables)):
             if x in rel:
                 continue
             opts = options[x]
             if not opts:
+                continue
+            if n >= tries // 2 and initially.get(x) in opts and rng.random() < 0.8:
+                rel[x] = initially[x]
                 continue
             # Prefer surfaces (most of a real table is free), but visit every kind of option.
             weights = [3.0 if sim.kinds.get(t) == "surface" else 1.0 for _, t in opts]
