@@ -759,3 +759,15 @@ def test_a_place_on_the_shared_table_starts_from_what_a_pick_at_the_arms_own_tab
     assert held
     for s in held:
         assert parse_atom("On(left_franka, left_table)") in s and parse_atom("On(left_franka, center_table)") not in s
+
+
+def test_a_borrowed_start_relating_the_probes_objects_in_one_atom_is_preferred():
+    """For taking the book out of the fridge: the book in the fridge, not the fridge closed with the
+    book on the table (both mention both objects)."""
+    from cabto.lm.sam import most_related
+
+    starts = [frozenset(map(parse_atom, s)) for s in (("IsClosed(fridge)", "IsHandEmpty()", "On(book, table)"),
+                                                      ("In(book, fridge)", "IsOpened(fridge)", "IsHandEmpty()"),
+                                                      ("IsOpened(fridge)", "IsHandEmpty()"))]
+    assert most_related(("book", "fridge"), starts) == [starts[1]]
+    assert most_related(("book", "fridge"), []) == []

@@ -72,6 +72,16 @@ def bind_atoms(atoms: Iterable[Atom], params: Sequence[str], args: Sequence[str]
     return frozenset(a.substitute(m) for a in atoms)
 
 
+def most_related(args: Sequence[str], starts: list[frozenset[Atom]]) -> list[frozenset[Atom]]:
+    """The starts that relate the most of ``args``, and of those the ones relating most of them in
+    one atom: a book in the fridge (``In(book, fridge)``), for taking the book out of the fridge,
+    rather than the fridge closed and the book on the table."""
+    def key(r):
+        return (len(set(args) & {x for a in r for x in a.args}), max((len(set(args) & set(a.args)) for a in r), default=0))
+    best = max(map(key, starts), default=None)
+    return [r for r in starts if key(r) == best]
+
+
 @dataclass
 class Group:
     """The informative transitions of one skill, typing and lifted effect."""
@@ -407,11 +417,7 @@ class Learner:
                         req = bind_atoms(g.pre, self.params(skill), args)
                     else:
                         args = self._args(skill, typing)
-                        borrowed = self._requirements(skill, args) if i % 4 == 3 else []
-                        # the borrowed states that relate most of the probe's objects first (a book in
-                        # the fridge, for taking the book out of the fridge)
-                        overlap = [len(set(args) & {x for a in r for x in a.args}) for r in borrowed]
-                        borrowed = [r for r, k in zip(borrowed, overlap) if k == max(overlap)]
+                        borrowed = most_related(args, self._requirements(skill, args)) if i % 4 == 3 else []
                         req = self.rng.choice(borrowed) if borrowed else frozenset()
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
