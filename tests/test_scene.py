@@ -50,6 +50,7 @@ def test_cabto_scene_explains_every_scene_it_builds(cli, path):
     desc = json.loads(out)
     assert set(desc["objects"]) == {o.name for o in ts.objects}
     assert all(o["evidence"] for o in desc["objects"].values())
+    assert desc["warnings"] == []  # every one of these can be modelled
 
 
 def test_scene_renders_the_initial_scene(cli, tmp_path):
@@ -771,3 +772,41 @@ def test_a_borrowed_start_relating_the_probes_objects_in_one_atom_is_preferred()
                                                       ("IsOpened(fridge)", "IsHandEmpty()"))]
     assert most_related(("book", "fridge"), starts) == [starts[1]]
     assert most_related(("book", "fridge"), []) == []
+
+
+def test_places_no_model_can_tell_apart_are_a_warning_of_cabto_scene(cli, tmp_path):
+    """Dual-Split-12 with one place type: the places on the left arm's table and those on the right
+    arm's are alike to any STRIPS model; `cabto scene` says so and what to declare. Typed by side,
+    there is nothing to say."""
+    from cabto.evaluation.scaled import dual_split_k
+    from cabto.io.taskset import dump_taskset
+
+    for typed in (False, True):
+        path = tmp_path / f"split-{typed}.yaml"
+        path.write_text(dump_taskset(dual_split_k(12, typed=typed)))
+        code, out, err = cli("scene", path, "--json")
+        assert code == 0, err
+        warnings = json.loads(out)["warnings"]
+        if typed:
+            assert warnings == []
+            continue
+        assert len(warnings) == 1
+        assert warnings[0].startswith("places of type 'place' lie on tables that different arms reach (p6, p7, p8 "
+                                      "... on left_table (left_franka); p0, p1, p2 ... on right_table (right_franka))")
+        assert "give each table's places a type of their own" in warnings[0]
+        code, out, err = cli("scene", path)
+        assert "warnings:\n  places of type 'place'" in out
+
+
+@pytest.mark.slow
+def test_a_run_that_falls_short_on_places_no_model_tells_apart_says_why(cli, tmp_path):
+    from cabto.evaluation.scaled import dual_split_k
+    from cabto.io.taskset import dump_taskset
+
+    path = tmp_path / "split.yaml"
+    path.write_text(dump_taskset(dual_split_k(4, typed=False)))
+    code, out, err = cli("ground", path, "--out", tmp_path / "g", "-q")
+    assert code == 3, err
+    assert "fell short: the scene: places of type 'place' lie on tables that different arms reach" in out + err
+    rep = json.loads((tmp_path / "g" / "report.json").read_text())
+    assert any(w.startswith("the scene: places of type 'place'") for w in rep["fell_short"])

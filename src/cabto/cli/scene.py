@@ -69,6 +69,8 @@ def scene_cmd(
                 "unobservable": "NOT observable: effects on it cannot be verified",
                 "unknown": "not recognised, and no goal names it"}.get(role, f"observed as {role}")
         lines.append(f"  {p}: {note}")
+    if desc.get("warnings"):
+        lines += ["", "warnings:"] + [f"  {w}" for w in desc["warnings"]]
     if png is not None:
         lines += ["", f"image: {png}"]
     typer.echo("\n".join(lines))

@@ -98,6 +98,10 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
         "time_s": res.phase_s,
     }
     rep["fell_short"] = fell_short(rep)
+    if rep["fell_short"]:  # what the scene alone can explain (places no model can tell apart)
+        from cabto.scene import classify, scene_warnings
+
+        rep["fell_short"] += [f"the scene: {w}" for w in scene_warnings(res.taskset, classify(res.taskset))]
     return rep
 
 

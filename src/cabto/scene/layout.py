@@ -59,3 +59,35 @@ def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
         match = [t for t in tables if sides[t] == side] if side is not None else []
         out[n] = match[0] if match else tables[0]
     return out
+
+
+def scene_warnings(ts: TaskSet, kinds: dict) -> list[str]:
+    """What the scene will build that no STRIPS model of it can tell apart, said before anything
+    runs (``cabto scene``, and ``cabto ground`` when it falls short): marked places of one type on
+    tables that different arms reach, with no atom relating an arm to a place. A model learned for
+    one arm's places then claims the other's too (and refinement cannot split them by type)."""
+    from cabto.scene.roles import arm_reach
+
+    if ts.platform.value != "dual-arm":
+        return []
+    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
+    reach = arm_reach(ts, kinds)
+    on_table = place_tables(ts, kinds)
+    arms = set(reach)
+    related = {x for a in ts.init if len(a.args) >= 2 and set(a.args) & arms for x in a.args if kind.get(x) == "place"}
+    types = {o.name: o.type for o in ts.objects}
+    order = [o.name for o in ts.objects]  # the task set's own order (p2 before p10)
+    out = []
+    for t in sorted({types[p] for p in on_table}):
+        places = [p for p in order if p in on_table and types[p] == t and p not in related]
+        by_arms: dict[tuple[str, ...], list[str]] = {}
+        for p in places:
+            by_arms.setdefault(tuple(sorted(a for a in arms if on_table[p] in reach[a])), []).append(p)
+        if len(by_arms) > 1:
+            sides = "; ".join(f"{', '.join(ps[:3])}{' ...' if len(ps) > 3 else ''} on {on_table[ps[0]]} "
+                              f"({', '.join(a) or 'no arm'})" for a, ps in sorted(by_arms.items()))
+            out.append(f"places of type {t!r} lie on tables that different arms reach ({sides}) and no atom "
+                       "relates an arm to a place: no model can say which arm may place where; give each "
+                       "table's places a type of their own (a subtype of "
+                       f"{t!r}), or state which arm reaches each place in the initial state")
+    return out
