@@ -632,3 +632,25 @@ def test_predicate_roles_come_from_names_or_else_meanings():
     assert role_of(pred("Q", 2, "the toy lies inside the basket")) == "in"
     assert role_of(pred("Q", 1, "the drawer is open")) == "open"
     assert role_of(pred("Q", 1, "a colour")) is None
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_a_teapot_picked_from_a_crowded_bar_leaves_the_things_beside_it_standing(registry, seed):
+    """The unseen cafe: a teapot, a croissant and a spoon on one bar. Vessels are laid out first and
+    the others keep out of the side-grasping hand's way (in three of eight deployments of the
+    cafe's last goal the hand swept the croissant or the spoon off the bar, and the run could not
+    go on): after the pick, both still stand on the bar, in each seed's deployment layout."""
+    import random
+
+    from cabto.deploy.goals import _start
+
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_cafe.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=seed)
+        _start(sim, ts.init, seed)
+        assert A("Placed(croissant, bar)", "Placed(spoon, bar)") <= sim.observe()
+        _run_skills(registry, ts, sim, [("pick", "teapot", "bar")])
+        assert A("Carrying(teapot)", "Placed(croissant, bar)", "Placed(spoon, bar)") <= sim.observe()
+    finally:
+        sim.close()

@@ -86,10 +86,13 @@ class Arrangement:
         self._arrange_fixtures(state)
         placed: dict[str, tuple[float, float, float]] = {}
         occupied: dict[str, list[tuple[float, float, float]]] = {}  # support -> [(x, y, radius)]
+        self._vessels_at = {}  # support -> [(x, y)] of the vessels placed on it so far
         pending = dict(rel)
+        # vessels first: the others then keep out of the side-grasping hand's way to them
+        order = {x: (self.spec.objects[x].kind != Kind.VESSEL, x) for x in pending}
         for _ in range(len(pending) + 1):
             progress = False
-            for x, (how, target) in sorted(pending.items()):
+            for x, (how, target) in sorted(pending.items(), key=lambda kv: order[kv[0]]):
                 o = self.spec.objects[x]
                 if how == "on" and self.kinds.get(target) in ("item", "box") and target not in placed:
                     continue  # its support is not placed yet
@@ -235,6 +238,8 @@ class Arrangement:
             self._new_spots[o.name] = xy
             if xy is None:
                 raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
+            if o.kind == Kind.VESSEL:
+                self._vessels_at.setdefault(target, []).append(xy)
             xyz = (xy[0], xy[1], self.top(target) + hz + 0.001)
         else:
             raise UnrealizableState(f"{o.name} cannot be on {target}", [a for a in state if o.name in a.args])
@@ -268,9 +273,9 @@ class Arrangement:
         placed[o.name] = center
 
     @staticmethod
-    def _corridor_blocked(base, xy, taken, strict: bool) -> bool:
+    def _corridor_blocked(base, xy, taken, strict: bool, margin: float = 0.0, length: float = 0.25) -> bool:
         """Whether something stands where a side-grasping hand (about 20 cm wide) and its wrist come
-        in from an arm's ``base`` (x, y) towards ``xy`` (the last 25 cm)."""
+        in from an arm's ``base`` (x, y) towards ``xy`` (the last ``length`` metres), ``margin`` wider."""
         if not strict:
             return False
         yaw = math.atan2(xy[1] - base[1], xy[0] - base[0])
@@ -279,7 +284,7 @@ class Arrangement:
             rx, ry = tx - xy[0], ty - xy[1]
             along = -(rx * ux + ry * uy)
             across = abs(-rx * uy + ry * ux)
-            if 0.0 < along < 0.25 and across < 0.1 + max(thx, thy):
+            if 0.0 < along < length and across < 0.1 + max(thx, thy) + margin:
                 return True
         return False
 
@@ -287,6 +292,7 @@ class Arrangement:
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none);
         with ``arm``, one that arm reaches (else one some arm working on the surface reaches)."""
         s = self.spec.objects[surface]
+        vessels = list(getattr(self, "_vessels_at", {}).get(surface, [])) if occupied is not None else []
         if occupied is None:
             occupied = {}
             f = self.facts()
@@ -295,6 +301,8 @@ class Arrangement:
                     pos = p.getBasePositionAndOrientation(self.body(x), physicsClientId=self.world.cid)[0]
                     q = self.spec.objects[x]
                     occupied.setdefault(surface, []).append((pos[0], pos[1], q.half[0], q.half[1]))
+                    if q.kind == Kind.VESSEL:
+                        vessels.append((pos[0], pos[1]))
         # Footprints are axis-aligned rectangles (objects are reset and placed upright, yaw 0).
         taken = list(occupied.get(surface, []))
         taken += [(q.xy[0], q.xy[1], q.half[0], q.half[1]) for q in self.spec.objects.values()
@@ -336,6 +344,13 @@ class Arrangement:
                         or self._corridor_blocked(b, xy, taken, gap == 0.12)
                         for b in vessel_bases):
                     continue  # room between the arm's base and the vessel, and within reach
+                # not in the way of the hand that grasps a vessel here from the side (an item in
+                # its corridor is swept off the table; measured: one 27 cm before the vessel), where
+                # there is room for that; 3 cm wider, for the nudge a deployment's layout gets
+                if o.kind != Kind.VESSEL and gap == gaps[0] and any(
+                        self._corridor_blocked(b, v, [(xy[0], xy[1], hx, hy)], True, margin=0.03, length=0.4)
+                        for v in vessels for b in vessel_bases):
+                    continue
                 if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap
                        for tx, ty, thx, thy in taken):
                     return xy
