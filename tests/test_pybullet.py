@@ -640,8 +640,6 @@ def test_a_teapot_picked_from_a_crowded_bar_leaves_the_things_beside_it_standing
     the others keep out of the side-grasping hand's way (in three of eight deployments of the
     cafe's last goal the hand swept the croissant or the spoon off the bar, and the run could not
     go on): after the pick, both still stand on the bar, in each seed's deployment layout."""
-    import random
-
     from cabto.deploy.goals import _start
 
     ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_cafe.yaml")
