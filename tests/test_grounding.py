@@ -642,3 +642,22 @@ def test_failures_a_missing_precondition_explains_are_not_accepted():
     assert [str(a) for a in _missing_precondition(m, ctx)] == ["IsEmpty(?s)"]
     flaky = outs[:3] + [run("a", "place_c", True, False), outs[4]]
     assert _missing_precondition(m, ctx.model_copy(update={"outcomes": flaky})) == []
+
+
+def test_an_action_the_same_as_another_but_for_its_name_is_exported_once():
+    """The same behaviour learned twice (the unseen cafe's teapot put into the drawer came out as
+    identical models under two names): the domain keeps the first name and says why the other is
+    not there; an action that differs in anything is kept."""
+    from dataclasses import replace
+
+    from cabto.grounding.outputs import exported_domain
+
+    ts = load_taskset(builtin_taskset_dir() / "cover.yaml")
+    ref = bind_to_taskset(load_domain(reference_domain_path("cover")), ts).schemas
+    place = next(s for s in ref if s.name == "PlaceOnPlace")
+    twin = replace(place, name="PlaceOnPlace_2")
+    other = replace(place, name="PlaceOnPlace_3", cost=2.0)
+    domain, dropped, _ = exported_domain(ts, list(ref) + [twin, other])
+    names = [s.name for s in domain.schemas]
+    assert names == [s.name for s in ref] + ["PlaceOnPlace_3"]
+    assert dropped == {"PlaceOnPlace_2": "the same model as PlaceOnPlace (the same behaviour, learned twice)"}

@@ -8,10 +8,12 @@ written last: a run directory with a ``report.json`` is complete.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from cabto.bt.export import to_btcpp_xml, to_dot
+from cabto.core.actions import ActionSchema
 from cabto.bt.nodes import execute
 from cabto.grounding.loop import GroundingResult
 from cabto.io.files import write_atomic
@@ -235,12 +237,24 @@ def static_preconditions(domain, tasks) -> tuple[tuple, dict[str, list[str]]]:
 def exported_domain(ts, schemas) -> tuple[Any, dict[str, str], dict[str, list[str]]]:
     """The domain ``--export pddl`` writes for the grounded ``schemas``: vacuous actions left out and
     static atoms that say nothing dropped from the preconditions (both equivalent on every state
-    reachable from the task set's initial state). Also returns what was dropped and why."""
+    reachable from the task set's initial state), and an action the same as another but for its
+    name (the same behaviour learned twice) left out. Also returns what was dropped and why."""
     domain = ts.domain(tuple(schemas))
     vacuous = vacuous_actions(domain, ts.tasks())
     kept = ts.domain(tuple(s for s in schemas if s.name not in vacuous))
     simpler, statics = static_preconditions(kept, ts.tasks())
-    return ts.domain(simpler), vacuous, statics
+    first: dict[ActionSchema, str] = {}  # the model but for its name -> the first name it has
+    for s in simpler:
+        key = replace(s, name="")
+        first[key] = min(first.get(key, s.name), s.name)
+    unique = []
+    for s in simpler:
+        twin = first[replace(s, name="")]
+        if twin == s.name:
+            unique.append(s)
+        else:
+            vacuous[s.name] = f"the same model as {twin} (the same behaviour, learned twice)"
+    return ts.domain(tuple(unique)), vacuous, statics
 
 
 def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:
