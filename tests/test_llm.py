@@ -278,3 +278,22 @@ def test_vision_models_get_before_and_after_images(tmp_path, cover):
                                                         name="b.jsonl"), cache="off", vision=False)
     blind.sample_policy(PolicyRequest(ts, defective, sk["pick"], "scripted", (ctx,)))
     assert isinstance(blind.last_messages[-1]["content"], str)
+
+
+def test_a_model_proposed_twice_under_two_names_is_checked_once(tmp_path):
+    """The LM proposes Cover's pick from the table twice, under two names: the second is rejected as
+    the same model as the first, is never checked in the simulator, and is in neither the system nor
+    the exported domain."""
+    from cabto.grounding.loop import GroundingConfig
+    from cabto.grounding.pipeline import ground_taskset
+
+    again = dict(PICK_S, name="PickFromTable")
+    t = transcript(tmp_path, reply([PICK_S, again, PICK_P, PLACE_P]))
+    run = ground_taskset(resolve_taskset_path("cover"), tmp_path / "run", lm="litellm",
+                         lm_options={"model": MODEL, "transcript": t, "cache": "off", "backoff": 0},
+                         entry_points=False, config=GroundingConfig(max_fc=0))
+    assert run.result.complete
+    assert run.report["rejected"] == [{"model": "PickFromTable", "why": "the same model as PickFromSurface"}]
+    assert {a.model for a in run.result.attempts} == {"PickFromSurface", "PickFromPlace", "PlaceOnPlace"}
+    assert "PickFromTable" not in {a.model.name for a in run.result.system.actions}
+    assert "pickfromtable" not in (tmp_path / "run" / "domain.pddl").read_text().lower()

@@ -282,6 +282,8 @@ class Cabto:
             for n in [n for n in pool if n not in names]:
                 del pool[n]
                 changed = True
+        # content -> its name, among the pooled models this proposal does not rename and those it adds
+        named = {model_key(p): n for n, p in pool.items() if n not in self.proposed}
         for m in models:
             try:
                 m.validate(self.ts.vocabulary)
@@ -291,8 +293,16 @@ class Cabto:
             if skill_of(m, self.skills) is None:
                 res.rejected.append({"model": m.name, "why": "no skill of the installed policy types realizes it"})
                 continue
-            if model_key(m) in failed:
+            key = model_key(m)
+            if key in failed:
                 continue
+            if named.get(key, m.name) != m.name:  # the same behaviour proposed twice: checked once
+                why = {"model": m.name, "why": f"the same model as {named[key]}"}
+                if why not in res.rejected:
+                    res.rejected.append(why)
+                changed |= pool.pop(m.name, None) is not None  # (pooled before under this name)
+                continue
+            named[key] = m.name
             if pool.get(m.name) != m:
                 pool[m.name] = m
                 changed = True
