@@ -645,9 +645,9 @@ def test_failures_a_missing_precondition_explains_are_not_accepted():
 
 
 def test_an_action_the_same_as_another_but_for_its_name_is_exported_once():
-    """The same behaviour learned twice (the unseen cafe's teapot put into the drawer came out as
-    identical models under two names): the domain keeps the first name and says why the other is
-    not there; an action that differs in anything is kept."""
+    """Two actions alike but for their names reach the export (dropping static preconditions can make
+    them so): the domain keeps the first name and says why the other is not there; an action that
+    differs in anything is kept."""
     from dataclasses import replace
 
     from cabto.grounding.outputs import exported_domain
@@ -660,4 +660,4 @@ def test_an_action_the_same_as_another_but_for_its_name_is_exported_once():
     domain, dropped, _ = exported_domain(ts, list(ref) + [twin, other])
     names = [s.name for s in domain.schemas]
     assert names == [s.name for s in ref] + ["PlaceOnPlace_3"]
-    assert dropped == {"PlaceOnPlace_2": "the same model as PlaceOnPlace (the same behaviour, learned twice)"}
+    assert dropped == {"PlaceOnPlace_2": "the same model as PlaceOnPlace"}

@@ -798,6 +798,23 @@ def test_places_no_model_can_tell_apart_are_a_warning_of_cabto_scene(cli, tmp_pa
         assert "warnings:\n  places of type 'place'" in out
 
 
+def test_places_an_atom_relates_to_their_arm_are_no_warning():
+    """Dual-Split-4 with one place type, and an initial atom saying which arm reaches each place: a
+    model can tell them apart (its precondition), so there is nothing to warn of."""
+    from cabto.core import Atom, Parameter, Predicate
+    from cabto.evaluation.scaled import dual_split_k
+    from cabto.scene import classify, scene_warnings
+
+    ts = dual_split_k(4, typed=False)
+    assert scene_warnings(ts, classify(ts))
+    reaches = Predicate("Reaches", (Parameter("r", "robot"), Parameter("p", "place")), "the arm reaches the place")
+    arm = {o.name: ("right_franka" if o.description.endswith("right table") else "left_franka")
+           for o in ts.objects if o.type == "place"}
+    ts = replace(ts, predicates=ts.predicates + (reaches,),
+                 init=ts.init | {Atom("Reaches", (a, p)) for p, a in arm.items()}).validate()
+    assert scene_warnings(ts, classify(ts)) == []
+
+
 @pytest.mark.slow
 def test_a_run_that_falls_short_on_places_no_model_tells_apart_says_why(cli, tmp_path):
     from cabto.evaluation.scaled import dual_split_k

@@ -13,8 +13,8 @@ from pathlib import Path
 from typing import Any
 
 from cabto.bt.export import to_btcpp_xml, to_dot
-from cabto.core.actions import ActionSchema
 from cabto.bt.nodes import execute
+from cabto.core.actions import ActionSchema
 from cabto.grounding.loop import GroundingResult
 from cabto.io.files import write_atomic
 from cabto.io.system_file import system_to_json
@@ -237,24 +237,19 @@ def static_preconditions(domain, tasks) -> tuple[tuple, dict[str, list[str]]]:
 def exported_domain(ts, schemas) -> tuple[Any, dict[str, str], dict[str, list[str]]]:
     """The domain ``--export pddl`` writes for the grounded ``schemas``: vacuous actions left out and
     static atoms that say nothing dropped from the preconditions (both equivalent on every state
-    reachable from the task set's initial state), and an action the same as another but for its
-    name (the same behaviour learned twice) left out. Also returns what was dropped and why."""
+    reachable from the task set's initial state), and an action that this made the same as another
+    but for its name left out (the loop admits no twins; dropping statics can make them). Also
+    returns what was dropped and why."""
     domain = ts.domain(tuple(schemas))
     vacuous = vacuous_actions(domain, ts.tasks())
     kept = ts.domain(tuple(s for s in schemas if s.name not in vacuous))
     simpler, statics = static_preconditions(kept, ts.tasks())
-    first: dict[ActionSchema, str] = {}  # the model but for its name -> the first name it has
-    for s in simpler:
-        key = replace(s, name="")
-        first[key] = min(first.get(key, s.name), s.name)
-    unique = []
-    for s in simpler:
-        twin = first[replace(s, name="")]
-        if twin == s.name:
-            unique.append(s)
-        else:
-            vacuous[s.name] = f"the same model as {twin} (the same behaviour, learned twice)"
-    return ts.domain(tuple(unique)), vacuous, statics
+    first: dict[ActionSchema, str] = {}  # the model but for its name -> its first name
+    for s in sorted(simpler, key=lambda s: s.name):
+        first.setdefault(replace(s, name=""), s.name)
+    vacuous |= {s.name: f"the same model as {first[replace(s, name='')]}" for s in simpler
+                if first[replace(s, name="")] != s.name}
+    return ts.domain(tuple(s for s in simpler if s.name not in vacuous)), vacuous, statics
 
 
 def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:

@@ -8,7 +8,7 @@ from __future__ import annotations
 from cabto.core.tasks import TaskSet
 from cabto.scene.geometry import declared_geometry
 from cabto.scene.kinds import words
-from cabto.scene.roles import predicate_roles
+from cabto.scene.roles import arm_reach, predicate_roles
 
 
 def side_of(name: str, description: str) -> float:
@@ -66,8 +66,6 @@ def scene_warnings(ts: TaskSet, kinds: dict) -> list[str]:
     runs (``cabto scene``, and ``cabto ground`` when it falls short): marked places of one type on
     tables that different arms reach, with no atom relating an arm to a place. A model learned for
     one arm's places then claims the other's too (and refinement cannot split them by type)."""
-    from cabto.scene.roles import arm_reach
-
     if ts.platform.value != "dual-arm":
         return []
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}

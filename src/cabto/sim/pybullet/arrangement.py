@@ -63,7 +63,7 @@ class Arrangement:
         rel, bad = self.relations(state)
         if bad:
             raise UnrealizableState("an object cannot be in two places at once", bad)
-        init_rel, _ = self.relations(self.ts.init)
+        init_rel = self.initial_relations()
         for o in self.movables():  # objects the state says nothing about stay where init puts them
             rel.setdefault(o.name, init_rel.get(o.name, ("on", o.support or "")))
         holders = [arm for how, t in rel.values() if how in ("held", "held2") for arm in t.split("|")]
@@ -86,7 +86,7 @@ class Arrangement:
         self._arrange_fixtures(state)
         placed: dict[str, tuple[float, float, float]] = {}
         occupied: dict[str, list[tuple[float, float, float]]] = {}  # support -> [(x, y, radius)]
-        self._vessels_at = {}  # support -> [(x, y)] of the vessels placed on it so far
+        vessels_at: dict[str, list[tuple[float, float]]] = {}  # support -> the vessels placed on it so far
         pending = dict(rel)
         # vessels first: the others then keep out of the side-grasping hand's way to them
         order = {x: (self.spec.objects[x].kind != Kind.VESSEL, x) for x in pending}
@@ -100,7 +100,7 @@ class Arrangement:
                         any(t == ("on", target) for y, t in rel.items() if y != x and y in placed):
                     raise UnrealizableState(f"{target} cannot carry two things",
                                             [Atom(a.predicate, a.args) for a in state if a.args[-1:] == (target,)])
-                self._place(o, how, target, placed, occupied, state)
+                self._place(o, how, target, placed, occupied, state, vessels_at)
                 del pending[x]
                 progress = True
                 break
@@ -177,7 +177,7 @@ class Arrangement:
                 self._pour_into(v, want[v], bodies)
         self._park_particles(bodies)
 
-    def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state) -> None:
+    def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state, vessels_at) -> None:
         cid = self.world.cid
         body = self.body(o.name)
         hz = o.half[2]
@@ -234,12 +234,12 @@ class Arrangement:
             xyz = (tgt.xy[0], tgt.xy[1], self.top(target) + hz + 0.001)
         elif tgt.kind == Kind.SURFACE:
             prefer = self._spots.get(o.name) if self._spots_for == state else o.xy
-            xy = self.free_spot(target, o, occupied, prefer=prefer)
+            xy = self.free_spot(target, o, occupied, prefer=prefer, vessels=vessels_at.get(target, ()))
             self._new_spots[o.name] = xy
             if xy is None:
                 raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
             if o.kind == Kind.VESSEL:
-                self._vessels_at.setdefault(target, []).append(xy)
+                vessels_at.setdefault(target, []).append(xy)
             xyz = (xy[0], xy[1], self.top(target) + hz + 0.001)
         else:
             raise UnrealizableState(f"{o.name} cannot be on {target}", [a for a in state if o.name in a.args])
@@ -288,11 +288,13 @@ class Arrangement:
                 return True
         return False
 
-    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None):
+    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None, vessels=()):
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none);
-        with ``arm``, one that arm reaches (else one some arm working on the surface reaches)."""
+        with ``arm``, one that arm reaches (else one some arm working on the surface reaches).
+        ``occupied`` and ``vessels`` (x, y): what an arrangement has placed so far; without
+        ``occupied``, what stands on the surface now."""
         s = self.spec.objects[surface]
-        vessels = list(getattr(self, "_vessels_at", {}).get(surface, [])) if occupied is not None else []
+        vessels = list(vessels)
         if occupied is None:
             occupied = {}
             f = self.facts()

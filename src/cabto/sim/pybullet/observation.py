@@ -127,6 +127,12 @@ class Observation:
 
     # -- reset ------------------------------------------------------------------------------------
 
+    def initial_relations(self) -> dict[str, tuple[str, str]]:
+        """:meth:`relations` of the task set's initial state: a constant of the loaded scene."""
+        if self._initially is None:
+            self._initially = self.relations(self.ts.init)[0]
+        return self._initially
+
     def relations(self, state: frozenset[Atom]) -> tuple[dict[str, tuple[str, str]], list[Atom]]:
         """movable -> ("on"|"in"|"held", target) as the state says; and the contradictions."""
         rel: dict[str, tuple[str, str]] = {}

@@ -79,7 +79,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     # In a crowded scene free draws of every object rarely fit (a dozen items, a table full of places):
     # the later draws keep most unconstrained objects where the initial state has them (realisable
     # by definition), so the required atoms about a few objects still get a start.
-    initially = sim.relations(sim.ts.init)[0]
+    initially = sim.initial_relations()
     for n in range(tries):
         rel = dict(fixed)
         for x in rng.sample(movables, len(movables)):

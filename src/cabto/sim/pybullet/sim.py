@@ -58,6 +58,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         self._spots: dict[str, tuple[float, float]] = {}
         self._spots_for: frozenset[Atom] | None = None
         self._sampled = False
+        self._initially: dict[str, tuple[str, str]] | None = None  # relations(init), on first use
         self.world = w = Physics()
         p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
                                           physicsClientId=w.cid)
