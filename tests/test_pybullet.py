@@ -632,6 +632,13 @@ def test_predicate_roles_come_from_names_or_else_meanings():
     assert role_of(pred("Q", 2, "the toy lies inside the basket")) == "in"
     assert role_of(pred("Q", 1, "the drawer is open")) == "open"
     assert role_of(pred("Q", 1, "a colour")) is None
+    # a device's state, and a grip, in words no built-in set uses
+    assert role_of(pred("Q", 1, "the gripper grips the labware")) == "holding"
+    assert role_of(pred("Gripping", 1)) == "holding" and role_of(pred("Running", 1)) == "switchedon"
+    assert role_of(pred("Q", 1, "the centrifuge runs")) == "switchedon"
+    assert role_of(pred("Q", 1, "the centrifuge is off")) == "switchedoff"
+    assert role_of(pred("Q", 1, "the pump is not running")) == "switchedoff"
+    assert role_of(pred("Q", 1, "the fan is switched on")) == "switchedon"
 
 
 @pytest.mark.parametrize("seed", range(8))

@@ -92,6 +92,39 @@ def test_a_declaration_an_atom_contradicts_is_an_error_naming_both(cli, tmp_path
     assert "object 'a' is declared a surface, but IsHolding(a) says it is held" in err and "objects.a.kind" in err
 
 
+DEVICES = """
+version: 1
+name: devices
+platform: single-arm
+types: {thing: object, machine: object, bench: object}
+objects:
+  pot: {type: thing, description: a sample pot}
+  unit_7: {type: machine, description: the grey unit}
+  unit_8: {type: machine, description: the white unit}
+  top: {type: bench, description: the bench}
+predicates:
+  Idle: {args: [], meaning: the gripper is free}
+  Sits: {args: [thing, bench], meaning: the thing sits on the bench}
+  Loaded: {args: [thing, machine], meaning: the thing is inside the unit}
+  Ajar: {args: [machine], meaning: the unit's hatch is open}
+  Spinning: {args: [machine], meaning: the unit runs}
+  Stopped: {args: [machine], meaning: the unit is off}
+init: ["Idle()", "Sits(pot, top)", "Stopped(unit_7)", "Stopped(unit_8)"]
+goals:
+  spin: ["Loaded(pot, unit_7)", "Spinning(unit_7)", "Spinning(unit_8)"]
+"""
+
+
+def test_what_is_switched_and_opened_is_an_appliance_and_what_is_only_switched_a_switch():
+    """Names and types that say nothing ("unit_7", a "machine"): the atoms decide. Something that is
+    switched on and off and that things go into is an appliance (a door, an interior, a button);
+    something only switched is a switch."""
+    kinds = explain_kinds(parse_taskset(DEVICES, "devices.yaml"))
+    assert kinds["unit_7"][0] is Kind.APPLIANCE and "switched" in kinds["unit_7"][1]
+    assert kinds["unit_8"][0] is Kind.SWITCH
+    assert kinds["pot"][0] is Kind.ITEM and kinds["top"][0] is Kind.SURFACE
+
+
 def test_arms_named_by_letters_are_found_by_their_role():
     ts = parse_taskset(LETTER_ARMS, "letter_relay.yaml")
     kinds = explain_kinds(ts)
@@ -604,17 +637,50 @@ def test_fixtures_with_no_room_beside_the_tables_are_an_error_naming_the_hint():
     assert "no room beside the tables for safe" in str(e.value) and "give its position: in the task set" in str(e.value)
 
 
-def test_fixtures_on_the_dual_arm_platform_are_refused_clearly(cli, tmp_path):
-    from cabto.io.taskset import dump_taskset
+def test_fixtures_on_the_dual_arm_platform_stand_beside_their_arm_and_only_it_works_them():
+    """The unseen bakery: an oven (a door, an interior and a button) and a drawer cabinet on a two-arm
+    platform. Each stands on the outer side of the arm whose table holds what goes into it, clear of
+    every table; that arm reaches it (the catalogue's Skill.reach and the robot agree) and bakes and
+    files there; the other arm is refused. The initial scene shows exactly the initial state (an
+    ``on`` predicate an arm fits, ``Lies(object, counter)``, is not said of the arms)."""
+    from cabto.core import PolicyRef
+    from cabto.plugins import PluginRegistry
+    from cabto.plugins.interfaces import PolicyFailure
+    from cabto.sim.pybullet.scene import _clear_of
 
-    text = LETTER_ARMS.replace("  widget: {type: load, description: a small widget}\n",
-                               "  widget: {type: load, description: a small widget}\n"
-                               "  locker: {type: bench, kind: door, description: a locker}\n")
-    path = tmp_path / "dual_locker.yaml"
-    path.write_text(dump_taskset(parse_taskset(text, "dual_locker.yaml")))
-    code, out, err = cli("scene", path)
-    assert code == 1 and "Traceback" not in err
-    assert "builds fixtures (locker (door)) on the single-arm and mobile platforms only" in err
+    registry = PluginRegistry(entry_points=False)
+    ts = load_taskset(DATA / "unseen_bakery.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        spec = sim.spec
+        oven, drawer = spec.objects["oven"], spec.objects["knife_drawer"]
+        assert oven.xy[1] > spec.arms["lefty"][1] > 0 > spec.arms["righty"][1] > drawer.xy[1]
+        tables = [o for o in spec.objects.values() if o.kind is Kind.SURFACE]
+        assert _clear_of(oven, tables + [drawer]) and _clear_of(drawer, tables)
+        assert "oven" in spec.reach["lefty"] and "oven" not in spec.reach["righty"]
+        assert "knife_drawer" in spec.reach["righty"] and "knife_drawer" not in spec.reach["lefty"]
+        pt = registry.create("policy", "scripted")
+        skills = {s.name: s for s in pt.skills(ts)}
+        assert dict(skills["open"].reach) == {"lefty": ("left_counter", "oven"), "righty": ("knife_drawer", "right_counter")}
+        sim.reset(ts.init)
+        assert sim.observe() == ts.init
+
+        def run(name, *args):
+            for _ in pt.execute(sim, PolicyRef("scripted", name, skills[name].defaults()), args, 12000):
+                pass
+
+        with pytest.raises(PolicyFailure, match="outside righty's workspace"):
+            run("open", "righty", "oven")
+        for step in (("open", "lefty", "oven"), ("pick", "lefty", "bun", "left_counter"), ("put_in", "lefty", "bun", "oven"),
+                     ("close", "lefty", "oven"), ("press", "lefty", "oven"), ("open", "righty", "knife_drawer"),
+                     ("pick", "righty", "knife", "right_counter"), ("put_in", "righty", "knife", "knife_drawer"),
+                     ("close", "righty", "knife_drawer")):
+            run(*step)
+        assert {parse_atom(a) for a in ("Inside(bun, oven)", "Shut(oven)", "Baking(oven)", "Inside(knife, knife_drawer)",
+                                         "Shut(knife_drawer)", "Free(lefty)", "Free(righty)")} <= sim.observe()
+    finally:
+        sim.close()
 
 
 def test_a_handover_starts_from_what_a_pick_of_another_item_left_with_the_other_hand_as_it_began():

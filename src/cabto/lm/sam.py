@@ -414,7 +414,10 @@ class Learner:
                         args = self._args(skill, typing, g.pre)
                         if args is None:
                             continue
+                        # what of the other typing's preconditions applies to this one: a
+                        # centrifuge's Stopped(?c) said of a cold store is no state to arrange
                         req = bind_atoms(g.pre, self.params(skill), args)
+                        req -= {a for a, _ in self.ts.vocabulary.invalid_atoms(req)}
                     else:
                         args = self._args(skill, typing)
                         borrowed = most_related(args, self._requirements(skill, args)) if i % 4 == 3 else []

@@ -72,6 +72,11 @@ def object_roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
     return movers, supports, containers
 
 
+def _atoms(ts: TaskSet) -> set:
+    """The atoms of the initial state and of every goal."""
+    return set(ts.init).union(*(g for _, g in ts.goals))
+
+
 def holder_types(ts: TaskSet) -> set[str]:
     """The types whose objects hold things: the first parameter of a two-argument holding predicate
     (``IsHolding(agent, item)``) or of a one-argument hand-empty one (``HandEmpty(agent)``)."""
@@ -110,6 +115,10 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
     roles = predicate_roles(ts)
     vessel_types = {p.params[0].type for p in ts.predicates if p.arity == 1 and roles.get(p.name) in ("full", "halffull")
                     and p.params[0].type != "object"}
+    # what is switched on or off, and what opens or closes, by the atoms (an object both switched and
+    # opened, or switched and things put in it, is an appliance: a door, an interior and a button)
+    switched = {a.args[0] for a in _atoms(ts) if roles.get(a.predicate) in ("switchedon", "switchedoff") and a.args}
+    opened = {a.args[0] for a in _atoms(ts) if roles.get(a.predicate) in ("open", "closed") and a.args}
     out: dict[str, tuple[Kind, str]] = {}
     for o in ts.objects:
         if o.name in declared:
@@ -137,12 +146,19 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             kind, why = Kind.SURFACE, "called or typed as a surface"
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
             kind, why = Kind.APPLIANCE, "called or typed as an appliance"
+        elif o.name in switched and (o.name in opened or o.name in containers):
+            kind, why = Kind.APPLIANCE, ("switched on or off, and opened or closed" if o.name in opened
+                                         else "switched on or off, and things are in it")
+        elif w & {"door", "lid"} and w & {"button", "switch"} and not tw & {"light", "lamp", "radio"}:
+            kind, why = Kind.APPLIANCE, "described with a door and a button"
         elif w & {"drawer", "drawers"} and not tw & {"oven", "microwave", "fridge", "door"}:
             kind, why = Kind.DRAWER, "called, typed or described as a drawer"
         elif tw & {"door", "fridge", "cabinet", "cupboard", "wardrobe", "safe", "locker"} or "door" in w:
             kind, why = Kind.DOOR, "called, typed or described as something with a door"
         elif tw & {"light", "radio", "lamp", "switch", "button", "tv", "television"}:
             kind, why = Kind.SWITCH, "called or typed as a switch"
+        elif o.name in switched and o.name not in supports:
+            kind, why = Kind.SWITCH, "switched on or off"
         elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray", "crate", "carton"}:
             kind, why = Kind.BOX, "things are in it, or called a container"
         elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \

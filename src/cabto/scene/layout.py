@@ -1,20 +1,107 @@
 """Where things stand on a two-arm platform, from the task set's words and atoms, for any simulator:
-which side a table is on and which table each marked place lies on. The simulator lays the scene out
-by these rules and the skill catalogue gives each arm the places on its own tables (``Skill.reach``),
-so both agree."""
+which side each arm and table is on, which table each marked place lies on, which arm each fixture
+stands beside, and so what each arm reaches. The simulator lays the scene out by these rules and the
+skill catalogue gives each arm the places and fixtures of its own side (``Skill.reach``), so both
+agree."""
 
 from __future__ import annotations
 
 from cabto.core.tasks import TaskSet
 from cabto.scene.geometry import declared_geometry
 from cabto.scene.kinds import words
-from cabto.scene.roles import arm_reach, predicate_roles
+from cabto.scene.roles import predicate_roles
 
 
 def side_of(name: str, description: str) -> float:
     """+1 for something its words put on the left, -1 on the right, 0 otherwise."""
     w = words(name, description)
     return 1.0 if "left" in w else -1.0 if "right" in w else 0.0
+
+
+def arm_reach(ts: TaskSet, kinds: dict) -> dict[str, frozenset[str]]:
+    """Each arm's surfaces: the ``scene: reach`` hint, else the surfaces ``On(arm, s)`` of the initial
+    state names (the paper's convention: a robot stands at the table it works at) and those no arm
+    stands at (a table between the arms is shared; another arm's table is not), else every surface;
+    on the two-arm platform also the fixtures beside it (:func:`fixture_arms`).
+    ``kinds``: object -> kind (its value or the :class:`~cabto.scene.kinds.Kind`)."""
+    roles = predicate_roles(ts)
+    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
+    surfaces = frozenset(n for n, k in kind.items() if k == "surface")
+    hints = ts.scene_dict().get("reach", {}) or {}
+    arms = sorted(n for n, k in kind.items() if k == "arm")
+    stands = {arm: frozenset(a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (arm,))
+              for arm in arms}
+    claimed = frozenset().union(*stands.values()) if stands else frozenset()
+    # a surface standing on a claimed table (a board on it) belongs to that table's arm
+    support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2
+               and a.args[0] in surfaces and a.args[1] in surfaces}
+    shared = frozenset(s for s in surfaces - claimed if support.get(s) not in claimed)
+    fixtures = fixture_arms(ts, kinds)
+    out = {}
+    for arm in arms:
+        own = stands[arm] | {s for s in surfaces if support.get(s) in stands[arm]}
+        out[arm] = frozenset(hints[arm]) if hints.get(arm) else (frozenset(own) | shared) if own else surfaces
+        out[arm] |= {f for f, a in fixtures.items() if a == arm}
+    return out
+
+
+def arm_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
+    """Two-arm platforms: each arm's side (+1 left, -1 right): the side its words say, else the first
+    named (in the task set's order) on the left."""
+    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
+    descs = {o.name: o.description for o in ts.objects}
+    arms = [o.name for o in ts.objects if kind.get(o.name) == "arm"]
+    arms.sort(key=lambda n: -side_of(n, descs[n]) or 0)
+    return {a: 1.0 if i == 0 else -1.0 for i, a in enumerate(arms)}
+
+
+def fixture_arms(ts: TaskSet, kinds: dict) -> dict[str, str]:
+    """Two-arm platforms: the arm each fixture (a cabinet, an appliance, a drawer, a switch) stands
+    beside, the only arm that works it: the one its declared position is nearer, else the arm a
+    ``scene: reach`` hint gives it, else the side its words say ("the oven on the right"), else the
+    arm an initial atom stands at it (``On(arm, oven)``), else the arm whose tables the things that go
+    into it start on (so that they need not be handed over), else the arms in turn. {} elsewhere."""
+    if ts.platform.value != "dual-arm":
+        return {}
+    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
+    sides = arm_sides(ts, kinds)
+    if len(sides) != 2:
+        return {}
+    by_side = {s: a for a, s in sides.items()}
+    roles = predicate_roles(ts)
+    descs = {o.name: o.description for o in ts.objects}
+    geo = declared_geometry(ts)
+    hints = ts.scene_dict().get("reach", {}) or {}
+    init_on = {a.args[0]: a.args[1] for a in sorted(ts.init) if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2}
+    tables = table_sides(ts, kinds)
+    goal_in = [a for _, g in ts.goals for a in sorted(g) if roles.get(a.predicate) == "in" and len(a.args) == 2]
+    out: dict[str, str] = {}
+    turn = 0
+    for o in ts.objects:
+        n = o.name
+        if kind.get(n) not in ("door", "drawer", "appliance", "switch"):
+            continue
+        g = geo.get(n)
+        hinted = [a for a in sides if n in (hints.get(a) or ())]
+        side = side_of(n, descs[n])
+        stands = [a.args[0] for a in sorted(ts.init) if roles.get(a.predicate) == "on" and a.args[1:] == (n,)
+                  and a.args[0] in sides]
+        start_sides = [tables.get(init_on.get(a.args[0], ""), 0.0) for a in goal_in if a.args[1] == n]
+        lean = sum(start_sides)
+        if g is not None and g.position is not None:
+            out[n] = by_side[1.0 if g.position[1] >= 0 else -1.0]
+        elif hinted:
+            out[n] = hinted[0]
+        elif side:
+            out[n] = by_side[side]
+        elif stands:
+            out[n] = stands[0]
+        elif lean:
+            out[n] = by_side[1.0 if lean > 0 else -1.0]
+        else:
+            out[n] = by_side[1.0 if turn % 2 == 0 else -1.0]
+            turn += 1
+    return out
 
 
 def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
@@ -24,8 +111,7 @@ def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     roles = predicate_roles(ts)
     descs = {o.name: o.description for o in ts.objects}
-    arms = sorted((n for n in kind if kind[n] == "arm"), key=lambda n: -side_of(n, descs[n]) or 0)
-    arm_side = {a: 1.0 if i == 0 else -1.0 for i, a in enumerate(arms)}
+    arm_side = arm_sides(ts, kinds)
     support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2}
     at = {a.args[1]: a.args[0] for a in sorted(ts.init) if roles.get(a.predicate) == "on"
           and len(a.args) == 2 and kind.get(a.args[0]) == "arm"}

@@ -35,6 +35,8 @@ ROLES.update({
     "gripperfree": "handempty", "handfree": "handempty", "armfree": "handempty", "freehand": "handempty",
     "vacant": "empty", "unoccupied": "empty", "free": "empty",
     "brimming": "full", "filled": "full", "halffilled": "halffull",
+    "gripping": "holding", "grips": "holding", "gripped": "holding", "grabbing": "holding", "inhand": "holding",
+    "running": "switchedon", "started": "switchedon", "stopped": "switchedoff",
 })
 
 # When the name says nothing, the predicate's meaning may: first match wins, so "holds nothing"
@@ -48,11 +50,12 @@ _MEANING_RULES = [
     # container's contents; the object's kind tells which)
     (1, r"\b(holds|contains|has) no [a-z]+\b|\bis (empty|dry)\b", "empty"),
     (1, r"\b(is )?full( of| to the brim)?\b|\bbrimming\b", "full"),
-    (None, r"\b(holds|holding|is holding|grasps|carries)\b", "holding"),
+    (None, r"\b(holds|holding|is holding|grasps|grips|gripping|grabs|clutches|carries)\b", "holding"),
     (2, r"\b(lies|stands|rests|sits|is placed|is) (on|upon|at|atop)\b", "on"),
     (2, r"\b(inside|lies in|is in|contained in)\b", "in"),
-    (1, r"\bswitched on|turned on|powered on\b", "switchedon"),
-    (1, r"\bswitched off|turned off|powered off\b", "switchedoff"),
+    # a device's state: "is off" and "not running" before "runs" ("the centrifuge runs")
+    (1, r"\b(switched|turned|powered) off\b|\bis off\b|\b(stopped|not running|does not run)\b", "switchedoff"),
+    (1, r"\b(switched|turned|powered) on\b|\bis on\b|\b(runs|running|is started|spins|spinning)\b", "switchedon"),
     (1, r"\b(is )?open(ed)?\b", "open"),
     (1, r"\b(is )?(closed|shut)\b", "closed"),
 ]
@@ -85,28 +88,3 @@ def predicate_roles(ts: TaskSet) -> dict[str, str]:
         if out.get(p.name) == "empty" and (p.arity == 0 or p.arity == 1 and p.params[0].type in holders):
             out[p.name] = "handempty"  # ``Free()``: nothing but the hand can be empty without an argument
     return out
-
-
-def arm_reach(ts: TaskSet, kinds: dict) -> dict[str, frozenset[str]]:
-    """Each arm's surfaces: the ``scene: reach`` hint, else the surfaces ``On(arm, s)`` of the initial
-    state names (the paper's convention: a robot stands at the table it works at) and those no arm
-    stands at (a table between the arms is shared; another arm's table is not), else every surface.
-    ``kinds``: object -> kind (its value or the :class:`~cabto.scene.kinds.Kind`)."""
-    roles = predicate_roles(ts)
-    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
-    surfaces = frozenset(n for n, k in kind.items() if k == "surface")
-    hints = ts.scene_dict().get("reach", {}) or {}
-    arms = sorted(n for n, k in kind.items() if k == "arm")
-    stands = {arm: frozenset(a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (arm,))
-              for arm in arms}
-    claimed = frozenset().union(*stands.values()) if stands else frozenset()
-    # a surface standing on a claimed table (a board on it) belongs to that table's arm
-    support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2
-               and a.args[0] in surfaces and a.args[1] in surfaces}
-    shared = frozenset(s for s in surfaces - claimed if support.get(s) not in claimed)
-    out = {}
-    for arm in arms:
-        own = stands[arm] | {s for s in surfaces if support.get(s) in stands[arm]}
-        out[arm] = frozenset(hints[arm]) if hints.get(arm) else (frozenset(own) | shared) if own else surfaces
-    return out
-

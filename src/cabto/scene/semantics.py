@@ -67,6 +67,10 @@ class Semantics:
             elif pred.name not in in_goals:
                 self.static[pred.name] = frozenset(a for a in ts.init if a.predicate == pred.name)
         self.preds = {p.name: p for p in ts.predicates}
+        # the "on" predicates the initial state says an arm stands at a table with (Works(arm, bench));
+        # another "on" predicate that an arm would fit (Lies(object, bench)) is not said of arms
+        self.arm_on = frozenset(a.predicate for a in ts.init if self.roles.get(a.predicate) == "on"
+                                and a.args and kinds.get(a.args[0]) == "arm")
 
     def level(self, n: int) -> str | None:
         """A vessel's fill level from its particle count: full (>= 3/4), halffull (1/4..3/4), empty (<= 1)."""
@@ -127,7 +131,8 @@ class Semantics:
             cands: list[tuple[str, ...]] = []
             if role == "on":
                 cands = [(x, s) for x, s in f.support.items()]
-                cands += [(arm, s) for arm, ss in f.reach.items() for s in ss]
+                if name in self.arm_on:
+                    cands += [(arm, s) for arm, ss in f.reach.items() for s in ss]
             elif role == "in":
                 cands = [(x, c) for x, c in f.inside.items()]
             elif role == "holding":

@@ -55,7 +55,7 @@ def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
     h = at(start)
     yield from arm.open_gripper()
     arm.finger_target = 0.022  # half open: the back finger must fit between the bar and the lid
-    yield from arm.move_to((h[0], h[1], h[2] + hp["approach"]), orient, hp["speed"])
+    yield from arm.move_joints(_above(arm, h, orient, hp["approach"]), hp["speed"])
     yield from arm.move_line((h[0], h[1], h[2] + hp["grasp_offset"]), orient)
     arm.finger_target = 0.0
     for _ in range(30):
@@ -75,8 +75,24 @@ def _move_lid(sim, arm, c: str, goal: float, hp) -> Iterator[int]:
         if arm.finger_width() > 0.045:
             break
     here = arm.ee_pose()[0]
-    yield from arm.move_line((here[0], here[1], here[2] + hp["approach"]), orient)
+    with arm.trial():  # as high as it reaches (the handle of a lid open wide is near the limit)
+        arm.put(_above(arm, here, orient, hp["approach"]))
+        top = arm.ee_pose()[0]
+    yield from arm.move_line((here[0], here[1], top[2]), orient)
     yield from arm.home()
+
+
+def _above(arm, point, orient, up: float) -> list[float]:
+    """Joint angles with the hand ``up`` above ``point``, or less high where that is out of reach: a
+    lid opened wide, and nudged wider by a put-in, lifts its handle to the edge of the arm's reach
+    (measured: 2 cm beyond it, 10 cm above the handle of a door 62 cm from the base)."""
+    for k in (1.0, 0.6, 0.3):
+        try:
+            return arm.ik((point[0], point[1], point[2] + up * k), orient)
+        except PolicyFailure:
+            if k == 0.3:
+                raise
+    raise AssertionError("unreachable")
 
 
 def _turn_lid(sim, arm, hand, start: float, goal: float, step: float) -> Iterator[int]:

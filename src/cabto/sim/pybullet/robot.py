@@ -7,6 +7,7 @@ programs (the scripted skills) are those of :mod:`grasping`, :mod:`vessels`, :mo
 
 from __future__ import annotations
 
+import math
 from contextlib import contextmanager
 from typing import Iterator, Mapping
 
@@ -14,7 +15,7 @@ import pybullet as p
 
 from cabto.plugins.interfaces import PolicyFailure, UnrealizableState
 from cabto.plugins.robot import Point, Robot
-from cabto.scene import Kind
+from cabto.scene import FIXTURES, Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet import grasping, lids, two_arms, vessels
 from cabto.sim.pybullet.approach import drop_point, grasp_height
@@ -192,8 +193,8 @@ class PyBulletRobot(Robot):
         return function(self.sim, actor, *objects, dict(hyperparameters))
 
     def _table_of(self, name: str) -> str | None:
-        """The table (a surface standing on nothing) that ``name`` is or stands on, by position;
-        None for what an arm holds or what stands on no table."""
+        """The table (a surface standing on nothing) or fixture that ``name`` is, stands on or lies
+        in, by position; None for what an arm holds or what stands on no table."""
         sim = self.sim
         o = sim.spec.objects.get(name)
         if o is None:
@@ -202,6 +203,8 @@ class PyBulletRobot(Robot):
             while o.support and o.support in sim.spec.objects:
                 o = sim.spec.objects[o.support]
             return o.name
+        if o.kind in FIXTURES:
+            return o.name
         body = self._body(name)
         if any(a.held == body for a in sim.arms.values()):
             return None
@@ -209,6 +212,12 @@ class PyBulletRobot(Robot):
         for t in sim.spec.of(Kind.SURFACE):
             if not t.support and abs(x - t.xy[0]) <= t.half[0] + 0.02 and abs(y - t.xy[1]) <= t.half[1] + 0.02:
                 return t.name
+        for f in (f for k in FIXTURES for f in sim.spec.of(k)):  # in a cabinet, an oven, a drawer
+            c, s_ = math.cos(f.yaw), math.sin(f.yaw)
+            lx, ly = c * (x - f.xy[0]) + s_ * (y - f.xy[1]), -s_ * (x - f.xy[0]) + c * (y - f.xy[1])
+            out = FX.DrawerGeometry(f.half).travel if f.kind == Kind.DRAWER else 0.0  # a drawer pulled out
+            if -f.half[0] - 0.02 <= lx <= f.half[0] + out + 0.02 and abs(ly) <= f.half[1] + 0.02:
+                return f.name
         return None
 
     def _require_reach(self, arm, name: str) -> None:

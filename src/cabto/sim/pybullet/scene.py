@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError, UnsupportedError
 from cabto.scene import (
-    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, classify, declared_geometry, movable_size, place_tables,
-    predicate_roles, side_of, table_sides, words,
+    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, movable_size,
+    place_tables, predicate_roles, side_of, table_sides, words,
 )
 from cabto.sim.pybullet.fixtures import DrawerGeometry
 
@@ -99,8 +99,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         if len(arms) != 2:
             raise UnsupportedError(f"task set {ts.name!r}: a dual-arm scene needs exactly two arm objects, "
                                    f"found {len(arms)}")
-        arms.sort(key=lambda n: -side_of(n, descs[n]) or 0)
-        arm_xy = {arms[0]: (0.0, spacing / 2), arms[1]: (0.0, -spacing / 2)}
+        arm_side = arm_sides(ts, kinds)
+        arms.sort(key=lambda a: -arm_side[a])  # the left arm first
+        arm_xy = {a: (0.0, arm_side[a] * spacing / 2) for a in arms}
     else:
         if len(arms) > 1:
             raise UnsupportedError(f"task set {ts.name!r}: a single-arm scene with {len(arms)} arm objects")
@@ -152,6 +153,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
         bases = {n: arm_xy[at[n]] if at.get(n) in arm_xy else min(arm_xy.values(), key=lambda b: abs(b[1] - sides[n]))
                  for n in tables}
+        _lay_out_fixtures(spec, kinds, geo, fixture_arms(ts, kinds))
+        if any(k in FIXTURES for k in kinds.values()):  # fixtures beside the arms: step back to show them
+            spec.camera = ((1.7, 0.0, 1.9), (0.15, 0.0, 0.0))
     elif ts.platform == Platform.MOBILE:
         _lay_out_stations(ts, spec, kinds, tables, scene, geo)
     else:
@@ -178,11 +182,6 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1)),
                                         geo.get(n))
         _lay_out_fixtures(spec, kinds, geo)
-    fixtures = [n for n, k in kinds.items() if k in FIXTURES]
-    if ts.platform == Platform.DUAL_ARM and fixtures:
-        raise UnsupportedError(f"task set {ts.name!r}: the PyBullet simulator builds fixtures ("
-                               + ", ".join(f"{n} ({kinds[n].value})" for n in fixtures)
-                               + ") on the single-arm and mobile platforms only, not yet on the dual-arm one")
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
         spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
@@ -348,23 +347,29 @@ def _footprint(o: ObjectSpec) -> list[tuple[float, float]]:
     return pts
 
 
-def _lay_out_fixtures(spec: SceneSpec, kinds, geo) -> None:
-    """Fixed single arm: each fixture beside the tables, its front facing the arm at the distance
-    its handle needs (``FIXTURE_RADIUS``), at the first side angle where it (with its drawer
-    pulled out) overlaps no table and no other fixture; one with a declared position stands there."""
-    base = next(iter(spec.arms.values()))
+def _lay_out_fixtures(spec: SceneSpec, kinds, geo, beside: dict[str, str] | None = None) -> None:
+    """Fixed arms: each fixture beside the tables, its front facing its arm (the only one, or
+    ``beside[fixture]`` of two: on that arm's outer side) at the distance its handle needs
+    (``FIXTURE_RADIUS``), at the first side angle where it (with its drawer pulled out) overlaps no
+    table and no other fixture; one with a declared position stands there."""
     taken = [o for o in spec.objects.values() if o.kind == Kind.SURFACE]
     for n, k in kinds.items():
         if k not in FIXTURES:
             continue
+        arm = (beside or {}).get(n)
+        base = spec.arms[arm] if arm in spec.arms else next(iter(spec.arms.values()))
         g = geo.get(n)
         declared = g is not None and g.position is not None
         if declared:
             spots = [g.position]
         else:
             r = FIXTURE_RADIUS[k]
+            # one arm: either side, then behind it; one of two arms: its outer side only (the other
+            # arm stands on the inner one)
+            angles = (80, -80, 100, -100, 120, -120, 140, -140, 160, -160, 180) if arm is None else \
+                tuple((1 if base[1] >= 0 else -1) * a for a in (80, 100, 120, 140, 160, 60))
             spots = [(base[0] + r * math.cos(math.radians(a)), base[1] + r * math.sin(math.radians(a)))
-                     for a in (80, -80, 100, -100, 120, -120, 140, -140, 160, -160, 180)]
+                     for a in angles]
         fits = (o for xy in spots for o in [_fixture(n, k, xy, math.atan2(base[1] - xy[1], base[0] - xy[0]), g)]
                 if declared or _clear_of(o, taken))
         chosen = next(fits, None)
