@@ -437,6 +437,22 @@ def test_an_unseen_dairy_fills_a_glass_to_the_level_each_goal_asks_and_deploys(c
 
 
 @pytest.mark.slow
+def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(cli, tmp_path):
+    """Two arms, an oven (a door, an interior, a button) beside one and a drawer cabinet beside the
+    other, in words the code has not seen: each is opened, filled, shut (and the oven started) by the
+    arm beside it only, and a roll is handed across; every goal is reached for two layout seeds."""
+    from conftest import DATA
+
+    rep, runs = _ground_and_deploy(cli, tmp_path, DATA / "unseen_bakery.yaml", seeds=(0, 1))
+    for run in runs:
+        goals = {g["goal"]: g for g in run["goals"]}
+        assert {"Inside(bun, oven)", "Shut(oven)", "Baking(oven)"} <= set(goals["bake"]["final_state"])
+        assert all("righty" not in a for a in goals["bake"]["actions"])  # lefty's oven
+        assert all("lefty" not in a for a in goals["file"]["actions"])   # righty's drawer
+        assert any(a.startswith("Handover") for a in goals["pass"]["actions"])
+
+
+@pytest.mark.slow
 def test_an_unseen_mobile_kitchen_heats_a_bowl_and_pours_milk_and_deploys(cli, tmp_path):
     """The issue's mobile kitchen: a bowl goes In the microwave (an appliance with a door, an interior
     and a button), which is started; milk is poured from a jug into a mug (half full) at the counter.

@@ -683,6 +683,25 @@ def test_fixtures_on_the_dual_arm_platform_stand_beside_their_arm_and_only_it_wo
         sim.close()
 
 
+def test_fixtures_no_atom_ties_to_their_arm_are_a_warning_of_cabto_scene(cli, tmp_path):
+    """Without Works(lefty, oven), no model of opening or filling the oven can say that lefty alone
+    may: `cabto scene` says so, and what to state; with the atoms (the bakery as it is) it is silent."""
+    from cabto.scene import scene_warnings
+
+    text = (DATA / "unseen_bakery.yaml").read_text()
+    bare = text.replace("  - Works(lefty, oven)\n", "").replace("  - Works(righty, knife_drawer)\n", "")
+    assert bare != text
+    path = tmp_path / "bare_bakery.yaml"
+    path.write_text(bare)
+    code, out, err = cli("scene", path, "--json")
+    assert code == 0, err
+    warnings = json.loads(out)["warnings"]
+    assert len(warnings) == 1 and "oven beside lefty, knife_drawer beside righty" in warnings[0]
+    assert "Works(lefty, oven)" in warnings[0]
+    ts = load_taskset(DATA / "unseen_bakery.yaml")
+    assert scene_warnings(ts, classify(ts)) == []
+
+
 def test_a_handover_starts_from_what_a_pick_of_another_item_left_with_the_other_hand_as_it_began():
     """Among a dozen items a pick was seen of one: a handover of another is tried from the state the
     pick's group makes of that very item (held by the arm that picked), the other arm's hand empty

@@ -25,7 +25,7 @@ predicates:
   Free: {args: [hand], meaning: the arm holds nothing}
   Holds: {args: [hand, object], meaning: the arm holds the thing}
   Lies: {args: [object, counter], meaning: the thing lies on the counter}
-  Works: {args: [hand, counter], meaning: the arm stands at the counter}
+  Works: {args: [hand, object], meaning: the arm stands at the counter or beside the fixture}
   Inside: {args: [object, object], meaning: the thing is inside the oven or the drawer}
   Opened: {args: [object], meaning: the door or drawer is open}
   Shut: {args: [object], meaning: the door or drawer is closed}
@@ -36,6 +36,8 @@ init:
   - Free(righty)
   - Works(lefty, left_counter)
   - Works(righty, right_counter)
+  - Works(lefty, oven)
+  - Works(righty, knife_drawer)
   - Lies(bun, left_counter)
   - Lies(roll, right_counter)
   - Lies(knife, right_counter)

@@ -156,12 +156,12 @@ def scene_warnings(ts: TaskSet, kinds: dict) -> list[str]:
         return []
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     reach = arm_reach(ts, kinds)
+    out = _fixture_warnings(ts, kinds, set(reach))
     on_table = place_tables(ts, kinds)
     arms = set(reach)
     related = {x for a in ts.init if len(a.args) >= 2 and set(a.args) & arms for x in a.args if kind.get(x) == "place"}
     types = {o.name: o.type for o in ts.objects}
     order = [o.name for o in ts.objects]  # the task set's own order (p2 before p10)
-    out = []
     for t in sorted({types[p] for p in on_table}):
         places = [p for p in order if p in on_table and types[p] == t and p not in related]
         by_arms: dict[tuple[str, ...], list[str]] = {}
@@ -175,3 +175,23 @@ def scene_warnings(ts: TaskSet, kinds: dict) -> list[str]:
                        "table's places a type of their own (a subtype of "
                        f"{t!r}), or state which arm reaches each place in the initial state")
     return out
+
+
+def _fixture_warnings(ts: TaskSet, kinds: dict, arms: set[str]) -> list[str]:
+    """Fixtures that one arm alone works (:func:`fixture_arms`) with no initial atom relating an arm
+    to them: a model of opening or filling one says nothing of which arm may do it, and one learned
+    for the arm beside it claims the other arm too."""
+    related = {x for a in ts.init if set(a.args) & arms for x in a.args}
+    lone = {f: arm for f, arm in fixture_arms(ts, kinds).items() if f not in related}
+    if not lone:
+        return []
+    listed = ", ".join(f"{f} beside {arm}" for f, arm in lone.items())
+    f, arm = next(iter(lone.items()))
+    roles = predicate_roles(ts)
+    # the task set's own predicate for where an arm stands (On(arm, table)), if it has one
+    stands = sorted({a.predicate for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] and a.args[0] in arms})
+    name = stands[0] if stands else "Reaches"
+    return [f"fixtures stand beside one arm each ({listed}) and no atom relates an arm to them: no model can "
+            "say which arm may open, fill or switch them; state it in the initial state with a predicate "
+            f"whose arguments admit an arm and a fixture (for example {name}({arm}, {f}), the way an arm "
+            "stands at its table)"]

@@ -11,6 +11,7 @@ from __future__ import annotations
 import pybullet as p
 
 from cabto.core.atoms import Atom
+from cabto.plugins.interfaces import UnrealizableState
 from cabto.scene import Facts, Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.scene import WALL, ObjectSpec
@@ -150,6 +151,10 @@ class Observation:
             else:
                 continue
             x = a.args[-1] if role == "holding" else a.args[0]
+            if role == "holding" and self.kinds.get(x) not in ("item", "box", "vessel"):
+                # well typed (Holds(hand, object)) but no state: an arm, a table or an oven is not held
+                raise UnrealizableState(f"{x} is {_a(self.kinds.get(x) or 'nothing the scene builds')}: no arm "
+                                        "holds it", [a])
             if x in rel and rel[x] != new:
                 if new[0] == "held" and rel[x][0] in ("held", "held2") and new[1] not in rel[x][1].split("|"):
                     new = ("held2", "|".join(sorted(rel[x][1].split("|") + [new[1]])))  # two arms carry it
@@ -158,3 +163,7 @@ class Observation:
             rel[x] = new
             said.setdefault(x, a)
         return rel, bad
+
+
+def _a(kind: str) -> str:
+    return ("an " if kind[:1] in "aeiou" else "a ") + kind

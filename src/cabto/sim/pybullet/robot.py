@@ -230,7 +230,8 @@ class PyBulletRobot(Robot):
             return
         where = self._table_of(name)
         if where is not None and where not in {self._table_of(s) for s in reach}:
-            raise PolicyFailure(f"{name} is on {where}, outside {arm.name}'s workspace ({', '.join(sorted(reach))})")
+            at = "" if where == name else f" in {where}," if sim.spec.objects[where].kind in FIXTURES else f" on {where},"
+            raise PolicyFailure(f"{name} is{at} outside {arm.name}'s workspace ({', '.join(sorted(reach))})")
 
     # -- bookkeeping ------------------------------------------------------------------
 
