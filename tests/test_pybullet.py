@@ -641,6 +641,29 @@ def test_predicate_roles_come_from_names_or_else_meanings():
     assert role_of(pred("Q", 1, "the fan is switched on")) == "switchedon"
 
 
+@pytest.mark.parametrize("seed", range(3))
+def test_a_put_in_leaves_a_running_appliance_running_and_its_lid_where_it_was(registry, seed):
+    """The unseen biolab: a vial put into a running centrifuge with its door open. Carried in at its
+    rim's height the vial pressed the button beside the opening (the centrifuge switched off at every
+    put-in), and a hand turned across the opening nudged the open lid so far that closing it was out
+    of reach; now the centrifuge runs on, the lid stays where it was, and it closes again."""
+    import random
+
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_biolab.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        sim.reset(sim.sample_state(A("Ajar(centrifuge)", "Spinning(centrifuge)", "Gripping(vial_2)"), random.Random(seed)))
+        angle = sim.lid_angle("centrifuge")
+        _run_skills(registry, ts, sim, [("put_in", "vial_2", "centrifuge")])
+        assert A("Loaded(vial_2, centrifuge)", "Spinning(centrifuge)", "Ajar(centrifuge)", "Idle()") <= sim.observe()
+        assert sim.lid_angle("centrifuge") == pytest.approx(angle, abs=0.03)
+        _run_skills(registry, ts, sim, [("close", "centrifuge")])
+        assert A("Loaded(vial_2, centrifuge)", "Sealed(centrifuge)", "Spinning(centrifuge)") <= sim.observe()
+    finally:
+        sim.close()
+
+
 @pytest.mark.parametrize("seed", range(8))
 def test_a_teapot_picked_from_a_crowded_bar_leaves_the_things_beside_it_standing(registry, seed):
     """The unseen cafe: a teapot, a croissant and a spoon on one bar. Vessels are laid out first and

@@ -85,14 +85,27 @@ def _clear_grasp(sim, x: str, xy, z: float, yaw: float) -> float:
     return other if clearance(other) > here else yaw
 
 
-def _drop(sim, arm, x: str, xy, z_bottom: float, hp) -> Iterator[int]:
-    """Lower the held ``x`` until its bottom is ``clearance`` above ``z_bottom`` at ``xy``, let go."""
+def _drop(sim, arm, x: str, xy, z_bottom: float, hp, above: float | None = None, yaw: float = 0.0) -> Iterator[int]:
+    """Lower the held ``x`` until its bottom is ``clearance`` above ``z_bottom`` at ``xy``, let go;
+    with ``above``, it comes there with its bottom 3 cm above that height (a chest's rim and button),
+    the hand turned by ``yaw``."""
     if arm.held != sim.body(x):
         raise PolicyFailure(f"{arm.name} does not hold {x}")
-    orient = down(0.0)
+    orient = down(yaw)
     o = sim.spec.objects[x]
-    yield from arm.move_to((xy[0], xy[1], z_bottom + 2 * max(o.half) + hp["approach"]), orient, hp["speed"])
-    # Measure how far the grasp target is above the object's bottom in this grasp, then descend.
+    # How far the grasp target is above the object's bottom in this grasp.
+    gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
+    high = z_bottom + 2 * max(o.half) + hp["approach"]
+    if above is not None:
+        high = max(high, above + 0.03 + gap)
+        # up first, then across at that height: a joint-space swing from where the hand is dips
+        # on the way (a vial pressed an appliance's button beside the opening, measured)
+        here = arm.ee_pose()[0]
+        if here[2] < high:
+            yield from arm.move_line((here[0], here[1], high), orient)
+        yield from arm.move_line((xy[0], xy[1], high), orient)
+    else:
+        yield from arm.move_to((xy[0], xy[1], high), orient, hp["speed"])
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
     z = z_bottom + hp["clearance"] + gap
     yield from arm.move_line((xy[0], xy[1], z), orient)
@@ -138,4 +151,19 @@ def put_in(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if arm.held == sim.body(x):
         yield from navigate(sim, arm, s)
     dx, dy, dz = drop_point(sim, s)
-    yield from _drop(sim, arm, x, (dx, dy), dz, hp)
+    # Into a chest the held thing comes from above its rim and button: carried in at the rim's
+    # height, a vial pressed an appliance's button on the way (a running centrifuge switched off at
+    # every put-in, measured)
+    above, yaw = None, 0.0
+    if s in sim.chests:
+        cid = sim.world.cid
+        above = p.getAABB(sim.chests[s], -1, physicsClientId=cid)[1][2]
+        if s in sim.buttons:
+            b, j = sim.buttons[s]
+            above = max(above, p.getAABB(b, j, physicsClientId=cid)[1][2])
+        if sim.spec.objects[s].kind != Kind.DRAWER:
+            # the hand's width along the chest's depth, not across it towards the open lid (turned
+            # across, it nudged the lid 7 degrees further open at every put-in, and a lid open that
+            # wide is out of reach to close)
+            yaw = sim.spec.objects[s].yaw
+    yield from _drop(sim, arm, x, (dx, dy), dz, hp, above, yaw)
