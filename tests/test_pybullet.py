@@ -641,6 +641,30 @@ def test_predicate_roles_come_from_names_or_else_meanings():
     assert role_of(pred("Q", 1, "the fan is switched on")) == "switchedon"
 
 
+def test_a_pour_into_a_cup_not_standing_on_the_surface_it_names_is_refused(registry):
+    """pour(?x, ?to, ?s) pours into ?to standing on ?s: a tube in a cold-store drawer is refused
+    before anything moves (the pour failed out of reach there, and the successes elsewhere taught a
+    model without Sits(?to, ?s)); on the bench it pours."""
+    import random
+
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_biolab.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        sim.reset(sim.sample_state(A("Gripping(flask)", "Brimming(flask)", "Dry(tube)", "Loaded(tube, cryo)",
+                                     "Ajar(cryo)"), random.Random(0)))
+        before = sim.observe()
+        with pytest.raises(PolicyFailure, match="tube does not stand on rack_bench"):
+            _run_skills(registry, ts, sim, [("pour", "flask", "tube", "rack_bench")])
+        assert sim.observe() == before
+        sim.reset(sim.sample_state(A("Gripping(flask)", "Brimming(flask)", "Dry(tube)", "Sits(tube, rack_bench)"),
+                                   random.Random(0)))
+        _run_skills(registry, ts, sim, [("pour", "flask", "tube", "rack_bench")])
+        assert A("PartFilled(tube)", "PartFilled(flask)") <= sim.observe()
+    finally:
+        sim.close()
+
+
 @pytest.mark.parametrize("seed", range(3))
 def test_a_put_in_leaves_a_running_appliance_running_and_its_lid_where_it_was(registry, seed):
     """The unseen biolab: a vial put into a running centrifuge with its door open. Carried in at its

@@ -140,6 +140,17 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     src, dst = sim.spec.objects[x], sim.spec.objects[to]
     if src.kind != Kind.VESSEL or dst.kind != Kind.VESSEL:
         raise PolicyFailure(f"pouring needs two vessels ({x} into {to})")
+    # The skill pours into ?to standing on ?s: a cup elsewhere (in a drawer, held, on another table)
+    # is refused before anything moves, so what the skill does is what its intent says (a pour into
+    # a tube in a cold-store drawer failed out of reach, and taught a model without On(?to, ?s))
+    under = sim.facts().support.get(to)
+    seen = set()
+    while under is not None and under != surface and under not in seen:
+        seen.add(under)
+        o = sim.spec.objects.get(under)
+        under = o.support if o is not None and o.kind in (Kind.PLACE, Kind.SURFACE) else None
+    if under != surface:
+        raise PolicyFailure(f"{to} does not stand on {surface}")
     yield from navigate(sim, arm, to)  # the mobile robot carries the source to the cup's station
     cap = sim.spec.capacity
     target = int(hp["amount"] * cap)
