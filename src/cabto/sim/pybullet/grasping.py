@@ -96,16 +96,20 @@ def _drop(sim, arm, x: str, xy, z_bottom: float, hp, above: float | None = None,
     # How far the grasp target is above the object's bottom in this grasp.
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
     high = z_bottom + 2 * max(o.half) + hp["approach"]
-    if above is not None:
-        high = max(high, above + 0.03 + gap)
-        # up first, then across at that height: a joint-space swing from where the hand is dips
-        # on the way (a vial pressed an appliance's button beside the opening, measured)
-        here = arm.ee_pose()[0]
-        if here[2] < high:
-            yield from arm.move_line((here[0], here[1], high), orient)
-        yield from arm.move_line((xy[0], xy[1], high), orient)
-    else:
+    if above is None:
         yield from arm.move_to((xy[0], xy[1], high), orient, hp["speed"])
+    else:
+        # Up, then across at that height, where straight lines reach: a joint-space swing from where
+        # the hand is dips on the way (a vial pressed an appliance's button beside the opening,
+        # measured). Where they do not (a drawer behind the arm), a swing to well above the opening.
+        high = max(high, above + 0.03 + gap)
+        try:
+            here = arm.ee_pose()[0]
+            if here[2] < high:
+                yield from arm.move_line((here[0], here[1], high), orient)
+            yield from arm.move_line((xy[0], xy[1], high), orient)
+        except PolicyFailure:
+            yield from arm.move_to((xy[0], xy[1], high + 0.1), orient, hp["speed"])
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]
     z = z_bottom + hp["clearance"] + gap
     yield from arm.move_line((xy[0], xy[1], z), orient)
