@@ -250,6 +250,34 @@ def test_an_action_that_does_other_than_its_model_says_is_reported(grounded):
                for d in r.deviations), r.deviations
 
 
+def test_a_change_an_actions_model_does_not_mention_is_reported(grounded):
+    """A placing model that forgets the place stops being empty: the goal is still reached, and the
+    run names the action and the atom it changed unannounced (a neighbour knocked off the table is
+    told the same way, where it used to go unsaid until a replan found no plan)."""
+    from dataclasses import replace
+
+    from cabto.core.system import BTSystem
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    _, system = load_system(grounded, ts)
+    acts = []
+    for a in system.actions:
+        if a.policy.skill == "place" and a.model.parameters[1].type == "place":
+            a = replace(a, model=replace(a.model, delete=frozenset(d for d in a.model.delete if d.predicate != "IsEmpty")))
+        acts.append(a)
+    reg = PluginRegistry(entry_points=False)
+    sim = reg.create("simulator", "pybullet")
+    sim.load(ts, seed=0)
+    try:
+        r = deploy(ts, BTSystem(tuple(acts)), "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")},
+                   frames=False)
+    finally:
+        sim.close()
+    assert r.success
+    assert any(d.startswith("Place") and "changed, though the model does not say so: -IsEmpty(place_" in d
+               for d in r.deviations), r.deviations
+
+
 def test_a_replan_that_must_leave_out_an_action_uses_auto_and_says_so(grounded):
     from cabto.bt.nodes import execute
     from cabto.deploy.goals import plan_goal

@@ -94,12 +94,18 @@ class SimulatedEnvironment:
         something other than its model: the figure that tells whether the models can be trusted)."""
         missing = sorted(action.add - self.observed)
         stale = sorted((action.delete - action.add) & self.observed)
-        if missing or stale:
+        # and what changed that the model does not mention (a neighbour knocked off the table: the
+        # run may fail much later, replanning with it gone, and this says where it went)
+        others = [f"+{a}" for a in sorted(self.observed - self._started_in - action.add)] + \
+                 [f"-{a}" for a in sorted(self._started_in - self.observed - action.delete)]
+        if missing or stale or others:
             said = []
             if missing:
                 said.append("expected but not observed: " + ", ".join(map(str, missing)))
             if stale:
                 said.append("should have become false but still hold: " + ", ".join(map(str, stale)))
+            if others:
+                said.append("changed, though the model does not say so: " + ", ".join(others))
             self.run.deviations.append(f"{action.name}: {'; '.join(said)}")
 
     def _finish(self) -> None:
@@ -113,3 +119,9 @@ class SimulatedEnvironment:
         self._gen.close()  # GeneratorExit in the policy: its finally clauses clean up
         self.run.preempted.append(action.name)
         self._finish()
+        # what it changed that its model does not mention, by the time it was stopped (often why it
+        # was: a neighbour knocked off the table)
+        gone = [f"-{a}" for a in sorted(self._started_in - self.observed - action.delete - action.pre)]
+        if gone:
+            self.run.deviations.append(f"{action.name} (stopped): changed, though the model does not say so: "
+                                       + ", ".join(gone))

@@ -154,6 +154,8 @@ def deploy(taskset, system: BTSystem, goal: str, *, sim, policy_types: dict[str,
             run.notes.append(plan.note)
         if not plan.solved:
             run.reason = f"replanning from the observed state: {plan.status}"
+            if run.deviations:  # what went differently, as like as not why no plan is left
+                run.reason += f" (after {run.deviations[-1]})"
             break
         root = to_py_trees(plan.tree, world)
     else:
