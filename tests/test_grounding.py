@@ -437,6 +437,20 @@ def test_an_unseen_dairy_fills_a_glass_to_the_level_each_goal_asks_and_deploys(c
 
 
 @pytest.mark.slow
+def test_an_unseen_biolab_loads_a_centrifuge_stores_tips_and_decants_and_deploys(cli, tmp_path):
+    """Twelve objects at one arm, in words the code has not seen: vials go into a centrifuge (an
+    appliance: door, interior, button; "runs", "is off") that is then started, pipette tips into a
+    cold store's drawer, buffer decanted from a flask into a tube; every goal is reached."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_biolab.yaml")
+    goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
+    assert {"Loaded(vial_1, centrifuge)", "Loaded(vial_2, centrifuge)", "Sealed(centrifuge)",
+            "Spinning(centrifuge)"} <= goals["spin"]
+    assert {"Loaded(tip_box, cryo)", "Sealed(cryo)"} <= goals["store"] and "PartFilled(tube)" in goals["decant"]
+
+
+@pytest.mark.slow
 def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(cli, tmp_path):
     """Two arms, an oven (a door, an interior, a button) beside one and a drawer cabinet beside the
     other, in words the code has not seen: each is opened, filled, shut (and the oven started) by the
