@@ -689,6 +689,28 @@ def test_a_put_in_leaves_a_running_appliance_running_and_its_lid_where_it_was(re
 
 
 @pytest.mark.parametrize("seed", range(8))
+def test_a_flask_picked_from_a_crowded_bench_leaves_everything_else_standing(registry, seed):
+    """The unseen biolab: a flask among vials and a box of tips on one bench, beside a centrifuge.
+    The side grasp's whole way in is checked against the neighbours and the fixtures, and turned to
+    either side where it would touch one (in one deployment layout of eight the wrist swept the box
+    of tips off the bench; turned without looking at the fixtures, it opened the centrifuge's door):
+    after the pick everything else is as it was, in each seed's deployment layout."""
+    from cabto.deploy.goals import _start
+
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_biolab.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=seed)
+        _start(sim, ts.init, seed)
+        before = sim.observe()
+        _run_skills(registry, ts, sim, [("pick", "flask", "rack_bench")])
+        after = sim.observe()
+        assert before - after == A("Idle()", "Sits(flask, rack_bench)") and after - before == A("Gripping(flask)")
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize("seed", range(8))
 def test_a_teapot_picked_from_a_crowded_bar_leaves_the_things_beside_it_standing(registry, seed):
     """The unseen cafe: a teapot, a croissant and a spoon on one bar. Vessels are laid out first and
     the others keep out of the side-grasping hand's way (in three of eight deployments of the

@@ -22,19 +22,51 @@ def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
     """Grasp a vessel from the side at mid-height and lift it upright (no liquid spilled)."""
     body = sim.body(x)
     (px, py, pz), _ = pose(sim, x)
-    yaw = side_yaw(arm, (px, py), sim, (x,))
-    orient = side(yaw)
-    back = (math.cos(yaw) * hp["approach"], math.sin(yaw) * hp["approach"])
     # At mid-height, but not so low that the wrist (wider than the fingers) scrapes what the vessel
     # stands on: a short cup grasped at 3.6 cm dragged the forearm over the table and missed.
     bottom = p.getAABB(body, physicsClientId=sim.world.cid)[0][2]
     z = max(pz + hp["grasp_offset"], min(bottom + VESSEL_GRASP_MIN, pz + sim.spec.objects[x].half[2] * 0.6))
+    first = side_yaw(arm, (px, py), sim, (x,))
     yield from arm.open_gripper()
+    # what the arm must not touch on its way: the other movables, and the fixtures (a lid, a button)
+    others = [sim.body(m.name) for m in sim.movables() if m.name != x] + sorted(sim.chests.values()) + \
+        sorted({b for b, _ in sim.buttons.values()} - set(sim.chests.values()))
+    plans, failure = [], None
+    # The whole way in (to beside the vessel, then the last lines to it) must keep clear of the
+    # neighbours; where it does not, the hand comes in from a little to either side (the corridor
+    # test of side_yaw looks 20 cm back, but the wrist swept off a box 22 cm back and 16 cm aside,
+    # measured on a crowded lab bench).
+    for yaw in (first, first + 0.4, first - 0.4, first + 0.8, first - 0.8):
+        try:
+            plan = _vessel_approach(sim, arm, (px, py, z), yaw, hp, others)
+        except PolicyFailure as e:
+            failure = failure or e
+            continue
+        plans.append(plan)
+        if plan[2]:
+            break
+    if not plans:
+        raise failure
+    yaw, way, _ = next((pl for pl in plans if pl[2]), plans[0])
+    orient = side(yaw)
+    back = (math.cos(yaw) * hp["approach"], math.sin(yaw) * hp["approach"])
+    yield from arm.move_path(way, hp["speed"] if len(way) == 1 else 1.2)
+    yield from arm.move_line((px - back[0], py - back[1], z), orient)
+    yield from arm.move_line((px, py, z), orient)
+    yield from arm.close_gripper(body)
+    yield from arm.move_line((px, py, z + hp["lift"]), orient)
+
+
+def _vessel_approach(sim, arm, at, yaw: float, hp, others) -> tuple[float, list, bool]:
+    """(yaw, the joint path to the pose above and behind ``at``, whether the whole way in keeps
+    clear of ``others``) for a side grasp along ``yaw``; PolicyFailure where it is out of reach."""
+    px, py, z = at
+    orient = side(yaw)
+    back = (math.cos(yaw) * hp["approach"], math.sin(yaw) * hp["approach"])
     pre = (px - back[0], py - back[1], z + 0.12)
     # The joint-space swing to the pose beside the vessel can sweep the hand through a neighbour
     # standing close by (measured: a mug's pick knocked over the full jug beside it); then the hand
     # turns sideways and goes over to the pose high above along lines, and comes down.
-    others = [sim.body(m.name) for m in sim.movables() if m.name != x]
     ways = [[arm.ik(pre, orient)]]
     if others and not sweeps_clear(arm, _swept(arm.joints(), ways[0]), others, margin=0.01):
         top = max(p.getAABB(b, physicsClientId=sim.world.cid)[1][2] for b in others)
@@ -44,11 +76,12 @@ def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
         except PolicyFailure:
             pass
     way = next((w for w in ways if sweeps_clear(arm, _swept(arm.joints(), w), others, margin=0.01)), ways[-1])
-    yield from arm.move_path(way, hp["speed"] if len(way) == 1 else 1.2)
-    yield from arm.move_line((px - back[0], py - back[1], z), orient)
-    yield from arm.move_line((px, py, z), orient)
-    yield from arm.close_gripper(body)
-    yield from arm.move_line((px, py, z + hp["lift"]), orient)
+    clear = sweeps_clear(arm, _swept(arm.joints(), way), others, margin=0.01)
+    if clear and others:
+        with arm.trial(way[-1]):
+            last = line_paths(arm, [((px - back[0], py - back[1], z), orient), ((px, py, z), orient)])
+        clear = sweeps_clear(arm, _swept(way[-1], last[0] + last[1]), others, margin=0.005)
+    return yaw, way, clear
 
 
 def _swept(q0, path, step: float = 0.1) -> list[list[float]]:
@@ -60,6 +93,20 @@ def _swept(q0, path, step: float = 0.1) -> list[list[float]]:
         out += [[a + (b - a) * k / n for a, b in zip(prev, q)] for k in range(1, n + 1)]
         prev = list(q)
     return out
+
+
+def _backs_off_clear(arm, q, yaw: float, hp, others) -> bool:
+    """Whether the hand, having let go at configuration ``q``, backs off along ``yaw`` and up (as
+    :func:`drop_vessel` does) clear of ``others``: the way back is as low as the way in, and swept a
+    box standing behind the vessel off a crowded bench (measured)."""
+    with arm.trial(q):
+        here = arm.ee_pose()[0]
+        out = (here[0] - math.cos(yaw) * hp["approach"], here[1] - math.sin(yaw) * hp["approach"])
+        try:
+            back = line_paths(arm, [((out[0], out[1], here[2]), side(yaw)), ((out[0], out[1], here[2] + 0.1), side(yaw))])
+        except PolicyFailure:
+            return True  # nothing to judge by: as before
+        return sweeps_clear(arm, back[0] + back[1], others)
 
 
 def drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
@@ -94,7 +141,7 @@ def drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
             except PolicyFailure as e:
                 failure = e
                 continue
-            if sweeps_clear(arm, plan[0] + plan[1], others):
+            if sweeps_clear(arm, plan[0] + plan[1], others) and _backs_off_clear(arm, plan[1][-1], yaw, hp, others):
                 chosen = (yaw, plan)
                 break
             fallback = fallback or (yaw, plan)
