@@ -702,6 +702,27 @@ def test_fixtures_no_atom_ties_to_their_arm_are_a_warning_of_cabto_scene(cli, tm
     assert scene_warnings(ts, classify(ts)) == []
 
 
+def test_another_typings_preconditions_are_borrowed_only_where_they_apply():
+    """The biolab: opening the centrifuge (a machine) was learned with Stopped(?c) among its
+    preconditions; a probe of opening the cold store borrows that start, but Stopped takes a machine,
+    and no start can have Stopped(cryo): it asks for the rest (the simulator spent 400 draws on
+    each such probe)."""
+    from cabto.lm.sam import Group, Learner
+    from cabto.plugins import PluginRegistry
+
+    ts = load_taskset(DATA / "unseen_biolab.yaml")
+    pt = PluginRegistry(entry_points=False).create("policy", "scripted")
+    lr = Learner(ts, [("scripted", s) for s in pt.skills(ts)])
+    g = Group("scripted", "open", ("machine",), frozenset({parse_atom("Ajar(?c)")}), frozenset({parse_atom("Sealed(?c)")}))
+    g.add_start(frozenset(map(parse_atom, ("Idle()", "Sealed(?c)", "Stopped(?c)"))))
+    lr.groups[g.key] = g
+    lr.changed_predicates |= {"Ajar", "Sealed", "Spinning", "Stopped"}  # seen to change (pressed, opened)
+    asked = []
+    lr.discover(lambda probes: asked.extend(probes) or [], per_typing=4)
+    borrowed = [pr for pr in asked if pr.skill == "open" and pr.args == ("cryo",) and parse_atom("Sealed(cryo)") in pr.required]
+    assert borrowed and all(not ts.vocabulary.invalid_atoms(pr.required) for pr in asked)
+
+
 def test_a_handover_starts_from_what_a_pick_of_another_item_left_with_the_other_hand_as_it_began():
     """Among a dozen items a pick was seen of one: a handover of another is tried from the state the
     pick's group makes of that very item (held by the arm that picked), the other arm's hand empty
