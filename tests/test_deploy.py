@@ -223,28 +223,32 @@ def test_held_out_goals_are_planned_through_the_exported_files_and_reached(groun
         assert r["plan_steps"] >= 1 and not r["deviations"]
 
 
-def test_an_action_that_does_other_than_its_model_says_is_reported(grounded):
-    """A placing model that also claims to empty place_c: the goal is still reached, and the run names
-    the action and the atom that did not become false."""
+def _deploy_with_place_model(grounded, edit):
+    """Deploy Cover's easy goal with the model of placing onto a place changed by ``edit``."""
     from dataclasses import replace
 
     from cabto.core.system import BTSystem
 
     ts = load_taskset(resolve_taskset_path("cover"))
     _, system = load_system(grounded, ts)
-    acts = []
-    for a in system.actions:
-        if a.policy.skill == "place" and a.model.parameters[1].type == "place":
-            a = replace(a, model=replace(a.model, delete=a.model.delete | {parse_atom("IsEmpty(place_c)")}))
-        acts.append(a)
+    acts = [replace(a, model=edit(a.model)) if a.policy.skill == "place" and a.model.parameters[1].type == "place"
+            else a for a in system.actions]
     reg = PluginRegistry(entry_points=False)
     sim = reg.create("simulator", "pybullet")
     sim.load(ts, seed=0)
     try:
-        r = deploy(ts, BTSystem(tuple(acts)), "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")},
-                   frames=False)
+        return deploy(ts, BTSystem(tuple(acts)), "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")},
+                      frames=False)
     finally:
         sim.close()
+
+
+def test_an_action_that_does_other_than_its_model_says_is_reported(grounded):
+    """A placing model that also claims to empty place_c: the goal is still reached, and the run names
+    the action and the atom that did not become false."""
+    from dataclasses import replace
+
+    r = _deploy_with_place_model(grounded, lambda m: replace(m, delete=m.delete | {parse_atom("IsEmpty(place_c)")}))
     assert r.success
     assert any(d.startswith("Place") and "should have become false but still hold: IsEmpty(place_c)" in d
                for d in r.deviations), r.deviations
@@ -256,23 +260,8 @@ def test_a_change_an_actions_model_does_not_mention_is_reported(grounded):
     told the same way, where it used to go unsaid until a replan found no plan)."""
     from dataclasses import replace
 
-    from cabto.core.system import BTSystem
-
-    ts = load_taskset(resolve_taskset_path("cover"))
-    _, system = load_system(grounded, ts)
-    acts = []
-    for a in system.actions:
-        if a.policy.skill == "place" and a.model.parameters[1].type == "place":
-            a = replace(a, model=replace(a.model, delete=frozenset(d for d in a.model.delete if d.predicate != "IsEmpty")))
-        acts.append(a)
-    reg = PluginRegistry(entry_points=False)
-    sim = reg.create("simulator", "pybullet")
-    sim.load(ts, seed=0)
-    try:
-        r = deploy(ts, BTSystem(tuple(acts)), "easy", sim=sim, policy_types={"scripted": reg.create("policy", "scripted")},
-                   frames=False)
-    finally:
-        sim.close()
+    r = _deploy_with_place_model(
+        grounded, lambda m: replace(m, delete=frozenset(d for d in m.delete if d.predicate != "IsEmpty")))
     assert r.success
     assert any(d.startswith("Place") and "changed, though the model does not say so: -IsEmpty(place_" in d
                for d in r.deviations), r.deviations

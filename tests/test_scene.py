@@ -683,6 +683,24 @@ def test_fixtures_on_the_dual_arm_platform_stand_beside_their_arm_and_only_it_wo
         sim.close()
 
 
+@pytest.mark.parametrize("held", ["lefty", "oven", "left_counter"])
+def test_nothing_holds_an_arm_a_fixture_or_a_table(held):
+    """Holds(hand, object) admits Holds(righty, lefty) by type, but no arm holds an arm, an oven or a
+    counter: such a start is unrealisable, with the reason (it used to be arranged and observed, and
+    consistency checks ran from it)."""
+    from cabto.plugins import PluginRegistry
+    from cabto.plugins.interfaces import UnrealizableState
+
+    ts = load_taskset(DATA / "unseen_bakery.yaml")
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        with pytest.raises(UnrealizableState, match=f"{held} is an? [a-z]+: no arm holds it"):
+            sim.reset(frozenset({parse_atom(f"Holds(righty, {held})")}) | (ts.init - {parse_atom("Free(righty)")}))
+    finally:
+        sim.close()
+
+
 def test_fixtures_no_atom_ties_to_their_arm_are_a_warning_of_cabto_scene(cli, tmp_path):
     """Without Works(lefty, oven), no model of opening or filling the oven can say that lefty alone
     may: `cabto scene` says so, and what to state; with the atoms (the bakery as it is) it is silent."""

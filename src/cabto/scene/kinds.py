@@ -55,11 +55,8 @@ def words(*texts: str) -> set[str]:
 def object_roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
     """Objects that move (first argument of On/In/Holding), support things, contain things."""
     movers, supports, containers = set(), set(), set()
-    atoms = set(ts.init)
-    for _, g in ts.goals:
-        atoms |= g
     roles = predicate_roles(ts)
-    for a in atoms:
+    for a in _atoms(ts):
         key = roles.get(a.predicate)
         if key == "on" and len(a.args) == 2:
             movers.add(a.args[0])
@@ -117,8 +114,9 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
                     and p.params[0].type != "object"}
     # what is switched on or off, and what opens or closes, by the atoms (an object both switched and
     # opened, or switched and things put in it, is an appliance: a door, an interior and a button)
-    switched = {a.args[0] for a in _atoms(ts) if roles.get(a.predicate) in ("switchedon", "switchedoff") and a.args}
-    opened = {a.args[0] for a in _atoms(ts) if roles.get(a.predicate) in ("open", "closed") and a.args}
+    atoms = _atoms(ts)
+    switched = {a.args[0] for a in atoms if roles.get(a.predicate) in ("switchedon", "switchedoff") and a.args}
+    opened = {a.args[0] for a in atoms if roles.get(a.predicate) in ("open", "closed") and a.args}
     out: dict[str, tuple[Kind, str]] = {}
     for o in ts.objects:
         if o.name in declared:
@@ -192,8 +190,7 @@ def _check_declarations(ts: TaskSet, declared: dict[str, Kind]) -> None:
         if n not in names:
             raise InputError(f"scene kinds: {n!r} is not an object of the task set", field=f"scene.kinds.{n}")
     roles = predicate_roles(ts)
-    atoms = sorted(set(ts.init).union(*(g for _, g in ts.goals)))
-    for a in atoms:
+    for a in sorted(_atoms(ts)):
         role = roles.get(a.predicate)
         uses: list[tuple[str, str]] = []
         if role == "holding" and a.args:

@@ -86,13 +86,12 @@ def _above(arm, point, orient, up: float) -> list[float]:
     """Joint angles with the hand ``up`` above ``point``, or less high where that is out of reach: a
     lid opened wide, and nudged wider by a put-in, lifts its handle to the edge of the arm's reach
     (measured: 2 cm beyond it, 10 cm above the handle of a door 62 cm from the base)."""
-    for k in (1.0, 0.6, 0.3):
+    for k in (1.0, 0.6):
         try:
             return arm.ik((point[0], point[1], point[2] + up * k), orient)
         except PolicyFailure:
-            if k == 0.3:
-                raise
-    raise AssertionError("unreachable")
+            pass
+    return arm.ik((point[0], point[1], point[2] + up * 0.3), orient)
 
 
 def _turn_lid(sim, arm, hand, start: float, goal: float, step: float) -> Iterator[int]:

@@ -28,9 +28,7 @@ def pick_vessel(sim, arm, x: str, hp) -> Iterator[int]:
     z = max(pz + hp["grasp_offset"], min(bottom + VESSEL_GRASP_MIN, pz + sim.spec.objects[x].half[2] * 0.6))
     first = side_yaw(arm, (px, py), sim, (x,))
     yield from arm.open_gripper()
-    # what the arm must not touch on its way: the other movables, and the fixtures (a lid, a button)
-    others = [sim.body(m.name) for m in sim.movables() if m.name != x] + sorted(sim.chests.values()) + \
-        sorted({b for b, _ in sim.buttons.values()} - set(sim.chests.values()))
+    others = _obstacles(sim, x)
     plans, failure = [], None
     # The whole way in (to beside the vessel, then the last lines to it) must keep clear of the
     # neighbours; where it does not, the hand comes in from a little to either side (the corridor
@@ -75,13 +73,20 @@ def _vessel_approach(sim, arm, at, yaw: float, hp, others) -> tuple[float, list,
             ways.insert(0, lines[0] + lines[1])
         except PolicyFailure:
             pass
-    way = next((w for w in ways if sweeps_clear(arm, _swept(arm.joints(), w), others, margin=0.01)), ways[-1])
-    clear = sweeps_clear(arm, _swept(arm.joints(), way), others, margin=0.01)
+    way, clear = next(((w, True) for w in ways if sweeps_clear(arm, _swept(arm.joints(), w), others, margin=0.01)),
+                      (ways[-1], False))
     if clear and others:
         with arm.trial(way[-1]):
             last = line_paths(arm, [((px - back[0], py - back[1], z), orient), ((px, py, z), orient)])
         clear = sweeps_clear(arm, _swept(way[-1], last[0] + last[1]), others, margin=0.005)
     return yaw, way, clear
+
+
+def _obstacles(sim, x: str) -> list[int]:
+    """What an arm carrying or reaching for the vessel ``x`` must not touch: the other movables and
+    the fixtures (a lid, a button: a side grasp turned aside once opened a centrifuge's door)."""
+    return [sim.body(m.name) for m in sim.movables() if m.name != x] + sorted(sim.chests.values()) + \
+        sorted({b for b, _ in sim.buttons.values()} - set(sim.chests.values()))
 
 
 def _swept(q0, path, step: float = 0.1) -> list[list[float]]:
@@ -126,7 +131,7 @@ def drop_vessel(sim, arm, x: str, spots, z_bottom: float, hp) -> Iterator[int]:
     # if no direction works for a spot, the next spot. A way along which the arm itself (forearm,
     # hand, fingers) would sweep into something standing there is taken only if there is no other.
     gap = arm.ee_pose()[0][2] - p.getAABB(sim.body(x), physicsClientId=sim.world.cid)[0][2]  # grasp above bottom
-    others = [sim.body(m.name) for m in sim.movables() if m.name != x]
+    others = _obstacles(sim, x)
     failure: PolicyFailure | None = None
     chosen = fallback = None
     for xy in spots:
