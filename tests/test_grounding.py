@@ -451,6 +451,22 @@ def test_an_unseen_biolab_loads_a_centrifuge_stores_tips_and_decants_and_deploys
 
 
 @pytest.mark.slow
+def test_an_unseen_greenhouse_waters_a_planter_from_a_watering_can_and_deploys(cli, tmp_path):
+    """Twelve objects on the mobile platform, in words the code has not seen: seedlings potted on,
+    tools into a shed (a door), a grow light switched on, and a planter watered from a can that only
+    Soaked/Moist/Parched say are vessels. The pour is learned (it refuses a can not held or a planter
+    elsewhere than ?s, and exploration starts it where neither holds only from what the skill says
+    it needs), and every goal is reached."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_greenhouse.yaml")
+    goals = {g["goal"]: g for g in run["goals"]}
+    assert "Moist(planter)" in goals["water"]["final_state"]
+    assert any(a.startswith("Pour") for a in goals["water"]["actions"])
+    assert {"Kept(trowel, shed)", "DoorShut(shed)"} <= set(goals["tools"]["final_state"])
+
+
+@pytest.mark.slow
 def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(cli, tmp_path):
     """Two arms, an oven (a door, an interior, a button) beside one and a drawer cabinet beside the
     other, in words the code has not seen: each is opened, filled, shut (and the oven started) by the

@@ -951,3 +951,48 @@ def test_a_run_that_falls_short_on_places_no_model_tells_apart_says_why(cli, tmp
     assert "fell short: the scene: places of type 'place' lie on tables that different arms reach" in out + err
     rep = json.loads((tmp_path / "g" / "report.json").read_text())
     assert any(w.startswith("the scene: places of type 'place'") for w in rep["fell_short"])
+
+
+@pytest.mark.parametrize("path, needs", [
+    (DATA / "unseen_greenhouse.yaml", ("Toting(?x)", "SetOn(?to, ?s)")),
+    (DATA / "unseen_biolab.yaml", ("Gripping(?x)", "Sits(?to, ?s)")),
+    (Path(resolve_taskset_path("pour")), ("IsHolding(?r, ?x)", "On(?to, ?s)")),
+])
+def test_the_pour_says_what_it_refuses_without_in_the_task_sets_own_words(path, needs):
+    """Skill.needs: the held source and the cup standing on ?s, in whatever predicates the task set
+    uses for holding and standing (an arm parameter where the platform has one); the skills that
+    refuse nothing of the kind need nothing."""
+    from cabto.policies.scripted import catalogue
+
+    skills = {s.name: s for s in catalogue(load_taskset(path))}
+    assert tuple(map(str, skills["pour"].needs)) == needs
+    assert skills["pick"].needs == () and skills["place"].needs == ()
+
+
+def test_exploration_starts_a_skill_from_what_it_needs_where_nothing_learned_says_more():
+    """The greenhouse before anything is learned: of the pour's random starts, those discovery and
+    the goal's targeting choose have the can (or planter) held and the other standing on the
+    bench named; the goal's atom stays forbidden. Without Skill.needs no start asks for either
+    (a random start among twelve objects has both about once in fifty draws)."""
+    from cabto.lm.sam import Learner
+    from cabto.policies.scripted import catalogue
+
+    ts = load_taskset(DATA / "unseen_greenhouse.yaml")
+    wanted = parse_atom("Moist(planter)")
+
+    def pour_probes(skills):
+        lr = Learner(ts, [("scripted", s) for s in skills])
+        found, aimed = [], []
+        lr.discover(lambda probes: found.extend(probes) or [], per_typing=8)
+        lr.targeted(lambda probes: aimed.extend(probes) or [], [wanted], per_atom=6)
+        return [pr for pr in found if pr.skill == "pour"], [pr for pr in aimed if pr.skill == "pour"]
+
+    def needed(pr):
+        x, to, s = pr.args
+        return {parse_atom(f"Toting({x})"), parse_atom(f"SetOn({to}, {s})")} <= pr.required
+
+    found, aimed = pour_probes(catalogue(ts))
+    assert sum(map(needed, found)) >= 2 and sum(map(needed, aimed)) >= 2
+    assert all(pr.forbidden == {wanted} and wanted not in pr.required for pr in aimed)
+    found, aimed = pour_probes([replace(s, needs=()) for s in catalogue(ts)])
+    assert not any(map(needed, found + aimed))

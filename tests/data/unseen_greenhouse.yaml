@@ -1,9 +1,10 @@
 version: 1
 name: greenhouse
 description: >-
-  Unseen vocabulary (mobile, a shed with a door, a grow light, a watering can; grounding it does not
-  yet learn the watering): a mobile robot in a greenhouse: seedlings are potted on at the potting bench, tools go into the
-  shed, the grow light is switched on, and a watering can waters a planter.
+  Unseen vocabulary (mobile, a shed with a door, a grow light, a watering can and a planter that
+  only their fill levels say are vessels): a mobile robot in a greenhouse: seedlings are potted on
+  at the potting bench, tools go into the shed, the grow light is switched on, and a watering can
+  waters a planter.
 platform: mobile
 types:
   thing: object

@@ -143,6 +143,7 @@ class Learner:
         self._stands_on = stands.most_common(1)[0][0] if stands else None
         self._located = {a.args[0]: a.args[1] for a in sorted(taskset.init)
                          if a.predicate == self._stands_on and len(a.args) == 2}
+        self._needs = {s.name: tuple(getattr(s, "needs", ())) for _, s in skills}  # Skill.needs
 
     # -- the catalogue ---------------------------------------------------------------
 
@@ -192,6 +193,11 @@ class Learner:
         self._seed += 1
         required = frozenset(required) | self._within_reach(skill, args, required, forbidden)
         return Probe(self.skills[skill][0], skill, tuple(args), required, frozenset(forbidden), self._seed)
+
+    def _needed(self, skill: str, args) -> frozenset[Atom]:
+        """What the skill refuses without (Skill.needs) on ``args``, less what is ill-typed there."""
+        return (r := bind_atoms(self._needs.get(skill, ()), self.params(skill), args)) - {
+            a for a, _ in self.ts.vocabulary.invalid_atoms(r)}
 
     def _arm_span(self, skill: str, args) -> frozenset[str] | None:
         """The surfaces every arm among ``args`` works at (Skill.reach); None when no arm is limited."""
@@ -414,14 +420,15 @@ class Learner:
                         args = self._args(skill, typing, g.pre)
                         if args is None:
                             continue
-                        # what of the other typing's preconditions applies to this one: a
-                        # centrifuge's Stopped(?c) said of a cold store is no state to arrange
+                        # what of them applies here (Stopped(?c) of a cold store is no state to arrange)
                         req = bind_atoms(g.pre, self.params(skill), args)
                         req -= {a for a, _ in self.ts.vocabulary.invalid_atoms(req)}
-                    else:
+                    else:  # random (what the skill needs, if it says), or borrowed (with that, if any)
                         args = self._args(skill, typing)
+                        need = self._needed(skill, args)
                         borrowed = most_related(args, self._requirements(skill, args)) if i % 4 == 3 else []
-                        req = self.rng.choice(borrowed) if borrowed else frozenset()
+                        borrowed = [r for r in borrowed if need <= r] or borrowed
+                        req = self.rng.choice(borrowed) if borrowed else need
                     probes.append(self._probe(skill, args, req))
         return self.run(explore, probes)
 
@@ -513,7 +520,7 @@ class Learner:
                     for i in range(per_atom):
                         args = self._args(skill, typing, containing=u.args)
                         borrowed = [r - {u} for r in self._requirements(skill, args)] if i % 3 else []
-                        req = self.rng.choice(borrowed) if borrowed else frozenset()
+                        req = self.rng.choice(borrowed) if borrowed else self._needed(skill, args) - {u}
                         probes.append(self._probe(skill, args, req, {u}))
         return self.run(explore, probes)
 

@@ -57,6 +57,10 @@ class Skill:
     ``reach``: for each arm that works only at some surfaces (its own table on a two-arm platform),
     the arm and those surfaces; an arm not listed works everywhere. Proposers try the skill on what
     stands there (the policy fails elsewhere).
+    ``needs``: lifted atoms over the parameters (in the task set's own predicates; constants
+    allowed) without which the policy refuses before it moves: the held ``?x`` and the ``?to``
+    standing on ``?s`` of a pour. A hint for choosing starts to explore from, never a model:
+    proposers still learn the preconditions from what the skill does.
     """
 
     name: str
@@ -66,6 +70,7 @@ class Skill:
     capabilities: frozenset[str] = frozenset()
     objects: tuple[tuple[str, ...], ...] = ()
     reach: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    needs: tuple[Atom, ...] = ()
 
     def defaults(self) -> tuple[tuple[str, Any], ...]:
         return tuple((h.name, h.default) for h in self.hyperparameters)

@@ -145,7 +145,8 @@ class KeypointPolicyType(PolicyType):
             hyper = _hyper()
             self._skills = taskset, [
                 Skill(s.name, s.parameters, s.intent + " (a keypoint program)",
-                      tuple(hyper[h] for h in TEMPLATES[s.name][1]), s.capabilities | {"program"}, s.objects)
+                      tuple(hyper[h] for h in TEMPLATES[s.name][1]), s.capabilities | {"program"}, s.objects,
+                      needs=s.needs)
                 for s in catalogue(taskset) if s.name in TEMPLATES]
         return self._skills[1]
 

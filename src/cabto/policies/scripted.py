@@ -17,6 +17,7 @@ import random
 from dataclasses import replace
 from typing import Iterator
 
+from cabto.core.atoms import Atom
 from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
@@ -52,6 +53,21 @@ def _lca(ts, names: list[str]) -> str | None:
         anc = ts.types.ancestors(next(o.type for o in ts.objects if o.name == n))
         common = list(anc) if common is None else [t for t in common if t in anc]
     return common[0] if common else None
+
+
+def _held_atoms(sem, things: list[str], arms: list[str], x: str, arm: str | None) -> tuple[Atom, ...]:
+    """The atom (at most one) saying the arm holds ``x``: ``Holding(?x)``, ``Holds(?r, ?x)``, or with
+    the one arm as a constant; in the first holding predicate that fits one of ``things``."""
+    for n, r in sorted(sem.roles.items()):
+        pred = sem.preds[n]
+        if r != "holding":
+            continue
+        if pred.arity == 1 and any(sem.fits(pred, (t,)) for t in things):
+            return (Atom(n, (x,)),)
+        if pred.arity == 2 and arms and any(sem.fits(pred, (a, t)) for a in arms for t in things):
+            if arm is not None or len(arms) == 1:
+                return (Atom(n, (arm or arms[0], x)),)
+    return ()
 
 
 def catalogue(ts) -> list[Skill]:
@@ -121,12 +137,19 @@ def catalogue(ts) -> list[Skill]:
     surfaces = sorted(n for n, k in kinds.items() if k == "surface")
     if vessels and fills:
         surf = _lca(ts, surfaces)
+        # What the pour refuses without (vessels.pour): the source held, the cup on the surface named.
+        # Said in the task set's predicates that fit some vessel (and surface), so proposers can
+        # start the skill where it acts; among many objects a random start rarely has both.
+        needs = _held_atoms(sem, vessels, arms, "?x", "?r" if arm_param else None) + tuple(
+            Atom(n, ("?to", "?s")) for n, r in sorted(sem.roles.items(), key=lambda nr: (nr[0] in sem.arm_on, nr[0]))
+            if r == "on" and sem.preds[n].arity == 2
+            and any(sem.fits(sem.preds[n], (v, f)) for v in vessels for f in surfaces))[:1]
         out.append(Skill("pour", arm_param + (Parameter("x", _lca(ts, vessels)), Parameter("to", _lca(ts, vessels)),
                                               Parameter("s", surf)),
                          "pour from the held ?x into ?to standing on ?s until ?to is half full"
                          + (" (?r is the arm)" if arm_param else ""),
                          hyper + tuple(POUR_HYPER.values()), frozenset({"physics", "liquid"}),
-                         arm_objs + (tuple(vessels), tuple(vessels), tuple(surfaces))))
+                         arm_objs + (tuple(vessels), tuple(vessels), tuple(surfaces)), needs=needs))
     holding2 = [n for n, r in sem.roles.items() if r == "holding" and sem.preds[n].arity == 2]
     sizes = movable_sizes(ts, classify(ts))
     big = [m for m in movables if too_big_for_one_gripper(sizes[m][0])]

@@ -126,7 +126,7 @@ class VLAPolicyType(PolicyType):
         if self._skills[0] is not taskset:
             temp = HyperParameter("temperature", 0.0, 0.0, 1.0, "the model's sampling temperature")
             self._skills = taskset, [Skill(s.name, s.parameters, s.intent, (temp,), s.capabilities | {"vla"},
-                                           s.objects)
+                                           s.objects, needs=s.needs)
                                      for s in catalogue(taskset)]
         return self._skills[1]
 
