@@ -240,8 +240,11 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
         try:
             paths = line_paths(arm, [((here[0], here[1], high), here_orn),
                                      ((hold[0], hold[1], high), side(yaw)), (hold, side(yaw))])
+            # the first tilt turns the source about the hand in steps, each solved next to the last:
+            # a single IK solution for the tilted pose may be another arm configuration, and the
+            # joint-space move there swung a full can down through the cup beside it
             with arm.trial(paths[-1][-1]):
-                first_q = arm.ik(hold, side(yaw, -sign * first))
+                tilt_in = _turn(arm, hold, yaw, sign, 0.0, first, strict=True)
             break
         except PolicyFailure as e:
             failure = failure or e
@@ -253,7 +256,7 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
     # Closed loop, like a person watching the stream: tilt quickly to where a full vessel is about
     # to flow, then a few degrees at a time, holding the angle while liquid flows, until enough left.
     angle = first
-    yield from arm.move_joints(first_q, 1.5, settle=4)
+    yield from arm.move_path(tilt_in, 1.5, settle=4)
     last, still, waited, flowed = before[x], 0, 0, False
     drain = target >= before[x] - 1  # the amount is all there is: pour until nothing is left
     while waited < 1600:
@@ -269,14 +272,14 @@ def pour(sim, arm, x: str, to: str, surface: str, hp) -> Iterator[int]:
                 # in a rush (a tall full jug emptied 7 more into a mug after the first 3), so back
                 # off a little and let it come out slowly
                 angle = max(first, angle - math.radians(POUR_BACK_OFF))
-                yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.5, settle=0)
+                yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle), near=True), 1.5, settle=0)
             last, still = now, 0
             flowed = True
             continue
         still += 8
         if still >= 32 and angle < tilt:
             angle = min(tilt, angle + math.radians(2.5 if flowed else 5.0))
-            yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle)), 1.0, settle=0)
+            yield from arm.move_joints(arm.ik(hold, side(yaw, -sign * angle), near=True), 1.0, settle=0)
             still = 0
     # Turn back about the spout's lip first: it stays where it is, so what is in the spout drops
     # into the cup instead of being flung past it (turning about the centre swung it away at
@@ -299,15 +302,23 @@ MAX_STEP_JOINT = 0.6
 
 
 def _upright(arm, hold, yaw: float, sign: float, angle: float) -> list[list[float]]:
-    """Joint waypoints that turn the held vessel from ``angle`` back to upright about the hand, each
-    solved near the last (a single IK solution for the end pose may lie across a joint limit)."""
-    n = max(2, int(math.ceil(angle / math.radians(6.0))))
+    """Joint waypoints that turn the held vessel from ``angle`` back to upright about the hand (as
+    far as they go without a flip: a single IK solution for the end pose may lie across a joint limit)."""
+    return _turn(arm, hold, yaw, sign, angle, 0.0)
+
+
+def _turn(arm, hold, yaw: float, sign: float, start: float, end: float, strict: bool = False) -> list[list[float]]:
+    """Joint waypoints that turn the held vessel about the hand from tilt ``start`` to ``end`` (rad),
+    every 6 degrees, each solved near the last; they stop before a flip, or raise (``strict``)."""
+    n = max(2, int(math.ceil(abs(end - start) / math.radians(6.0))))
     path: list[list[float]] = []
     with arm.trial():
         prev = arm.joints()
         for k in range(1, n + 1):
-            q = arm.ik(hold, side(yaw, -sign * angle * (1 - k / n)), near=True)
+            q = arm.ik(hold, side(yaw, -sign * (start + (end - start) * k / n)), near=True)
             if max(abs(a - b) for a, b in zip(q, prev)) > 2 * MAX_STEP_JOINT:
+                if strict:
+                    raise PolicyFailure(f"{arm.name}: the tilt meets a joint limit (no continuous turn)")
                 break
             path.append(q)
             arm.put(q)
