@@ -467,6 +467,22 @@ def test_an_unseen_greenhouse_waters_a_planter_from_a_watering_can_and_deploys(c
 
 
 @pytest.mark.slow
+def test_an_unseen_library_names_the_support_first_and_its_arm_and_deploys(cli, tmp_path):
+    """One arm the task set names (Carries(arm, book), Idle(arm)), a predicate that names the
+    support first (Supports(desk, book): "the item lies on top of the furniture"), a card
+    catalogue's drawer that "slides out" and is "pushed in", a repair bin and a lamp. It grounds,
+    the exported domain keeps the task set's own order, and every goal is reached."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_library.yaml")
+    goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
+    assert {"Supports(shelf, atlas)", "Supports(shelf, novel)", "Supports(shelf, poems)"} <= goals["shelve"]
+    assert {"FiledIn(card_a, catalogue)", "FiledIn(card_b, catalogue)", "SlidIn(catalogue)"} <= goals["index"]
+    domain = (tmp_path / "g" / "domain.pddl").read_text().lower()
+    assert "(supports ?s ?x)" in domain and "(carries ?r ?x)" in domain
+
+
+@pytest.mark.slow
 def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(cli, tmp_path):
     """Two arms, an oven (a door, an interior, a button) beside one and a drawer cabinet beside the
     other, in words the code has not seen: each is opened, filled, shut (and the oven started) by the

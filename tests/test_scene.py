@@ -996,3 +996,102 @@ def test_exploration_starts_a_skill_from_what_it_needs_where_nothing_learned_say
     assert all(pr.forbidden == {wanted} and wanted not in pr.required for pr in aimed)
     found, aimed = pour_probes([replace(s, needs=()) for s in catalogue(ts)])
     assert not any(map(needed, found + aimed))
+
+
+def _one_predicate_set(pred_yaml: str, objects: str, init: str) -> "object":
+    text = f"""version: 1
+name: t
+platform: single-arm
+types: {{item: object, box: object, furniture: object}}
+objects: {objects}
+predicates:
+  HandEmpty: {{args: [], meaning: the gripper holds nothing}}
+  Holding: {{args: [item], meaning: the gripper holds the item}}
+  {pred_yaml}
+init: {init}
+goals: {{g: ["Holding(a)"]}}
+"""
+    return parse_taskset(text, "t.yaml")
+
+
+@pytest.mark.parametrize("pred, flipped", [
+    ("Supports: {args: [furniture, item], meaning: the item lies on top of the furniture}", True),
+    ("Supports: {args: [furniture, item], meaning: the furniture supports the item}", True),
+    ("Supports: {args: [furniture, item]}", True),
+    ("Bears: {args: [furniture, item], meaning: it bears the other}", True),
+    ("Rests: {args: [item, furniture], meaning: the item lies on the furniture}", False),
+    ("On: {args: [item, furniture], meaning: the furniture supports the item}", False),
+    ("On: {args: [item, furniture]}", False),
+])
+def test_an_on_predicate_that_names_the_support_first_is_read_the_other_way_round(pred, flipped):
+    """Which argument rests: the type the meaning names first is its subject (the resting thing for
+    "lies on", the support for "supports"); without types in the meaning, a name or verb of support
+    says the support comes first. The desk is a surface and the book an item either way."""
+    from cabto.scene.orientation import canonical, reversed_predicates
+
+    name = pred.split(":")[0]
+    atom = f"{name}(desk, a)" if flipped else f"{name}(a, desk)"
+    ts = _one_predicate_set(pred, "{a: {type: item}, desk: {type: furniture}}", f'["HandEmpty()", "{atom}"]')
+    assert reversed_predicates(ts) == ({name} if flipped else set())
+    kinds = classify(ts)
+    assert kinds["desk"] == Kind.SURFACE and kinds["a"] == Kind.ITEM
+    c = canonical(ts)
+    assert parse_atom(f"{name}(a, desk)") in c.init
+    assert canonical(c) is c and reversed_predicates(c) == frozenset()  # canonical is canonical
+
+
+def test_no_built_in_or_test_task_set_but_the_library_names_a_support_first():
+    from cabto.scene.orientation import reversed_predicates
+
+    found = {Path(s).stem: sorted(reversed_predicates(load_taskset(s))) for s in SETS
+             if reversed_predicates(load_taskset(s))}
+    assert found == {"unseen_library": ["Supports"]}
+
+
+def test_the_simulator_speaks_the_task_sets_own_argument_order_at_its_boundary():
+    """Inside, the world is the canonical task set (Supports(book, desk)); observe, reset and
+    sample_state, and the atoms an unrealisable start names, are in the task set's order."""
+    import random
+
+    from cabto.plugins import PluginRegistry
+
+    ts = load_taskset(DATA / "unseen_library.yaml")
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        assert sim.observe() == ts.init
+        want = frozenset(map(parse_atom, ["Supports(shelf, atlas)", "SlidOut(catalogue)", "FiledIn(card_a, catalogue)"]))
+        state = sim.sample_state(want, random.Random(3))
+        assert want <= state and parse_atom("Supports(atlas, shelf)") not in state
+        sim.fresh()  # a unit of work rebuilds the scene: still the task set's own order
+        sim.reset(state)
+        assert want <= sim.observe()
+        from cabto.plugins.interfaces import UnrealizableState
+
+        with pytest.raises(UnrealizableState) as e:
+            sim.sample_state(frozenset(map(parse_atom, ["Supports(shelf, atlas)", "Supports(desk, atlas)"])),
+                             random.Random(0))
+        assert {str(a) for a in e.value.atoms} <= {"Supports(shelf, atlas)", "Supports(desk, atlas)"}
+    finally:
+        sim.close()
+
+
+def test_roles_in_the_words_of_a_drawer_that_slides_and_an_arm_that_is_idle():
+    """"pulled out" / "pushed in" are a drawer's open and closed; "the arm's gripper holds
+    nothing" said of the arm that a two-argument holding predicate names first is its hand empty."""
+    from cabto.scene.roles import predicate_roles
+
+    roles = predicate_roles(load_taskset(DATA / "unseen_library.yaml"))
+    assert roles["SlidOut"] == "open" and roles["SlidIn"] == "closed"
+    assert roles["Idle"] == "handempty" and roles["Carries"] == "holding" and roles["Supports"] == "on"
+
+
+def test_a_single_arm_the_task_set_names_is_every_skills_first_parameter():
+    """Carries(arm, book) changes with every pick: a model over the skill's arguments must name
+    the arm, so on one arm too the catalogue gives each skill an arm parameter (only that arm)."""
+    from cabto.policies.scripted import catalogue
+
+    skills = catalogue(load_taskset(DATA / "unseen_library.yaml"))
+    assert skills and all(s.parameters[0].type == "manipulator" and s.objects[0] == ("arm",) for s in skills)
+    cover = catalogue(load_taskset(resolve_taskset_path("cover")))
+    assert all(s.parameters[0].name != "r" for s in cover)  # no arm object: no arm parameter

@@ -68,6 +68,8 @@ def scene_cmd(
         note = {"static": "static (holds exactly as the initial state says)",
                 "unobservable": "NOT observable: effects on it cannot be verified",
                 "unknown": "not recognised, and no goal names it"}.get(role, f"observed as {role}")
+        if p in desc.get("support_first", ()):
+            note += " (the support or container first)"
         lines.append(f"  {p}: {note}")
     if desc.get("warnings"):
         lines += ["", "warnings:"] + [f"  {w}" for w in desc["warnings"]]

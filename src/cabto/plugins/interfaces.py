@@ -175,10 +175,13 @@ class Simulator(ABC):
         """What the simulator will build for ``taskset``, before anything runs (``cabto scene``):
         ``objects`` (name -> kind, evidence and, where known, position and size), ``arms``
         (name -> the surfaces it reaches), ``predicates`` (name -> role, or ``static`` /
-        ``unobservable``), ``warnings`` (what no model of the scene can tell apart). The default says what :mod:`cabto.scene` infers; a simulator adds its
+        ``unobservable``), ``support_first`` (the "on"/"in" predicates that name the support or
+        container first, ``Supports(desk, book)``), ``warnings`` (what no model of the scene can
+        tell apart). The default says what :mod:`cabto.scene` infers; a simulator adds its
         layout. Raises :class:`~cabto.errors.CabtoError` naming the object when the scene cannot
         be built."""
         from cabto.scene import Semantics, explain_kinds, predicate_roles, scene_warnings
+        from cabto.scene.orientation import reversed_predicates
 
         kinds = explain_kinds(taskset)
         roles = predicate_roles(taskset)
@@ -190,6 +193,7 @@ class Simulator(ABC):
             "arms": {}, "predicates": {
                 p.name: (roles[p.name] if p.name in roles else "static" if p.name in sem.static
                          else "unobservable" if p.name in in_goals else "unknown") for p in taskset.predicates},
+            "support_first": sorted(reversed_predicates(taskset)),
             "warnings": scene_warnings(taskset, {n: k for n, (k, _) in kinds.items()}),
         }
 

@@ -22,6 +22,7 @@ from cabto.core.system import PolicyRef
 from cabto.core.types import Parameter
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill
 from cabto.scene import Semantics, arm_reach, classify, movable_sizes, place_tables, too_big_for_one_gripper
+from cabto.scene.orientation import canonical, reversed_predicates
 
 HYPER = {
     "approach": HyperParameter("approach", 0.10, 0.06, 0.18, "height above the grasp or drop pose (m)"),
@@ -73,7 +74,8 @@ def _held_atoms(sem, things: list[str], arms: list[str], x: str, arm: str | None
 def catalogue(ts) -> list[Skill]:
     """The scripted skills that make sense for ``ts`` (typed with its own types)."""
     kinds = {n: k.value for n, k in classify(ts).items()}
-    sem = Semantics(ts, kinds)
+    sem = Semantics(ts, kinds)  # over the canonical task set: a support second (Supports(desk, book))
+    reverse = reversed_predicates(ts)
     arms = sorted(n for n, k in kinds.items() if k == "arm")
     movables = sorted(n for n, k in kinds.items() if k in ("item", "box", "vessel"))
     graspable = [x for x in movables if any(
@@ -91,7 +93,9 @@ def catalogue(ts) -> list[Skill]:
                         out.add(s)
         return sorted(out)
 
-    arm_param = (Parameter("r", _lca(ts, arms)),) if len(arms) > 1 or (arms and ts.platform.value == "dual-arm") else ()
+    # The arm is a parameter wherever the task set names one: an atom about it (Carries(arm, book),
+    # Idle(arm)) changes with every pick, and a model over the skill's arguments must name it.
+    arm_param = (Parameter("r", _lca(ts, arms)),) if arms else ()
     x_type = _lca(ts, graspable)
     arm_objs = (tuple(arms),) if arm_param else ()  # what each skill's parameters can be (Skill.objects)
     out: list[Skill] = []
@@ -141,7 +145,8 @@ def catalogue(ts) -> list[Skill]:
         # Said in the task set's predicates that fit some vessel (and surface), so proposers can
         # start the skill where it acts; among many objects a random start rarely has both.
         needs = _held_atoms(sem, vessels, arms, "?x", "?r" if arm_param else None) + tuple(
-            Atom(n, ("?to", "?s")) for n, r in sorted(sem.roles.items(), key=lambda nr: (nr[0] in sem.arm_on, nr[0]))
+            Atom(n, ("?s", "?to") if n in reverse else ("?to", "?s"))  # in the task set's own order
+            for n, r in sorted(sem.roles.items(), key=lambda nr: (nr[0] in sem.arm_on, nr[0]))
             if r == "on" and sem.preds[n].arity == 2
             and any(sem.fits(sem.preds[n], (v, f)) for v in vessels for f in surfaces))[:1]
         out.append(Skill("pour", arm_param + (Parameter("x", _lca(ts, vessels)), Parameter("to", _lca(ts, vessels)),
@@ -172,7 +177,7 @@ def catalogue(ts) -> list[Skill]:
                          (tuple(arms), tuple(arms), tuple(handed))))
     if len(arms) >= 2:  # each arm works at its own surfaces (and the boards on them): Skill.reach
         reach = arm_reach(ts, kinds)
-        boards = {a.args[0]: a.args[1] for a in ts.init if len(a.args) == 2
+        boards = {a.args[0]: a.args[1] for a in canonical(ts).init if len(a.args) == 2
                   and kinds.get(a.args[0]) == "surface" and kinds.get(a.args[1]) == "surface"}
         # and the marked places on them (where the simulator lays them out: cabto.scene.place_tables)
         places = place_tables(ts, kinds)

@@ -12,6 +12,7 @@ import re
 from enum import Enum
 
 from cabto.core.tasks import TaskSet
+from cabto.scene.orientation import canonical, flip, reversed_predicates
 from cabto.scene.roles import predicate_roles
 
 
@@ -53,7 +54,7 @@ def words(*texts: str) -> set[str]:
 
 
 def object_roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
-    """Objects that move (first argument of On/In/Holding), support things, contain things."""
+    """Objects that move (rest on or in something, or are held), support things, contain things."""
     movers, supports, containers = set(), set(), set()
     roles = predicate_roles(ts)
     for a in _atoms(ts):
@@ -70,7 +71,9 @@ def object_roles(ts: TaskSet) -> tuple[set[str], set[str], set[str]]:
 
 
 def _atoms(ts: TaskSet) -> set:
-    """The atoms of the initial state and of every goal."""
+    """The atoms of the initial state and of every goal, a support's or container's first when the
+    task set says it the other way round (``Supports(desk, book)``: cabto.scene.orientation)."""
+    ts = canonical(ts)
     return set(ts.init).union(*(g for _, g in ts.goals))
 
 
@@ -139,7 +142,7 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             elif o.name in containers or tw & {"crate", "carton"}:
                 kind, why = Kind.BOX, "moves, and things are in it" if o.name in containers else "moves, called a crate"
             else:
-                kind, why = Kind.ITEM, "moves (first argument of On/In, or held)"
+                kind, why = Kind.ITEM, "moves (rests on or in something, or is held)"
         elif tw & SURFACE_WORDS:
             kind, why = Kind.SURFACE, "called or typed as a surface"
         elif tw & {"oven", "microwave", "dishwasher", "toaster"} or "appliance" in types:
@@ -203,5 +206,6 @@ def _check_declarations(ts: TaskSet, declared: dict[str, Kind]) -> None:
             k = declared.get(name)
             if k is not None and use in _CANNOT.get(k, set()):
                 verb = {"held": "is held", "holds": "holds something", "rests": "rests on or in something"}[use]
-                raise InputError(f"object {name!r} is declared a {k.value}, but {a} says it {verb}",
+                said = next(iter(flip({a}, reversed_predicates(ts))))  # in the task set's own order
+                raise InputError(f"object {name!r} is declared a {k.value}, but {said} says it {verb}",
                                  field=f"objects.{name}.kind")

@@ -9,6 +9,7 @@ from __future__ import annotations
 from cabto.core.tasks import TaskSet
 from cabto.scene.geometry import declared_geometry
 from cabto.scene.kinds import words
+from cabto.scene.orientation import canonical
 from cabto.scene.roles import predicate_roles
 
 
@@ -24,6 +25,7 @@ def arm_reach(ts: TaskSet, kinds: dict) -> dict[str, frozenset[str]]:
     stands at (a table between the arms is shared; another arm's table is not), else every surface;
     on the two-arm platform also the fixtures beside it (:func:`fixture_arms`).
     ``kinds``: object -> kind (its value or the :class:`~cabto.scene.kinds.Kind`)."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     roles = predicate_roles(ts)
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     surfaces = frozenset(n for n, k in kind.items() if k == "surface")
@@ -61,6 +63,7 @@ def fixture_arms(ts: TaskSet, kinds: dict) -> dict[str, str]:
     ``scene: reach`` hint gives it, else the side its words say ("the oven on the right"), else the
     arm an initial atom stands at it (``On(arm, oven)``), else the arm whose tables the things that go
     into it start on (so that they need not be handed over), else the arms in turn. {} elsewhere."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     if ts.platform.value != "dual-arm":
         return {}
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
@@ -108,6 +111,7 @@ def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
     """Two-arm platforms: the side of each table (+1 left, -1 right, 0 between the arms): the side its
     words say, else that of the arm standing at it (``On(arm, table)``); arms are on the side their
     words say, else the first named on the left."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     roles = predicate_roles(ts)
     descs = {o.name: o.description for o in ts.objects}
@@ -131,6 +135,7 @@ def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
     one on the side its words say (left, right, centre), else the first table. Not the tables in
     turn: no atom says which arm reaches a place, so a model learned for one arm's places would
     claim the other's too."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     sides = table_sides(ts, kinds)
     tables = list(sides)
@@ -152,6 +157,7 @@ def scene_warnings(ts: TaskSet, kinds: dict) -> list[str]:
     runs (``cabto scene``, and ``cabto ground`` when it falls short): marked places of one type on
     tables that different arms reach, with no atom relating an arm to a place. A model learned for
     one arm's places then claims the other's too (and refinement cannot split them by type)."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     if ts.platform.value != "dual-arm":
         return []
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}

@@ -37,12 +37,17 @@ ROLES.update({
     "brimming": "full", "filled": "full", "halffilled": "halffull",
     "gripping": "holding", "grips": "holding", "gripped": "holding", "grabbing": "holding", "inhand": "holding",
     "running": "switchedon", "started": "switchedon", "stopped": "switchedoff",
+    # the support or container first: Supports(desk, book) (cabto.scene.orientation swaps them)
+    "pulledout": "open", "slidout": "open", "pushedin": "closed", "slidin": "closed",
+    "supports": "on", "bears": "on", "holdsup": "on", "contains": "in", "houses": "in", "encloses": "in",
 })
 
 # When the name says nothing, the predicate's meaning may: first match wins, so "holds nothing"
 # is tested before "holds", and "nothing ... on" before "on".
 _MEANING_RULES = [
     (0, r"\b(holds|holding|carries|grasps) nothing\b|\b(gripper|hand|arm)s? (is|are) (empty|free)\b", "handempty"),
+    # said of one object: empty, a hand's when the object holds things (predicate_roles)
+    (1, r"\b(holds|holding|carries|grasps) nothing\b|\b(gripper|hand|arm)s? (is|are) (empty|free)\b", "empty"),
     (1, r"\bnothing (lies|stands|rests|sits|is) (on|in)\b|\b(vacant|unoccupied)\b", "empty"),
     # a vessel's levels, before "holds": "holds no water" is a level, not a grasp
     (1, r"\bhalf[ -]full\b|\bhalf[ -]filled\b", "halffull"),
@@ -50,14 +55,17 @@ _MEANING_RULES = [
     # container's contents; the object's kind tells which)
     (1, r"\b(holds|contains|has) no [a-z]+\b|\bis (empty|dry)\b", "empty"),
     (1, r"\b(is )?full( of| to the brim)?\b|\bbrimming\b", "full"),
+    # the support or container as the subject ("the bin contains the card", "holds it inside")
+    (2, r"\b(contains|houses|encloses)\b|\bholds\b[a-z ]*\binside\b", "in"),
+    (2, r"\b(supports|bears|holds up)\b", "on"),
     (None, r"\b(holds|holding|is holding|grasps|grips|gripping|grabs|clutches|carries)\b", "holding"),
     (2, r"\b(lies|stands|rests|sits|is placed|is) (on|upon|at|atop)\b", "on"),
     (2, r"\b(inside|lies in|is in|contained in)\b", "in"),
     # a device's state: "is off" and "not running" before "runs" ("the centrifuge runs")
     (1, r"\b(switched|turned|powered) off\b|\bis off\b|\b(stopped|not running|does not run)\b", "switchedoff"),
     (1, r"\b(switched|turned|powered) on\b|\bis on\b|\b(runs|running|is started|spins|spinning)\b", "switchedon"),
-    (1, r"\b(is )?open(ed)?\b", "open"),
-    (1, r"\b(is )?(closed|shut)\b", "closed"),
+    (1, r"\b(is )?open(ed)?\b|\b(pulled|slid|drawn) out\b", "open"),
+    (1, r"\b(is )?(closed|shut)\b|\b(pushed|slid) in\b", "closed"),
 ]
 
 

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.core.types import Predicate
+from cabto.scene.orientation import canonical
 from cabto.scene.roles import predicate_roles
 
 
@@ -51,6 +52,7 @@ class Semantics:
     """Turns :class:`Facts` into the task set's atoms (and says which predicates it can decide)."""
 
     def __init__(self, ts: TaskSet, kinds: dict[str, str], capacity: int = 12):
+        ts = canonical(ts)  # its atoms are those of the canonical task set (cabto.scene.orientation)
         self.capacity = capacity
         self.ts = ts
         self.kinds = kinds

@@ -23,6 +23,7 @@ from cabto.core.actions import ActionSchema
 from cabto.core.system import PolicyRef, policy_args
 from cabto.plugins.contexts import ExecutionContext, StartOutcome, atom_names, model_dict
 from cabto.plugins.interfaces import PolicyFailure, PolicyType, Simulator, UnrealizableState
+from cabto.scene.orientation import reversed_predicates
 from cabto.scene.roles import predicate_roles
 
 
@@ -51,7 +52,7 @@ def check_consistency(model: ActionSchema, policy_type: PolicyType, policy: Poli
                            policy={"type": policy.type, "skill": policy.skill, "params": dict(policy.params)},
                            n_starts=n_starts)
     ctx.unverified = unverified_effects(model, observable)
-    roles = predicate_roles(taskset)
+    roles, reverse = predicate_roles(taskset), reversed_predicates(taskset)
     gen = iter(bindings) if bindings is not None else sample_bindings(model, taskset, rng)
     for _ in range(n_starts):
         start = args = None
@@ -72,7 +73,7 @@ def check_consistency(model: ActionSchema, policy_type: PolicyType, policy: Poli
         if start is None or args is None:
             continue
         ctx.outcomes.append(_run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images,
-                                 roles))
+                                 roles, reverse))
     ctx.consistent_starts = sum(o.consistent for o in ctx.outcomes)
     ctx.unrealizable = sorted(set(ctx.unrealizable))
     ctx.time_s = round(time.perf_counter() - t0, 4)
@@ -85,20 +86,21 @@ def unverified_effects(model: ActionSchema, observable: frozenset[str]) -> list[
             + [f"del {a}" for a in sorted(model.delete - model.add) if a.predicate not in observable])
 
 
-def placed(state, roles: dict[str, str]) -> set[str]:
-    """The objects ``state`` puts somewhere: on or in something, or held."""
+def placed(state, roles: dict[str, str], reverse: frozenset[str] = frozenset()) -> set[str]:
+    """The objects ``state`` puts somewhere: on or in something, or held. ``reverse``: the "on" and
+    "in" predicates that name the support first (``Supports(desk, book)``)."""
     out = set()
     for a in state:
         role = roles.get(a.predicate)
         if role in ("on", "in") and len(a.args) == 2:
-            out.add(a.args[0])
+            out.add(a.args[1] if a.predicate in reverse else a.args[0])
         elif role == "holding" and a.args:
             out.add(a.args[-1])
     return out
 
 
 def _run(model, g, args, policy_type, policy, sim, start, observable, max_steps, images,
-         roles: dict[str, str] | None = None) -> StartOutcome:
+         roles: dict[str, str] | None = None, reverse: frozenset[str] | None = None) -> StartOutcome:
     before_png = base64.b64encode(sim.render()).decode() if images else None
     steps0 = sim.steps
     error = None
@@ -119,7 +121,8 @@ def _run(model, g, args, policy_type, policy, sim, start, observable, max_steps,
     # (an item dropped against a closed door, knocked off the table): inconsistent, whatever the model
     # says, for no model over these predicates can describe where it went. Said only of a run the
     # model would otherwise explain (one it does not is inconsistent already, and keeps its account).
-    lost = sorted(placed(start, roles) - placed(final, roles)) if roles else []
+    rev = reverse or frozenset()
+    lost = sorted(placed(start, roles, rev) - placed(final, roles, rev)) if roles else []
     if lost and error is None and not missing and not remaining and not unexpected:
         error = f"{', '.join(lost)} ended on, in and held by nothing (it left the modelled world)"
     return StartOutcome(

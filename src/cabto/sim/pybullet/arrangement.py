@@ -31,7 +31,8 @@ class Arrangement:
         self.rng = random.Random(f"{self._seed}:{seed}")
         self._spots, self._spots_for = {}, None
 
-    def reset(self, state: frozenset[Atom]) -> None:
+    def _reset(self, state: frozenset[Atom]) -> None:
+        """:meth:`reset` to a state of the canonical task set."""
         state = frozenset(state)
         if not self._sampled:  # a reset on its own: its layout depends on the state alone
             self._reseed(",".join(sorted(map(str, state))))
@@ -44,7 +45,7 @@ class Arrangement:
                 if not e.reason.startswith("no room") or attempt == 5:
                     raise
         self.world.step(self.settle_steps)
-        got = self.observe()
+        got = self._observe()
         missing = sorted(state - got)
         if missing:
             raise UnrealizableState("after settling the scene does not show these atoms", missing)
@@ -370,7 +371,8 @@ class Arrangement:
 
     # -- sampling ------------------------------------------------------------------------------
 
-    def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
+    def _sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
+        """:meth:`sample_state` in the canonical task set's atoms."""
         from cabto.sim.pybullet.sampling import sample_state
 
         self._reseed(rng.getrandbits(64))  # the reset that follows arranges with this seed

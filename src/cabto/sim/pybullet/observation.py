@@ -123,7 +123,8 @@ class Observation:
                 return c.name
         return None
 
-    def observe(self) -> frozenset[Atom]:
+    def _observe(self) -> frozenset[Atom]:
+        """The observed atoms of the canonical task set (:meth:`observe` turns them to the task set's)."""
         return self.semantics.atoms(self.facts())
 
     # -- reset ------------------------------------------------------------------------------------

@@ -55,7 +55,7 @@ class PyBulletRobot(Robot):
 
     @property
     def taskset(self):
-        return self.sim.ts
+        return self.sim.own_ts
 
     @property
     def arms(self) -> tuple[str, ...]:

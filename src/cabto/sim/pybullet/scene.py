@@ -18,6 +18,7 @@ from cabto.scene import (
     CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, movable_size,
     place_tables, predicate_roles, side_of, table_sides, words,
 )
+from cabto.scene.orientation import canonical
 from cabto.sim.pybullet.fixtures import DrawerGeometry
 
 #: The kinds this simulator builds.
@@ -73,6 +74,7 @@ PALETTE = list(COLOURS.values())
 
 def build_spec(ts: TaskSet) -> SceneSpec:
     """Lay out the scene of ``ts`` (deterministic: no randomness here)."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     kinds = classify(ts)
     unbuilt = sorted((n, k.value) for n, k in kinds.items() if k not in BUILT)
     if unbuilt:

@@ -17,10 +17,11 @@ import pybullet as p
 
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
-from cabto.plugins.interfaces import Simulator
+from cabto.plugins.interfaces import Simulator, UnrealizableState
 from cabto.sim.pybullet.panda import Panda
 from cabto.sim.pybullet import fixtures as FX
 from cabto.scene import CHESTS, MOVABLE, Kind, Semantics, classify, too_big_for_one_gripper
+from cabto.scene.orientation import canonical, flip, reversed_predicates
 from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL, WALL, ObjectSpec, SceneSpec, build_spec
 from cabto.sim.pybullet.arrangement import Arrangement
 from cabto.sim.pybullet.observation import Observation
@@ -50,7 +51,11 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         their visual meshes (4x faster to build; physics is the same, images are plainer)."""
         if self.world is not None:
             self.world.close()
-        self.ts = taskset
+        # Inside, the world speaks the canonical task set (a support or container second:
+        # cabto.scene.orientation); observe, reset and sample_state turn atoms at the boundary.
+        self.own_ts = taskset  # as given (what fresh() reloads, what the robot API shows)
+        self._reversed = reversed_predicates(taskset)
+        self.ts = taskset = canonical(taskset)
         self.spec: SceneSpec = build_spec(taskset)
         self.kinds = {n: k.value for n, k in classify(taskset).items()}
         self._seed = seed
@@ -95,8 +100,35 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         self._clean = p.saveState(physicsClientId=w.cid)
         self.capabilities = frozenset({"physics", "vision", "pybullet", "robot", "tabletop"}
                                       | ({"dual-arm"} if len(self.arms) == 2 else {"single-arm"}))
-        self.reset(taskset.init)
+        try:
+            self._reset(taskset.init)
+        except UnrealizableState as e:
+            raise self._turned(e) from None
         w.steps = 0
+
+    # -- the task set's own atoms (cabto.scene.orientation) -----------------------------------
+
+    def _own(self, atoms) -> frozenset[Atom]:
+        """Canonical atoms in the task set's own argument order, and back (the swap is its own inverse)."""
+        return flip(atoms, self._reversed) if self._reversed else frozenset(atoms)
+
+    def _turned(self, e: UnrealizableState) -> UnrealizableState:
+        return UnrealizableState(e.reason, sorted(self._own(e.atoms))) if self._reversed else e
+
+    def observe(self) -> frozenset[Atom]:
+        return self._own(self._observe())
+
+    def reset(self, state: frozenset[Atom]) -> None:
+        try:
+            self._reset(self._own(state))
+        except UnrealizableState as e:
+            raise self._turned(e) from None
+
+    def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
+        try:
+            return self._own(self._sample_state(self._own(required), rng))
+        except UnrealizableState as e:
+            raise self._turned(e) from None
 
     def fresh(self, render: bool = False) -> None:
         """Rebuild the loaded scene in a new physics client (a unit of work starts here).
@@ -108,7 +140,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         before (``--jobs 2`` gave other systems than ``--jobs 1``). Nothing short of a new client
         clears it. Units that take no images build the arms without visual meshes, which is most
         of the cost."""
-        self.load(self.ts, self._seed, meshes=render)
+        self.load(self.own_ts, self._seed, meshes=render)
 
     def top(self, name: str) -> float:
         """The z of the top face of a surface or place (static)."""
@@ -313,7 +345,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         from cabto.sim.pybullet.scene import yaw_of
 
         cid = self.world.cid
-        before = self.observe()
+        before = self._observe()
         held = {r.held for r in self.arms.values() if r.held is not None}
         saved = {b: p.getBasePositionAndOrientation(b, physicsClientId=cid) for b in self.particles}
         inside = self._particles_inside()
@@ -335,7 +367,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                 moved = p.multiplyTransforms(new, new_orn, rel[0], rel[1])
                 p.resetBasePositionAndOrientation(q, moved[0], moved[1], physicsClientId=cid)
         self.world.step(self.settle_steps)
-        if self.observe() == before:
+        if self._observe() == before:
             return True
         for b, (pos, orn) in saved.items():
             p.resetBasePositionAndOrientation(b, pos, orn, physicsClientId=cid)
