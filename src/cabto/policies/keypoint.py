@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import random
 import string
+from dataclasses import replace
 from typing import Any, Iterator
 
 from cabto.core.system import PolicyRef
@@ -144,9 +145,9 @@ class KeypointPolicyType(PolicyType):
         if self._skills[0] is not taskset:
             hyper = _hyper()
             self._skills = taskset, [
-                Skill(s.name, s.parameters, s.intent + " (a keypoint program)",
-                      tuple(hyper[h] for h in TEMPLATES[s.name][1]), s.capabilities | {"program"}, s.objects,
-                      needs=s.needs)
+                replace(s, intent=s.intent + " (a keypoint program)",  # objects, reach and needs as scripted
+                        hyperparameters=tuple(hyper[h] for h in TEMPLATES[s.name][1]),
+                        capabilities=s.capabilities | {"program"})
                 for s in catalogue(taskset) if s.name in TEMPLATES]
         return self._skills[1]
 

@@ -20,7 +20,7 @@ import importlib
 import math
 import random
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Iterator
 
 from cabto.core.system import PolicyRef
@@ -125,8 +125,8 @@ class VLAPolicyType(PolicyType):
 
         if self._skills[0] is not taskset:
             temp = HyperParameter("temperature", 0.0, 0.0, 1.0, "the model's sampling temperature")
-            self._skills = taskset, [Skill(s.name, s.parameters, s.intent, (temp,), s.capabilities | {"vla"},
-                                           s.objects, needs=s.needs)
+            # objects, reach and needs as the scripted catalogue says
+            self._skills = taskset, [replace(s, hyperparameters=(temp,), capabilities=s.capabilities | {"vla"})
                                      for s in catalogue(taskset)]
         return self._skills[1]
 
