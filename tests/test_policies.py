@@ -291,3 +291,20 @@ def test_an_item_dropped_against_a_closed_door_is_inconsistent_whatever_the_mode
     for o in ctx.outcomes:
         assert not o.missing_adds and not o.remaining_deletes and not o.unexpected  # the model "explains" it
         assert o.error.endswith("ended on, in and held by nothing (it left the modelled world)") and o.args[0] in o.error
+
+
+@pytest.mark.parametrize("kind", ["keypoint", "vla"])
+def test_the_keypoint_and_vla_catalogues_keep_what_the_scripted_one_says_of_each_skill(kind):
+    """Where each arm works (reach), what a skill acts on (objects) and what it refuses without
+    (needs) are the scene's, whichever policy type runs the skill: on the two-arm pour set they
+    are the scripted catalogue's (the keypoint and VLA types had dropped reach)."""
+    from cabto.policies.scripted import catalogue
+
+    ts = load_taskset(resolve_taskset_path("pour"))
+    scripted = {s.name: s for s in catalogue(ts)}
+    other = PluginRegistry(entry_points=False).create("policy", kind).skills(ts)
+    assert other
+    for s in other:
+        ref = scripted[s.name]
+        assert (s.reach, s.objects, s.needs) == (ref.reach, ref.objects, ref.needs), s.name
+    assert all(s.reach for s in other)  # every skill of the two-arm set names where each arm works
