@@ -483,6 +483,19 @@ def test_an_unseen_library_names_the_support_first_and_its_arm_and_deploys(cli, 
 
 
 @pytest.mark.slow
+def test_an_unseen_bar_pours_into_a_glass_a_counter_supports_and_deploys(cli, tmp_path):
+    """A named arm (Grasps(robot, thing)), Supports(counter, glass) and Contains(fridge, lemon)
+    naming the support and the container first, a pour whose needs are said in that order
+    (Supports(?s, ?to)), a fridge, and a tray things stand on; every goal is reached."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_bar.yaml")
+    goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
+    assert "HalfFull(glass_1)" in goals["pour"] and {"Supports(counter, lemon)", "DoorClosed(fridge)"} <= goals["lemon"]
+    assert "(supports ?s ?to)" in (tmp_path / "g" / "domain.pddl").read_text().lower()
+
+
+@pytest.mark.slow
 def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(cli, tmp_path):
     """Two arms, an oven (a door, an interior, a button) beside one and a drawer cabinet beside the
     other, in words the code has not seen: each is opened, filled, shut (and the oven started) by the

@@ -1040,12 +1040,12 @@ def test_an_on_predicate_that_names_the_support_first_is_read_the_other_way_roun
     assert canonical(c) is c and reversed_predicates(c) == frozenset()  # canonical is canonical
 
 
-def test_no_built_in_or_test_task_set_but_the_library_names_a_support_first():
+def test_no_built_in_or_test_task_set_but_the_library_and_the_bar_names_a_support_first():
     from cabto.scene.orientation import reversed_predicates
 
     found = {Path(s).stem: sorted(reversed_predicates(load_taskset(s))) for s in SETS
              if reversed_predicates(load_taskset(s))}
-    assert found == {"unseen_library": ["Supports"]}
+    assert found == {"unseen_library": ["Supports"], "unseen_bar": ["Contains", "Supports"]}
 
 
 def test_the_simulator_speaks_the_task_sets_own_argument_order_at_its_boundary():
@@ -1095,3 +1095,10 @@ def test_a_single_arm_the_task_set_names_is_every_skills_first_parameter():
     assert skills and all(s.parameters[0].type == "manipulator" and s.objects[0] == ("arm",) for s in skills)
     cover = catalogue(load_taskset(resolve_taskset_path("cover")))
     assert all(s.parameters[0].name != "r" for s in cover)  # no arm object: no arm parameter
+
+
+def test_a_tray_that_things_only_stand_on_is_a_surface_and_a_bin_things_are_in_a_box():
+    """The bar's serving tray (typed like the counter, things stand on it, nothing is in it) is a
+    table, whatever its name; the library's repair bin, which things go into, is a box."""
+    assert classify(load_taskset(DATA / "unseen_bar.yaml"))["tray"] == Kind.SURFACE
+    assert classify(load_taskset(DATA / "unseen_library.yaml"))["repair_bin"] == Kind.BOX

@@ -160,7 +160,8 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
             kind, why = Kind.SWITCH, "called or typed as a switch"
         elif o.name in switched and o.name not in supports:
             kind, why = Kind.SWITCH, "switched on or off"
-        elif o.name in containers or tw & {"box", "container", "bin", "basket", "tray", "crate", "carton"}:
+        elif o.name in containers or (tw & {"box", "container", "bin", "basket", "tray", "crate", "carton"}
+                                      and o.name not in supports):  # a tray things only stand on: a surface
             kind, why = Kind.BOX, "things are in it, or called a container"
         elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
                 (w & {"marked", "square"} and o.name not in supports):
