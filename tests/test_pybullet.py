@@ -764,3 +764,32 @@ def test_a_teapot_picked_from_a_crowded_bar_leaves_the_things_beside_it_standing
         assert A("Carrying(teapot)", "Placed(croissant, bar)", "Placed(spoon, bar)") <= sim.observe()
     finally:
         sim.close()
+
+
+def test_a_mobile_robot_the_task_set_names_picks_and_places_with_atoms_that_name_it(registry):
+    """The greenhouse said of its robot by name (HandsFree(rover), Toting(rover, basil)): the robot
+    is every skill's first argument, and what it does is observed in those atoms."""
+    from cabto.core import PolicyRef
+
+    text = (Path(__file__).resolve().parent / "data" / "unseen_greenhouse.yaml").read_text()
+    for old, new in (("  device: object\n", "  device: object\n  bot: object\n"),
+                     ("objects:\n", "objects:\n  rover: {type: bot, description: the mobile robot}\n"),
+                     ("HandsFree: {args: []", "HandsFree: {args: [bot]"), ("Toting: {args: [thing]", "Toting: {args: [bot, thing]"),
+                     ("- HandsFree()", "- HandsFree(rover)")):
+        assert old in text
+        text = text.replace(old, new)
+    ts = parse_taskset(text, "greenhouse.yaml")
+    pt = registry.create("policy", "scripted")
+    skills = {s.name: s for s in pt.skills(ts)}
+    assert all(s.parameters[0].type == "bot" for s in skills.values())
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        for name, args in (("pick", ("rover", "basil", "rack")), ("place", ("rover", "basil", "potting_bench"))):
+            for _ in pt.execute(sim, PolicyRef("scripted", name, skills[name].defaults()), args, 8000):
+                pass
+            if name == "pick":
+                assert A("Toting(rover, basil)") <= sim.observe() and not A("HandsFree(rover)") & sim.observe()
+        assert A("HandsFree(rover)", "SetOn(basil, potting_bench)") <= sim.observe()
+    finally:
+        sim.close()
