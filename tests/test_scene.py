@@ -972,8 +972,8 @@ def test_the_pour_says_what_it_refuses_without_in_the_task_sets_own_words(path, 
 def test_exploration_starts_a_skill_from_what_it_needs_where_nothing_learned_says_more():
     """The greenhouse before anything is learned: of the pour's random starts, those discovery and
     the goal's targeting choose have the can (or planter) held and the other standing on the
-    bench named; the goal's atom stays forbidden. Without Skill.needs no start asks for either
-    (a random start among twelve objects has both about once in fifty draws)."""
+    bench named; the goal's atom stays forbidden. Without Skill.needs no start asks for both
+    (in a whole grounding, none of 38 pour probes had both, and the pour went unlearned)."""
     from cabto.lm.sam import Learner
     from cabto.policies.scripted import catalogue
 
