@@ -496,6 +496,32 @@ def test_an_unseen_bar_pours_into_a_glass_a_counter_supports_and_deploys(cli, tm
 
 
 @pytest.mark.slow
+def test_an_unseen_pharmacy_restocks_twelve_packs_three_into_a_cooler_and_deploys(cli, tmp_path):
+    """Twelve packs at one arm, in words the code has not seen (Clutches, Stocked, Chilled, Ajar,
+    Sealed), three of them into a cooler with a door and a twelve-atom goal: it grounds (CSR 0 %
+    when a cooler held two and sampled starts filled it) and every goal is reached."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_pharmacy.yaml")
+    goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
+    assert {f"Chilled(pack_{i}, cooler)" for i in (7, 8, 9)} | {"Sealed(cooler)"} <= goals["restock"]
+    assert {"Stocked(pack_10, shelf_a)", "Stocked(pack_11, shelf_b)"} <= goals["restock"]
+
+
+@pytest.mark.slow
+def test_an_unseen_mailroom_hands_letters_over_into_pigeonholes_and_deploys(cli, tmp_path):
+    """Two arms in words the code has not seen: letters from the intake desk at one arm into the
+    pigeonholes (places only Vacant(slot) and their words say are places) on the dispatch desk at
+    the other; it grounds and all four are filed."""
+    from conftest import DATA
+
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_mailroom.yaml")
+    goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
+    assert {"Filed(letter_a, slot_1)", "Filed(letter_b, slot_2)", "Filed(letter_c, slot_3)",
+            "Filed(letter_d, slot_4)"} <= goals["all"]
+
+
+@pytest.mark.slow
 def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(cli, tmp_path):
     """Two arms, an oven (a door, an interior, a button) beside one and a drawer cabinet beside the
     other, in words the code has not seen: each is opened, filled, shut (and the oven started) by the

@@ -793,3 +793,28 @@ def test_a_mobile_robot_the_task_set_names_picks_and_places_with_atoms_that_name
         assert A("HandsFree(rover)", "SetOn(basil, potting_bench)") <= sim.observe()
     finally:
         sim.close()
+
+
+def test_a_chest_takes_a_third_thing_and_free_draws_leave_it_room(registry):
+    """The unseen pharmacy's cooler: with two packs inside, a third is put in beside them (the cooler
+    was "full" at two). A sampled start puts at most one fewer than the cooler holds there unless
+    the start asks for more, so a put-in that a model allows is not refused for want of room that
+    none of the task set's predicates can say (one probe start in three filled the cooler, and the
+    put-in's consistency checks failed)."""
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_pharmacy.yaml")
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        assert len(sim.chest_slots("cooler")) == 3
+        sim.reset(sim.sample_state(A("Ajar(cooler)", "Clutches(picker, pack_1)", "Chilled(pack_2, cooler)",
+                                     "Chilled(pack_3, cooler)"), random.Random(0)))
+        _run_skills(registry, ts, sim, [("put_in", "picker", "pack_1", "cooler")])
+        assert A("Chilled(pack_1, cooler)", "Chilled(pack_2, cooler)", "Chilled(pack_3, cooler)",
+                 "Unoccupied(picker)") <= sim.observe()
+        inside = [sum(1 for a in sim.sample_state(A("Ajar(cooler)", "Clutches(picker, pack_1)"), random.Random(s))
+                      if a.predicate == "Chilled") for s in range(40)]
+        assert max(inside) == 2 and min(inside) == 0  # free draws do go in, and leave a slot
+        full = sim.sample_state(A(*(f"Chilled(pack_{i}, cooler)" for i in (2, 3, 4))), random.Random(0))
+        assert sum(1 for a in full if a.predicate == "Chilled") == 3  # asked for, it is filled
+    finally:
+        sim.close()

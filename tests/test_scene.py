@@ -1102,3 +1102,27 @@ def test_a_tray_that_things_only_stand_on_is_a_surface_and_a_bin_things_are_in_a
     table, whatever its name; the library's repair bin, which things go into, is a box."""
     assert classify(load_taskset(DATA / "unseen_bar.yaml"))["tray"] == Kind.SURFACE
     assert classify(load_taskset(DATA / "unseen_library.yaml"))["repair_bin"] == Kind.BOX
+
+
+def test_a_spot_said_to_be_empty_is_a_place_on_the_desk_its_description_names():
+    """The unseen mailroom's pigeonholes: things lie on them and Vacant(slot) says one is empty, so
+    they are places (they were taken for tables, and the initial state could not be realised), and
+    each lies on the desk its description names (the dispatch desk, at the right arm), not the
+    first table."""
+    from cabto.scene.layout import place_tables
+    from cabto.sim.pybullet.scene import build_spec
+
+    ts = load_taskset(DATA / "unseen_mailroom.yaml")
+    kinds = explain_kinds(ts)
+    slots = [n for n in kinds if n.startswith("slot_")]
+    assert slots and all(kinds[n][0] == Kind.PLACE for n in slots)
+    assert place_tables(ts, classify(ts)) == {n: "dispatch" for n in slots}
+    spec = build_spec(ts)
+    assert all(spec.objects[n].support == "dispatch" and spec.objects[n].xy[1] < 0 for n in slots)
+    # the evidence alone, under names that say nothing: still places, said to be empty
+    text = (DATA / "unseen_mailroom.yaml").read_text().replace("a pigeonhole on", "a hole on")
+    for i in range(1, 5):
+        text = text.replace(f"slot_{i}", f"h{i}").replace("slot:", "hole:").replace("[slot]", "[hole]")
+        text = text.replace("type: slot", "type: hole").replace("letter, slot]", "letter, hole]")
+    plain = explain_kinds(parse_taskset(text, "plain.yaml"))
+    assert all(plain[f"h{i}"][0] == Kind.PLACE and "empty" in plain[f"h{i}"][1] for i in range(1, 5))

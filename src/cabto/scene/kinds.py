@@ -45,6 +45,11 @@ VESSEL_WORDS = frozenset({"cup", "bottle", "glass", "mug", "jug", "vessel", "mil
 SURFACE_WORDS = frozenset({"board", "table", "surface", "shelf", "counter", "desk", "bench", "workbench", "pallet"})
 
 
+#: What a place (a marked spot on a surface, for one thing) is called or typed as.
+PLACE_WORDS = frozenset({"place", "spot", "area", "region", "zone", "slot", "pigeonhole", "mat", "coaster", "target",
+                         "mark", "marker"})
+
+
 def words(*texts: str) -> set[str]:
     """The lower-case words of ``texts`` (``big_box`` is two words)."""
     out: set[str] = set()
@@ -120,6 +125,8 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
     atoms = _atoms(ts)
     switched = {a.args[0] for a in atoms if roles.get(a.predicate) in ("switchedon", "switchedoff") and a.args}
     opened = {a.args[0] for a in atoms if roles.get(a.predicate) in ("open", "closed") and a.args}
+    # what is said to be empty but holds nothing inside: a spot that takes one thing (Vacant(slot))
+    emptied = {a.args[0] for a in atoms if roles.get(a.predicate) == "empty" and len(a.args) == 1}
     out: dict[str, tuple[Kind, str]] = {}
     for o in ts.objects:
         if o.name in declared:
@@ -163,9 +170,11 @@ def explain_kinds(ts: TaskSet) -> dict[str, tuple[Kind, str]]:
         elif o.name in containers or (tw & {"box", "container", "bin", "basket", "tray", "crate", "carton"}
                                       and o.name not in supports):  # a tray things only stand on: a surface
             kind, why = Kind.BOX, "things are in it, or called a container"
-        elif "place" in types or tw & {"place", "spot", "area", "region", "zone"} or \
+        elif "place" in types or tw & PLACE_WORDS or \
                 (w & {"marked", "square"} and o.name not in supports):
             kind, why = Kind.PLACE, "called or typed as a place"
+        elif o.name in supports and o.name in emptied and o.name not in containers and not tw & SURFACE_WORDS:
+            kind, why = Kind.PLACE, "things stand on it, and it is said to be empty (a spot for one thing)"
         elif o.name in supports or w & {"table", "surface", "board", "shelf", "counter", "desk", "bench"}:
             kind, why = Kind.SURFACE, "things stand on it" if o.name in supports else "described as a surface"
         elif "location" in types:

@@ -6,6 +6,8 @@ agree."""
 
 from __future__ import annotations
 
+import re
+
 from cabto.core.tasks import TaskSet
 from cabto.scene.geometry import declared_geometry
 from cabto.scene.kinds import words
@@ -130,11 +132,16 @@ def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
     return out
 
 
+def _phrase(text: str) -> str:
+    """``text``'s lower-case words in order, one space apart (``dispatch_desk`` is "dispatch desk")."""
+    return " ".join(re.findall(r"[a-z0-9]+", text.lower().replace("_", " ")))
+
+
 def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
     """Two-arm platforms: the table each place lies on (places without a position of their own): the
-    one on the side its words say (left, right, centre), else the first table. Not the tables in
-    turn: no atom says which arm reaches a place, so a model learned for one arm's places would
-    claim the other's too."""
+    one its description names ("a slot on the dispatch desk"), else the one on the side its words
+    say (left, right, centre), else the first table. Not the tables in turn: no atom says which arm
+    reaches a place, so a model learned for one arm's places would claim the other's too."""
     ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     sides = table_sides(ts, kinds)
@@ -146,9 +153,12 @@ def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
     for n, k in kind.items():
         if k != "place" or not tables or n in hinted or (n in geo and geo[n].position is not None):
             continue
+        # a table its description names ("a slot on the dispatch desk"), else the side its words say
+        text = f" {_phrase(descs[n])} "
+        named = [t for t in tables if f" {_phrase(t)} " in text]
         side = side_of(n, descs[n]) or (0.0 if words(n, descs[n]) & {"centre", "center", "middle"} else None)
         match = [t for t in tables if sides[t] == side] if side is not None else []
-        out[n] = match[0] if match else tables[0]
+        out[n] = named[0] if len(named) == 1 else match[0] if match else tables[0]
     return out
 
 

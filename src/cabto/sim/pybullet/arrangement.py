@@ -140,18 +140,20 @@ class Arrangement:
             self._set_switch(name, on.get(name, False))
 
     def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
-        """Two spots on the bottom of a chest, side by side (world frame, on the bottom's top face); in
-        a drawer, in its part that is out of the carcass when it is open."""
+        """Three spots on the bottom of a chest, across it (world frame, on the bottom's top face):
+        the two sides first, then the middle; in a drawer, in its part that is out of the carcass
+        when it is open. The hand comes down with its fingers along the chest's depth, so things
+        stand in a row across it, a hand's thickness apart."""
         o = self.spec.objects[name]
         if o.kind == Kind.DRAWER:
             g = FX.DrawerGeometry(o.half)
             (cx, _, cz), (ix, iy, iz) = g.box_centre, g.inner
             x = max(cx - ix + 0.03, o.half[0] - g.travel / 2)  # mid-way out of the carcass when open
             pos, orn = self.drawer_frame(name)
-            return [p.multiplyTransforms(pos, orn, (x, sy * iy / 2, cz - iz), (0, 0, 0, 1))[0] for sy in (1, -1)]
+            return [p.multiplyTransforms(pos, orn, (x, sy * iy / 2, cz - iz), (0, 0, 0, 1))[0] for sy in (1, -1, 0)]
         ix, iy, _ = FX.ChestGeometry(o.half, False).inner
         pos, orn = p.getBasePositionAndOrientation(self.chests[name], physicsClientId=self.world.cid)
-        return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1)]
+        return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1, 0)]
 
     def _arrange_liquid(self, state: frozenset[Atom]) -> None:
         vessels = [v.name for v in self.spec.of(Kind.VESSEL)]

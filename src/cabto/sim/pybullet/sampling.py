@@ -80,20 +80,30 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     # the later draws keep most unconstrained objects where the initial state has them (realisable
     # by definition), so the required atoms about a few objects still get a start.
     initially = sim.initial_relations()
+    room = {c: len(sim.chest_slots(c)) for c in sim.chests}
     for n in range(tries):
         rel = dict(fixed)
+        inside = {c: sum(1 for how, t in rel.values() if how == "in" and t == c) for c in room}
         for x in rng.sample(movables, len(movables)):
             if x in rel:
                 continue
             opts = options[x]
-            if not opts:
-                continue
             if n >= tries // 2 and initially.get(x) in opts and rng.random() < 0.8:
                 rel[x] = initially[x]
+                if initially[x][1] in inside:
+                    inside[initially[x][1]] += 1
+                continue
+            # What is drawn freely leaves a chest a slot free: a put-in allowed by a model is then
+            # never refused for want of room that no predicate of the task set can say (a cooler of
+            # a dozen packs was full in one probe start in three, and the put-in's checks failed).
+            opts = [o for o in opts if not (o[0] == "in" and o[1] in room and inside[o[1]] >= room[o[1]] - 1)]
+            if not opts:
                 continue
             # Prefer surfaces (most of a real table is free), but visit every kind of option.
             weights = [3.0 if sim.kinds.get(t) == "surface" else 1.0 for _, t in opts]
             rel[x] = rng.choices(opts, weights)[0]
+            if rel[x][0] == "in" and rel[x][1] in inside:
+                inside[rel[x][1]] += 1
         if not _feasible(sim, rel):
             continue
         f = Facts(reach=reach, support=dict(boards))
@@ -139,7 +149,7 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
             return False
         if how == "on" and k in ("place", "item", "box") and n > 1:
             return False
-        if how == "in" and n > (2 if sim.kinds.get(t) in ("door", "drawer", "appliance") else 4):
+        if how == "in" and n > (len(sim.chest_slots(t)) if t in sim.chests else 4):
             return False
     # Room on surfaces: footprints must fit; something bigger than its surface stands alone.
     spec = sim.spec.objects
