@@ -444,8 +444,9 @@ def test_things_inside_a_chest(sims):
     state = sim.sample_state(A("In(book, fridge)", "In(pen, fridge)", "IsClosed(fridge)"), random.Random(1))
     sim.reset(state)
     assert A("In(book, fridge)", "In(pen, fridge)", "IsClosed(fridge)") <= sim.observe()
-    with pytest.raises(UnrealizableState, match="is full"):
-        sim.reset(A("In(book, fridge)", "In(pen, fridge)", "In(banana, fridge)"))
+    sim.reset(A("In(book, fridge)", "In(pen, fridge)", "In(banana, fridge)", "IsClosed(fridge)", "IsHandEmpty()",
+                "IsClosed(cabinet)"))
+    assert A("In(book, fridge)", "In(pen, fridge)", "In(banana, fridge)") <= sim.observe()  # three fit
 
 
 def test_render_is_a_png(sims):
@@ -816,5 +817,7 @@ def test_a_chest_takes_a_third_thing_and_free_draws_leave_it_room(registry):
         assert max(inside) == 2 and min(inside) == 0  # free draws do go in, and leave a slot
         full = sim.sample_state(A(*(f"Chilled(pack_{i}, cooler)" for i in (2, 3, 4))), random.Random(0))
         assert sum(1 for a in full if a.predicate == "Chilled") == 3  # asked for, it is filled
+        with pytest.raises(UnrealizableState, match="cooler is full"):
+            sim.reset(A(*(f"Chilled(pack_{i}, cooler)" for i in (1, 2, 3, 4))))
     finally:
         sim.close()
