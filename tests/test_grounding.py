@@ -498,14 +498,14 @@ def test_an_unseen_bar_pours_into_a_glass_a_counter_supports_and_deploys(cli, tm
 @pytest.mark.slow
 def test_an_unseen_pharmacy_restocks_twelve_packs_three_into_a_cooler_and_deploys(cli, tmp_path):
     """Twelve packs at one arm, in words the code has not seen (Clutches, Stocked, Chilled, Ajar,
-    Sealed), three of them into a cooler with a door and a twelve-atom goal: it grounds (CSR 0 %
+    Sealed), four of them into a cooler with a door and a twelve-atom goal: it grounds (CSR 0 %
     when a cooler held two and sampled starts filled it) and every goal is reached."""
     from conftest import DATA
 
     rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_pharmacy.yaml")
     goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
-    assert {f"Chilled(pack_{i}, cooler)" for i in (7, 8, 9)} | {"Sealed(cooler)"} <= goals["restock"]
-    assert {"Stocked(pack_10, shelf_a)", "Stocked(pack_11, shelf_b)"} <= goals["restock"]
+    assert {f"Chilled(pack_{i}, cooler)" for i in (7, 8, 9, 12)} | {"Sealed(cooler)"} <= goals["restock"]
+    assert {"Stocked(pack_10, shelf_a)", "Stocked(pack_6, shelf_b)"} <= goals["restock"]
 
 
 @pytest.mark.slow

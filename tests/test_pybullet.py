@@ -796,28 +796,55 @@ def test_a_mobile_robot_the_task_set_names_picks_and_places_with_atoms_that_name
         sim.close()
 
 
-def test_a_chest_takes_a_third_thing_and_free_draws_leave_it_room(registry):
-    """The unseen pharmacy's cooler: with two packs inside, a third is put in beside them (the cooler
-    was "full" at two). A sampled start puts at most one fewer than the cooler holds there unless
-    the start asks for more, so a put-in that a model allows is not refused for want of room that
-    none of the task set's predicates can say (one probe start in three filled the cooler, and the
-    put-in's consistency checks failed)."""
+def test_a_chest_holds_what_a_goal_puts_in_it_and_free_draws_leave_it_room(registry):
+    """The unseen pharmacy's cooler, which a goal fills with four packs: with three inside, a fourth
+    is put in beside them (a chest was "full" at two). A sampled start puts at most one fewer than
+    the cooler holds there unless the start asks for more, so a put-in that a model allows is not
+    refused for want of room that none of the task set's predicates can say (one probe start in
+    three filled the cooler, and the put-in's consistency checks failed); a fifth is refused."""
     ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_pharmacy.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
-        assert len(sim.chest_slots("cooler")) == 3
+        assert len(sim.chest_slots("cooler")) == 4
         sim.reset(sim.sample_state(A("Ajar(cooler)", "Clutches(picker, pack_1)", "Chilled(pack_2, cooler)",
-                                     "Chilled(pack_3, cooler)"), random.Random(0)))
+                                     "Chilled(pack_3, cooler)", "Chilled(pack_4, cooler)"), random.Random(0)))
         _run_skills(registry, ts, sim, [("put_in", "picker", "pack_1", "cooler")])
-        assert A("Chilled(pack_1, cooler)", "Chilled(pack_2, cooler)", "Chilled(pack_3, cooler)",
-                 "Unoccupied(picker)") <= sim.observe()
+        assert A(*(f"Chilled(pack_{i}, cooler)" for i in range(1, 5)), "Unoccupied(picker)") <= sim.observe()
         inside = [sum(1 for a in sim.sample_state(A("Ajar(cooler)", "Clutches(picker, pack_1)"), random.Random(s))
                       if a.predicate == "Chilled") for s in range(40)]
-        assert max(inside) == 2 and min(inside) == 0  # free draws do go in, and leave a slot
-        full = sim.sample_state(A(*(f"Chilled(pack_{i}, cooler)" for i in (2, 3, 4))), random.Random(0))
-        assert sum(1 for a in full if a.predicate == "Chilled") == 3  # asked for, it is filled
+        assert max(inside) == 3 and min(inside) == 0  # free draws do go in, and leave a slot
+        full = sim.sample_state(A(*(f"Chilled(pack_{i}, cooler)" for i in (2, 3, 4, 5))), random.Random(0))
+        assert sum(1 for a in full if a.predicate == "Chilled") == 4  # asked for, it is filled
         with pytest.raises(UnrealizableState, match="cooler is full"):
-            sim.reset(A(*(f"Chilled(pack_{i}, cooler)" for i in (1, 2, 3, 4))))
+            sim.reset(A(*(f"Chilled(pack_{i}, cooler)" for i in (1, 2, 3, 4, 5))))
+    finally:
+        sim.close()
+
+
+def test_a_chest_a_goal_fills_with_five_is_built_wider_and_each_is_picked_and_put_in(registry):
+    """A goal that puts five packs into the cooler: it is built wider than the three-thing chest, for
+    a row of five a hand's thickness apart and as far from its walls as the outer two of three, and
+    each of the five is taken out of the full cooler, and the fifth put in beside the other four
+    (nearer the walls, a top-down pick from the chest closed on nothing)."""
+    text = (Path(__file__).resolve().parent / "data" / "unseen_pharmacy.yaml").read_text().replace(
+        '  cold: ["Chilled(pack_7, cooler)",', '  five: ["Chilled(pack_1, cooler)", "Chilled(pack_2, cooler)", '
+        '"Chilled(pack_3, cooler)", "Chilled(pack_4, cooler)", "Chilled(pack_5, cooler)"]\n'
+        '  cold: ["Chilled(pack_7, cooler)",')
+    ts = parse_taskset(text, "five.yaml")
+    five = A(*(f"Chilled(pack_{i}, cooler)" for i in range(1, 6)))
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        assert len(sim.chest_slots("cooler")) == 5 and sim.spec.objects["cooler"].half[1] > 0.2
+        assert sim.describe(ts)["objects"]["cooler"]["holds"] == 5  # cabto scene says so
+        for x in ("pack_1", "pack_2", "pack_3", "pack_4", "pack_5"):  # every spot of the row, its ends too
+            sim.reset(sim.sample_state(five | A("Ajar(cooler)", "Unoccupied(picker)"), random.Random(0)))
+            _run_skills(registry, ts, sim, [("pick", "picker", x, "cooler")])
+            assert parse_atom(f"Clutches(picker, {x})") in sim.observe(), x
+        sim.reset(sim.sample_state((five - A("Chilled(pack_5, cooler)")) | A("Ajar(cooler)", "Clutches(picker, pack_5)"),
+                                   random.Random(0)))
+        _run_skills(registry, ts, sim, [("put_in", "picker", "pack_5", "cooler")])
+        assert five <= sim.observe()
     finally:
         sim.close()

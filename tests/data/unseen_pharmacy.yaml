@@ -3,7 +3,7 @@ name: pharmacy
 description: >-
   Unseen vocabulary (Clutches, Unoccupied, Stocked, Chilled, Ajar, Sealed; a picker typed as such): a
   pharmacy back room: one arm restocks twelve medicine packs from the counter onto two shelves and
-  three into a cooler with a door (a twelve-atom goal among them).
+  four into a cooler with a door (a twelve-atom goal among them).
 platform: single-arm
 types:
   medicine: object
@@ -51,9 +51,10 @@ init:
   - Stocked(pack_11, counter)
   - Stocked(pack_12, counter)
 goals:
-  cold: ["Chilled(pack_7, cooler)", "Chilled(pack_8, cooler)", "Chilled(pack_9, cooler)", "Sealed(cooler)"]
+  cold: ["Chilled(pack_7, cooler)", "Chilled(pack_8, cooler)", "Chilled(pack_9, cooler)", "Chilled(pack_12, cooler)",
+         "Sealed(cooler)"]
   left: ["Stocked(pack_1, shelf_a)", "Stocked(pack_2, shelf_a)", "Stocked(pack_3, shelf_a)"]
   right: ["Stocked(pack_4, shelf_b)", "Stocked(pack_5, shelf_b)", "Stocked(pack_6, shelf_b)"]
-  restock: ["Chilled(pack_7, cooler)", "Chilled(pack_8, cooler)", "Chilled(pack_9, cooler)", "Sealed(cooler)",
-            "Stocked(pack_1, shelf_a)", "Stocked(pack_2, shelf_a)", "Stocked(pack_3, shelf_a)", "Stocked(pack_10, shelf_a)",
-            "Stocked(pack_4, shelf_b)", "Stocked(pack_5, shelf_b)", "Stocked(pack_6, shelf_b)", "Stocked(pack_11, shelf_b)"]
+  restock: ["Chilled(pack_7, cooler)", "Chilled(pack_8, cooler)", "Chilled(pack_9, cooler)", "Chilled(pack_12, cooler)",
+            "Sealed(cooler)", "Stocked(pack_1, shelf_a)", "Stocked(pack_2, shelf_a)", "Stocked(pack_3, shelf_a)",
+            "Stocked(pack_10, shelf_a)", "Stocked(pack_4, shelf_b)", "Stocked(pack_5, shelf_b)", "Stocked(pack_6, shelf_b)"]

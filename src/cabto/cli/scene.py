@@ -60,6 +60,7 @@ def scene_cmd(
         if "stands_on" in o:
             where += f" on {o['stands_on']}"
         size = f", {' x '.join(f'{v:.3f}' for v in o['size_m'])} m" if "size_m" in o else ""
+        size += f", holds {o['holds']}" if "holds" in o else ""
         lines.append(f"  {name:<{width}}  {o['kind']:<9} {o['evidence']}{where}{size}")
     if desc["arms"]:
         lines += ["", "reach:"] + [f"  {a}: {', '.join(r) or 'nothing'}" for a, r in desc["arms"].items()]

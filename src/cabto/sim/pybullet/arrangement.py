@@ -17,7 +17,7 @@ from cabto.plugins.interfaces import UnrealizableState, check_state_vocabulary
 from cabto.scene import Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.panda import DOWN, HOME, side
-from cabto.sim.pybullet.scene import REACH_IN, REACH_OUT, WALL, ObjectSpec
+from cabto.sim.pybullet.scene import CHEST_SIDE, REACH_IN, REACH_OUT, WALL, ObjectSpec
 
 
 
@@ -140,20 +140,29 @@ class Arrangement:
             self._set_switch(name, on.get(name, False))
 
     def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
-        """Three spots on the bottom of a chest, across it (world frame, on the bottom's top face):
-        the two sides first, then the middle; in a drawer, in its part that is out of the carcass
+        """The spots on the bottom of a chest, in a row across it (world frame, on the bottom's top
+        face): three (the two sides first, then the middle), or as many as the scene made the chest
+        for (``SceneSpec.room``), evenly spread; in a drawer, in its part that is out of the carcass
         when it is open. The hand comes down with its fingers along the chest's depth, so things
         stand in a row across it, a hand's thickness apart."""
         o = self.spec.objects[name]
+        n = self.spec.room.get(name, 3)
+
+        def row(iy: float) -> list[float]:  # offsets across the chest
+            if n <= 3:
+                return [iy / 2, -iy / 2, 0.0]
+            span = max(0.0, iy - CHEST_SIDE)  # the hand about a grasp clears the walls
+            ys = [span - 2 * span * j / (n - 1) for j in range(n)]
+            return ys[::n - 1] + ys[1:-1]  # the two sides first, as with three
         if o.kind == Kind.DRAWER:
             g = FX.DrawerGeometry(o.half)
             (cx, _, cz), (ix, iy, iz) = g.box_centre, g.inner
             x = max(cx - ix + 0.03, o.half[0] - g.travel / 2)  # mid-way out of the carcass when open
             pos, orn = self.drawer_frame(name)
-            return [p.multiplyTransforms(pos, orn, (x, sy * iy / 2, cz - iz), (0, 0, 0, 1))[0] for sy in (1, -1, 0)]
+            return [p.multiplyTransforms(pos, orn, (x, y, cz - iz), (0, 0, 0, 1))[0] for y in row(iy)]
         ix, iy, _ = FX.ChestGeometry(o.half, False).inner
         pos, orn = p.getBasePositionAndOrientation(self.chests[name], physicsClientId=self.world.cid)
-        return [p.multiplyTransforms(pos, orn, (0.0, sy * iy / 2, FX.WALL), (0, 0, 0, 1))[0] for sy in (1, -1, 0)]
+        return [p.multiplyTransforms(pos, orn, (0.0, y, FX.WALL), (0, 0, 0, 1))[0] for y in row(iy)]
 
     def _arrange_liquid(self, state: frozenset[Atom]) -> None:
         vessels = [v.name for v in self.spec.of(Kind.VESSEL)]

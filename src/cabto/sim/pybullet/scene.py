@@ -19,7 +19,7 @@ from cabto.scene import (
     place_tables, predicate_roles, side_of, table_sides, words,
 )
 from cabto.scene.orientation import canonical
-from cabto.sim.pybullet.fixtures import DrawerGeometry
+from cabto.sim.pybullet.fixtures import ChestGeometry, DrawerGeometry
 
 #: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH}
@@ -64,6 +64,7 @@ class SceneSpec:
     stands: dict[str, tuple[float, float, float]] = field(default_factory=dict)  # station -> robot x, y, yaw
     capacity: int = 12   # particles that fill a vessel
     particles: int = 0   # particles in the world (liquid is conserved)
+    room: dict[str, int] = field(default_factory=dict)  # chest -> things it holds (a row across it)
 
     def of(self, kind: Kind) -> list[ObjectSpec]:
         return [o for o in self.objects.values() if o.kind == kind]
@@ -111,10 +112,17 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     spec = SceneSpec(ts.platform, arm_xy, table_z=table_z)
     for name in arms:
         spec.objects[name] = ObjectSpec(name, Kind.ARM, xy=arm_xy[name])
+    roles = predicate_roles(ts)
+    # A chest holds three things, or as many as the initial state or a goal puts in it (up to
+    # CHEST_ROOM_MAX): it is made wide enough for a row of them (_fixture).
+    for n, k in kinds.items():
+        if k in CHESTS:
+            most = max(sum(1 for a in atoms if roles.get(a.predicate) == "in" and a.args[1:] == (n,))
+                       for atoms in [ts.init, *(g for _, g in ts.goals)])
+            spec.room[n] = min(max(3, most), CHEST_ROOM_MAX)
 
     # Supports of the initial layout: On(x, s) / In(x, c) in init.
     init_support: dict[str, str] = {}
-    roles = predicate_roles(ts)
     for a in sorted(ts.init):
         if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2 and kinds.get(a.args[0]) != Kind.ARM:
             init_support.setdefault(a.args[0], a.args[1])
@@ -332,8 +340,24 @@ FIXTURE_RGBA = {Kind.DOOR: (0.85, 0.85, 0.8, 1), Kind.APPLIANCE: (0.85, 0.85, 0.
 FIXTURE_RADIUS = {Kind.DOOR: 0.62, Kind.APPLIANCE: 0.62, Kind.DRAWER: 0.8, Kind.SWITCH: 0.5}
 
 
-def _fixture(n: str, k: Kind, xy, facing: float, g) -> ObjectSpec:
-    return _declared(ObjectSpec(n, k, half=FIXTURE_HALF[k], xy=xy, yaw=facing, rgba=FIXTURE_RGBA[k]), g)
+#: The most things a chest is built to hold, and their pitch in its row (m): a hand's thickness
+#: between neighbours. Built for six, a cooler was too wide to stand beside a fixed arm's shelves,
+#: and behind the arm its far end was out of reach for a put-in (measured).
+CHEST_ROOM_MAX = 5
+CHEST_PITCH = 0.075
+#: How far (m) the outermost of more than three things stands from a chest's inner wall: as far as
+#: the outer two of three do, room for the hand's body turned any way about a grasp (nearer the
+#: wall, at 7 cm, a top-down pick from the chest closed on nothing, measured).
+CHEST_SIDE = 0.094
+
+
+def _fixture(n: str, k: Kind, xy, facing: float, g, room: int = 3) -> ObjectSpec:
+    hx, hy, hz = FIXTURE_HALF[k]
+    if k in CHESTS and room > 3:  # wide enough for a row of ``room`` (see PyBulletSimulator.chest_slots)
+        inner = DrawerGeometry(FIXTURE_HALF[k]) if k == Kind.DRAWER else ChestGeometry(FIXTURE_HALF[k], False)
+        wall = hy - inner.inner[1]
+        hy = max(hy, round((room - 1) * CHEST_PITCH / 2 + CHEST_SIDE + wall, 3))
+    return _declared(ObjectSpec(n, k, half=(hx, hy, hz), xy=xy, yaw=facing, rgba=FIXTURE_RGBA[k]), g)
 
 
 def _footprint(o: ObjectSpec) -> list[tuple[float, float]]:
@@ -372,7 +396,8 @@ def _lay_out_fixtures(spec: SceneSpec, kinds, geo, beside: dict[str, str] | None
                 tuple((1 if base[1] >= 0 else -1) * a for a in (80, 100, 120, 140, 160, 60))
             spots = [(base[0] + r * math.cos(math.radians(a)), base[1] + r * math.sin(math.radians(a)))
                      for a in angles]
-        fits = (o for xy in spots for o in [_fixture(n, k, xy, math.atan2(base[1] - xy[1], base[0] - xy[0]), g)]
+        fits = (o for xy in spots
+                for o in [_fixture(n, k, xy, math.atan2(base[1] - xy[1], base[0] - xy[0]), g, spec.room.get(n, 3))]
                 if declared or _clear_of(o, taken))
         chosen = next(fits, None)
         if chosen is None:
@@ -415,7 +440,7 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene, geo)
         if k == Kind.SURFACE:
             o = _declared(ObjectSpec(n, k, half=(0.2, 0.2, 0.01), xy=(x, y), rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         else:
-            o = _fixture(n, k, (x, y), facing, geo.get(n))
+            o = _fixture(n, k, (x, y), facing, geo.get(n), spec.room.get(n, 3))
         spec.objects[n] = o
         ux, uy = x / r, y / r
         # room to grasp the lid's handle head-on; a drawer's comes a long way out towards the robot

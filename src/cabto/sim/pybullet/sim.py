@@ -310,6 +310,8 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                 entry["position_m"] = [round(v, 3) for v in o.xy]
             if o.support:
                 entry["stands_on"] = o.support
+            if name in spec.room:
+                entry["holds"] = spec.room[name]  # things put in it, at most
         every = sorted(o.name for o in spec.of(Kind.SURFACE))  # an arm the task set does not name works on all
         out["arms"] = {a: sorted(spec.reach[a]) if a in spec.reach else every for a in spec.arms}
         return out
