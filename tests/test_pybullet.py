@@ -818,6 +818,12 @@ def test_a_chest_holds_what_a_goal_puts_in_it_and_free_draws_leave_it_room(regis
         assert sum(1 for a in full if a.predicate == "Chilled") == 4  # asked for, it is filled
         with pytest.raises(UnrealizableState, match="cooler is full"):
             sim.reset(A(*(f"Chilled(pack_{i}, cooler)" for i in (1, 2, 3, 4, 5))))
+        # a put-in into the full cooler is refused before anything moves
+        sim.reset(sim.sample_state(A("Ajar(cooler)", "Clutches(picker, pack_5)",
+                                     *(f"Chilled(pack_{i}, cooler)" for i in (1, 2, 3, 4))), random.Random(0)))
+        with pytest.raises(PolicyFailure, match="cooler is full"):
+            _run_skills(registry, ts, sim, [("put_in", "picker", "pack_5", "cooler")])
+        assert A("Clutches(picker, pack_5)") <= sim.observe()
     finally:
         sim.close()
 

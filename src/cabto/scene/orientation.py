@@ -15,6 +15,7 @@ and every file it writes, sees the task set's own order.
 from __future__ import annotations
 
 import re
+import weakref
 from dataclasses import replace
 from typing import Iterable
 
@@ -29,7 +30,7 @@ SUPPORT_VERBS = re.compile(r"\b(supports|bears|holds up|carries\b[a-z ]*\bon top
 #: Names of such predicates (compared without case, "_" and an "Is").
 SUPPORT_NAMES = frozenset({"supports", "contains", "houses", "encloses", "bears", "holdsup", "carriesontop"})
 
-_CANONICAL: set[TaskSet] = set()  # task sets this module made: already canonical
+_CANONICAL: weakref.WeakSet[TaskSet] = weakref.WeakSet()  # task sets this module made: already canonical
 
 
 def _first_mentioned(p: Predicate) -> int | None:

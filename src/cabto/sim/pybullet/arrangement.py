@@ -146,7 +146,7 @@ class Arrangement:
         when it is open. The hand comes down with its fingers along the chest's depth, so things
         stand in a row across it, a hand's thickness apart."""
         o = self.spec.objects[name]
-        n = self.spec.room.get(name, 3)
+        n = self.spec.room[name]
 
         def row(iy: float) -> list[float]:  # offsets across the chest
             if n <= 3:

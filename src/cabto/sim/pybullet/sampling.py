@@ -80,7 +80,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
     # the later draws keep most unconstrained objects where the initial state has them (realisable
     # by definition), so the required atoms about a few objects still get a start.
     initially = sim.initial_relations()
-    room = {c: len(sim.chest_slots(c)) for c in sim.chests}
+    room = {c: sim.spec.room[c] for c in sim.chests}  # what each chest holds (SceneSpec.room)
     for n in range(tries):
         rel = dict(fixed)
         inside = {c: sum(1 for how, t in rel.values() if how == "in" and t == c) for c in room}
@@ -149,7 +149,7 @@ def _feasible(sim, rel: dict[str, tuple[str, str]]) -> bool:
             return False
         if how == "on" and k in ("place", "item", "box") and n > 1:
             return False
-        if how == "in" and n > (len(sim.chest_slots(t)) if t in sim.chests else 4):
+        if how == "in" and n > (sim.spec.room[t] if t in sim.chests else 4):
             return False
     # Room on surfaces: footprints must fit; something bigger than its surface stands alone.
     spec = sim.spec.objects
