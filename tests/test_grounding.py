@@ -320,7 +320,7 @@ def test_a_task_set_with_an_unseen_vocabulary_grounds_on_pybullet(cli, tmp_path)
     proposer learns the models from scratch."""
     from conftest import DATA
 
-    code, _, err = cli("ground", DATA / "unseen_sorting.yaml", "--out", tmp_path, "-q", "--jobs", "2")
+    code, _, err = cli("ground", DATA / "dev_sorting.yaml", "--out", tmp_path, "-q", "--jobs", "2")
     assert code == 0, err
     rep = json.loads((tmp_path / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0
@@ -333,7 +333,7 @@ def test_a_task_set_with_an_unseen_vocabulary_grounds_on_pybullet(cli, tmp_path)
 def test_an_unseen_dual_arm_task_set_needs_and_learns_a_handover(cli, tmp_path):
     from conftest import DATA
 
-    code, _, err = cli("ground", DATA / "unseen_transfer.yaml", "--out", tmp_path, "-q", "--jobs", "2")
+    code, _, err = cli("ground", DATA / "dev_transfer.yaml", "--out", tmp_path, "-q", "--jobs", "2")
     assert code == 0, err
     rep = json.loads((tmp_path / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0
@@ -348,12 +348,12 @@ def test_an_unseen_two_arm_set_lifts_a_crate_onto_a_pallet_and_deploys(cli, tmp_
     on the robot."""
     from conftest import DATA
 
-    code, _, err = cli("ground", DATA / "unseen_pallet.yaml", "--out", tmp_path / "g", "-q", "--jobs", "2")
+    code, _, err = cli("ground", DATA / "dev_pallet.yaml", "--out", tmp_path / "g", "-q", "--jobs", "2")
     assert code == 0, err
     rep = json.loads((tmp_path / "g" / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0
     assert any(s.startswith("PlaceTogether") and "pallet" in s for s in rep["metrics"]["goals"]["easy"]["plan"])
-    ts = load_taskset(DATA / "unseen_pallet.yaml")
+    ts = load_taskset(DATA / "dev_pallet.yaml")
     from cabto.io.pddl import bind_to_taskset as bind
     from cabto.planning.instantiate import instantiate
 
@@ -361,7 +361,7 @@ def test_an_unseen_two_arm_set_lifts_a_crate_onto_a_pallet_and_deploys(cli, tmp_
     for a in instantiate(bind(load_domain(tmp_path / "g" / "domain.pddl"), ts), ts.tasks()[0], distinct=True).actions:
         arms = [x for x in a.args if x in bench]
         assert len(arms) != 1 or bench[arms[0]] not in {x for atom in a.add | a.delete for x in atom.args}, a.name
-    code, out, err = cli("run", DATA / "unseen_pallet.yaml", "--system", tmp_path / "g" / "system.json",
+    code, out, err = cli("run", DATA / "dev_pallet.yaml", "--system", tmp_path / "g" / "system.json",
                          "--out", tmp_path / "r")
     assert code == 0, err
     run = json.loads((tmp_path / "r" / "run.json").read_text())
@@ -376,11 +376,11 @@ def test_an_unseen_lab_bench_pours_from_a_beaker_into_a_flask_and_deploys(cli, t
     point; its first tilt short of where it flows)."""
     from conftest import DATA
 
-    code, _, err = cli("ground", DATA / "unseen_lab.yaml", "--out", tmp_path / "g", "-q", "--jobs", "2")
+    code, _, err = cli("ground", DATA / "dev_lab.yaml", "--out", tmp_path / "g", "-q", "--jobs", "2")
     assert code == 0, err
     rep = json.loads((tmp_path / "g" / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0
-    code, out, err = cli("run", DATA / "unseen_lab.yaml", "--system", tmp_path / "g" / "system.json",
+    code, out, err = cli("run", DATA / "dev_lab.yaml", "--system", tmp_path / "g" / "system.json",
                          "--out", tmp_path / "r")
     assert code == 0, err
     run = json.loads((tmp_path / "r" / "run.json").read_text())
@@ -409,7 +409,7 @@ def test_an_unseen_filing_cabinet_files_two_folders_into_its_drawer_and_deploys(
     PulledOut/PushedIn; it grounds and the robot files both folders and slides the drawer shut."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_filing.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_filing.yaml")
     hard = next(g for g in run["goals"] if g["goal"] == "hard")
     assert {"Filed(invoices, cabinet)", "Filed(receipts, cabinet)", "PushedIn(cabinet)"} <= set(hard["final_state"])
     assert any(a.startswith("Open") for a in hard["actions"]) and any(a.startswith("Close") for a in hard["actions"])
@@ -420,7 +420,7 @@ def test_an_unseen_workshop_with_three_tables_around_one_arm_grounds_and_deploys
     which side), tools tidied between them, in words the code has not seen."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_workshop.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_workshop.yaml")
     hard = next(g for g in run["goals"] if g["goal"] == "hard")
     assert {"StoredOn(hammer, rack)", "StoredOn(wrench, shelf)", "StoredOn(chisel, rack)"} <= set(hard["final_state"])
 
@@ -430,7 +430,7 @@ def test_an_unseen_dairy_fills_a_glass_to_the_level_each_goal_asks_and_deploys(c
     pour, full in two, the jug emptied; every goal reached on the robot."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_dairy.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_dairy.yaml")
     final = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
     assert "Half(glass)" in final["half"] and "Brim(glass)" in final["full"] and "Dry(jug)" in final["emptied"]
     assert sum(a.startswith("Pour") for a in next(g for g in run["goals"] if g["goal"] == "full")["actions"]) == 2
@@ -443,7 +443,7 @@ def test_an_unseen_biolab_loads_a_centrifuge_stores_tips_and_decants_and_deploys
     cold store's drawer, buffer decanted from a flask into a tube; every goal is reached."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_biolab.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_biolab.yaml")
     goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
     assert {"Loaded(vial_1, centrifuge)", "Loaded(vial_2, centrifuge)", "Sealed(centrifuge)",
             "Spinning(centrifuge)"} <= goals["spin"]
@@ -459,7 +459,7 @@ def test_an_unseen_greenhouse_waters_a_planter_from_a_watering_can_and_deploys(c
     it needs), and every goal is reached."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_greenhouse.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_greenhouse.yaml")
     goals = {g["goal"]: g for g in run["goals"]}
     assert "Moist(planter)" in goals["water"]["final_state"]
     assert any(a.startswith("Pour") for a in goals["water"]["actions"])
@@ -474,7 +474,7 @@ def test_an_unseen_library_names_the_support_first_and_its_arm_and_deploys(cli, 
     the exported domain keeps the task set's own order, and every goal is reached."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_library.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_library.yaml")
     goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
     assert {"Supports(shelf, atlas)", "Supports(shelf, novel)", "Supports(shelf, poems)"} <= goals["shelve"]
     assert {"FiledIn(card_a, catalogue)", "FiledIn(card_b, catalogue)", "SlidIn(catalogue)"} <= goals["index"]
@@ -489,7 +489,7 @@ def test_an_unseen_bar_pours_into_a_glass_a_counter_supports_and_deploys(cli, tm
     (Supports(?s, ?to)), a fridge, and a tray things stand on; every goal is reached."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_bar.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_bar.yaml")
     goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
     assert "HalfFull(glass_1)" in goals["pour"] and {"Supports(counter, lemon)", "DoorClosed(fridge)"} <= goals["lemon"]
     assert "(supports ?s ?to)" in (tmp_path / "g" / "domain.pddl").read_text().lower()
@@ -502,7 +502,7 @@ def test_an_unseen_pharmacy_restocks_twelve_packs_three_into_a_cooler_and_deploy
     when a cooler held two and sampled starts filled it) and every goal is reached."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_pharmacy.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_pharmacy.yaml")
     goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
     assert {f"Chilled(pack_{i}, cooler)" for i in (7, 8, 9, 12)} | {"Sealed(cooler)"} <= goals["restock"]
     assert {"Stocked(pack_10, shelf_a)", "Stocked(pack_6, shelf_b)"} <= goals["restock"]
@@ -515,7 +515,7 @@ def test_an_unseen_mailroom_hands_letters_over_into_pigeonholes_and_deploys(cli,
     the other; it grounds and all four are filed."""
     from conftest import DATA
 
-    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "unseen_mailroom.yaml")
+    rep, (run,) = _ground_and_deploy(cli, tmp_path, DATA / "dev_mailroom.yaml")
     goals = {g["goal"]: set(g["final_state"]) for g in run["goals"]}
     assert {"Filed(letter_a, slot_1)", "Filed(letter_b, slot_2)", "Filed(letter_c, slot_3)",
             "Filed(letter_d, slot_4)"} <= goals["all"]
@@ -528,7 +528,7 @@ def test_an_unseen_two_arm_bakery_works_the_fixture_beside_each_arm_and_deploys(
     arm beside it only, and a roll is handed across; every goal is reached for two layout seeds."""
     from conftest import DATA
 
-    rep, runs = _ground_and_deploy(cli, tmp_path, DATA / "unseen_bakery.yaml", seeds=(0, 1))
+    rep, runs = _ground_and_deploy(cli, tmp_path, DATA / "dev_bakery.yaml", seeds=(0, 1))
     for run in runs:
         goals = {g["goal"]: g for g in run["goals"]}
         assert {"Inside(bun, oven)", "Shut(oven)", "Baking(oven)"} <= set(goals["bake"]["final_state"])
@@ -544,7 +544,7 @@ def test_an_unseen_mobile_kitchen_heats_a_bowl_and_pours_milk_and_deploys(cli, t
     Grounds with CSR 100 % and every goal is reached on the robot for three layout seeds."""
     from conftest import DATA
 
-    rep, runs = _ground_and_deploy(cli, tmp_path, DATA / "unseen_kitchen.yaml", seeds=(0, 1, 2))
+    rep, runs = _ground_and_deploy(cli, tmp_path, DATA / "dev_kitchen.yaml", seeds=(0, 1, 2))
     for run in runs:
         hard = next(g for g in run["goals"] if g["goal"] == "hard")
         assert {"Inside(bowl, microwave)", "Running(microwave)", "HalfOfMilk(mug)"} <= set(hard["final_state"])

@@ -223,7 +223,7 @@ def test_a_mobile_robot_pours_milk_from_a_jug_into_a_mug_and_turns_it_back_uprig
 
     from cabto.core import PolicyRef
 
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_kitchen.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_kitchen.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -253,7 +253,7 @@ def _run_skills(registry, ts, sim, steps):
 def test_a_mobile_robot_carries_a_full_jug_to_another_table_without_spilling(registry):
     # driving with a held vessel: it is brought in upright along lines, not swung home in joint space
     # (which emptied the jug), and a mug standing beside the jug is picked without knocking it over
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_kitchen.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_kitchen.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -268,7 +268,7 @@ def test_a_mobile_robot_carries_a_full_jug_to_another_table_without_spilling(reg
 
 @pytest.mark.parametrize("platform", ["single-arm", "mobile"])
 def test_a_drawer_slides_open_and_shut_and_what_is_in_it_rides_with_it(registry, platform):
-    text = (Path(__file__).resolve().parent / "data" / "unseen_filing.yaml").read_text()
+    text = (Path(__file__).resolve().parent / "data" / "dev_filing.yaml").read_text()
     ts = parse_taskset(text.replace("platform: single-arm", f"platform: {platform}"), "filing.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
@@ -376,7 +376,7 @@ def test_a_picked_cup_pours_into_a_cup_beside_it_without_knocking_it_over(regist
     off the bench and poured onto the floor)."""
     from cabto.core import PolicyRef
 
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_greenhouse.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_greenhouse.yaml")
     pt = registry.create("policy", "scripted")
     skills = {s.name: s for s in pt.skills(ts)}
     for seed in (0, 1, 2, 4):
@@ -684,7 +684,7 @@ def test_a_pour_into_a_cup_not_standing_on_the_surface_it_names_is_refused(regis
     model without Sits(?to, ?s)); on the bench it pours."""
     import random
 
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_biolab.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_biolab.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -710,7 +710,7 @@ def test_a_put_in_leaves_a_running_appliance_running_and_its_lid_where_it_was(re
     of reach; now the centrifuge runs on, the lid stays where it was, and it closes again."""
     import random
 
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_biolab.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_biolab.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -734,7 +734,7 @@ def test_a_flask_picked_from_a_crowded_bench_leaves_everything_else_standing(reg
     after the pick everything else is as it was, in each seed's deployment layout."""
     from cabto.deploy.goals import _start
 
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_biolab.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_biolab.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=seed)
@@ -755,7 +755,7 @@ def test_a_teapot_picked_from_a_crowded_bar_leaves_the_things_beside_it_standing
     go on): after the pick, both still stand on the bar, in each seed's deployment layout."""
     from cabto.deploy.goals import _start
 
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_cafe.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_cafe.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=seed)
@@ -772,7 +772,7 @@ def test_a_mobile_robot_the_task_set_names_picks_and_places_with_atoms_that_name
     is every skill's first argument, and what it does is observed in those atoms."""
     from cabto.core import PolicyRef
 
-    text = (Path(__file__).resolve().parent / "data" / "unseen_greenhouse.yaml").read_text()
+    text = (Path(__file__).resolve().parent / "data" / "dev_greenhouse.yaml").read_text()
     for old, new in (("  device: object\n", "  device: object\n  bot: object\n"),
                      ("objects:\n", "objects:\n  rover: {type: bot, description: the mobile robot}\n"),
                      ("HandsFree: {args: []", "HandsFree: {args: [bot]"), ("Toting: {args: [thing]", "Toting: {args: [bot, thing]"),
@@ -802,7 +802,7 @@ def test_a_chest_holds_what_a_goal_puts_in_it_and_free_draws_leave_it_room(regis
     the cooler holds there unless the start asks for more, so a put-in that a model allows is not
     refused for want of room that none of the task set's predicates can say (one probe start in
     three filled the cooler, and the put-in's consistency checks failed); a fifth is refused."""
-    ts = load_taskset(Path(__file__).resolve().parent / "data" / "unseen_pharmacy.yaml")
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_pharmacy.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -833,7 +833,7 @@ def test_a_chest_a_goal_fills_with_five_is_built_wider_and_each_is_picked_and_pu
     a row of five a hand's thickness apart and as far from its walls as the outer two of three, and
     each of the five is taken out of the full cooler, and the fifth put in beside the other four
     (nearer the walls, a top-down pick from the chest closed on nothing)."""
-    text = (Path(__file__).resolve().parent / "data" / "unseen_pharmacy.yaml").read_text().replace(
+    text = (Path(__file__).resolve().parent / "data" / "dev_pharmacy.yaml").read_text().replace(
         '  cold: ["Chilled(pack_7, cooler)",', '  five: ["Chilled(pack_1, cooler)", "Chilled(pack_2, cooler)", '
         '"Chilled(pack_3, cooler)", "Chilled(pack_4, cooler)", "Chilled(pack_5, cooler)"]\n'
         '  cold: ["Chilled(pack_7, cooler)",')

@@ -272,7 +272,7 @@ def test_an_unseen_two_arm_scene_is_read_from_roles_types_and_where_the_arms_sta
     from cabto.scene import arm_reach, predicate_roles
     from cabto.scene.sizes import movable_sizes, too_big_for_one_gripper
 
-    ts = load_taskset(DATA / "unseen_pallet.yaml")
+    ts = load_taskset(DATA / "dev_pallet.yaml")
     kinds = classify(ts)
     assert predicate_roles(ts) == {"Grips": "holding", "Free": "handempty", "RestsOn": "on"}
     assert (kinds["crate"], kinds["pallet"], kinds["wrench"]) == (Kind.BOX, Kind.SURFACE, Kind.ITEM)
@@ -296,7 +296,7 @@ def test_fill_levels_are_read_from_meanings_and_make_their_type_a_vessel():
     anything of the type a fill level is said of) is a vessel, the rack an item."""
     from cabto.scene import predicate_roles
 
-    ts = load_taskset(DATA / "unseen_lab.yaml")
+    ts = load_taskset(DATA / "dev_lab.yaml")
     roles = predicate_roles(ts)
     assert (roles["Brimming"], roles["HalfFilled"], roles["Dry"], roles["Carrying"]) == ("full", "halffull", "empty",
                                                                                         "holding")
@@ -523,7 +523,7 @@ def test_tables_beside_a_fixed_arm_go_on_the_side_their_words_say_within_reach()
 
     from conftest import DATA
 
-    spec = build_spec(load_taskset(DATA / "unseen_workshop.yaml"))
+    spec = build_spec(load_taskset(DATA / "dev_workshop.yaml"))
     bench, shelf, rack = (spec.objects[n] for n in ("workbench", "shelf", "rack"))
     assert shelf.xy[1] > 0 > rack.xy[1]  # "on the arm's left" / "on the arm's right"
     tables = (bench, shelf, rack)
@@ -610,7 +610,7 @@ def test_two_arms_hand_items_over_onto_places_on_the_other_arms_table_and_deploy
 
 def _filing_with(extra: str):
     """The unseen filing cabinet with more objects beside its desk."""
-    text = (DATA / "unseen_filing.yaml").read_text().replace(
+    text = (DATA / "dev_filing.yaml").read_text().replace(
         "  desk: {type: furniture, description: the office desk}\n",
         "  desk: {type: furniture, description: the office desk}\n" + extra)
     return parse_taskset(text, "filing.yaml")
@@ -619,12 +619,12 @@ def _filing_with(extra: str):
 def test_a_declared_fixture_position_is_where_it_stands():
     from cabto.sim.pybullet.scene import build_spec
 
-    text = (DATA / "unseen_filing.yaml").read_text().replace("cabinet: {type: storage,",
+    text = (DATA / "dev_filing.yaml").read_text().replace("cabinet: {type: storage,",
                                                              "cabinet: {type: storage, position: [0.3, 0.62],")
     spec = build_spec(parse_taskset(text, "filing.yaml"))
     cab = spec.objects["cabinet"]
     assert cab.xy == (0.3, 0.62)  # not the first free side angle the layout would choose
-    assert build_spec(load_taskset(DATA / "unseen_filing.yaml")).objects["cabinet"].xy != cab.xy
+    assert build_spec(load_taskset(DATA / "dev_filing.yaml")).objects["cabinet"].xy != cab.xy
 
 
 def test_fixtures_with_no_room_beside_the_tables_are_an_error_naming_the_hint():
@@ -649,7 +649,7 @@ def test_fixtures_on_the_dual_arm_platform_stand_beside_their_arm_and_only_it_wo
     from cabto.sim.pybullet.scene import _clear_of
 
     registry = PluginRegistry(entry_points=False)
-    ts = load_taskset(DATA / "unseen_bakery.yaml")
+    ts = load_taskset(DATA / "dev_bakery.yaml")
     sim = registry.create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -691,7 +691,7 @@ def test_nothing_holds_an_arm_a_fixture_or_a_table(held):
     from cabto.plugins import PluginRegistry
     from cabto.plugins.interfaces import UnrealizableState
 
-    ts = load_taskset(DATA / "unseen_bakery.yaml")
+    ts = load_taskset(DATA / "dev_bakery.yaml")
     sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -706,7 +706,7 @@ def test_fixtures_no_atom_ties_to_their_arm_are_a_warning_of_cabto_scene(cli, tm
     may: `cabto scene` says so, and what to state; with the atoms (the bakery as it is) it is silent."""
     from cabto.scene import scene_warnings
 
-    text = (DATA / "unseen_bakery.yaml").read_text()
+    text = (DATA / "dev_bakery.yaml").read_text()
     bare = text.replace("  - Works(lefty, oven)\n", "").replace("  - Works(righty, knife_drawer)\n", "")
     assert bare != text
     path = tmp_path / "bare_bakery.yaml"
@@ -716,7 +716,7 @@ def test_fixtures_no_atom_ties_to_their_arm_are_a_warning_of_cabto_scene(cli, tm
     warnings = json.loads(out)["warnings"]
     assert len(warnings) == 1 and "oven beside lefty, knife_drawer beside righty" in warnings[0]
     assert "Works(lefty, oven)" in warnings[0]
-    ts = load_taskset(DATA / "unseen_bakery.yaml")
+    ts = load_taskset(DATA / "dev_bakery.yaml")
     assert scene_warnings(ts, classify(ts)) == []
 
 
@@ -728,7 +728,7 @@ def test_another_typings_preconditions_are_borrowed_only_where_they_apply():
     from cabto.lm.sam import Group, Learner
     from cabto.plugins import PluginRegistry
 
-    ts = load_taskset(DATA / "unseen_biolab.yaml")
+    ts = load_taskset(DATA / "dev_biolab.yaml")
     pt = PluginRegistry(entry_points=False).create("policy", "scripted")
     lr = Learner(ts, [("scripted", s) for s in pt.skills(ts)])
     g = Group("scripted", "open", ("machine",), frozenset({parse_atom("Ajar(?c)")}), frozenset({parse_atom("Sealed(?c)")}))
@@ -954,8 +954,8 @@ def test_a_run_that_falls_short_on_places_no_model_tells_apart_says_why(cli, tmp
 
 
 @pytest.mark.parametrize("path, needs", [
-    (DATA / "unseen_greenhouse.yaml", ("Toting(?x)", "SetOn(?to, ?s)")),
-    (DATA / "unseen_biolab.yaml", ("Gripping(?x)", "Sits(?to, ?s)")),
+    (DATA / "dev_greenhouse.yaml", ("Toting(?x)", "SetOn(?to, ?s)")),
+    (DATA / "dev_biolab.yaml", ("Gripping(?x)", "Sits(?to, ?s)")),
     (Path(resolve_taskset_path("pour")), ("IsHolding(?r, ?x)", "On(?to, ?s)")),
 ])
 def test_the_pour_says_what_it_refuses_without_in_the_task_sets_own_words(path, needs):
@@ -977,7 +977,7 @@ def test_exploration_starts_a_skill_from_what_it_needs_where_nothing_learned_say
     from cabto.lm.sam import Learner
     from cabto.policies.scripted import catalogue
 
-    ts = load_taskset(DATA / "unseen_greenhouse.yaml")
+    ts = load_taskset(DATA / "dev_greenhouse.yaml")
     wanted = parse_atom("Moist(planter)")
 
     def pour_probes(skills):
@@ -1045,7 +1045,7 @@ def test_no_built_in_or_test_task_set_but_the_library_and_the_bar_names_a_suppor
 
     found = {Path(s).stem: sorted(reversed_predicates(load_taskset(s))) for s in SETS
              if reversed_predicates(load_taskset(s))}
-    assert found == {"unseen_library": ["Supports"], "unseen_bar": ["Contains", "Supports"]}
+    assert found == {"dev_library": ["Supports"], "dev_bar": ["Contains", "Supports"]}
 
 
 def test_the_simulator_speaks_the_task_sets_own_argument_order_at_its_boundary():
@@ -1055,7 +1055,7 @@ def test_the_simulator_speaks_the_task_sets_own_argument_order_at_its_boundary()
 
     from cabto.plugins import PluginRegistry
 
-    ts = load_taskset(DATA / "unseen_library.yaml")
+    ts = load_taskset(DATA / "dev_library.yaml")
     sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
     try:
         sim.load(ts, seed=0)
@@ -1081,7 +1081,7 @@ def test_roles_in_the_words_of_a_drawer_that_slides_and_an_arm_that_is_idle():
     nothing" said of the arm that a two-argument holding predicate names first is its hand empty."""
     from cabto.scene.roles import predicate_roles
 
-    roles = predicate_roles(load_taskset(DATA / "unseen_library.yaml"))
+    roles = predicate_roles(load_taskset(DATA / "dev_library.yaml"))
     assert roles["SlidOut"] == "open" and roles["SlidIn"] == "closed"
     assert roles["Idle"] == "handempty" and roles["Carries"] == "holding" and roles["Supports"] == "on"
 
@@ -1091,7 +1091,7 @@ def test_a_single_arm_the_task_set_names_is_every_skills_first_parameter():
     the arm, so on one arm too the catalogue gives each skill an arm parameter (only that arm)."""
     from cabto.policies.scripted import catalogue
 
-    skills = catalogue(load_taskset(DATA / "unseen_library.yaml"))
+    skills = catalogue(load_taskset(DATA / "dev_library.yaml"))
     assert skills and all(s.parameters[0].type == "manipulator" and s.objects[0] == ("arm",) for s in skills)
     cover = catalogue(load_taskset(resolve_taskset_path("cover")))
     assert all(s.parameters[0].name != "r" for s in cover)  # no arm object: no arm parameter
@@ -1100,8 +1100,8 @@ def test_a_single_arm_the_task_set_names_is_every_skills_first_parameter():
 def test_a_tray_that_things_only_stand_on_is_a_surface_and_a_bin_things_are_in_a_box():
     """The bar's serving tray (typed like the counter, things stand on it, nothing is in it) is a
     table, whatever its name; the library's repair bin, which things go into, is a box."""
-    assert classify(load_taskset(DATA / "unseen_bar.yaml"))["tray"] == Kind.SURFACE
-    assert classify(load_taskset(DATA / "unseen_library.yaml"))["repair_bin"] == Kind.BOX
+    assert classify(load_taskset(DATA / "dev_bar.yaml"))["tray"] == Kind.SURFACE
+    assert classify(load_taskset(DATA / "dev_library.yaml"))["repair_bin"] == Kind.BOX
 
 
 def test_a_spot_said_to_be_empty_is_a_place_on_the_desk_its_description_names():
@@ -1112,7 +1112,7 @@ def test_a_spot_said_to_be_empty_is_a_place_on_the_desk_its_description_names():
     from cabto.scene.layout import place_tables
     from cabto.sim.pybullet.scene import build_spec
 
-    ts = load_taskset(DATA / "unseen_mailroom.yaml")
+    ts = load_taskset(DATA / "dev_mailroom.yaml")
     kinds = explain_kinds(ts)
     slots = [n for n in kinds if n.startswith("slot_")]
     assert slots and all(kinds[n][0] == Kind.PLACE for n in slots)
@@ -1120,7 +1120,7 @@ def test_a_spot_said_to_be_empty_is_a_place_on_the_desk_its_description_names():
     spec = build_spec(ts)
     assert all(spec.objects[n].support == "dispatch" and spec.objects[n].xy[1] < 0 for n in slots)
     # the evidence alone, under names that say nothing: still places, said to be empty
-    text = (DATA / "unseen_mailroom.yaml").read_text().replace("a pigeonhole on", "a hole on")
+    text = (DATA / "dev_mailroom.yaml").read_text().replace("a pigeonhole on", "a hole on")
     for i in range(1, 5):
         text = text.replace(f"slot_{i}", f"h{i}").replace("slot:", "hole:").replace("[slot]", "[hole]")
         text = text.replace("type: slot", "type: hole").replace("letter, slot]", "letter, hole]")

@@ -1,5 +1,5 @@
 version: 1
-name: unseen_dairy
+name: dev_dairy
 description: >-
   Unseen vocabulary (single arm, a cream jug and a glass, "holds no cream"): the glass is filled
   to the level each goal asks (half full, full) and the jug emptied.

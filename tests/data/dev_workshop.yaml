@@ -1,5 +1,5 @@
 version: 1
-name: unseen_workshop
+name: dev_workshop
 description: >-
   Unseen vocabulary (single arm, three tables): tools are tidied from the workbench in front of
   the arm onto a shelf on its left and a rack on its right.

@@ -1,5 +1,5 @@
 version: 1
-name: unseen_pallet
+name: dev_pallet
 description: >-
   Unseen vocabulary (two arms named by letters, typed manipulator; Grips, Free
   and RestsOn): both arms lift a heavy crate onto a pallet on the table between

@@ -1,5 +1,5 @@
 version: 1
-name: unseen_kitchen
+name: dev_kitchen
 description: >-
   Unseen vocabulary (a mobile kitchen): a bowl of leftovers goes into the
   microwave, which is then started, and milk is poured from a jug into a mug.

@@ -1,5 +1,5 @@
 version: 1
-name: unseen_filing
+name: dev_filing
 description: >-
   Unseen vocabulary (single arm, a drawer): two folders are filed into the drawer of a filing
   cabinet, which slides out and back on a prismatic joint; a stapler stays on the desk.

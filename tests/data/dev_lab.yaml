@@ -1,5 +1,5 @@
 version: 1
-name: unseen_lab
+name: dev_lab
 description: >-
   Unseen vocabulary (a single-arm lab bench): water is poured from a beaker into
   a flask and a test tube rack is moved to the shelf.
