@@ -14,9 +14,9 @@ types:
 objects:
   left_franka: {type: left_arm, description: the Franka arm on the left}
   right_franka: {type: right_arm, description: the Franka arm on the right}
-  left_box1: {type: item, description: a small box on the left table}
-  left_box2: {type: item, description: a second small box on the left table}
-  right_box: {type: item, description: a small box on the right table}
+  left_box1: {type: item, description: a small box on the left table, size: 0.05}
+  left_box2: {type: item, description: a second small box on the left table, size: 0.05}
+  right_box: {type: item, description: a small box on the right table, size: 0.05}
   left_table: {type: surface, description: the table only the left arm reaches}
   right_table: {type: surface, description: the table only the right arm reaches}
 predicates:

@@ -18,8 +18,8 @@ objects:
   right_franka: {type: right_arm, description: the Franka arm on the right}
   left_cup: {type: cup, description: an empty cup on the left table}
   right_cup: {type: cup, description: an empty cup on the right table}
-  left_milk: {type: bottle, description: a full milk bottle on the left table}
-  right_milk: {type: bottle, description: a full milk bottle on the right table}
+  left_milk: {type: bottle, description: a full milk bottle on the left table, size: [0.054, 0.054, 0.12]}
+  right_milk: {type: bottle, description: a full milk bottle on the right table, size: [0.054, 0.054, 0.12]}
   left_table: {type: surface, description: the table in front of the left arm}
   right_table: {type: surface, description: the table in front of the right arm}
 predicates:

@@ -16,8 +16,8 @@ types:
 objects:
   left_franka: {type: left_arm, description: the Franka arm on the left}
   right_franka: {type: right_arm, description: the Franka arm on the right}
-  left_lego: {type: item, description: a lego brick on the left table}
-  right_lego: {type: item, description: a lego brick on the right table}
+  left_lego: {type: item, description: a lego brick on the left table, size: [0.032, 0.048, 0.024]}
+  right_lego: {type: item, description: a lego brick on the right table, size: [0.032, 0.048, 0.024]}
   center_big_box: {type: box, description: an open box too big and heavy for one arm}
   box_board: {type: surface, description: a board on the center table where the box is stored}
   left_table: {type: surface, description: the table in front of the left arm}

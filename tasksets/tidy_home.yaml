@@ -11,9 +11,9 @@ types:
 objects:
   fridge: {type: container, description: a fridge with a hinged door}
   cabinet: {type: container, description: a cabinet with a hinged door}
-  pen: {type: item, description: a pen}
-  book: {type: item, description: a paperback book}
-  banana: {type: item, description: a banana}
+  pen: {type: item, description: a pen, size: [0.14, 0.02, 0.02]}
+  book: {type: item, description: a paperback book, size: [0.12, 0.04, 0.08]}
+  banana: {type: item, description: a banana, size: [0.14, 0.036, 0.036]}
   table: {type: surface, description: the living-room table}
   breakfast_table: {type: surface, description: the breakfast table}
 predicates:

@@ -123,8 +123,10 @@ def test_effects_the_simulator_cannot_observe_are_marked_unverified(cli, tmp_pat
     # Cover with one more predicate that no sensor of the scene decides, and models (given by the
     # PDDL oracle) whose pick also claims it: the check cannot confirm that effect.
     text = Path(COVER).read_text().replace(
-        "predicates:\n", "predicates:\n  IsInspected: {args: [item], meaning: someone has looked at the item}\n")
-    # (a predicate a goal names and no sensor decides is unobservable; one no goal names is static)
+        "predicates:\n", "predicates:\n  IsInspected: {args: [item], meaning: someone has looked at the item, "
+        "role: none}\n")
+    # (a predicate a goal names and no sensor decides is unobservable; one no goal names is static;
+    # without `role: none` the reader would ask for its role before the run)
     text = text[:text.index("goals:")] + 'goals:\n  easy: ["On(a, place_a)", "IsInspected(a)"]\n'
     ts = tmp_path / "inspected.yaml"
     ts.write_text(text)

@@ -11,6 +11,8 @@ from pathlib import Path
 import pybullet as p
 import pytest
 
+from cabto.errors import InputError
+
 from cabto.core import parse_atom
 from cabto.errors import UnsupportedError
 from cabto.io.pddl import bind_to_taskset, load_domain
@@ -399,8 +401,9 @@ def test_scenes_that_cannot_be_built_are_clear_errors(registry):
     sim = registry.create("simulator", "pybullet")
     from cabto.core.tasks import Platform
 
-    with pytest.raises(UnsupportedError, match="a dual-arm scene needs exactly two arm objects, found 0"):
+    with pytest.raises(InputError, match="the dual-arm platform needs two arm objects, but the reading found 0") as e:
         sim.load(replace(ts, platform=Platform.DUAL_ARM))
+    assert "kind: arm" in str(e.value)  # the line that settles it
 
 
 def test_lids_and_buttons(sims):
@@ -653,29 +656,32 @@ def test_builtins_are_plugins(registry):
                       "stack": ["x - block", "s - block"]}
 
 
-def test_predicate_roles_come_from_names_or_else_meanings():
-    from cabto.core.types import Parameter, Predicate
-    from cabto.scene import role_of
+def test_predicate_roles_come_from_meanings_or_else_names():
+    from cabto.scene.english import read_clause, split_name
 
-    def pred(name, arity, meaning=""):
-        return Predicate(name, tuple(Parameter(f"?x{i}", "object") for i in range(arity)), meaning)
+    def role(name, arity, meaning=""):
+        cue = read_clause(meaning, arity) if meaning else None
+        if cue is None or cue.role is None:
+            cue = read_clause(split_name(name), arity)
+        return cue.role if cue is not None else None
 
-    assert role_of(pred("IsHolding", 1)) == "holding" and role_of(pred("At", 2)) == "on"
-    assert role_of(pred("GripperFree", 0)) == "handempty" and role_of(pred("Vacant", 1)) == "empty"
-    assert role_of(pred("Q", 0, "the gripper holds nothing")) == "handempty"
-    assert role_of(pred("Q", 1, "the robot holds the item")) == "holding"
-    assert role_of(pred("Q", 1, "nothing lies on the tray")) == "empty"
-    assert role_of(pred("Q", 2, "the item rests on the shelf")) == "on"
-    assert role_of(pred("Q", 2, "the toy lies inside the basket")) == "in"
-    assert role_of(pred("Q", 1, "the drawer is open")) == "open"
-    assert role_of(pred("Q", 1, "a colour")) is None
+    assert role("IsHolding", 1) == "holding" and role("At", 2) == "on"
+    assert role("GripperFree", 0) == "handempty" and role("Vacant", 1) == "empty"
+    assert role("Q", 0, "the gripper holds nothing") == "handempty"
+    assert role("Q", 1, "the robot holds the item") == "holding"
+    assert role("Q", 1, "nothing lies on the tray") == "empty"
+    assert role("Q", 2, "the item rests on the shelf") == "on"
+    assert role("Q", 2, "the toy lies inside the basket") == "in"
+    assert role("Q", 1, "the drawer is open") == "open"
+    assert role("Q", 1, "a colour") is None
     # a device's state, and a grip, in words no built-in set uses
-    assert role_of(pred("Q", 1, "the gripper grips the labware")) == "holding"
-    assert role_of(pred("Gripping", 1)) == "holding" and role_of(pred("Running", 1)) == "switchedon"
-    assert role_of(pred("Q", 1, "the centrifuge runs")) == "switchedon"
-    assert role_of(pred("Q", 1, "the centrifuge is off")) == "switchedoff"
-    assert role_of(pred("Q", 1, "the pump is not running")) == "switchedoff"
-    assert role_of(pred("Q", 1, "the fan is switched on")) == "switchedon"
+    assert role("Q", 1, "the gripper grips the labware") == "holding"
+    assert role("Gripping", 1) == "holding" and role("Running", 1) == "switchedon"
+    assert role("Q", 1, "the centrifuge runs") == "switchedon"
+    assert role("Q", 1, "the centrifuge is off") == "switchedoff"
+    assert role("Q", 1, "the fan is switched on") == "switchedon"
+    cue = read_clause("the pump is not running", 1)  # negated: what holds when it does not run
+    assert cue.role == "switchedon" and cue.negated
 
 
 def test_a_pour_into_a_cup_not_standing_on_the_surface_it_names_is_refused(registry):

@@ -129,7 +129,7 @@ def test_arms_named_by_letters_are_found_by_their_role():
     ts = parse_taskset(LETTER_ARMS, "letter_relay.yaml")
     kinds = explain_kinds(ts)
     assert kinds["p"][0] is kinds["q"][0] is Kind.ARM
-    assert "holder" in kinds["p"][1]
+    assert "holds things" in kinds["p"][1]
     assert kinds["widget"][0] is Kind.ITEM and kinds["west"][0] is Kind.SURFACE
 
 
@@ -1040,12 +1040,14 @@ def test_an_on_predicate_that_names_the_support_first_is_read_the_other_way_roun
     assert canonical(c) is c and reversed_predicates(c) == frozenset()  # canonical is canonical
 
 
-def test_no_built_in_or_test_task_set_but_the_library_and_the_bar_names_a_support_first():
+def test_the_task_sets_that_name_the_support_or_the_thing_held_first_are_read_so():
     from cabto.scene.orientation import reversed_predicates
 
     found = {Path(s).stem: sorted(reversed_predicates(load_taskset(s))) for s in SETS
              if reversed_predicates(load_taskset(s))}
-    assert found == {"dev_library": ["Supports"], "dev_bar": ["Contains", "Supports"]}
+    assert found == {"dev_library": ["Supports"], "dev_bar": ["Contains", "Supports"],
+                     "dev_passive": ["Encloses", "HeldBy", "Supports", "TendedBy"],
+                     "dev_watchmaker": ["Cradles", "Keeps"]}
 
 
 def test_the_simulator_speaks_the_task_sets_own_argument_order_at_its_boundary():

@@ -14,7 +14,7 @@ types:
   robot: object
 objects:
   robot: {type: robot, description: the bar robot arm}
-  bottle: {type: drinkware, description: a bottle full of juice}
+  bottle: {type: drinkware, description: a bottle full of juice, size: [0.054, 0.054, 0.12]}
   glass_1: {type: drinkware, description: an empty glass}
   glass_2: {type: drinkware, description: another empty glass}
   lemon: {type: fruit, description: a lemon}

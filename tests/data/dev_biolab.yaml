@@ -19,7 +19,7 @@ objects:
   vial_4: {type: vial, description: a fourth capped sample vial}
   tip_box: {type: tip, description: a small box of pipette tips}
   marker: {type: tip, description: a lab marker pen}
-  flask: {type: glass, description: an Erlenmeyer flask full of buffer}
+  flask: {type: glass, description: an Erlenmeyer flask full of buffer, size: [0.054, 0.054, 0.12]}
   tube: {type: glass, description: an empty conical tube}
   rack_bench: {type: bench, description: the bench in front of the arm}
   side_bench: {type: bench, description: a side bench}

@@ -6,7 +6,7 @@ description: >-
 platform: single-arm
 types: {crockery: object, furniture: object}
 objects:
-  jug: {type: crockery, description: a jug full of cream}
+  jug: {type: crockery, description: a jug full of cream, size: [0.054, 0.054, 0.12]}
   glass: {type: crockery, description: an empty glass}
   counter: {type: furniture, description: the counter}
 predicates:

@@ -11,7 +11,7 @@ types:
   machine: object
 objects:
   bowl: {type: food, description: a bowl of leftovers}
-  jug: {type: crockery, description: a jug full of milk}
+  jug: {type: crockery, description: a jug full of milk, size: [0.054, 0.054, 0.12]}
   mug: {type: crockery, description: an empty mug}
   counter: {type: place_to_stand, description: the kitchen counter}
   dining_table: {type: place_to_stand, description: the dining table}

@@ -10,7 +10,7 @@ types:
   bench: object
 objects:
   beaker: {type: glassware, description: a glass beaker full of water}
-  flask: {type: glassware, description: an empty conical flask}
+  flask: {type: glassware, description: an empty conical flask, size: [0.054, 0.054, 0.12]}
   rack: {type: equipment, description: a small test tube rack}
   lab_bench: {type: bench, description: the lab bench}
   shelf: {type: bench, description: a low shelf beside the bench}

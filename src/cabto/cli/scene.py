@@ -32,48 +32,68 @@ def scene_cmd(
         desc = simulator.describe(ts)
     except InputError as e:  # a declaration the scene contradicts: say in which file
         raise e.located(file=where) from None
-    # The initial state is built too (as `cabto ground` would): a scene that cannot be is said here.
+    # The initial state is built too (as `cabto ground` would): a scene that cannot be is said here,
+    # after the reading is shown (what was read is what the user needs to mend it).
+    failure: InputError | None = None
     try:
         simulator.load(ts, seed=0)
-    except InputError as e:
-        simulator.close()
-        raise e.located(file=where) from None
-    except UnrealizableState as e:
-        simulator.close()
-        raise e.init_error(sim, where, "check what each object stands on, or declare its kind: or "
-                           "position:") from None
-    try:
         if png is not None:
             write_atomic(png, simulator.render(640, 480))
             desc["image"] = str(png)
+    except InputError as e:
+        failure = e.located(file=where)
+    except UnrealizableState as e:
+        failure = e.init_error(sim, where, "check what each object stands on, or declare its kind: or position:")
     finally:
         simulator.close()
     if as_json:
+        if failure is not None:
+            desc["error"] = failure.format()
         typer.echo(json.dumps(desc, indent=2))
+        if failure is not None:
+            raise typer.Exit(1)
         return
+    typer.echo("\n".join(_lines(desc, sim, png)))
+    if failure is not None:
+        raise failure
+
+
+def _lines(desc: dict, sim: str, png) -> list[str]:
+    """``cabto scene``'s text: objects, reach, predicates with the reading's evidence, questions."""
     lines = [f"scene of task set {desc['taskset']!r} ({desc['platform']}, simulator {sim})", "", "objects:"]
     width = max(len(n) for n in desc["objects"])
     for name, o in desc["objects"].items():
-        where = ""
+        at = ""
         if "position_m" in o:
-            where = f" at ({o['position_m'][0]:.2f}, {o['position_m'][1]:.2f})"
+            at = f" at ({o['position_m'][0]:.2f}, {o['position_m'][1]:.2f})"
         if "stands_on" in o:
-            where += f" on {o['stands_on']}"
+            at += f" on {o['stands_on']}"
         size = f", {' x '.join(f'{v:.3f}' for v in o['size_m'])} m" if "size_m" in o else ""
         size += f", holds {o['holds']}" if "holds" in o else ""
-        lines.append(f"  {name:<{width}}  {o['kind']:<9} {o['evidence']}{where}{size}")
+        sure = f" [{o['confidence']}]" if o.get("confidence") and o["confidence"] != "sure" else ""
+        lines.append(f"  {name:<{width}}  {o['kind']:<9} {o['evidence']}{sure}{at}{size}")
     if desc["arms"]:
         lines += ["", "reach:"] + [f"  {a}: {', '.join(r) or 'nothing'}" for a, r in desc["arms"].items()]
     lines += ["", "predicates:"]
+    reading = desc.get("reading", {})
     for p, role in desc["predicates"].items():
         note = {"static": "static (holds exactly as the initial state says)",
                 "unobservable": "NOT observable: effects on it cannot be verified",
                 "unknown": "not recognised, and no goal names it"}.get(role, f"observed as {role}")
+        r = reading.get(p)
+        if r is not None and r["role"] and role not in ("static", "unknown", "unobservable"):
+            note = f"read as {r['role']}"
         if p in desc.get("support_first", ()):
-            note += " (the support or container first)"
+            note += " (the support, container or thing held first)"
+        if r is not None:
+            note += f" [{r['confidence']}: {'; '.join(r['evidence'])}]"
         lines.append(f"  {p}: {note}")
+    if desc.get("questions"):
+        lines += ["", "to settle what the reader is unsure of, add:"]
+        for q in desc["questions"]:
+            lines.append(f"  {'ERROR ' if q['blocking'] else ''}{q['field']}: {q['line']}  ({q['about']}: {q['inferred']})")
     if desc.get("warnings"):
         lines += ["", "warnings:"] + [f"  {w}" for w in desc["warnings"]]
-    if png is not None:
+    if png is not None and "image" in desc:
         lines += ["", f"image: {png}"]
-    typer.echo("\n".join(lines))
+    return lines

@@ -37,7 +37,8 @@ from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
 from cabto.io.yamlfile import dotted, line_of, load_yaml
 from cabto.scene.geometry import parse_colour, parse_position, parse_size
-from cabto.scene.kinds import Kind
+from cabto.scene.kind import Kind
+from cabto.scene.reading import parse_role
 
 FORMAT_VERSION = 1
 
@@ -92,6 +93,12 @@ class PredicateSpec(BaseModel):
     model_config = ConfigDict(extra="forbid")
     args: list[str] = Field(default_factory=list, description="The argument types, in order.")
     meaning: str = Field("", description="What the predicate means, in one line.")
+    role: Optional[Union[str, dict[str, list[str]]]] = Field(
+        None, description="What the predicate means physically, for simulators: on, in, holding, handempty, clear, "
+        "empty, full, halffull, open, closed, switchedon, switchedoff, or none (a scene constant); 'not ROLE' "
+        "for its negation. A relation may say what each argument is: {on: [thing, support]}, {on: [support, "
+        "thing]}, {in: [thing, container]}, {holding: [arm, thing]}. Without it the role is read from the "
+        "meaning, the name and the atoms (`cabto scene` shows how); a declared role always wins.")
 
 
 class TaskSetFile(BaseModel):
@@ -195,6 +202,7 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
             geometry[str(name)] = g
 
     preds = []
+    roles: dict[str, Any] = {}  # declared roles: kept with the scene hints (scene: roles:)
     for name, p in spec.predicates.items():
         if not NAME_RE.match(str(name)):
             raise fail(f"predicate name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
@@ -204,6 +212,12 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
                 raise fail(f"predicate {name!r}: argument type {t!r} is not declared", ("predicates", name, "args", i))
         params = tuple(Parameter(n, t) for n, t in zip(default_param_names(len(p.args)), p.args))
         preds.append(Predicate(str(name), params, p.meaning))
+        if p.role is not None:
+            try:
+                parse_role(p.role, len(p.args))
+            except ValueError as e:
+                raise fail(str(e), ("predicates", name, "role")) from None
+            roles[str(name)] = p.role
 
     vocab = at(("objects",), lambda: at(("predicates",), lambda: Vocabulary(types, tuple(preds), tuple(objects))))
 
@@ -238,6 +252,17 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
             GeometrySpec.model_validate(g)
         except ValidationError as e:
             raise _pydantic_error(e, file, lines, path) from None
+    pred_names = {p.name: p.arity for p in preds}
+    for name, value in (scene.get("roles") or {}).items():  # given as a scene hint directly
+        path = ("scene", "roles", name)
+        if str(name) not in pred_names:
+            raise fail(f"role of {name!r}, which is not a predicate of the task set", path)
+        try:
+            parse_role(value, pred_names[str(name)])
+        except ValueError as e:
+            raise fail(str(e), path) from None
+    if roles:
+        scene["roles"] = {**(scene.get("roles") or {}), **roles}
     if kinds:
         scene["kinds"] = {**(scene.get("kinds") or {}), **kinds}
     if geometry:

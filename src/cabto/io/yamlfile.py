@@ -85,6 +85,10 @@ def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str,
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_construct(v, path + (i,), lines, file, constructor, budget) for i, v in enumerate(node.value)]
+    if path and path[-1] == "role" or len(path) >= 2 and path[-2] == "role" or len(path) >= 2 and path[-2] == "roles":
+        # a role is a word: YAML 1.1 would read `role: on` as true and `off` as false
+        if node.tag == "tag:yaml.org,2002:bool" and node.style is None:
+            return node.value
     try:
         return constructor.construct_object(node)
     except yaml.YAMLError as e:

@@ -173,28 +173,43 @@ class Simulator(ABC):
 
     def describe(self, taskset: "TaskSet") -> dict:
         """What the simulator will build for ``taskset``, before anything runs (``cabto scene``):
-        ``objects`` (name -> kind, evidence and, where known, position and size), ``arms``
-        (name -> the surfaces it reaches), ``predicates`` (name -> role, or ``static`` /
-        ``unobservable``), ``support_first`` (the "on"/"in" predicates that name the support or
-        container first, ``Supports(desk, book)``), ``warnings`` (what no model of the scene can
-        tell apart). The default says what :mod:`cabto.scene` infers; a simulator adds its
+        ``objects`` (name -> kind, evidence, confidence and, where known, position and size),
+        ``arms`` (name -> the surfaces it reaches), ``predicates`` (name -> the role it is observed
+        as, or ``static`` / ``unobservable``), ``reading`` (name -> the reader's decision, its
+        evidence, confidence and the YAML line that declares it), ``support_first`` (the relations
+        that name the support, container or thing held first, ``Supports(desk, book)``),
+        ``questions`` (what the reader is unsure of, and the line that settles it), ``warnings``
+        (what no model of the scene can tell apart). The default says what :mod:`cabto.scene` infers; a simulator adds its
         layout. Raises :class:`~cabto.errors.CabtoError` naming the object when the scene cannot
         be built."""
-        from cabto.scene import Semantics, explain_kinds, predicate_roles, scene_warnings
-        from cabto.scene.orientation import reversed_predicates
+        from cabto.scene import Semantics, read, scene_warnings
 
-        kinds = explain_kinds(taskset)
-        roles = predicate_roles(taskset)
-        sem = Semantics(taskset, {n: k.value for n, (k, _) in kinds.items()})
+        reading = read(taskset)
+        roles = reading.roles
+        kinds = reading.kinds
+        sem = Semantics(taskset, {n: k.value for n, k in kinds.items()})
         in_goals = {a.predicate for _, g in taskset.goals for a in g}
+        arity = {p.name: p.arity for p in taskset.predicates}
+
+        def observed(name: str) -> str:
+            if name in roles:
+                return roles[name]
+            if name in sem.negated:
+                return f"not {sem.negated[name]}"
+            return "static" if name in sem.static else "unobservable" if name in in_goals else "unknown"
+
         return {
             "taskset": taskset.name, "platform": taskset.platform.value,
-            "objects": {n: {"kind": k.value, "evidence": why} for n, (k, why) in kinds.items()},
-            "arms": {}, "predicates": {
-                p.name: (roles[p.name] if p.name in roles else "static" if p.name in sem.static
-                         else "unobservable" if p.name in in_goals else "unknown") for p in taskset.predicates},
-            "support_first": sorted(reversed_predicates(taskset)),
-            "warnings": scene_warnings(taskset, {n: k for n, (k, _) in kinds.items()}),
+            "objects": {n: {"kind": o.kind.value, "evidence": o.why, "confidence": str(o.confidence),
+                            **({"size_class": o.size} if o.size else {}),
+                            "line": f"kind: {o.kind.value}"} for n, o in reading.objects.items()},
+            "arms": {}, "predicates": {p: observed(p) for p in arity},
+            "reading": {n: {"role": r.describe(), "confidence": str(r.confidence), "evidence": list(r.evidence),
+                            "line": r.yaml_line(arity[n])} for n, r in reading.predicates.items()},
+            "support_first": sorted(reading.support_first),
+            "questions": [{"about": q.about, "field": q.field, "inferred": q.inferred, "line": q.line,
+                           "blocking": q.blocking} for q in reading.questions],
+            "warnings": scene_warnings(taskset, kinds),
         }
 
     def jitter(self, rng: "random.Random") -> bool:

@@ -137,6 +137,39 @@ def _phrase(text: str) -> str:
     return " ".join(re.findall(r"[a-z0-9]+", text.lower().replace("_", " ")))
 
 
+_PREPOSITIONS = frozenset({"in", "on", "at", "of", "by", "beside", "with", "for", "near", "under", "behind", "between",
+                          "where", "that", "which", "to", "from", "next", "opposite"})
+
+
+def _core(description: str) -> str:
+    """A description's head phrase: its words up to the first preposition, articles dropped ("the
+    dispatch desk by the door" -> "dispatch desk")."""
+    out = []
+    for w in _phrase(description).split():
+        if w in _PREPOSITIONS:
+            break
+        if w not in ("the", "a", "an", "this", "that"):
+            out.append(w)
+    return " ".join(out)
+
+
+def named_table(ts: TaskSet, name: str, tables: list[str]) -> str | None:
+    """The table of ``tables`` that ``name``'s description names ("a slot on the dispatch desk"): by
+    the table's name or the head phrase of its description, the longest match; None if none or a tie."""
+    descs = {o.name: o.description for o in ts.objects}
+    text = f" {_phrase(descs[name])} "
+    best: dict[str, int] = {}
+    for t in tables:
+        for phrase in (_phrase(t), _core(descs.get(t, ""))):
+            if phrase and f" {phrase} " in text:
+                best[t] = max(best.get(t, 0), len(phrase))
+    if not best:
+        return None
+    top = max(best.values())
+    winners = [t for t, n in best.items() if n == top]
+    return winners[0] if len(winners) == 1 else None
+
+
 def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
     """Two-arm platforms: the table each place lies on (places without a position of their own): the
     one its description names ("a slot on the dispatch desk"), else the one on the side its words
@@ -154,11 +187,10 @@ def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
         if k != "place" or not tables or n in hinted or (n in geo and geo[n].position is not None):
             continue
         # a table its description names ("a slot on the dispatch desk"), else the side its words say
-        text = f" {_phrase(descs[n])} "
-        named = [t for t in tables if f" {_phrase(t)} " in text]
+        named = named_table(ts, n, tables)
         side = side_of(n, descs[n]) or (0.0 if words(n, descs[n]) & {"centre", "center", "middle"} else None)
         match = [t for t in tables if sides[t] == side] if side is not None else []
-        out[n] = named[0] if len(named) == 1 else match[0] if match else tables[0]
+        out[n] = named if named else match[0] if match else tables[0]
     return out
 
 

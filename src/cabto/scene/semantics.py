@@ -1,14 +1,14 @@
 """What a task set's predicates mean physically.
 
-A predicate is recognized by its name (case and underscores ignored, an
-``Is`` prefix optional, common synonyms such as ``At`` or ``GripperFree``),
-else by keywords of its one-line meaning, and decided from the scene's *facts*: what each
-movable object rests on or lies in, and what each gripper holds. Unrecognized
-predicates that appear only in the initial state are *static* (scene
-constants such as ``CanGrasp`` or ``BigBoxNeedTwoFrankaHoldTogether``: they
-hold exactly when the initial state says so); unrecognized predicates that a
-goal mentions are not observable, and ``observable_predicates`` leaves them
-out, so a consistency check never claims to have seen them.
+Each predicate's role comes from the task set's reading (:mod:`cabto.scene.reading`), and its
+atoms are decided from the scene's *facts*: what each movable object rests on or lies in, and
+what each gripper holds. A predicate read as the negation of a role ("the box is not empty")
+holds of every well-typed object the role does not. Predicates without a role that appear only
+in the initial state are *static* (scene constants such as ``CanGrasp`` or
+``BigBoxNeedTwoFrankaHoldTogether``: they hold exactly when the initial state says so);
+predicates without a role that a goal mentions are not observable, and ``observable_predicates``
+leaves them out, so a consistency check never claims to have seen them (the reading asks the user
+for their role before a run starts).
 
 Decisions, documented because a model must agree with them:
 - ``On(x, s)`` names the most specific support: a cube on a marked place is
@@ -32,7 +32,7 @@ from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.core.types import Predicate
 from cabto.scene.orientation import canonical
-from cabto.scene.roles import predicate_roles
+from cabto.scene.reading import read
 
 
 @dataclass
@@ -61,13 +61,21 @@ class Semantics:
         in_goals = {a.predicate for _, g in ts.goals for a in g}
         self.roles: dict[str, str] = {}
         self.static: dict[str, frozenset[Atom]] = {}
-        roles = predicate_roles(ts)
+        reading = read(ts)
+        roles = reading.roles
+        #: predicates that hold where a role does not ("not empty"), by the role they negate
+        self.negated: dict[str, str] = reading.negated
+        self._grasp: list[str] = []  # static predicates that say what an arm can grasp
         for pred in ts.predicates:
             role = roles.get(pred.name)
             if role is not None:
                 self.roles[pred.name] = role
+            elif pred.name in self.negated:
+                pass
             elif pred.name not in in_goals:
                 self.static[pred.name] = frozenset(a for a in ts.init if a.predicate == pred.name)
+                if reading.predicates[pred.name].ability == "holding":
+                    self._grasp.append(pred.name)
         self.preds = {p.name: p for p in ts.predicates}
         # the "on" predicates the initial state says an arm stands at a table with (Works(arm, bench));
         # another "on" predicate that an arm would fit (Lies(object, bench)) is not said of arms
@@ -85,27 +93,24 @@ class Semantics:
             return "empty"
         return None  # a trace: neither empty nor half full
 
-    GRASP_NAMES = ("cangrasp", "cangrab", "canpick", "canhold", "graspable")
-
     def graspable(self, arm: str, x: str) -> bool:
-        """What a static ``CanGrasp``-like predicate of the task set says (True when it has none).
+        """What a static predicate that says what can be held ("the robot can grasp the vessel")
+        says of ``arm`` and ``x`` (True when the task set has none).
 
         Such a predicate is a scene constant: the task set declaring which arm can grasp what.
         The state sampler honours it, so sampled starts never have an arm holding what it cannot
         grasp."""
-        for name, atoms in self.static.items():
-            n = name.lower().replace("_", "")
-            if n in self.GRASP_NAMES:
-                arity = self.preds[name].arity
-                if arity == 2:
-                    return Atom(name, (arm, x)) in atoms
-                if arity == 1:
-                    return Atom(name, (x,)) in atoms
+        for name in self._grasp:
+            atoms, arity = self.static[name], self.preds[name].arity
+            if arity == 2:
+                return Atom(name, (arm, x)) in atoms
+            if arity == 1:
+                return Atom(name, (x,)) in atoms
         return True
 
     @property
     def observable(self) -> frozenset[str]:
-        return frozenset(self.roles) | frozenset(self.static)
+        return frozenset(self.roles) | frozenset(self.static) | frozenset(self.negated)
 
     def fits(self, pred: Predicate, args: tuple[str, ...]) -> bool:
         """Whether ``pred(*args)`` is well typed in the task set."""
@@ -119,6 +124,15 @@ class Semantics:
                 for a, p in zip(args, pred.params))
         return hit
 
+    def _typed(self, pred: Predicate) -> list[tuple[str, ...]]:
+        """Every well-typed argument tuple of a one-argument predicate (of two: every pair)."""
+        objs = [o.name for o in self.ts.objects]
+        if pred.arity == 1:
+            return [(o,) for o in objs if self.fits(pred, (o,))]
+        if pred.arity == 2:
+            return [(a, b) for a in objs for b in objs if a != b and self.fits(pred, (a, b))]
+        return [()]
+
     def atoms(self, f: Facts) -> frozenset[Atom]:
         out: set[Atom] = set()
         held_by = [(x, arm) for arm, x in f.held.items() if x]  # a big box may be held by two arms
@@ -128,7 +142,7 @@ class Semantics:
         contents: dict[str, set[str]] = {}
         for x, c in f.inside.items():
             contents.setdefault(c, set()).add(x)
-        for name, role in self.roles.items():
+        for name, role in [*self.roles.items(), *self.negated.items()]:
             pred = self.preds[name]
             cands: list[tuple[str, ...]] = []
             if role == "on":
@@ -161,6 +175,9 @@ class Semantics:
             elif role in ("full", "halffull"):
                 cands = [(o,) for o, k in self.kinds.items()
                          if k == "vessel" and self.level(f.fill.get(o, 0)) == role]
+            if name in self.negated:  # the well-typed arguments the role does not hold of
+                held = set(cands)
+                cands = [args for args in self._typed(pred) if args not in held]
             for args in cands:
                 if self.fits(pred, args):
                     out.add(Atom(name, args))

@@ -1,47 +1,76 @@
-"""How big each movable object is, from its kind, its words and the task set's ``scene`` hints.
+"""How big each movable object is, from its kind, what its description says, and the task set's hints.
 
-Nominal sizes of everyday things (a brick, a book, a cup, a big box), the same whatever simulator
-builds them; they decide, for example, which objects only two arms can carry.
+Nominal sizes the same whatever simulator builds them: a graspable item is a 4 cm cube unless its
+description gives its dimensions ("a 3 cm cube", "12 x 4 x 8 cm") or calls it tiny; a box is one
+arm's box unless its words call it big or heavy (then only two arms carry it); a vessel is a cup,
+or a bottle where its words call it tall. They never come from what a thing is (a book, a pen,
+a bottle): a declared ``size:`` gives any other.
 """
 
 from __future__ import annotations
 
+import re
+
 from cabto.core.tasks import TaskSet
+from cabto.scene import lexicon as L
 from cabto.scene.geometry import declared_geometry
-from cabto.scene.kinds import MOVABLE, Kind, words
+from cabto.scene.kind import MOVABLE, Kind
+from cabto.scene.kinds import words
 
 #: The Franka Panda opens 8 cm (every platform's arm); leave a little room.
 GRIPPER_OPENING = 0.075
+#: An item's nominal half extent (m): a 4 cm cube; a tiny one 2.5 cm.
+ITEM_HALF = 0.02
+TINY_HALF = 0.0125
+
+_UNIT = {"mm": 0.001, "cm": 0.01, "m": 1.0}
+_DIMS = re.compile(r"(\d+(?:\.\d+)?)\s*(?:(mm|cm|m)\b\s*)?(?:[x×by]+\s*(\d+(?:\.\d+)?)\s*(?:(mm|cm|m)\b\s*)?"
+                   r"(?:[x×by]+\s*(\d+(?:\.\d+)?)\s*)?)?(mm|cm|m)\b")
 
 
-def item_half(w: set[str], hint: float | None) -> tuple[float, float, float]:
-    """Half extents (m) of a graspable item called by the words ``w`` (``hint``: its edge length)."""
+def described_extents(description: str) -> tuple[float, float, float] | None:
+    """Full extents (m) a description gives: "a 3 cm cube" -> (0.03,) * 3, "12 x 4 x 8 cm" -> (0.12,
+    0.04, 0.08), "a 40 mm disc" -> (0.04,) * 3 (a flat thing is as thick as a third of its width)."""
+    m = _DIMS.search(description.lower())
+    if m is None:
+        return None
+    unit = _UNIT[m.group(6)]
+    vals = [float(v) * unit for v in (m.group(1), m.group(3), m.group(5)) if v is not None]
+    if not vals or not all(0 < v <= 2.0 for v in vals):
+        return None
+    if len(vals) == 1:
+        flat = bool(words(description) & {"disc", "disk", "coin", "card", "plate", "sheet", "wafer", "chip"})
+        return (vals[0], vals[0], vals[0] / 3 if flat else vals[0])
+    if len(vals) == 2:
+        return (vals[0], vals[1], min(vals))
+    return (vals[0], vals[1], vals[2])
+
+
+def item_half(w: set[str], hint: float | None, description: str = "") -> tuple[float, float, float]:
+    """Half extents (m) of a graspable item whose words are ``w`` (``hint``: the task set's edge length)."""
     if hint:
         return (hint / 2,) * 3
-    if w & {"lego", "brick"}:
-        return (0.016, 0.024, 0.012)
-    if "book" in w:
-        return (0.06, 0.02, 0.04)
-    if "pen" in w:
-        return (0.07, 0.01, 0.01)
-    if "banana" in w:
-        return (0.07, 0.018, 0.018)
-    if "box" in w:
-        return (0.025, 0.025, 0.025)
-    return (0.02, 0.02, 0.02)
+    ext = described_extents(description)
+    if ext is not None:
+        return (ext[0] / 2, ext[1] / 2, ext[2] / 2)
+    if w & {"tiny", "miniature", "minute", "wee"}:
+        return (TINY_HALF,) * 3
+    return (ITEM_HALF,) * 3
 
 
-def movable_size(kind: Kind, w: set[str], size_hint: float | None) -> tuple[tuple[float, float, float], float]:
-    """(half extents in m, mass in kg) of a movable object of ``kind`` called by the words ``w``."""
-    if kind == Kind.BOX and w & {"big", "large", "heavy", "two", "both"}:
+def movable_size(kind: Kind, w: set[str], size_hint: float | None,
+                 description: str = "") -> tuple[tuple[float, float, float], float]:
+    """(half extents in m, mass in kg) of a movable object of ``kind`` whose words are ``w``."""
+    if kind == Kind.BOX and w & L.BIG_WORDS:
         return (0.075, 0.12, 0.05), 1.5  # wider than the gripper opens: only two arms can lift it
     if kind == Kind.BOX:
         return (0.06, 0.06, 0.035), 0.3
     if kind == Kind.VESSEL:
-        # open-topped, square in section (a compound of boxes); bottles are taller than cups
-        tall = bool(w & {"bottle", "jug", "milk", "flask"})
+        # open-topped, square in section (a compound of boxes): bottle-sized where its words call it
+        # tall, else cup-sized
+        tall = bool(w & L.TALL_WORDS) and not w & L.SQUAT_WORDS
         return ((0.027, 0.027, 0.06) if tall else (0.032, 0.032, 0.036)), 0.08
-    return item_half(w, size_hint), 0.05
+    return item_half(w, size_hint, description), 0.05
 
 
 def movable_sizes(ts: TaskSet, kinds: dict[str, Kind]) -> dict[str, tuple[tuple[float, float, float], float]]:
@@ -54,7 +83,7 @@ def movable_sizes(ts: TaskSet, kinds: dict[str, Kind]) -> dict[str, tuple[tuple[
     out = {}
     for n, k in kinds.items():
         if k in MOVABLE:
-            half, mass = movable_size(k, words(n, descs[n]), float(hint) if hint else None)
+            half, mass = movable_size(k, words(n, descs[n]), float(hint) if hint else None, descs[n])
             g = declared.get(n)
             out[n] = (g.half, mass) if g is not None and g.half is not None else (half, mass)
     return out

@@ -18,6 +18,7 @@ from cabto.scene import Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.panda import DOWN, HOME, side
 from cabto.sim.pybullet.scene import CHEST_SIDE, REACH_IN, REACH_OUT, WALL, ObjectSpec
+from cabto.sim.pybullet.observation import article
 
 
 
@@ -123,13 +124,26 @@ class Arrangement:
             elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
                 on[a.args[0]] = role == "switchedon"
         for kind, table in (("door", door), ("switch", on)):
-            for a in state:
+            for a in sorted(state):
                 r = roles.get(a.predicate)
-                if a.args and ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or
-                               (kind == "switch" and r in ("switchedon", "switchedoff")
-                                and on.get(a.args[0]) != (r == "switchedon"))):
-                    raise UnrealizableState(f"{a.args[0]} cannot be both", [b for b in state if b.args == a.args
-                                                                            and roles.get(b.predicate) == r])
+                if not a.args or not ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or
+                                      (kind == "switch" and r in ("switchedon", "switchedoff")
+                                       and on.get(a.args[0]) != (r == "switchedon"))):
+                    continue
+                x = a.args[0]
+                said = {"open": "open", "closed": "closed", "switchedon": "switched on", "switchedoff": "switched off"}
+                if x not in (self.chests if kind == "door" else self.buttons):
+                    what = article(self.kinds.get(x) or "thing")
+                    has = "no lid, door or drawer" if kind == "door" else "no on/off button"
+                    fix = "door, drawer or appliance" if kind == "door" else "switch or appliance"
+                    raise UnrealizableState(
+                        f"{a} says {x} is {said[r]}, but {x} is built as {what}, which has {has} (read so because "
+                        f"{self._why(x)}); declare its kind: as a {fix}", [a])
+                other = [b for b in sorted(state) if b.args[:1] == (x,) and b != a
+                         and roles.get(b.predicate) in (("open", "closed") if kind == "door" else ("switchedon", "switchedoff"))]
+                raise UnrealizableState(
+                    f"{a} says {x} is {said[r]}, but " + (f"{other[0]} says it is {said[roles[other[0].predicate]]}"
+                                                          if other else "the initial state says otherwise"), [a, *other])
         cid = self.world.cid
         for name, body in self.chests.items():
             p.resetJointState(body, 0, self.open_position(name) if door.get(name) == "open" else 0.0, 0.0,
@@ -138,6 +152,13 @@ class Arrangement:
             p.resetJointState(body, j, 0.0, 0.0, physicsClientId=cid)
             self._pressed[name] = False
             self._set_switch(name, on.get(name, False))
+
+    def _why(self, name: str) -> str:
+        """Why the reading gave ``name`` its kind (for error messages)."""
+        from cabto.scene import read
+
+        o = read(self.ts).objects.get(name)
+        return o.why if o is not None else "nothing says otherwise"
 
     def chest_slots(self, name: str) -> list[tuple[float, float, float]]:
         """The spots on the bottom of a chest, in a row across it (world frame, on the bottom's top

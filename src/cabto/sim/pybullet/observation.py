@@ -12,7 +12,7 @@ import pybullet as p
 
 from cabto.core.atoms import Atom
 from cabto.plugins.interfaces import UnrealizableState
-from cabto.scene import Facts, Kind
+from cabto.scene import FIXTURES, Facts, Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.scene import WALL, ObjectSpec
 
@@ -46,8 +46,8 @@ class Observation:
         f = Facts(reach={a: s for a, s in self.spec.observed_reach.items() if a in self.kinds})
         for a, r in self.arms.items():  # an arm the task set does not name is ""
             f.held[a if a in self.kinds else ""] = w.name_of(r.held) if r.held is not None else None
-        for o in self.spec.of(Kind.SURFACE):  # boards are fixed on their tables
-            if o.support:
+        for o in self.spec.objects.values():  # boards are fixed on their tables, fixtures by theirs
+            if o.support and (o.kind == Kind.SURFACE or o.kind in FIXTURES):
                 f.support[o.name] = o.support
         held = {x for x in f.held.values() if x}
         mov = self.movables()
@@ -154,7 +154,7 @@ class Observation:
             x = a.args[-1] if role == "holding" else a.args[0]
             if role == "holding" and self.kinds.get(x) not in ("item", "box", "vessel"):
                 # well typed (Holds(hand, object)) but no state: an arm, a table or an oven is not held
-                raise UnrealizableState(f"{x} is {_a(self.kinds.get(x) or 'nothing the scene builds')}: no arm "
+                raise UnrealizableState(f"{x} is {article(self.kinds.get(x) or 'nothing the scene builds')}: no arm "
                                         "holds it", [a])
             if x in rel and rel[x] != new:
                 if new[0] == "held" and rel[x][0] in ("held", "held2") and new[1] not in rel[x][1].split("|"):
@@ -166,5 +166,5 @@ class Observation:
         return rel, bad
 
 
-def _a(kind: str) -> str:
+def article(kind: str) -> str:
     return ("an " if kind[:1] in "aeiou" else "a ") + kind

@@ -15,9 +15,10 @@ from dataclasses import dataclass, field
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError, UnsupportedError
 from cabto.scene import (
-    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, movable_size,
+    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, movable_sizes,
     place_tables, predicate_roles, side_of, table_sides, words,
 )
+from cabto.scene.layout import named_table
 from cabto.scene.orientation import canonical
 from cabto.sim.pybullet.fixtures import ChestGeometry, DrawerGeometry
 
@@ -169,6 +170,12 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     elif ts.platform == Platform.MOBILE:
         _lay_out_stations(ts, spec, kinds, tables, scene, geo)
     else:
+        # the main table, where the places lie, is the one their descriptions name most ("square e1
+        # on the chessboard"), else the first
+        named = [t for n, k in kinds.items() if k == Kind.PLACE and (t := named_table(ts, n, tables))]
+        if named:
+            top = max(set(named), key=lambda t: (named.count(t), -tables.index(t)))
+            tables.sort(key=lambda t: t != top)
         places_unhinted = [n for n, k in kinds.items() if k == Kind.PLACE and n not in (scene.get("places") or {})]
         on_table = sum(1 for n, k in kinds.items() if k in MOVABLE)
         free = [n for n in tables if n not in geo or geo[n].position is None]  # laid out here
@@ -192,6 +199,11 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1)),
                                         geo.get(n))
         _lay_out_fixtures(spec, kinds, geo)
+    # A fixture the initial state sets on a surface (a casket on the bench) stands beside it; that
+    # it is on it is a scene constant, observed as the initial state says (as a board's table is).
+    for n, k in kinds.items():
+        if k in FIXTURES and kinds.get(init_support.get(n, "")) == Kind.SURFACE and n in spec.objects:
+            spec.objects[n].support = init_support[n]
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
         spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
@@ -227,14 +239,14 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                                                rgba=(0.3, 0.3, 0.3, 1)), geo.get(n))
 
     # Open boxes and items.
-    size_hint = scene.get("item_size") or scene.get("block_size")
     item_hints = {**(scene.get("items", {}) or {}), **(scene.get("blocks", {}) or {})}
+    sizes = movable_sizes(ts, kinds)
     for n, k in kinds.items():
         if k not in MOVABLE:
             continue
         w = words(n, descs[n])
         colour = next((COLOURS[c] for c in COLOURS if c in w), PALETTE[len(spec.objects) % len(PALETTE)])
-        half, mass = movable_size(k, w, float(size_hint) if size_hint else None)
+        half, mass = sizes[n]
         sup = init_support.get(n)
         if sup is None or sup not in spec.objects and sup not in kinds:
             sup = tables[0] if tables else None

@@ -20,7 +20,7 @@ from cabto.core.tasks import TaskSet
 from cabto.plugins.interfaces import Simulator, UnrealizableState
 from cabto.sim.pybullet.panda import Panda
 from cabto.sim.pybullet import fixtures as FX
-from cabto.scene import CHESTS, MOVABLE, Kind, Semantics, classify, too_big_for_one_gripper
+from cabto.scene import CHESTS, MOVABLE, Kind, Semantics, classify, read, too_big_for_one_gripper
 from cabto.scene.orientation import canonical, flip, reversed_predicates
 from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL, WALL, ObjectSpec, SceneSpec, build_spec
 from cabto.sim.pybullet.arrangement import Arrangement
@@ -53,6 +53,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             self.world.close()
         # Inside, the world speaks the canonical task set (a support or container second:
         # cabto.scene.orientation); observe, reset and sample_state turn atoms at the boundary.
+        read(taskset).check()  # what the reader cannot decide stops here, naming the line to add
         self.own_ts = taskset  # as given (what fresh() reloads, what the robot API shows)
         self._reversed = reversed_predicates(taskset)
         self.ts = taskset = canonical(taskset)
