@@ -449,3 +449,20 @@ def test_a_task_set_renamed_to_opaque_tokens_grounds_to_the_same_system(cli, tmp
         models = json.loads((tmp_path / label / "system.json").read_text())["actions"]
         systems[label] = sorted(map(repr, (_signature(a["model"], m if label == "renamed" else None) for a in models)))
     assert systems["own"] == systems["renamed"]
+
+
+HELD_OUT = sorted(DATA.glob("heldout_*.yaml"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", HELD_OUT, ids=lambda p: p.stem)
+def test_a_held_out_task_set_in_plain_english_grounds_with_every_goal_solvable(cli, tmp_path, path):
+    """Written by someone who had not read the code, in words src/ does not contain, with no kind:
+    and no role: declared; committed apart from any change to the reader."""
+    import json
+
+    text = path.read_text()
+    assert "kind:" not in text and "role:" not in text
+    code, _, err = cli("ground", path, "--out", tmp_path, "-q", "--jobs", "2")
+    rep = json.loads((tmp_path / "report.json").read_text()) if (tmp_path / "report.json").exists() else {}
+    assert code == 0 and rep["metrics"]["csr"] == 1.0, (err, rep.get("fell_short"))
