@@ -1,5 +1,5 @@
 version: 1
-name: heldout_studio
+name: dev_studio
 description: >-
   A glassblowing studio (mobile robot). The robot drives between a steel
   rolling table, a wooden side table, a small annealing oven and an extraction

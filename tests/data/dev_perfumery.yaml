@@ -1,5 +1,5 @@
 version: 1
-name: heldout_perfumery
+name: dev_perfumery
 description: >-
   A perfumer's organ (single arm). Three small flacons of essence stand on the
   organ's desk; two lace doilies mark where a flacon may be displayed, and a
