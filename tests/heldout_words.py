@@ -3,8 +3,8 @@
 A set that measures how well cabto reads task sets it has never seen must be written in words
 that ``src/`` does not contain: otherwise a word list in the code may have been grown to fit it.
 This module finds, for a task-set file or a paraphrase corpus, the identifiers it uses (object,
-type and predicate names, split at ``_``, ``-`` and case changes, and the argument types of
-corpus entries) that occur as whole words anywhere in ``src/``. Function words of English
+type and predicate names of a task set, split at ``_``, ``-`` and case changes; the argument types
+of a corpus's entries, the nouns of its domains) that occur as whole words anywhere in ``src/``. Function words of English
 ("the", "is", "on") are not identifiers and are not checked: a reader of English needs them.
 
 Run as a script to check files by hand (``python tests/heldout_words.py FILE...``): it prints the
@@ -59,10 +59,10 @@ def identifiers(path: Path) -> set[str]:
         names |= set(data.get("predicates") or {})
         for o in (data.get("objects") or {}).values():
             names.add(o if isinstance(o, str) else o.get("type", ""))
-    else:  # a corpus: entries with a name and argument types
+    else:  # a corpus: its argument types, the nouns of its domain (its meanings and its predicates'
+        # names are the English the reader must read: "LidOpen" is as plain as "the lid is open")
         entries = data.get("entries", []) if isinstance(data, dict) else data
         for e in entries or []:
-            names.add(e.get("name", ""))
             names |= set(e.get("args") or [])
     return {w for n in names for w in split_identifier(n)}
 

@@ -466,3 +466,18 @@ def test_a_held_out_task_set_in_plain_english_grounds_with_every_goal_solvable(c
     code, _, err = cli("ground", path, "--out", tmp_path, "-q", "--jobs", "2")
     rep = json.loads((tmp_path / "report.json").read_text()) if (tmp_path / "report.json").exists() else {}
     assert code == 0 and rep["metrics"]["csr"] == 1.0, (err, rep.get("fell_short"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["dev_casket", "dev_negated", "dev_passive", "dev_watchmaker", "dev_weighcells",
+                                  "dev_chess"])
+def test_a_development_set_the_old_reader_could_not_build_grounds(cli, tmp_path, name):
+    """Each failed before the reading (a casket taken for an open box, negations read as their
+    opposite, passives and the thing held first, declared kinds that did not decide the argument
+    order, a weigh cell said to be vacant, home squares on the chessboard laid out elsewhere)."""
+    import json
+
+    code, _, err = cli("ground", DATA / f"{name}.yaml", "--out", tmp_path, "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0, rep["fell_short"]

@@ -149,6 +149,8 @@ def catalogue(ts) -> list[Skill]:
             for n, r in sorted(sem.roles.items(), key=lambda nr: (nr[0] in sem.arm_on, nr[0]))
             if r == "on" and sem.preds[n].arity == 2
             and any(sem.fits(sem.preds[n], (v, f)) for v in vessels for f in surfaces))[:1]
+        needs = tuple(Atom(a.predicate, a.args[::-1]) if a.predicate in reverse and len(a.args) == 2 and
+                      sem.roles.get(a.predicate) == "holding" else a for a in needs)  # the task set's own order
         out.append(Skill("pour", arm_param + (Parameter("x", _lca(ts, vessels)), Parameter("to", _lca(ts, vessels)),
                                               Parameter("s", surf)),
                          "pour from the held ?x into ?to standing on ?s until ?to is half full"

@@ -43,7 +43,9 @@ IDENTITY_WORDS = frozenset({"one", "same", "different", "kind", "type", "sort", 
                             "older", "newer", "heavier", "lighter", "bigger", "smaller", "than"})
 #: Words after which a clause no longer describes the subject's own state (grammar).
 CLAUSE_BREAKS = frozenset({"so", "because", "while", "when", "where", "which", "that", "who", "whose",
-                           "since", "until", "unless", "if", "although", "though"})
+                           "since", "until", "unless", "if", "although", "though", "what"})
+#: Quantifiers that say "without any": "bereft of cargo", "devoid of contents" (grammar).
+WITHOUT_WORDS = frozenset({"without", "bereft", "devoid", "lacking", "sans", "free"})
 #: Auxiliaries and articles the reader skips (grammar).
 SKIP = frozenset({"the", "a", "an", "its", "their", "his", "her", "this", "that", "these", "those", "some",
                   "is", "are", "be", "been", "being", "was", "were", "has", "have", "had", "do", "does", "did",
@@ -67,7 +69,10 @@ RELEASE_WORDS = frozenset({"release", "relieve", "drop", "unload", "free", "empt
                            "relinquish", "put"})
 #: Prepositions of containment (grammar).
 IN_PREPS = frozenset({"in", "inside", "into", "within", "amid", "among", "amongst", "inward"})
-IN_PHRASES = (("inside", "of"), ("in", "the", "interior"), ("shut", "in"), ("locked", "in"))
+IN_PHRASES = (("inside", "of"), ("in", "the", "interior"), ("shut", "in"), ("locked", "in"), ("bottom", "of"),
+              ("depths", "of"))
+#: Phrases whose subject is the support or container: "the ledge is home to the vase" (grammar).
+GROUND_PHRASES = (("home", "to"), ("host", "to"), ("base", "for"), ("resting", "place", "for"))
 #: Prepositions of place: "the item at the station" is where it stands (grammar).
 AT_PREPS = frozenset({"at"})
 #: Prepositions of standing beside, for an arm beside its table or fixture (grammar): said of two
@@ -113,8 +118,9 @@ FREE_HAND_WORDS = frozenset({"empty", "free", "idle", "ready", "available", "vac
 # -- states of fixtures ----------------------------------------------------------------------------
 
 #: Being open: a door, lid, hatch or drawer (thesaurus of "open").
-OPEN_WORDS = frozenset({"open", "ajar", "agape", "gaping", "unclosed", "unshut", "unlatched", "unlocked",
-                        "unsealed", "unlidded", "unfastened", "opened", "unbolted", "unstoppered", "uncorked"})
+OPEN_WORDS = frozenset({"open", "ajar", "agape", "gaping", "gape", "yawn", "unclosed", "unshut", "unlatched",
+                        "unlocked", "unsealed", "unlidded", "unfastened", "opened", "unbolted", "unstoppered",
+                        "uncorked", "wide"})
 #: Verbs that open when said of a lid, door, flap or drawer ("the lid is raised", "pulled out").
 OPENING_MOVES = frozenset({"raise", "lift", "swing", "pull", "draw", "slide", "extend", "flip", "pop", "throw",
                            "fling", "prise", "pry", "withdraw"})
@@ -122,7 +128,8 @@ OPENING_MOVES = frozenset({"raise", "lift", "swing", "pull", "draw", "slide", "e
 OPENING_PARTICLES = frozenset({"out", "up", "back", "wide", "aside", "apart", "outward", "forth"})
 #: Being closed (thesaurus of "closed").
 CLOSED_WORDS = frozenset({"close", "closed", "shut", "latch", "seal", "lock", "fasten", "secure", "stopper", "cork",
-                          "bolt", "clamp", "zip", "sealed", "latched", "locked", "bolted", "lidded", "capped"})
+                          "bolt", "clamp", "zip", "sealed", "latched", "locked", "bolted", "lidded", "capped", "flush",
+                          "bar", "barred", "shutter", "shuttered", "batten", "battened"})
 #: Verbs that close when said of a lid, door, flap or drawer ("the lid is lowered", "pushed in").
 CLOSING_MOVES = frozenset({"lower", "push", "slide", "drop", "retract", "fold", "press", "swing", "slam",
                            "tuck", "return", "stow"})
@@ -136,11 +143,13 @@ DRAWER_WORDS = frozenset({"drawer", "drawers", "tray", "till", "slide", "slider"
 ON_STATE_WORDS = frozenset({"run", "operate", "active", "activate", "lit", "glow", "energise", "energize",
                             "live", "start", "enable", "engage", "work", "function", "hum", "buzz", "spin",
                             "shine", "beam", "blaze", "burn", "fire", "ignite", "power", "powered", "operational",
-                            "operating", "alight", "illuminated", "illuminate", "running", "ablaze", "aglow"})
+                            "operating", "alight", "illuminated", "illuminate", "running", "ablaze", "aglow",
+                            "kindle", "ignite", "ignited"})
 #: Being switched off (thesaurus of "off", "stopped").
 OFF_STATE_WORDS = frozenset({"stop", "inactive", "deactivate", "dark", "disable", "dormant", "standby", "halt",
                              "unpowered", "unlit", "extinguish", "extinguished", "dead", "cold", "idle", "paused",
-                             "pause", "asleep", "offline", "disengage", "disengaged", "deactivated", "switchedoff"})
+                             "pause", "asleep", "offline", "disengage", "disengaged", "deactivated", "switchedoff",
+                             "darken", "douse", "mute", "quench", "deenergise", "deenergize", "silent"})
 #: Verbs that switch, with "on" or "off" after them ("switched on", "turned off") (thesaurus).
 SWITCH_VERBS = frozenset({"switch", "turn", "power", "flick", "flip", "toggle", "click", "key", "set", "shut",
                           "start", "boot", "fire", "light", "cut", "put"})
@@ -149,18 +158,28 @@ SWITCH_VERBS = frozenset({"switch", "turn", "power", "flick", "flip", "toggle", 
 
 #: Being full (thesaurus of "full").
 FULL_WORDS = frozenset({"full", "fill", "brim", "brimful", "brimming", "replete", "overflow", "saturated",
-                        "filled", "refill", "refilled", "soaked"})
+                        "filled", "refill", "refilled", "soaked", "rimful", "abrim", "chockablock", "chock"})
+#: Phrases of being full: "filled to the brim", "no room left" (idioms of English).
+FULL_PHRASES = (("to", "the", "brim"), ("to", "the", "rim"), ("very", "rim"), ("to", "the", "top"),
+                ("up", "to", "the", "neck"), ("no", "room"), ("no", "space"), ("drop", "more"),
+                ("as", "much"), ("all", "the", "way", "up"))
+#: Phrases of being emptied: "poured out", "drunk up" (idioms of English).
+EMPTY_PHRASES = (("pour", "out"), ("poured", "out"), ("drain", "out"), ("empty", "out"), ("drunk", "up"),
+                 ("drink", "up"), ("run", "dry"), ("ran", "dry"))
 #: Being partly full (thesaurus of "half").
-HALF_WORDS = frozenset({"half", "halfway", "partly", "partially", "part", "semi", "midway", "moderately",
-                        "somewhat", "middle", "quarter", "midpoint", "mid", "partway"})
+HALF_WORDS = frozenset({"half", "halfway", "partly", "partially", "part", "semi", "demi", "midway", "moderately",
+                        "somewhat", "middle", "quarter", "midpoint", "mid", "partway", "midlevel"})
+#: Prefixes that make a word "half ..." ("semifull", "demifull", "halffilled") (grammar).
+HALF_PREFIXES = ("half", "semi", "demi", "mid", "part")
 #: Being empty (thesaurus of "empty"): of a spot, a container or a vessel.
-EMPTY_WORDS = frozenset({"empty", "vacant", "unoccupied", "bare", "void", "dry", "drained", "unfilled", "hollow",
-                         "emptied", "untenanted", "deserted", "blank", "clean", "clear", "free", "available",
+EMPTY_WORDS = frozenset({"empty", "vacant", "vacate", "unoccupied", "bare", "void", "dry", "drained", "unfilled",
+                         "hollow", "emptied", "untenanted", "deserted", "blank", "clean", "clear", "free", "available",
                          "unused", "unloaded", "parched", "exhausted"})
 #: Being occupied: the opposite of empty (thesaurus of "occupied").
 OCCUPIED_WORDS = frozenset({"occupied", "occupy", "taken", "filled", "inuse"})
 #: Being clear: nothing stacked on top (thesaurus of "clear"; the blocks world's word).
-CLEAR_WORDS = frozenset({"clear", "free", "uncovered", "unobstructed", "unstacked", "exposed", "bare", "open"})
+CLEAR_WORDS = frozenset({"clear", "free", "uncovered", "unobstructed", "unstacked", "exposed", "bare", "open",
+                         "uppermost", "topmost", "uncluttered"})
 #: What a vessel holds (thesaurus of "liquid"): a description "a jug of cream", "full of water".
 LIQUID_WORDS = frozenset({"liquid", "water", "fluid", "juice", "milk", "cream", "tea", "coffee", "wine", "beer",
                           "soup", "broth", "oil", "sauce", "syrup", "solution", "buffer", "reagent", "ink",

@@ -87,15 +87,15 @@ def unverified_effects(model: ActionSchema, observable: frozenset[str]) -> list[
 
 
 def placed(state, roles: dict[str, str], reverse: frozenset[str] = frozenset()) -> set[str]:
-    """The objects ``state`` puts somewhere: on or in something, or held. ``reverse``: the "on" and
-    "in" predicates that name the support first (``Supports(desk, book)``)."""
+    """The objects ``state`` puts somewhere: on or in something, or held. ``reverse``: the relations
+    that name the support or the thing held first (``Supports(desk, book)``, ``HeldBy(vial, claw)``)."""
     out = set()
     for a in state:
         role = roles.get(a.predicate)
         if role in ("on", "in") and len(a.args) == 2:
             out.add(a.args[1] if a.predicate in reverse else a.args[0])
         elif role == "holding" and a.args:
-            out.add(a.args[-1])
+            out.add(a.args[0] if a.predicate in reverse and len(a.args) == 2 else a.args[-1])
     return out
 
 

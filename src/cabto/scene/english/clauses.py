@@ -17,6 +17,19 @@ def read_clause(text: str, arity: int, mentions: Sequence[Sequence[str]] = (),
     the reader knows. ``mentions[i]``: the words that name argument ``i``; ``arm_args[i]``: whether
     argument ``i`` is an arm (the atoms' structure says so: it holds things in another predicate)."""
     text = re.sub(r"\([^)]*\)", " ", text)  # an aside: "(a robot stands at its table)"
+    # clauses apart: the first that says something ("the lectern is its station; the servo works
+    # at it"); a trailing aside after a comma is read only if the main clause says nothing
+    parts = [p for p in re.split(r"[;:]", text) if p.strip()]
+    if len(parts) > 1:
+        cues = [cue for part in parts if (cue := read_clause(part, arity, mentions, arm_args)) is not None
+                and (cue.role or cue.ability)]
+        return max(cues, key=lambda cue: cue.strength) if cues else None  # the first of the clearest
+    if "," in text:
+        head = text.split(",")[0]
+        cue = read_clause(head, arity, mentions, arm_args)
+        if cue is not None and cue.role:
+            return cue
+        text = text.replace(",", " ")
     toks = tokens(text)
     # what follows "so that", "because", "which"... no longer says the subject's state; nor what
     # follows a second clause's "and"/"but" when the first one said something ("on and coming to the boil")
@@ -39,6 +52,8 @@ def read_clause(text: str, arity: int, mentions: Sequence[Sequence[str]] = (),
             order = order_of(pos, where)
             return Cue(role, Clause(toks).has(L.NEGATORS), "ground", order, 2 if order else 1,
                        f"'is where ... {inner.why if inner else 'lies'}'")
+    if arity == 1 and (c.phrase(L.FULL_PHRASES) >= 0 and not c.has({"half", "partly"})):
+        return Cue("full", Negation(c).negated and not c.has({"room", "space", "drop"}), why="filled to the top")
     modal = _modal(c)
     if modal >= 0:
         rest = " ".join(t.text for t in toks[modal + 1:])
@@ -59,8 +74,9 @@ def _modal(c: Clause) -> int:
             return i
         if t.text == "fit" and c.nxt(i) in ("for", "to"):
             return i
-        if t.text in L.CAN and i + 1 < len(c.toks) and (is_verb(c.nxt(i)) or c.nxt(i) == "not") \
-                and c.nxt(i) not in ("has", "have", "is", "be", "been"):
+        after = next((x.text for x in c.toks[i + 1:] if x.text not in ("only", "not", "never", "also", "just",
+                                                                        "easily", "still", "always", "safely")), "")
+        if t.text in L.CAN and after and (is_verb(after) or after == "be") and after not in ("has", "have", "is", "been"):
             return i
         if t.text == "to" and i and c.toks[i - 1].text in ("able", "enough", "ready", "about", "ought", "meant",
                                                             "supposed", "going", "want", "wants"):
@@ -72,7 +88,8 @@ def _identity(c: Clause) -> bool:
     """ "the square is a dark square", "the oven is the one used for baking", "is made of gold" """
     for i, t in enumerate(c.toks):
         if t.text in ("is", "are") and c.nxt(i) in ("a", "an", "the") and not c.has(L.FREE_HAND_WORDS | L.EMPTY_WORDS
-                                                                                  | L.FULL_WORDS | L.HALF_WORDS):
+                                                                                  | L.FULL_WORDS | L.HALF_WORDS
+                                                                                  | L.CLEAR_WORDS):
             return True
     return c.has(L.IDENTITY_WORDS) and not c.has(L.ON_PREPS | L.IN_PREPS | L.HALF_WORDS | L.FULL_WORDS)
 
@@ -141,8 +158,10 @@ def _lid(c: Clause) -> tuple[str, int, str] | None:
         return "closed", 2, f"'{c.toks[s].text}'"
     for i, t in enumerate(c.toks):
         nxt = c.nxt(i)
-        if t.is_(L.LID_WORDS) and nxt in ("up", "down", "off", "back"):  # "lid up", "hatch down"
-            return ("closed" if nxt == "down" else "open"), 2, f"'{t.text} {nxt}'"
+        if t.is_(L.LID_WORDS) and (nxt in ("up", "down", "off", "back") or c.toks[-1].text in ("up", "down")
+                                   and i < len(c.toks) - 1):  # "lid up", "the lid stands propped up"
+            end = nxt if nxt in ("up", "down", "off", "back") else c.toks[-1].text
+            return ("closed" if end == "down" else "open"), 2, f"'{t.text} ... {end}'"
         if t.is_(L.OPENING_MOVES) and not t.is_({"push", "lower"}) and (nxt in L.OPENING_PARTICLES or lid):
             if t.is_({"slide", "swing", "draw", "pull"}) and nxt in ("in", "shut", "home", "to"):
                 return "closed", 2, f"'{t.text} {nxt}'"
@@ -153,6 +172,13 @@ def _lid(c: Clause) -> tuple[str, int, str] | None:
             if t.is_({"push", "slide", "return"}) and "in" not in far and "home" not in far and not lid:
                 continue
             return "closed", 2, f"'{c.text(i, 2)}'"
+    words_ = [t for t in c.toks if t.text not in L.SKIP]
+    if len(words_) == 2 and c.participle(c.toks.index(words_[1])):  # terse: "drawer retracted"-like clauses
+        t = words_[1]
+        if t.is_(L.OPENING_MOVES - {"lift", "raise", "throw", "pop"} | {"extend"}):
+            return "open", 1, f"'{t.text}'"
+        if t.is_(L.CLOSING_MOVES - {"drop", "press", "tuck", "return", "stow"} | {"retract"}):
+            return "closed", 1, f"'{t.text}'"
     for t in c.toks:
         if t.negates and lemmas(t.negates) & (L.OPEN_WORDS | L.CLOSED_WORDS | NEGATABLE):
             if lemmas(t.negates) & (L.OPEN_WORDS | L.CLOSED_WORDS | {"lock", "latch", "seal", "lid", "bolt", "cork",
@@ -169,6 +195,11 @@ def _level(c: Clause, neg: Negation) -> tuple[str, int, str] | None:
         return "halffull", 2, "neither empty nor full"
     if half >= 0:
         return "halffull", 2, f"'{c.toks[half].text}' full"
+    for t in c.toks:  # "semifull", "halffilled", "demifull"
+        for pre in L.HALF_PREFIXES:
+            if t.text.startswith(pre) and len(t.text) > len(pre) + 2 and lemmas(t.text[len(pre):]) & (
+                    L.FULL_WORDS | {"level", "fill"}):
+                return "halffull", 2, f"'{t.text}'"
     if full >= 0 and not neg.none:
         if neg.negated and c.has({"some", "little", "bit"}):
             return "halffull", 1, "some, not full"  # (the negation is used up: see _unary)
@@ -183,6 +214,9 @@ def _unary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
     arm = bool(arm_args and arm_args[0]) or _subject_is_hand(c)
     grasp = c.find(L.GRASP_VERBS - {"have", "take", "bear", "raise", "lift", "pick"})
     negated = neg.negated
+    if not (arm_args and arm_args[0]) and _in_hand(c) >= 0 and not neg.none:
+        # "the gripper has the quire in its grasp": the argument is what the hand holds
+        return Cue("holding", negated, why="in the hand")
     # the gripper as the subject and the argument as its object ("the gripper holds the jar") is a
     # grasp of the argument, not a state of the hand
     if arm and not (arm_args and arm_args[0]) and grasp >= 0 and not neg.none and (
@@ -191,6 +225,10 @@ def _unary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
         arm = False
     if arm:  # the hand of an arm: "the arm holds nothing", "the gripper is free", "is idle"
         free = c.find(L.FREE_HAND_WORDS | {"idle"})
+        loose = next((t for t in c.toks if t.negates and lemmas(t.negates) & (L.GRASP_VERBS | {"clench", "encumber",
+                                                                                          "burden", "load"})), None)
+        if loose is not None:  # "the mitt is unclenched", "graspless"
+            return Cue("handempty", not negated, why=f"'{loose.text}'")
         release = c.find(L.RELEASE_WORDS - {"put"})
         if (grasp >= 0 or c.has({"have", "in", "load", "inside"})) and neg.none:
             return Cue("handempty", negated, why="the arm holds nothing")
@@ -213,17 +251,19 @@ def _unary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
     for t in c.toks:
         if t.negates and lemmas(t.negates) & {"hold", "grasp", "grip", "clasp"}:
             return Cue("holding", True, why=f"'{t.text}'")
+    if c.phrase(L.EMPTY_PHRASES) >= 0 or neg.none and c.has(L.WITHOUT_WORDS - {"free", "without"}):
+        return Cue("empty", negated, why="poured out, or bereft of what it held")
     lv = _level(c, neg)
     if lv:
         return Cue(lv[0], negated and lv[2] not in ("some, not full", "neither empty nor full"), strength=lv[1],
                    why=lv[2])
     sw = _switch(c)
     lid = _lid(c)
-    vacancy = _vacancy(c, neg)
+    vacancy = _vacancy(c, neg) if not (lid and c.has(L.LID_WORDS)) else None
     if vacancy and not (sw and sw[2] == "no power"):
         return vacancy
-    if lid and (not sw or lid[1] >= sw[1]):
-        return Cue(lid[0], negated, strength=lid[1], why=lid[2])
+    if lid and (not sw or lid[1] >= sw[1]):  # "no door of it is left open": the quantifier negates
+        return Cue(lid[0], negated != neg.none, strength=lid[1], why=lid[2])
     if sw:
         return Cue(sw[0], negated, strength=sw[1], why=sw[2])
     if c.phrase((("in", "use"),)) >= 0:
@@ -231,15 +271,17 @@ def _unary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
     occ = c.find(L.OCCUPIED_WORDS)
     if occ >= 0:
         return Cue("empty", not negated, why=f"'{c.toks[occ].text}' (not empty)")
-    for t in c.toks:
+    for t in c.toks:  # the prefix is the reading here, not a negation of it ("unburied" is clear)
         if t.negates and lemmas(t.negates) & (L.FULL_WORDS | L.OCCUPIED_WORDS | {"fill", "load", "occupy"}):
-            return Cue("empty", negated, why=f"'{t.text}'")
-        if t.negates and lemmas(t.negates) & {"cover", "obstruct", "stack", "block", "burden"}:
-            return Cue("clear", negated, why=f"'{t.text}'")
+            return Cue("empty", not negated, why=f"'{t.text}'")
+        if t.negates and lemmas(t.negates) & ({"cover", "obstruct", "stack", "block", "burden"}
+                                              | L.GROUND_PASSIVE_VERBS):
+            return Cue("clear", not negated, why=f"'{t.text}'")
     top = c.has({"top", "upper", "above"})
     clear = c.find(L.CLEAR_WORDS)
     empty = c.find(L.EMPTY_WORDS)
-    if clear >= 0 and (c.toks[clear].text in ("clear", "unobstructed", "uncovered", "unstacked", "exposed") or top):
+    if clear >= 0 and (c.toks[clear].text in ("clear", "unobstructed", "uncovered", "unstacked", "exposed", "uppermost",
+                                              "topmost", "uncluttered") or top):
         return Cue("clear", negated, strength=1 if not top else 2, why=f"'{c.toks[clear].text}'" + (" on top" if top else ""))
     if empty >= 0:
         weak = c.toks[empty].text in ("free", "clear", "available", "clean", "blank")
@@ -261,9 +303,12 @@ def _vacancy(c: Clause, neg: Negation) -> Cue | None:
         return None
     if c.toks[verb].text in ("on", "off") and c.has(L.SWITCH_VERBS - {"put", "set"}):
         return None
-    top = c.has({"top", "atop", "upon", "above", "stack", "pile", "cover"})
+    top = c.has({"top", "atop", "upon", "above", "stack", "pile", "cover", "upper", "crown", "surmount"})
     inside = c.has(L.IN_PREPS | L.CONTAIN_VERBS - {"cover"}) or c.has(L.LIQUID_WORDS)
-    role = "clear" if top and not inside else "empty"
+    # "no tile rests on this tile": a thing of its own kind on it, the blocks world's clear
+    named = [c.toks[i + 1].text for i, t in enumerate(c.toks[:-1]) if t.text in ("no", "other", "another")]
+    kin = any(n == t.text for n in named for t in c.toks[c.toks.index(next(x for x in c.toks if x.text == n)) + 1:])
+    role = "clear" if (top or kin) and not inside else "empty"
     return Cue(role, neg.negated if neg.none else not neg.negated,
                why=f"{'nothing' if neg.none else 'something'} {c.toks[verb].text} it")
 
@@ -292,7 +337,18 @@ def _binary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
     verb = _main_verb(c, pos)
     order = order_of(pos, verb if verb >= 0 else len(c.toks))
     arms = bool(arm_args and any(arm_args)) or c.has(L.HAND_WORDS)
-    negated = neg.negated
+    negated = neg.negated != neg.none  # "the box contains no pen": the relation does not hold
+    first = next((t for t in c.toks if t.text not in L.SKIP), None)
+    if first is not None and first.text in L.ON_PREPS | L.IN_PREPS and order is not None:
+        # "on the table lies the pen", "in the hand's grasp is the cup": the clause names
+        # where first, then what
+        hand = _in_hand(c) == 0
+        role = "holding" if hand else "on" if first.text in L.ON_PREPS else "in"
+        return Cue(role, negated, "holder" if hand else "ground", order, 2, f"'{first.text} ... is' (where first)")
+    ground = c.phrase(L.GROUND_PHRASES)
+    if ground >= 0:  # "the tansu's top is home to the bonsai"
+        return Cue("in" if _ground_is_container(c, pos) else "on", negated, "ground", order_of(pos, ground), 2,
+                   f"'{c.text(ground, 2)}'")
 
     def cue(role, subject, why, strength=2):
         return Cue(role, negated, subject, order, strength, why)
@@ -302,7 +358,7 @@ def _binary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
         return has
     hand = _in_hand(c)
     if hand >= 0 and (arms or c.has(L.GRIP_NOUNS)):  # "the jar is in the claw's jaws"; "the claw has the jar in its grip"
-        have = c.find({"have", "hold", "keep"}, 0, hand)
+        have = c.find({"have", "keep"} | L.GRASP_VERBS, 0, hand)
         return cue("holding", "holder" if have >= 0 else "held", "in the hand")
     ground_noun = _ground_is_container(c, pos)
     if verb < 0:
@@ -327,8 +383,10 @@ def _binary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
     on_after = c.find(L.ON_PREPS | L.TOP_WORDS, after) >= 0
     if v.is_(L.CONTAIN_VERBS | L.SUPPORT_VERBS | L.GRASP_VERBS | L.REST_VERBS):
         if passive or direct:  # "is kept in", "housed in", "is supported by", "is set down on"
-            if v.is_(L.CONTAIN_VERBS - L.REST_VERBS) and not c.has(L.ON_PREPS) or c.find(L.IN_PREPS, after,
-                                                                                       after + 3) >= 0:
+            inside = c.find(L.IN_PREPS, after, after + 3)
+            if inside >= 0 and c.nxt(inside) in ("front", "place", "line", "turn"):
+                inside = -1  # "positioned in front of the bureau"
+            if v.is_(L.CONTAIN_VERBS - L.REST_VERBS) and not c.has(L.ON_PREPS) or inside >= 0:
                 return cue("in", "figure", f"'{v.text} in'")
             if c.find(L.UNDER_PREPS, after, after + 3) >= 0:
                 return cue("on", "ground", f"'{v.text} under'")
@@ -402,7 +460,9 @@ def _has_on_it(c: Clause, pos, order, negated) -> Cue | None:
 def _ground_is_container(c: Clause, pos) -> bool:
     """Whether the clause calls the support a container (a chest, a drawer): "on" or "in" for
     verbs that say neither ("the chest is occupied by the blanket")."""
-    return c.has(L.BOX_WORDS - {"tray", "dish", "bowl", "vessel"})
+    boxes = L.BOX_WORDS - {"tray", "dish", "bowl", "vessel"}
+    return c.has(boxes) or any(t.text.endswith(b) and len(t.text) >= len(b) + 3 for t in c.toks for b in boxes
+                               if len(b) >= 3)  # "nestbox", "breadbin"
 
 
 def _main_verb(c: Clause, pos) -> int:

@@ -63,8 +63,9 @@ _STATE_LISTS = (L.OPEN_WORDS | L.CLOSED_WORDS | L.ON_STATE_WORDS | L.OFF_STATE_W
                 | L.OCCUPIED_WORDS | L.CLEAR_WORDS | L.FREE_HAND_WORDS)
 #: Words that "un-", "non-" or "dis-" negate although no list has them on their own.
 NEGATABLE = frozenset({"fill", "hold", "light", "plug", "lock", "latch", "seal", "cover", "load", "occupy", "engage",
-                        "lid", "switch", "power", "stack", "block", "grasp", "cap", "bolt", "cork", "obstruct",
-                        "burden", "laden", "stopper", "hinge", "clasp", "fasten", "shut"})
+                       "lid", "switch", "power", "stack", "block", "grasp", "cap", "bolt", "cork", "obstruct",
+                       "burden", "laden", "stopper", "hinge", "clasp", "fasten", "shut", "clench", "encumber", "grip",
+                       "bar", "shutter"}) | L.GROUND_PASSIVE_VERBS | L.GRASP_VERBS
 
 
 @dataclass(frozen=True)
@@ -94,6 +95,8 @@ def tokens(text: str) -> list[Token]:
                 if w.startswith(pre) and len(rest) >= 3 and (lemmas(rest) & (_STATE_LISTS | NEGATABLE)):
                     neg = rest
                     break
+            if neg is None and w.endswith("less") and len(w) > 6 and lemmas(w[:-4]) & (_STATE_LISTS | NEGATABLE):
+                neg = w[:-4]  # "graspless", "lidless": without what it names
         out.append(Token(w, ls, neg))
     return out
 
@@ -210,7 +213,7 @@ class Negation:
         for i, t in enumerate(toks):
             if t.text == "no" and c.nxt(i) in ("longer", "more"):
                 continue  # "no longer shut": a plain negation
-            if t.text in L.NO_THING or t.text == "no" and i + 1 < len(toks) or t.text == "without":
+            if t.text in L.NO_THING or t.text == "no" and i + 1 < len(toks) or t.text in L.WITHOUT_WORDS - {"free"}:
                 self.none = True
                 used.add(i)
                 break

@@ -136,25 +136,34 @@ def kind_movable(w, n, r):
 
 
 def kind_chest(w, n, r):
-    """What opens and closes is a chest: an appliance when it is also switched, a drawer when its
-    words or its open predicate's say so (pulled out, slides), else a door or lid."""
+    """What opens and closes is a chest: an appliance when it is also switched; else a drawer or a
+    hinged door as its own words say (a drawer that slides, a door or lid on hinges), else as the
+    words of its open and closed predicates say (pulled out, slid: a drawer)."""
     if n not in r.opened:
         return None
     called, described = _words_of(w, n)
     if n in r.switched:
         return Kind.APPLIANCE, Confidence.SURE, "it is switched on or off, and opened or closed"
-    slid = any(_open_words_say_drawer(w, p.name) for p in w.ts.predicates
-               if p.arity == 1 and w.role(p.name) in ("open", "closed")
-               and any(a.predicate == p.name and a.args == (n,) for st in w.states for a in st))
-    if described & L.DRAWER_WORDS or slid:
-        return Kind.DRAWER, Confidence.SURE, "it opens and closes, and slides (a drawer)"
+    drawer = described & (L.DRAWER_WORDS - {"tray", "till"})
+    hinged = described & (L.LID_WORDS | {"hinge", "hinged"}) - {"top", "panel", "leaf", "cap"}
+    if drawer and not hinged:
+        return Kind.DRAWER, Confidence.SURE, f"it opens and closes, and is described as a drawer ({_said(drawer, drawer)})"
+    if hinged and not drawer:
+        return Kind.DOOR, Confidence.SURE, f"it opens and closes, and is described with a door ({_said(hinged, hinged)})"
+    slid = [p.name for p in w.ts.predicates if p.arity == 1 and w.role(p.name) in ("open", "closed")
+            and any(a.predicate == p.name and a.args == (n,) for st in w.states for a in st)
+            and _open_words_say_drawer(w, p.name)]
+    if slid:
+        return Kind.DRAWER, Confidence.SURE, f"it opens and closes, and {slid[0]} says it slides (a drawer)"
     return Kind.DOOR, Confidence.SURE, "it opens and closes (a hinged door or lid)"
 
 
 def _open_words_say_drawer(w, pred_name: str) -> bool:
+    """Whether an open or closed predicate's words say it slides, and nothing of a door or lid."""
     p = next(p for p in w.ts.predicates if p.name == pred_name)
     ws = words(p.meaning, p.name)
-    return bool(ws & {"drawer", "slide", "slid", "pull", "pulled", "push", "pushed", "draw", "drawn"})
+    return bool(ws & {"drawer", "slide", "slid", "pull", "pulled", "push", "pushed", "draw", "drawn"}) and \
+        not ws & (L.LID_WORDS | {"hinge", "hinged", "swing", "swung"}) - {"top"}
 
 
 def kind_switched(w, n, r):
