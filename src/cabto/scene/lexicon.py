@@ -226,6 +226,8 @@ APPLIANCE_WORDS = frozenset({"oven", "microwave", "dishwasher", "toaster", "kiln
 #: What makes a box too big for one hand (thesaurus of "big").
 BIG_WORDS = frozenset({"big", "large", "heavy", "huge", "bulky", "massive", "giant", "oversized", "wide", "broad",
                        "hefty", "weighty", "enormous", "two", "both"})
+#: What makes a thing smaller than the nominal item (thesaurus of "tiny").
+TINY_WORDS = frozenset({"tiny", "miniature", "minute", "wee", "minuscule", "teeny"})
 #: What makes a thing small (thesaurus of "small").
 SMALL_WORDS = frozenset({"small", "tiny", "little", "mini", "miniature", "minute", "petite", "wee", "compact",
                          "diminutive", "dainty"})

@@ -16,6 +16,7 @@ from cabto.scene import lexicon as L
 from cabto.scene.geometry import declared_geometry
 from cabto.scene.kind import MOVABLE, Kind
 from cabto.scene.kinds import words
+from cabto.scene.reading import read
 
 #: The Franka Panda opens 8 cm (every platform's arm); leave a little room.
 GRIPPER_OPENING = 0.075
@@ -46,22 +47,23 @@ def described_extents(description: str) -> tuple[float, float, float] | None:
     return (vals[0], vals[1], vals[2])
 
 
-def item_half(w: set[str], hint: float | None, description: str = "") -> tuple[float, float, float]:
-    """Half extents (m) of a graspable item whose words are ``w`` (``hint``: the task set's edge length)."""
+def item_half(size: str | None, hint: float | None, description: str = "") -> tuple[float, float, float]:
+    """Half extents (m) of a graspable item of size class ``size`` (``hint``: the task set's edge length)."""
     if hint:
         return (hint / 2,) * 3
     ext = described_extents(description)
     if ext is not None:
         return (ext[0] / 2, ext[1] / 2, ext[2] / 2)
-    if w & {"tiny", "miniature", "minute", "wee"}:
+    if size == "tiny":
         return (TINY_HALF,) * 3
     return (ITEM_HALF,) * 3
 
 
-def movable_size(kind: Kind, w: set[str], size_hint: float | None,
-                 description: str = "") -> tuple[tuple[float, float, float], float]:
-    """(half extents in m, mass in kg) of a movable object of ``kind`` whose words are ``w``."""
-    if kind == Kind.BOX and w & L.BIG_WORDS:
+def movable_size(kind: Kind, w: set[str], size_hint: float | None, description: str = "",
+                 size: str | None = None) -> tuple[tuple[float, float, float], float]:
+    """(half extents in m, mass in kg) of a movable object of ``kind``, of size class ``size``
+    (:attr:`ObjectReading.size`), whose words are ``w``."""
+    if kind == Kind.BOX and size == "large":
         return (0.075, 0.12, 0.05), 1.5  # wider than the gripper opens: only two arms can lift it
     if kind == Kind.BOX:
         return (0.06, 0.06, 0.035), 0.3
@@ -70,12 +72,13 @@ def movable_size(kind: Kind, w: set[str], size_hint: float | None,
         # tall, else cup-sized
         tall = bool(w & L.TALL_WORDS) and not w & L.SQUAT_WORDS
         return ((0.027, 0.027, 0.06) if tall else (0.032, 0.032, 0.036)), 0.08
-    return item_half(w, size_hint, description), 0.05
+    return item_half(size, size_hint, description), 0.05
 
 
 def movable_sizes(ts: TaskSet, kinds: dict[str, Kind]) -> dict[str, tuple[tuple[float, float, float], float]]:
     """:func:`movable_size` of every movable object of ``ts`` (its words: name and description), or
     the size the task set declares for it."""
+    reading = read(ts)
     scene = ts.scene_dict()
     hint = scene.get("item_size") or scene.get("block_size")
     descs = {o.name: o.description for o in ts.objects}
@@ -83,7 +86,8 @@ def movable_sizes(ts: TaskSet, kinds: dict[str, Kind]) -> dict[str, tuple[tuple[
     out = {}
     for n, k in kinds.items():
         if k in MOVABLE:
-            half, mass = movable_size(k, words(n, descs[n]), float(hint) if hint else None, descs[n])
+            half, mass = movable_size(k, words(n, descs[n]), float(hint) if hint else None, descs[n],
+                                      reading.objects[n].size)
             g = declared.get(n)
             out[n] = (g.half, mass) if g is not None and g.half is not None else (half, mass)
     return out

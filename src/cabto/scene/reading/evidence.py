@@ -71,8 +71,6 @@ class Evidence:
         return {t for t in out if t != ROOT_TYPE}
 
 
-
-
 def declared_order(w: Evidence, args0: set[str], args1: set[str]) -> bool | None:
     """True when the declared kinds put the support first, False when second, None when they say neither."""
     fixed = {Kind.SURFACE, Kind.PLACE, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH}

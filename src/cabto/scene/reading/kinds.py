@@ -10,7 +10,7 @@ from cabto.core.types import ROOT_TYPE
 from cabto.scene import lexicon as L
 from cabto.scene.english import words
 from cabto.scene.kind import Kind
-from cabto.scene.reading.evidence import Evidence, arm_objects, moved
+from cabto.scene.reading.evidence import Evidence, arm_objects, level_types, moved
 from cabto.scene.reading.model import Confidence, ObjectReading
 
 
@@ -34,6 +34,7 @@ class Roles:
 
 
 def object_roles(w: Evidence) -> Roles:
+    """What the atoms, as read so far, say each object does."""
     pl = w.placements()
     movers = {x for _, r, x, _ in pl}
     held = {x for _, r, x, _ in pl if r == "holding"}
@@ -52,17 +53,12 @@ def object_roles(w: Evidence) -> Roles:
                 count[y] = count.get(y, 0) + 1
         for y, n in count.items():
             most[y] = max(most.get(y, 0), n)
-    level_types = set()
-    for p in w.ts.predicates:
-        r = w.preds.get(p.name)
-        if r and p.arity == 1 and r.role in ("full", "halffull") and p.params[0].type != ROOT_TYPE:
-            level_types.add(p.params[0].type)
     return Roles(
         arms=arms, movers=movers - arms, held=held,
         supports={y for _, r, x, y in pl if r == "on" and x not in arms},
         containers={y for _, r, _, y in pl if r == "in"},
         moved=moved(w), opened=w.said_of(("open", "closed")), switched=w.said_of(("switchedon", "switchedoff")),
-        levels=w.said_of(("full", "halffull")), emptied=w.said_of(("empty",)), level_types=level_types,
+        levels=w.said_of(("full", "halffull")), emptied=w.said_of(("empty",)), level_types=level_types(w),
         most_on=most, stations={y for _, r, x, y in pl if r == "on" and x in arms})
 
 
@@ -282,9 +278,13 @@ def rule_kinds(w: Evidence) -> None:
 
 
 def _size(w: Evidence, o) -> str | None:
-    ws = words(o.description)
-    if ws & L.BIG_WORDS - {"two", "both", "wide", "broad"}:
+    """The size class the object's name and description give: large (big, heavy, for two arms),
+    tiny, small, or None (nominal)."""
+    ws = words(o.name, o.description)
+    if ws & L.BIG_WORDS:
         return "large"
+    if ws & L.TINY_WORDS:
+        return "tiny"
     if ws & L.SMALL_WORDS:
         return "small"
     return None

@@ -40,7 +40,7 @@ def rule_words(w: Evidence) -> None:
     """Each predicate's meaning, else its name read as words, proposes a role, a polarity and which
     argument is which; read twice, the second time knowing which types hold things (the arms)."""
     arm_types: set[str] = {o.type for o in w.ts.objects if w.declared_kinds.get(o.name) == Kind.ARM}
-    for attempt in range(2):
+    for _ in range(2):  # the second time knowing the arms
         for pred in w.ts.predicates:
             cue, where = _cue(w, pred, arm_types)
             w.cues[pred.name] = cue
@@ -118,7 +118,8 @@ def rule_structure_order(w: Evidence) -> None:
         elif not moves_along(w, pred.name, 1 if structural else 0):
             continue  # the would-be things never move: the atoms are no better than the words
         else:
-            w.preds[pred.name] = replace(r, support_first=structural, confidence=Confidence.LIKELY, evidence=r.evidence + (
+            w.preds[pred.name] = replace(r, support_first=structural, confidence=max(
+                Confidence.LIKELY, r.confidence if r.declared else Confidence.GUESS), evidence=r.evidence + (
                 f"but in the atoms each {'second' if structural else 'first'} argument rests on one "
                 f"{'first' if structural else 'second'} argument while one bears several: "
                 f"{'the support comes first' if structural else 'what rests comes first'}",))
@@ -155,13 +156,8 @@ def rule_holding_order(w: Evidence) -> None:
                 first = i == 1  # the thing held first
                 why = "its first argument's objects are the arms (their hands are said to be empty)" if i == 0 else \
                     "its second argument's objects are the arms: the thing held comes first"
-                w.preds[pred.name] = replace(r, support_first=first, confidence=max(r.confidence, Confidence.SURE)
-                                             if first == r.support_first else Confidence.LIKELY,
-                                             evidence=r.evidence + (why,))
-
-
-
-
+                sure = max(r.confidence, Confidence.SURE) if first == r.support_first else Confidence.LIKELY
+                w.preds[pred.name] = replace(r, support_first=first, confidence=sure, evidence=r.evidence + (why,))
 
 
 def rule_structure_roles(w: Evidence) -> None:
@@ -197,18 +193,14 @@ def rule_structure_roles(w: Evidence) -> None:
         things, supports = (a1, a0) if which == 1 else (a0, a1)
         if not things & goes and not in_goal:
             continue
-        inside = bool(supports & opened) or bool(supports & {y for _, role, _, y in
-                                                             [(i, r_, x, y) for i, r_, x, y in w.placements()] if role == "in"})
+        containers = {y for _, role, _, y in w.placements() if role == "in"}
+        inside = bool(supports & (opened | containers))
         role = "in" if inside else "on"
         w.preds[pred.name] = replace(r, role=role, support_first=which == 1, confidence=Confidence.LIKELY,
                                      evidence=r.evidence + (
             f"in the atoms each {'second' if which == 1 else 'first'} argument rests on one "
             f"{'first' if which == 1 else 'second'} argument and the goals move them: "
             + ("lying in (its supports open and close)" if inside else "standing on"),))
-
-
-
-
 
 
 def rule_complements(w: Evidence) -> None:
@@ -248,8 +240,6 @@ def rule_complements(w: Evidence) -> None:
                     break
 
 
-
-
 def rule_hand_states(w: Evidence) -> None:
     """"Empty" said of an arm, or with no argument beside a holding predicate, is the hand being
     empty; "clear" and "empty" said of a thing that rests on others are the blocks world's clear,
@@ -276,8 +266,6 @@ def rule_hand_states(w: Evidence) -> None:
                 if said - movers:
                     w.preds[p.name] = replace(r, role="empty", evidence=r.evidence + (
                         "said of supports that never move: empty",))
-
-
 
 
 def rule_static(w: Evidence) -> None:
