@@ -1047,7 +1047,8 @@ def test_the_task_sets_that_name_the_support_or_the_thing_held_first_are_read_so
              if reversed_predicates(load_taskset(s))}
     assert found == {"dev_library": ["Supports"], "dev_bar": ["Contains", "Supports"],
                      "dev_passive": ["Encloses", "HeldBy", "Supports", "TendedBy"],
-                     "dev_watchmaker": ["Cradles", "Keeps"]}
+                     "dev_watchmaker": ["Cradles", "Keeps"], "dev_cave": ["Wielded"], "dev_chartroom": ["Upholds"],
+                     "dev_apothecary": ["Harbours", "Hoisted", "Upholds"]}
 
 
 def test_the_simulator_speaks_the_task_sets_own_argument_order_at_its_boundary():

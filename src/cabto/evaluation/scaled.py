@@ -41,7 +41,11 @@ def handover_k(k: int) -> TaskSet:
              ("all", frozenset(Atom("On", (b, "right_table")) for b in boxes)),
              ("swap", frozenset({Atom("IsHolding", ("right_franka", boxes[0])),
                                  Atom("On", (boxes[-1], "right_table"))})))
-    return replace(base, name=f"handover-{k}", objects=objects, init=init, goals=goals).validate()
+    scene = base.scene_dict()
+    # each box the size Handover's boxes declare
+    size = next(iter((scene.get("geometry") or {}).values()), {}).get("size")
+    scene["geometry"] = {b: {"size": size} for b in boxes} if size else {}
+    return replace(base, name=f"handover-{k}", objects=objects, init=init, goals=goals, scene=scene).validate()
 
 
 def stations_k(k: int) -> TaskSet:

@@ -449,7 +449,10 @@ def _has_on_it(c: Clause, pos, order, negated) -> Cue | None:
         return None
     if not (c.toks[-1].text in ("it", "top", "them", "inside", "within") or c.find(L.ON_PREPS | L.IN_PREPS, have) >= 0):
         return None
-    first = min([p for p in pos if p >= 0], default=len(c.toks))
+    # the subject is what the clause names before "has"; with no argument named at all, the
+    # clause's first noun, taken to be the first argument
+    first = min([p for p in pos if p >= 0], default=0 if any(
+        t.text not in L.SKIP for t in c.toks[:have]) else len(c.toks))
     if first >= have or _in_hand(c) >= 0:
         return None
     inside = c.find(L.IN_PREPS, have) >= 0 or c.toks[-1].text in ("inside", "within")

@@ -81,12 +81,43 @@ class Token:
         return self.text in ws or bool(self.lemmas & ws)
 
 
+#: Short words a run-together name is made of ("ontop", "nextto", "onfloor") (grammar).
+_PARTICLES = frozenset({"on", "in", "to", "of", "up", "off", "at", "by", "out", "no", "is", "not", "top"})
+
+
+@lru_cache(maxsize=8192)
+def split_compound(word: str) -> tuple[str, ...]:
+    """A word no dictionary knows, run together from known words ("ontop" -> on top, "nextto" ->
+    next to, "toggledon" -> toggled on, "handempty" -> hand empty), in its parts; else the word."""
+    if len(word) < 5 or word.startswith("?") or is_known(word):
+        return (word,)
+    for i in range(2, len(word) - 1):
+        a, b = word[:i], word[i:]
+        if (a in _PARTICLES or b in _PARTICLES) and is_known(a) and is_known(b):
+            return (a, b)
+    # a noun and a state ("handempty", "doorshut"), the state a word of the lexicon's
+    splits = [(word[:i], word[i:]) for i in range(3, len(word) - 2)
+              if is_known(word[:i]) and is_known(word[i:]) and word[i:] in _STATE_LISTS]
+    if splits:
+        return max(splits, key=lambda ab: min(len(ab[0]), len(ab[1])))
+    return (word,)
+
+
+@lru_cache(maxsize=8192)
+def is_known(word: str) -> bool:
+    """Whether a dictionary (lemminflect's) knows ``word``, or it is a particle."""
+    from lemminflect import getAllLemmas
+
+    return word in _PARTICLES or bool(getAllLemmas(word))
+
+
 def tokens(text: str) -> list[Token]:
     """The words of ``text`` (lower case; "isn't" is "is not"; "half-full" is "half full")."""
     text = text.lower().replace("’", "'").replace("n't", " not")
     text = re.sub(r"'s?\b", " ", text)
     out = []
-    for w in re.findall(r"\?[a-z0-9_]+|[a-z]+", text.replace("-", " ")):
+    found = re.findall(r"\?[a-z0-9_]+|[a-z]+", text.replace("-", " "))
+    for w in [part for w in found for part in split_compound(w)]:
         ls = lemmas(w)
         neg = None
         if not (ls & _STATE_LISTS or w in _STATE_LISTS):

@@ -54,6 +54,7 @@ class PredicateReading:
     ability: str | None = None
     declared: bool = False
     order_declared: bool = False  # a declaration that says which argument is which
+    order_written: bool = False   # the words named neither argument: the order as written, a default
 
     @property
     def effective(self) -> str | None:

@@ -66,7 +66,8 @@ def rule_words(w: Evidence) -> None:
                 order = (" (the support or the thing held first)" if support_first else "") + (
                     "" if cue.arg_order else " (the arguments taken in the order written)")
             w.preds[pred.name] = PredicateReading(pred.name, role, support_first, cue.negated, conf,
-                                                  (f"{where}: {cue.why}{order}",))
+                                                  (f"{where}: {cue.why}{order}",),
+                                                  order_written=role in PARTS and not cue.arg_order)
         arm_types |= w.holder_types()
 
 
@@ -111,6 +112,10 @@ def rule_structure_order(w: Evidence) -> None:
             if structural is not None and structural == r.support_first:
                 w.preds[pred.name] = replace(r, confidence=max(r.confidence, Confidence.SURE), evidence=r.evidence + (
                     "the atoms agree (what rests is held elsewhere, or where it rests opens or switches)",))
+            elif structural is not None and r.order_written and not r.declared:
+                w.preds[pred.name] = replace(r, support_first=structural, order_written=False, evidence=r.evidence + (
+                    "but what rests is held elsewhere, and where it rests never is: "
+                    + ("the support comes first" if structural else "what rests comes first"),))
             continue
         if structural == r.support_first:
             w.preds[pred.name] = replace(r, confidence=max(r.confidence, Confidence.SURE), evidence=r.evidence + (

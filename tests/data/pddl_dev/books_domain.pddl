@@ -1,0 +1,5 @@
+(define (domain igibson_books)
+  (:requirements :strips :typing)
+  (:types book_n_02 shelf_n_01 table_n_02 floor_n_01 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (nextto ?o1 ?o2) (onfloor ?o1 ?o2))
+)
