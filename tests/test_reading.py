@@ -475,3 +475,40 @@ def _bt_form(path, back: dict, actions: set[str]) -> tuple:
 
     tree = ET.parse(path).getroot().find("BehaviorTree")
     return form(next(iter(tree)))
+
+
+#: Held-out sets that are read right but fall short for a reason outside the reader, as measured
+#: when they were committed: strict, so that the day they ground the mark must go.
+SHORT = {"heldout_sakeya": "read right (cabto scene); the pour's fill levels are learned as six fragments and the "
+                           "hard goal is unsolvable with them (the issue of learned models that are few and lifted)"}
+HELD_OUT = [pytest.param(p, id=p.stem, marks=pytest.mark.xfail(strict=True, reason=SHORT[p.stem]))
+            if p.stem in SHORT else pytest.param(p, id=p.stem) for p in sorted(DATA.glob("heldout_*.yaml"))]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", HELD_OUT)
+def test_a_held_out_task_set_in_plain_english_grounds_with_every_goal_solvable(cli, tmp_path, path):
+    """Written by someone who had not read the code, in words src/ does not contain, with no kind:
+    and no role: declared; committed apart from any change to the reader."""
+    import json
+
+    text = path.read_text()
+    assert "kind:" not in text and "role:" not in text
+    code, _, err = cli("ground", path, "--out", tmp_path, "-q", "--jobs", "2")
+    rep = json.loads((tmp_path / "report.json").read_text()) if (tmp_path / "report.json").exists() else {}
+    assert code == 0 and rep["metrics"]["csr"] == 1.0, (err, rep.get("fell_short"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["dev_casket", "dev_negated", "dev_passive", "dev_watchmaker", "dev_weighcells",
+                                  "dev_chess"])
+def test_a_development_set_the_old_reader_could_not_build_grounds(cli, tmp_path, name):
+    """Each failed before the reading (a casket taken for an open box, negations read as their
+    opposite, passives and the thing held first, declared kinds that did not decide the argument
+    order, a weigh cell said to be vacant, home squares on the chessboard laid out elsewhere)."""
+    import json
+
+    code, _, err = cli("ground", DATA / f"{name}.yaml", "--out", tmp_path, "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0, rep["fell_short"]
