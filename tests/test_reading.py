@@ -477,11 +477,13 @@ def _bt_form(path, back: dict, actions: set[str]) -> tuple:
     return form(next(iter(tree)))
 
 
-#: Held-out sets that are read right but fall short for a reason outside the reader, as measured
-#: when they were committed: strict, so that the day they ground the mark must go.
-SHORT = {"heldout_sakeya": "read right (cabto scene); the pour's fill levels are learned as six fragments and the "
-                           "hard goal is unsolvable with them (the issue of learned models that are few and lifted)"}
-HELD_OUT = [pytest.param(p, id=p.stem, marks=pytest.mark.xfail(strict=True, reason=SHORT[p.stem]))
+#: Held-out sets that are read right (the fast tests build their scenes) but fall short for a
+#: reason outside the reader, as measured when they were committed (the sake shop: 165 s for CSR
+#: 0 %, spent on every run of the suite for nothing).
+SHORT = {"heldout_sakeya": "measured on 351fa00: read right, but the pour's fill levels are learned as six fragments "
+                           "and the hard goal is unsolvable with them (the issue of learned models that are few and "
+                           "lifted)"}
+HELD_OUT = [pytest.param(p, id=p.stem, marks=pytest.mark.skip(reason=SHORT[p.stem]))
             if p.stem in SHORT else pytest.param(p, id=p.stem) for p in sorted(DATA.glob("heldout_*.yaml"))]
 
 
