@@ -14,7 +14,6 @@ import pytest
 from cabto.errors import InputError
 
 from cabto.core import parse_atom
-from cabto.errors import UnsupportedError
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import load_taskset, parse_taskset, reference_domain_path, resolve_taskset_path
 from cabto.plugins import PluginRegistry, UnrealizableState

@@ -309,7 +309,7 @@ predicates:
 init: ["Rs(u1, u2)"]
 goals: {a: ["Rs(u1, u2)"]}
 """)
-    q = [q for q in read(ts).questions if q.blocking]
+    q = [q for q in read(ts).questions if q.blocking and q.about == "the arms"]
     assert q and "kind: arm" in q[0].line and "two arm objects" in q[0].inferred
 
 
@@ -514,3 +514,13 @@ def test_a_development_set_the_old_reader_could_not_build_grounds(cli, tmp_path,
     assert code == 0, err
     rep = json.loads((tmp_path / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0, rep["fell_short"]
+
+
+def test_a_task_set_without_a_predicate_for_the_hand_is_a_question_naming_the_lines_to_add():
+    ts = ts_of(HAND + """predicates:
+  Wv: {args: [thing, object], meaning: the thing sits on it}
+init: ["Wv(x, tb)"]
+goals: {g: ["Wv(x, p)"]}
+""")
+    q = [q for q in read(ts).questions if q.about == "the robot's hand"]
+    assert q and q[0].blocking and "role: holding" in q[0].line and "role: handempty" in q[0].line

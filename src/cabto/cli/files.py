@@ -142,8 +142,10 @@ def import_pddl(
     domain: Path = typer.Argument(..., help="PDDL domain file."),
     problems: List[Path] = typer.Argument(..., help="PDDL problem files; they become the task set's goals."),
     out: Path = typer.Option(..., "--out", help="The task-set file to write (.yaml)."),
-    name: Optional[str] = typer.Option(None, "--name", help="Task-set name (default: the domain's name)."),
+    name: Optional[str] = typer.Option(None, "--name", help="Task-set name (default: the first problem's name)."),
     platform: str = typer.Option("single-arm", "--platform", help="single-arm, dual-arm or mobile."),
+    robot_state: bool = typer.Option(True, "--robot-state/--no-robot-state",
+                                     help="Add predicates for what the hand holds where the domain has none."),
 ) -> None:
     """Make a task-set file from a PDDL domain and problems sharing one initial state."""
     from cabto.io.pddl import load_pddl, taskset_from_pddl
@@ -151,8 +153,22 @@ def import_pddl(
 
     if platform not in ("single-arm", "dual-arm", "mobile"):
         raise typer.BadParameter("expected single-arm, dual-arm or mobile", param_hint="--platform")
-    model = load_pddl(domain, problems)
-    ts = taskset_from_pddl(model, name=name, platform=platform, file=str(problems[0]))
+    model = load_pddl(domain, problems, negative_goals=True)
+    from cabto.scene.robot_state import added_predicates
+
+    ts = taskset_from_pddl(model, name=name, platform=platform, file=str(problems[0]), robot_state=robot_state)
     save_taskset(ts, out)
     typer.echo(str(out))
     err_console().print(f"task set {ts.name!r}: {len(ts.objects)} objects, {len(ts.goals)} goals")
+    added = added_predicates(ts)
+    if added:
+        err_console().print(f"no predicate of the domain says what the hand holds: added {', '.join(added)} "
+                            "(observed like any other, exported with a comment)")
+    for goal, atoms in (ts.scene_dict().get("negated_goals") or {}).items():
+        err_console().print(f"goal {goal}: {', '.join(atoms)}: each asked as a predicate of its own (added, "
+                            "observed as the negation)")
+    generated = ts.scene_dict().get("generated_meanings") or []
+    if generated:
+        err_console().print(f"{len(generated)} predicates have no meaning; one was generated from each name "
+                            f"({', '.join(generated[:4])}{' ...' if len(generated) > 4 else ''}): `cabto scene` shows how "
+                            "each is read")

@@ -63,6 +63,30 @@ def fell_short(rep: dict) -> list[str]:
     if m.get("units_not_run"):
         out.append(f"{m['units_not_run']} unit(s) of work could not run: plugin code raised, or a worker "
                    "kept crashing (see errors)")
+    if out or not rep["actions"]:
+        out += unlearned_skills(rep, stats)
+    return out
+
+
+def unlearned_skills(rep: dict, stats: dict) -> list[str]:
+    """For each skill the exploration ran that no learned action uses: what its runs changed, and so
+    what the task set lacks to say it (a run that learns nothing says why)."""
+    learned = {a["skill"] for a in rep["actions"]}
+    out = []
+    for skill, t in (stats.get("skills") or {}).items():
+        if skill in learned or not t.get("runs"):
+            continue
+        if not t["started"]:
+            out.append(f"skill {skill} ran {t['runs']} time(s) but never found a start it could run from")
+        elif t["unchanged"] == t["started"] or not t.get("added", True):
+            did = "changed nothing the task set can name" if t["unchanged"] == t["started"] else \
+                f"only ended {', '.join(t['changed'])}, and nothing the task set names said where the thing went"
+            hand = " (what the hand holds, that it is empty: declare a predicate with role: holding and one with " \
+                   "role: handempty, or import with cabto's own)" if skill in ("pick", "place", "stack", "put_in") else ""
+            out.append(f"skill {skill} ran {t['started']} time(s) and {did}: no predicate says what it does{hand}")
+        else:
+            out.append(f"skill {skill} ran {t['started']} time(s), changing {', '.join(t['changed'])}, but no model "
+                       "of it held in every start it was checked from (see attempts and refinements)")
     return out
 
 
@@ -99,6 +123,7 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
         "simulator": runner,
         "time_s": res.phase_s,
     }
+    rep["vocabulary_notes"] = vocabulary_notes(res.taskset)
     rep["fell_short"] = fell_short(rep)
     if rep["fell_short"]:  # what the scene alone can explain (places no model can tell apart)
         from cabto.scene import classify, scene_warnings
@@ -124,6 +149,8 @@ def report_md(rep: dict) -> str:
                      f"{e['expanded']} expanded | {share} | {plan} |")
     if rep.get("fell_short"):
         lines += ["", "**The run fell short:**", ""] + [f"- {w}" for w in rep["fell_short"]]
+    if rep.get("vocabulary_notes"):
+        lines += [""] + [f"Note: {n}." for n in rep["vocabulary_notes"]]
     lines += ["", "## Actions", "", "| action | skill | consistency | attempts | not verified (unobservable) |",
               "|---|---|---|---|---|"]
     for a in rep["actions"]:
@@ -252,6 +279,28 @@ def exported_domain(ts, schemas) -> tuple[Any, dict[str, str], dict[str, list[st
     return ts.domain(tuple(s for s in simpler if s.name not in vacuous)), vacuous, statics
 
 
+def vocabulary_notes(ts) -> list[str]:
+    """What cabto added to the task set's own vocabulary, said in the exported domain and the report:
+    predicates for the robot's hand, and types inferred from how the atoms use each object."""
+    from cabto.scene.robot_state import added_predicates
+
+    notes = []
+    added = added_predicates(ts)
+    if added:
+        notes.append(f"added by cabto: {', '.join(added)} (the task set named no predicate for what the hand "
+                     "holds; they are observed like any other, and the problems' initial states say the hands "
+                     "are empty)")
+    negations = ts.scene_dict().get("negation_predicates") or []
+    if negations:
+        notes.append(f"added by cabto: {', '.join(negations)}, each the negation of the predicate it names, for the "
+                     "goals that ask that something not hold")
+    inferred = ts.scene_dict().get("inferred_types") or []
+    if inferred:
+        notes.append(f"types inferred by cabto from how the atoms use each object: {', '.join(inferred)} (the "
+                     "predicates were untyped)")
+    return notes
+
+
 def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **report_parts) -> tuple[list[Path], dict]:
     """Write the run directory, the report last; return the files written and the report."""
     from cabto.io.pddl import write_pddl
@@ -262,7 +311,7 @@ def write_outputs(res: GroundingResult, out: str | Path, exports=EXPORTS, **repo
     kept, dropped, statics = exported_domain(ts, res.system.schemas)
     written: list[Path] = []
     if "pddl" in exports:
-        written += write_pddl(kept, ts.tasks(), out)
+        written += write_pddl(kept, ts.tasks(), out, vocabulary_notes(ts))
     if "bt" in exports:
         for g, r in res.plans.items():
             if r.tree is not None:

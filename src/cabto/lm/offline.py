@@ -95,7 +95,8 @@ class OfflineBackend(LMBackend):
         lr = self.learner
         if lr is None:
             return {}
-        return {"probes": lr.probes, "informative": lr.informative, "groups": len(lr.groups), "rounds": self.rounds}
+        return {"probes": lr.probes, "informative": lr.informative, "groups": len(lr.groups), "rounds": self.rounds,
+                "skills": lr.tally.as_dict()}
 
 
 def _produced(lr: Learner, atom: Atom) -> bool:

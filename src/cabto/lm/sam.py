@@ -17,10 +17,8 @@ place frees it, picking from the table does not).
 
 Groups are then merged across typings when their models are identical and no
 other model of the skill covers the merged types with comparable
-preconditions, and named after the skill.
-
-Nothing here knows a task set: it sees predicates, objects and their types,
-the skill catalogue, and what the simulator reports.
+preconditions, and named after the skill. Nothing here knows a task set: it
+sees predicates, objects, types, the skill catalogue and what the simulator reports.
 """
 
 from __future__ import annotations
@@ -36,6 +34,7 @@ from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
 from cabto.core.types import Parameter
 from cabto.errors import CabtoError
+from cabto.lm.tally import SkillTally
 from cabto.plugins.interfaces import Probe, Skill, Transition
 
 Explore = Callable[[Sequence[Probe]], list[Transition]]
@@ -135,6 +134,7 @@ class Learner:
         self.probes = 0
         self.informative = 0
         self.uninformative = 0
+        self.tally = SkillTally()  # what each skill's probes did (why a skill has no model, said)
         # Skill.reach: arm -> the surfaces it works at, per skill; and the predicate that says where
         # an arm stands (On(arm, table) in the initial state), which also says where things stand
         self._reach = {s.name: {arm: frozenset(ss) for arm, ss in getattr(s, "reach", ())} for _, s in skills}
@@ -270,6 +270,7 @@ class Learner:
     def observe(self, transitions: Iterable[Transition], aimed: dict[int, tuple] | None = None) -> None:
         for t in transitions:
             self.probes += 1
+            self.tally.record(t.probe.skill, t.before, t.after)
             if t.before is not None and t.after is not None:
                 self.changed_predicates.update(a.predicate for a in t.before ^ t.after)
                 self.seen |= t.before | t.after
@@ -281,8 +282,7 @@ class Learner:
                     self.groups[target].aimed += 1                   # says nothing of the group
                 continue
             self.informative += 1
-            pre, add, delete = got
-            typing = tuple(self.type_of[a] for a in t.probe.args)
+            (pre, add, delete), typing = got, tuple(self.type_of[a] for a in t.probe.args)
             key = (t.probe.skill, typing, add, delete)
             g = self.groups.get(key)
             if g is None:

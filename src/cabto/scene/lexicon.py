@@ -104,9 +104,9 @@ GRASP_VERBS = frozenset({"hold", "grasp", "grip", "carry", "clutch", "grab", "pi
 HAND_WORDS = frozenset({"gripper", "hand", "hands", "claw", "claws", "finger", "fingers", "jaw", "jaws", "pincer",
                         "pincers", "tong", "tongs", "effector", "grabber", "palm", "fist", "manipulator", "arm",
                         "arms", "robot", "robots", "picker", "actuator", "wrist", "cobot",
-                        "droid", "android", "bot"})
+                        "droid", "android", "bot", "agent"})
 #: What a hand holds things in: "in its grip", "in hand" (robotics, grammar).
-GRIP_NOUNS = HAND_WORDS - {"arm", "arms", "robot", "robots", "picker", "manipulator", "cobot", "droid", "android",
+GRIP_NOUNS = HAND_WORDS - {"agent", "arm", "arms", "robot", "robots", "picker", "manipulator", "cobot", "droid", "android",
                            "bot", "actuator", "wrist"} | {"grip", "grasp", "clutches", "clasp", "hold"}
 #: Robot product names (robotics): a description "the left Franka arm".
 ROBOT_NAMES = frozenset({"franka", "panda", "fetch", "kuka", "iiwa", "ur5", "ur10", "ur3", "xarm", "sawyer",

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from cabto.core import ROOT_TYPE, ActionSchema, Atom, Domain, Parameter, TaskSet
 from cabto.errors import CabtoError, InputError, ModelError
 from cabto.io.pddl.reading import PDDLModel
@@ -71,9 +73,13 @@ def bind_to_taskset(domain: Domain, ts: TaskSet, file: str | None = None) -> Dom
 
 
 def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str = "single-arm",
-                      file: str | None = None) -> TaskSet:
-    """A task set from a domain and its problems, which must share objects and init."""
+                      file: str | None = None, robot_state: bool = True) -> TaskSet:
+    """A task set from a domain and its problems, which must share objects and init; named after
+    the (first) problem. Predicates without a meaning get one generated from their names (the scene
+    hint ``generated_meanings`` lists them); where no predicate says what a hand holds, cabto's own
+    are added (:func:`cabto.scene.robot_state.with_robot_state`) unless ``robot_state`` is False."""
     from cabto.core import Platform
+    from cabto.scene.robot_state import negations_as_goals, with_robot_state
 
     if not model.tasks:
         raise InputError("at least one problem file is needed to make a task set", file=file)
@@ -91,9 +97,94 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
     if len(set(names)) != len(names):
         raise InputError("two problems have the same name; goal names must be distinct", file=file)
     d = model.domain
-    ts = TaskSet(
-        name or d.name, d.types, d.predicates, d.constants + first.objects, first.init,
+    # one problem: named after it; several: after their domain
+    default = _name_of(first.name, d.name) if len(model.tasks) == 1 else d.name
+    ts = types_from_use(TaskSet(
+        name or default, d.types, d.predicates, d.constants + first.objects, first.init,
         tuple((t.name, t.goal) for t in model.tasks), Platform(platform),
-        f"Imported from PDDL domain {d.name!r}.",
-    )
-    return ts.validate()
+        f"Imported from PDDL domain {d.name!r}, problem{'s' if len(model.tasks) > 1 else ''} "
+        f"{', '.join(repr(t.name) for t in model.tasks)}.",
+    ).validate(), model.negative_goals)
+    generated = [p.name for p in ts.predicates if not p.meaning]
+    if generated:
+        scene = {**ts.scene_dict(), "generated_meanings": generated}
+        ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if not p.meaning else p
+                                          for p in ts.predicates), scene=scene)
+    ts = with_robot_state(ts) if robot_state else ts
+    return negations_as_goals(ts, model.negative_goals)
+
+
+def _generated_meaning(p) -> str:
+    """A meaning made of a predicate's name and argument types ("ontop (object, object)"), for a
+    file that gives none; read like any other by the scene reader (cabto scene marks it generated)."""
+    from cabto.scene.english import split_name
+
+    args = f" ({', '.join(p.types)})" if p.types else ""
+    return f"{split_name(p.name)}{args}"
+
+
+def _name_of(problem: str, domain: str) -> str:
+    """A task-set name from a problem's name (a valid name: letters, digits, '_' and '-')."""
+    import re
+
+    cleaned = re.sub(r"[^A-Za-z0-9_-]", "_", problem).strip("_-")
+    return cleaned if cleaned and cleaned[0].isalpha() else domain
+
+
+def types_from_use(ts: TaskSet, negatives: dict | None = None) -> TaskSet:
+    """``ts`` with each untyped predicate argument typed by the objects the atoms put there.
+
+    A problem written for another system often declares its predicates untyped (``(ontop ?o1
+    ?o2)``) although its objects are typed (``book_n_02_1 - book_n_02``). Untyped, every object may
+    stand in every place: exploration stacks books on books and lays them on the floor, and a
+    floor predicate is observed of every support. Each untyped argument gets the type of the
+    objects the initial state and the goals put there: that type itself where they are all of one,
+    else a new type declared their parent (``ontop_2`` over the table and the shelf types) where
+    each of them is still a direct subtype of ``object`` and no other inferred type claims it,
+    else ``object``. Predicates no atom uses stay as they are. The inferred types are ordinary
+    types of the task set: the exported domain declares them.
+    """
+    from cabto.core import TypeHierarchy
+
+    types_of = {o.name: o.type for o in ts.objects}
+    atoms = set(ts.init).union(*(g for _, g in ts.goals), *(negatives or {}).values())
+    parents = dict(ts.types.parents)
+    claimed: dict[str, str] = {}
+    new_preds = []
+    changed = False
+    for p in ts.predicates:
+        params = list(p.params)
+        for i, q in enumerate(params):
+            if q.type != ROOT_TYPE:
+                continue
+            seen = sorted({types_of[a.args[i]] for a in atoms if a.predicate == p.name and len(a.args) == p.arity
+                           and a.args[i] in types_of})
+            if not seen or ROOT_TYPE in seen:
+                continue
+            if len(seen) == 1:
+                params[i] = replace(q, type=seen[0])
+                changed = True
+                continue
+            parent = f"{p.name}_{i + 1}"
+            while parent in parents or parent == ROOT_TYPE:
+                parent += "_"
+            if all(parents.get(t, ROOT_TYPE) == ROOT_TYPE and t not in claimed for t in seen):
+                parents[parent] = ROOT_TYPE
+                for t in seen:
+                    parents[t] = parent
+                    claimed[t] = parent
+                params[i] = replace(q, type=parent)
+                changed = True
+            elif len({claimed.get(t) for t in seen}) == 1 and claimed.get(seen[0]):
+                params[i] = replace(q, type=claimed[seen[0]])  # the same group another argument made
+                changed = True
+        new_preds.append(replace(p, params=tuple(params)))
+    if not changed:
+        return ts
+    order = [t for t, _ in ts.types.parents]
+    hierarchy = TypeHierarchy(tuple((t, parents[t]) for t in [*[t for t in parents if t not in order], *order]))
+    scene = ts.scene_dict()
+    inferred = sorted(t for t in parents if t not in order)
+    if inferred:
+        scene["inferred_types"] = inferred
+    return replace(ts, types=hierarchy, predicates=tuple(new_preds), scene=scene).validate()

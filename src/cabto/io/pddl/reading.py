@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Sequence
 
@@ -196,6 +196,8 @@ class PDDLModel:
 
     domain: Domain
     tasks: tuple[Task, ...] = ()
+    #: task name -> the atoms its goal says must not hold (read only where asked for: import)
+    negative_goals: dict[str, frozenset[Atom]] = field(default_factory=dict)
 
 
 def domain_name_of(text: str) -> str:
@@ -280,6 +282,17 @@ def _check_ground_init(text: str, file: str) -> None:
 
 def parse_problem(domain: Domain, domain_text: str, text: str, file: str = "<problem>") -> Task:
     """Parse PDDL problem text for ``domain`` (whose source is ``domain_text``)."""
+    task, negatives = parse_problem_parts(domain, domain_text, text, file)
+    if negatives:
+        a = sorted(negatives)[0]
+        lit = f"(not {a.predicate}({', '.join(a.args)}))" if a.args else f"(not {a.predicate})"
+        raise UnsupportedError(f"negative goal {lit} is not supported", file=file)
+    return task
+
+
+def parse_problem_parts(domain: Domain, domain_text: str, text: str,
+                        file: str = "<problem>") -> tuple[Task, frozenset[Atom]]:
+    """Parse PDDL problem text for ``domain``: its task, and the atoms its goal negates."""
     if pddl_file_kind(text) != "problem":
         raise InputError("not a PDDL problem: expected '(define (problem NAME) ...)'", file=file, line=1)
     _check_requirements(text, file)
@@ -295,28 +308,33 @@ def parse_problem(domain: Domain, domain_text: str, text: str, file: str = "<pro
             raise UnsupportedError(f"initial value {fe} := {val} is not supported", file=file)
         if val.bool_constant_value():
             init.add(_atom_of(fe, "init", file))
-    goal = set()
+    goal, negated = set(), set()
     for g in pb.goals:
         for lit in _conjuncts(g):
-            if lit.is_not():
-                raise UnsupportedError(f"negative goal {lit} is not supported", file=file)
+            if lit.is_not() and lit.arg(0).is_fluent_exp():
+                negated.add(_atom_of(lit.arg(0), "goal", file))
+                continue
             if not lit.is_fluent_exp():
                 raise UnsupportedError(f"goal uses {_feature_name(lit)}", file=file)
             goal.add(_atom_of(lit, "goal", file))
     try:
         task = Task(strip_suffix(pb.name or Path(file).stem, "-problem"), objects, frozenset(init), frozenset(goal))
-        return task.validate(domain)
+        return task.validate(domain), frozenset(negated)
     except CabtoError as e:
         raise e.located(file=file) from None
 
 
-def load_pddl(domain_path: str | Path, problem_paths: Sequence[str | Path] = ()) -> PDDLModel:
-    """Read a domain file and any number of problem files for it."""
+def load_pddl(domain_path: str | Path, problem_paths: Sequence[str | Path] = (),
+              negative_goals: bool = False) -> PDDLModel:
+    """Read a domain file and any number of problem files for it; with ``negative_goals`` the
+    atoms a goal negates are kept apart (:attr:`PDDLModel.negative_goals`), else they are an error."""
     dtext = read_text(domain_path, "PDDL domain file")
     ptexts = [(str(p), read_text(p, "PDDL problem file")) for p in problem_paths]
     domain, usable = _parse_domain(dtext, str(domain_path), ptexts[0][1] if ptexts else None)
-    tasks = [parse_problem(domain, usable, text, file) for file, text in ptexts]
-    return PDDLModel(domain, tuple(tasks))
+    if not negative_goals:
+        return PDDLModel(domain, tuple(parse_problem(domain, usable, text, file) for file, text in ptexts))
+    parts = [parse_problem_parts(domain, usable, text, file) for file, text in ptexts]
+    return PDDLModel(domain, tuple(t for t, _ in parts), {t.name: n for t, n in parts if n})
 
 
 def load_domain(path: str | Path) -> Domain:

@@ -123,12 +123,14 @@ def task_to_pddl(domain: Domain, task: Task) -> str:
     return rename_header(text, "problem", task.name, domain.name)
 
 
-def write_pddl(domain: Domain, tasks: Iterable[Task], out: str | Path) -> list[Path]:
-    """Write ``out/domain.pddl`` and ``out/problems/<task>.pddl`` atomically."""
+def write_pddl(domain: Domain, tasks: Iterable[Task], out: str | Path, notes: Iterable[str] = ()) -> list[Path]:
+    """Write ``out/domain.pddl`` and ``out/problems/<task>.pddl`` atomically; ``notes`` head the
+    domain as comments (``; ...``: what cabto added to the user's vocabulary)."""
     from cabto.io.files import write_atomic
 
     out = Path(out)
-    written = [write_atomic(out / "domain.pddl", domain_to_pddl(domain))]
+    head = "".join(f"; {n}\n" for n in notes)
+    written = [write_atomic(out / "domain.pddl", head + domain_to_pddl(domain))]
     for t in tasks:
         written.append(write_atomic(out / "problems" / f"{t.name}.pddl", task_to_pddl(domain, t)))
     return written

@@ -339,7 +339,9 @@ def _binary(c: Clause, pos, neg: Negation, arm_args) -> Cue | None:
     arms = bool(arm_args and any(arm_args)) or c.has(L.HAND_WORDS)
     negated = neg.negated != neg.none  # "the box contains no pen": the relation does not hold
     first = next((t for t in c.toks if t.text not in L.SKIP), None)
-    if first is not None and first.text in L.ON_PREPS | L.IN_PREPS and order is not None:
+    both = len(pos) == 2 and min(pos) >= 0
+    verb_between = both and any(t.is_(L.REST_VERBS | {"is", "are"}) for t in c.toks[min(pos) + 1:max(pos)])
+    if first is not None and first.text in L.ON_PREPS | L.IN_PREPS and order is not None and verb_between:
         # "on the table lies the pen", "in the hand's grasp is the cup": the clause names
         # where first, then what
         hand = _in_hand(c) == 0

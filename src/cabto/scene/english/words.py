@@ -95,6 +95,9 @@ def split_compound(word: str) -> tuple[str, ...]:
         a, b = word[:i], word[i:]
         if (a in _PARTICLES or b in _PARTICLES) and is_known(a) and is_known(b):
             return (a, b)
+    for pre in ("is", "not", "has", "on", "in"):  # "ishandempty" (a name PDDL lower-cased): is + hand empty
+        if word.startswith(pre) and len(word) > len(pre) + 3 and len(rest := split_compound(word[len(pre):])) > 1:
+            return (pre, *rest)
     # a noun and a state ("handempty", "doorshut"), the state a word of the lexicon's
     splits = [(word[:i], word[i:]) for i in range(3, len(word) - 2)
               if is_known(word[:i]) and is_known(word[i:]) and word[i:] in _STATE_LISTS]

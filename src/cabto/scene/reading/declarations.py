@@ -21,7 +21,9 @@ def parse_role(value: Any, arity: int, where: str = "") -> PredicateReading:
         if len(value) != 1:
             raise ValueError(f"a role mapping names one role, e.g. {{on: [thing, support]}}; got {value!r}")
         role, parts = next(iter(value.items()))
-        role = "on" if role is True else str(role)
+        role = "on" if role is True else str(role).strip().lower()
+        negated = role.startswith("not ")  # {not on: [thing, support]}
+        role = role[4:].strip() if negated else role
         if role not in PARTS:
             raise ValueError(f"only on, in and holding name their arguments; {role!r} is a one-argument role")
         if not isinstance(parts, list) or len(parts) != 2 or arity != 2:
@@ -29,12 +31,11 @@ def parse_role(value: Any, arity: int, where: str = "") -> PredicateReading:
                              f"{{{role}: [{', '.join(PARTS[role])}]}}")
         names = [str(x).lower() for x in parts]
         first, second = PARTS[role]
+        said = f"declared ({'not ' if negated else ''}{role}: {parts})"
         if names[0] in PART_WORDS[first] and names[1] in PART_WORDS[second]:
-            return PredicateReading("", role, False, False, Confidence.DECLARED, (f"declared ({role}: {parts})",), None,
-                                    True, True)
+            return PredicateReading("", role, False, negated, Confidence.DECLARED, (said,), None, True, True)
         if names[0] in PART_WORDS[second] and names[1] in PART_WORDS[first]:
-            return PredicateReading("", role, True, False, Confidence.DECLARED, (f"declared ({role}: {parts})",), None,
-                                    True, True)
+            return PredicateReading("", role, True, negated, Confidence.DECLARED, (said,), None, True, True)
         raise ValueError(f"{role}'s arguments are a {first} and a {second}, in either order: "
                          f"[{first}, {second}] or [{second}, {first}]; got {parts}")
     if not isinstance(value, str):

@@ -81,7 +81,7 @@ class PredicateReading:
             return "role: none"
         if self.role in PARTS and arity == 2:
             parts = PARTS[self.role][::-1] if self.support_first else PARTS[self.role]
-            return f"role: {{{self.role}: [{', '.join(parts)}]}}"
+            return f"role: {{{'not ' if self.negated else ''}{self.role}: [{', '.join(parts)}]}}"
         return f"role: {'not ' if self.negated else ''}{self.role}"
 
 

@@ -39,7 +39,9 @@ def rule_declared_roles(w: Evidence) -> None:
 def rule_words(w: Evidence) -> None:
     """Each predicate's meaning, else its name read as words, proposes a role, a polarity and which
     argument is which; read twice, the second time knowing which types hold things (the arms)."""
+    w.preds.update(w.declared_roles)  # a declared holding predicate already says who the arms are
     arm_types: set[str] = {o.type for o in w.ts.objects if w.declared_kinds.get(o.name) == Kind.ARM}
+    arm_types |= w.holder_types()
     for _ in range(2):  # the second time knowing the arms
         for pred in w.ts.predicates:
             cue, where = _cue(w, pred, arm_types)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from cabto.core.tasks import Platform
-from cabto.scene.kind import Kind
+from cabto.scene.kind import MOVABLE, Kind
 from cabto.scene.reading.evidence import Evidence
 from cabto.scene.reading.model import Confidence, Question
 
@@ -40,6 +40,15 @@ def rule_questions(w: Evidence) -> None:
                                         "vessel, door, drawer, appliance, switch)",
                                         blocking=default and n in in_goal_atoms))
     arms = [n for n, o in w.kinds.items() if o.kind == Kind.ARM]
+    roles = {p.role for p in w.preds.values() if p.role}
+    if not roles & {"holding", "handempty"} and any(o.kind in MOVABLE for o in w.kinds.values()):
+        arm = f"{next(o.type for o in w.ts.objects if o.name == arms[0])}, " if arms else ""
+        w.questions.append(Question(
+            "the robot's hand", "predicates",
+            "no predicate says what a hand holds or that it is empty, so a pick changes nothing the task set can "
+            "name and a place has no precondition it could state (cabto import pddl adds its own)",
+            f"holding: {{args: [{arm}object], role: holding}} and handempty: {{args: [{arm.rstrip(', ')}], "
+            f"role: handempty}} (and handempty({arms[0] if arms else ''}) in init)"))
     if w.ts.platform == Platform.DUAL_ARM and len(arms) != 2:
         cands = [o.name for o in w.ts.objects if o.name not in arms][:2]
         w.questions.append(Question(

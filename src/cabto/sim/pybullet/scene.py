@@ -118,8 +118,14 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     # CHEST_ROOM_MAX): it is made wide enough for a row of them (_fixture).
     for n, k in kinds.items():
         if k in CHESTS:
-            most = max(sum(1 for a in atoms if roles.get(a.predicate) == "in" and a.args[1:] == (n,))
-                       for atoms in [ts.init, *(g for _, g in ts.goals)])
+            counts = [(sum(1 for a in atoms if roles.get(a.predicate) == "in" and a.args[1:] == (n,)), where)
+                      for atoms, where in [(ts.init, "the initial state"), *((g, f"goal {gn!r}") for gn, g in ts.goals)]]
+            most, where = max(counts, key=lambda c: c[0])
+            if most > CHEST_ROOM_MAX:
+                raise UnsupportedError(f"{where} puts {most} things in {n}, and this simulator builds a chest for "
+                                       f"at most {CHEST_ROOM_MAX} (a row across it): split the goal, or put them "
+                                       "into more than one container", field="goals" if where != "the initial state"
+                                       else "init")
             spec.room[n] = min(max(3, most), CHEST_ROOM_MAX)
 
     # Supports of the initial layout: On(x, s) / In(x, c) in init.

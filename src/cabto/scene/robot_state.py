@@ -1,0 +1,133 @@
+"""The robot state a task set does not name: what a hand holds, and that it is empty.
+
+A problem written for another system often names only the world: things on things, in things,
+next to things, and no predicate for the robot's hand. Without one, a pick changes nothing the
+task set can say and a place has no precondition it could state, so nothing is learned.
+:func:`with_robot_state` adds the two predicates a hand needs (``holding`` and ``handempty``, of
+the one gripper, or of each arm where the task set names arms), says so in their meanings and in
+the scene hint ``added_predicates``, and puts the empty hands in the initial state. They are then
+observed like any other predicate, and written into every domain and problem cabto exports (the
+domain with a comment that names them as added).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from cabto.core.atoms import Atom
+from cabto.core.tasks import Platform, TaskSet
+from cabto.core.types import ROOT_TYPE, Parameter, Predicate
+from cabto.scene.kind import MOVABLE, Kind
+from cabto.scene.reading import read
+
+#: The scene hint that lists the predicates cabto added to a task set.
+ADDED = "added_predicates"
+ADDED_NOTE = "added by cabto: the task set names no predicate for what the hand holds"
+
+
+def needs_robot_state(ts: TaskSet) -> bool:
+    """Whether ``ts`` has movable things but no predicate says what a hand holds or that it is empty."""
+    reading = read(ts)
+    roles = set(reading.roles.values()) | {p.role for p in reading.predicates.values() if p.role}
+    movable = any(k in MOVABLE for k in reading.kinds.values())
+    return movable and not roles & {"holding", "handempty"}
+
+
+def _free_name(ts: TaskSet, name: str) -> str:
+    taken = {p.name.lower() for p in ts.predicates}
+    out, i = name, 2
+    while out.lower() in taken:
+        out, i = f"{name}{i}", i + 1
+    return out
+
+
+def _common_type(ts: TaskSet, names: list[str]) -> str:
+    types = {o.name: o.type for o in ts.objects}
+    common: list[str] | None = None
+    for n in names:
+        anc = list(ts.types.ancestors(types[n]))
+        common = anc if common is None else [t for t in common if t in anc]
+    return common[0] if common else ROOT_TYPE
+
+
+def with_robot_state(ts: TaskSet) -> TaskSet:
+    """``ts`` with ``holding`` and ``handempty`` added where :func:`needs_robot_state` says so (the
+    hands empty at the start), else ``ts`` itself."""
+    if not needs_robot_state(ts):
+        return ts
+    reading = read(ts)
+    arms = [o.name for o in ts.objects if reading.kinds.get(o.name) == Kind.ARM]
+    holding, empty = _free_name(ts, "holding"), _free_name(ts, "handempty")
+    if arms and (ts.platform == Platform.DUAL_ARM or len(arms) == 1):
+        arm_type = _common_type(ts, arms)
+        preds = (Predicate(holding, (Parameter("?r", arm_type), Parameter("?x", ROOT_TYPE)),
+                           f"the robot's gripper holds the thing ({ADDED_NOTE})"),
+                 Predicate(empty, (Parameter("?r", arm_type),), f"the robot's gripper holds nothing ({ADDED_NOTE})"))
+        init = {Atom(empty, (a,)) for a in arms}
+    else:
+        preds = (Predicate(holding, (Parameter("?x", ROOT_TYPE),), f"the gripper holds the thing ({ADDED_NOTE})"),
+                 Predicate(empty, (), f"the gripper holds nothing ({ADDED_NOTE})"))
+        init = {Atom(empty, ())}
+    scene = ts.scene_dict()
+    scene[ADDED] = [holding, empty]
+    scene.setdefault("roles", {}).update({holding: {"holding": ["arm", "thing"]} if arms and len(preds[0].params) == 2
+                                          else "holding", empty: "handempty"})
+    return replace(ts, predicates=ts.predicates + preds, init=ts.init | init, scene=scene).validate()
+
+
+def added_predicates(ts: TaskSet) -> list[str]:
+    """The predicates cabto added to ``ts`` (the scene hint :data:`ADDED`)."""
+    return [str(n) for n in ts.scene_dict().get(ADDED) or []]
+
+
+#: The scene hints that list, per goal, the negative goals cabto turned into goals of their own,
+#: and the predicates it added for them.
+NEGATED = "negated_goals"
+NEGATIONS = "negation_predicates"
+
+
+def negations_as_goals(ts: TaskSet, negatives: dict[str, frozenset[Atom]]) -> TaskSet:
+    """``ts`` with each goal's negative atoms (``(not (open door_1))``) turned into goals of their
+    own: for a predicate ``P`` a predicate ``not_P`` is added, declared the negation of ``P``'s role
+    (observed like any other: "not open" is closed), true in the initial state of every well-typed
+    argument ``P`` is not said of, and the goal asks it. Raises an
+    :class:`~cabto.errors.InputError` when ``P`` has no physical role the simulator could observe."""
+    from cabto.errors import InputError
+
+    if not negatives:
+        return ts
+    reading = read(ts)
+    preds = {p.name: p for p in ts.predicates}
+    added: dict[str, str] = {}  # P -> not_P
+    new_preds, roles, init = [], {}, set(ts.init)
+    for goal, atoms in sorted(negatives.items()):
+        for a in sorted(atoms):
+            if a.predicate in added:
+                continue
+            r = reading.predicates.get(a.predicate)
+            if r is None or r.role is None:
+                raise InputError(f"goal {goal!r} asks that {a} not hold, but cabto reads no physical role for "
+                                 f"{a.predicate} (nothing a simulator could observe): declare its role", field="goals")
+            p = preds[a.predicate]
+            name = _free_name(replace(ts, predicates=ts.predicates + tuple(new_preds)), f"not_{a.predicate}")
+            added[a.predicate] = name
+            new_preds.append(Predicate(name, p.params, f"{p.meaning or a.predicate} does not hold (added by cabto: a "
+                                                       "goal asks that it not hold)"))
+            line = r.yaml_line(p.arity)[len("role: "):]
+            if line.startswith("{"):
+                role, parts = line.strip("{}").split(": ", 1)
+                roles[name] = {("" if r.negated else "not ") + role.removeprefix("not "):
+                               [x.strip() for x in parts.strip("[]").split(",")]}
+            else:
+                roles[name] = line.removeprefix("not ") if r.negated else f"not {line}"
+            objs = [[o.name for o in ts.objects if ts.types.is_subtype(o.type, q.type)] for q in p.params]
+            tuples = [()] if p.arity == 0 else [(x,) for x in objs[0]] if p.arity == 1 else \
+                [(x, y) for x in objs[0] for y in objs[1] if x != y]
+            init |= {Atom(name, t) for t in tuples if Atom(a.predicate, t) not in ts.init}
+    goals = tuple((g, atoms | {Atom(added[a.predicate], a.args) for a in negatives.get(g, ())}) for g, atoms in ts.goals)
+    scene = ts.scene_dict()
+    scene.setdefault("roles", {}).update(roles)
+    scene[NEGATED] = {g: sorted(f"not {a}" for a in atoms) for g, atoms in sorted(negatives.items())}
+    scene[NEGATIONS] = sorted(added.values())
+    return replace(ts, predicates=ts.predicates + tuple(new_preds), init=frozenset(init), goals=goals,
+                   scene=scene).validate()

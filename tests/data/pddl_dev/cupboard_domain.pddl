@@ -1,0 +1,5 @@
+(define (domain igibson_cupboard)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types jar_n_01 cabinet_n_01 countertop_n_01 floor_n_01 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (open ?o1) (onfloor ?o1 ?o2))
+)

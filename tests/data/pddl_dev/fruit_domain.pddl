@@ -1,0 +1,5 @@
+(define (domain igibson_fruit)
+  (:requirements :strips :typing)
+  (:types apple_n_01 pear_n_01 bin_n_01 countertop_n_01 floor_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (onfloor ?o1 ?o2))
+)

@@ -1,0 +1,5 @@
+(define (domain igibson_pass)
+  (:requirements :strips :typing)
+  (:types agent_n_01 screwdriver_n_01 hammer_n_02 workbench_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (nextto ?o1 ?o2))
+)

@@ -1,0 +1,183 @@
+"""PDDL problems written for other systems, imported and grounded: untyped predicates, no predicate
+for the hand, the robot and the floor as objects, negative goals (``cabto import pddl``)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from cabto.core import Atom
+from cabto.io.pddl import load_pddl, taskset_from_pddl
+from cabto.io.taskset import load_taskset, resolve_taskset_path
+from cabto.scene import Kind, read
+
+DEV = Path(__file__).resolve().parent / "data" / "pddl_dev"
+
+
+def imported(name: str, platform: str = "single-arm", **kw):
+    model = load_pddl(DEV / f"{name}_domain.pddl", [DEV / f"{name}_problem.pddl"], negative_goals=True)
+    return taskset_from_pddl(model, platform=platform, **kw)
+
+
+def test_untyped_predicates_are_typed_by_the_objects_the_atoms_put_there():
+    ts = imported("books", "mobile")
+    preds = {p.name: p.types for p in ts.predicates}
+    assert preds["ontop"] == ("book_n_02", "ontop_2")  # the books rest, on the table or the shelf
+    assert {t for t, parent in ts.types.parents if parent == "ontop_2"} == {"shelf_n_01", "table_n_02"}
+    assert preds["onfloor"] == ("agent_n_01", "floor_n_01")
+    assert preds["inside"] == ("object", "object")  # no atom uses it: nothing to infer from
+    assert ts.scene_dict()["inferred_types"] == ["ontop_2"]
+
+
+def test_a_domain_with_no_predicate_for_the_hand_gets_cabtos_own_the_hands_empty_at_the_start():
+    ts = imported("books", "mobile")
+    r = read(ts)
+    assert r.kinds["agent_n_01_1"] == Kind.ARM and r.kinds["book_n_02_1"] == Kind.ITEM
+    assert r.roles["holding"] == "holding" and r.roles["handempty"] == "handempty"
+    assert Atom("handempty", ("agent_n_01_1",)) in ts.init
+    assert ts.scene_dict()["added_predicates"] == ["holding", "handempty"]
+    assert "added by cabto" in next(p.meaning for p in ts.predicates if p.name == "holding")
+    single = imported("fruit", "single-arm")  # no robot object: the one gripper's
+    assert {p.name: p.arity for p in single.predicates if p.name in ("holding", "handempty")} == \
+        {"holding": 1, "handempty": 0}
+    assert Atom("handempty", ()) in single.init
+
+
+def test_without_the_added_predicates_the_run_stops_before_simulation_naming_the_lines(cli, tmp_path):
+    out = tmp_path / "books.yaml"
+    code, _, err = cli("import", "pddl", DEV / "books_domain.pddl", DEV / "books_problem.pddl", "--out", out,
+                       "--platform", "mobile", "--no-robot-state")
+    assert code == 0, err
+    code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q")
+    assert code == 1 and "no predicate says what a hand holds" in err and "role: holding" in err
+    assert "Traceback" not in err and not (tmp_path / "run" / "domain.pddl").exists()
+
+
+def test_a_negative_goal_becomes_a_goal_of_its_own_observed_as_the_negation():
+    ts = imported("cupboard", "mobile")
+    goal = dict(ts.goals)["put_away_jars_0"]
+    assert Atom("not_open", ("cabinet_n_01_1",)) in goal
+    assert Atom("not_open", ("cabinet_n_01_1",)) in ts.init  # nothing says it is open at the start
+    r = read(ts).predicates["not_open"]
+    assert r.role == "open" and r.negated and r.effective == "closed"
+    assert ts.scene_dict()["negated_goals"] == {"put_away_jars_0": ["not open(cabinet_n_01_1)"]}
+
+
+def test_a_negative_goal_elsewhere_is_still_a_clear_error():
+    from cabto.errors import UnsupportedError
+
+    with pytest.raises(UnsupportedError, match=r"negative goal \(not open\(cabinet_n_01_1\)\) is not supported"):
+        load_pddl(DEV / "cupboard_domain.pddl", [DEV / "cupboard_problem.pddl"])
+
+
+def test_import_names_the_set_after_its_problem_and_says_what_it_added(cli, tmp_path):
+    out = tmp_path / "cup.yaml"
+    code, stdout, err = cli("import", "pddl", DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl", "--out", out,
+                            "--platform", "mobile")
+    assert code == 0, err
+    ts = load_taskset(out)
+    assert ts.name == "put_away_jars_0" and ts.platform.value == "mobile"
+    assert "added holding, handempty" in " ".join(err.split()) and "not open(cabinet_n_01_1)" in err
+    generated = ts.scene_dict()["generated_meanings"]
+    assert set(generated) == {"ontop", "inside", "open", "onfloor"}
+    assert next(p.meaning for p in ts.predicates if p.name == "ontop") == "ontop (jar_n_01, countertop_n_01)"
+    code, _, err = cli("import", "pddl", DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl", "--out", out,
+                       "--name", "jars")
+    assert code == 0 and load_taskset(out).name == "jars"
+
+
+def test_the_exported_domain_heads_what_cabto_added_as_comments(tmp_path):
+    from cabto.grounding.outputs import vocabulary_notes
+    from cabto.io.pddl import parse_domain, write_pddl
+
+    ts = imported("cupboard", "mobile")
+    notes = vocabulary_notes(ts)
+    assert any("holding, handempty" in n for n in notes) and any("not_open" in n for n in notes)
+    write_pddl(ts.domain(), ts.tasks(), tmp_path, notes)
+    text = (tmp_path / "domain.pddl").read_text()
+    assert text.startswith("; added by cabto: holding, handempty")
+    assert {p.name for p in parse_domain(text).predicates} >= {"holding", "handempty", "not_open"}
+
+
+def test_a_run_that_learns_nothing_says_what_each_skill_changed():
+    from cabto.grounding.outputs import fell_short
+
+    rep = {"metrics": {"goals": {"g": {"solvable": False, "status": "unsolvable", "expanded": 1}}},
+           "actions": [{"skill": "open"}],
+           "lm": {"stats": {"skills": {
+               "pick": {"runs": 9, "started": 9, "unchanged": 0, "changed": ["ontop"], "added": []},
+               "place": {"runs": 5, "started": 5, "unchanged": 5, "changed": [], "added": []},
+               "press": {"runs": 3, "started": 0, "unchanged": 0, "changed": [], "added": []},
+               "open": {"runs": 2, "started": 2, "unchanged": 0, "changed": ["open"], "added": ["open"]}}}}}
+    lines = fell_short(rep)
+    assert any("pick ran 9 time(s) and only ended ontop" in x and "role: holding" in x for x in lines)
+    assert any("place ran 5 time(s) and changed nothing the task set can name" in x for x in lines)
+    assert any("press ran 3 time(s) but never found a start" in x for x in lines)
+    assert not any("skill open" in x for x in lines)  # it was learned
+
+
+def test_a_goal_that_fills_a_chest_past_what_it_holds_is_an_error_naming_the_goal():
+    from cabto.errors import UnsupportedError
+    from cabto.io.taskset import parse_taskset
+    from cabto.sim.pybullet.scene import CHEST_ROOM_MAX, build_spec
+
+    n = CHEST_ROOM_MAX + 1
+    items = "".join(f"  i{j}: {{type: item, description: a cube}}\n" for j in range(n))
+    ts = parse_taskset(f"""version: 1
+name: crowded
+platform: single-arm
+types: {{item: object, furniture: object}}
+objects:
+{items}  desk: {{type: furniture, description: the desk}}
+  cab: {{type: furniture, description: a cabinet with a hinged door}}
+predicates:
+  Free: {{args: [], meaning: the gripper holds nothing}}
+  Held: {{args: [item], meaning: the gripper holds the item}}
+  On: {{args: [item, furniture], meaning: the item lies on the furniture}}
+  In: {{args: [item, furniture], meaning: the item is inside the cabinet}}
+  Shut: {{args: [furniture], meaning: the cabinet is shut}}
+  Open: {{args: [furniture], meaning: the cabinet is open}}
+init: {["Free()", "Shut(cab)", *(f"On(i{j}, desk)" for j in range(n))]}
+goals:
+  stow_all: {[f"In(i{j}, cab)" for j in range(n)]}
+  one: ["Open(cab)"]
+""".replace("'", '"'))
+    with pytest.raises(UnsupportedError, match=rf"goal 'stow_all' puts {n} things in cab.*at most {CHEST_ROOM_MAX}"):
+        build_spec(ts)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, platform", [("books", "mobile"), ("cupboard", "mobile"), ("fruit", "single-arm"),
+                                            ("pass", "dual-arm")])
+def test_a_problem_written_for_another_system_imports_and_grounds(cli, tmp_path, name, platform):
+    """Untyped predicates, objects typed by dictionary senses, no predicate for the hand, the robot
+    and the floor as objects, a negative goal (the cupboard), "next to" (where the two arms stand)."""
+    out = tmp_path / f"{name}.yaml"
+    code, _, err = cli("import", "pddl", DEV / f"{name}_domain.pddl", DEV / f"{name}_problem.pddl", "--out", out,
+                       "--platform", platform)
+    assert code == 0, err
+    code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
+    assert code == 0, err
+    rep = json.loads((tmp_path / "run" / "report.json").read_text())
+    assert rep["metrics"]["csr"] == 1.0 and rep["vocabulary_notes"], rep["fell_short"]
+    assert (tmp_path / "run" / "domain.pddl").read_text().startswith("; added by cabto")
+
+
+@pytest.mark.slow
+def test_a_typed_problem_with_a_hand_predicate_learns_the_models_its_task_set_learns(cli, tmp_path):
+    """Cover, exported as PDDL (typed, hand predicates, no meanings) and imported back: the same
+    learned models as grounding the task set itself."""
+    assert cli("export", "pddl", "cover", "--out", tmp_path / "pddl")[0] == 0
+    problems = sorted((tmp_path / "pddl" / "problems").glob("*.pddl"))
+    code, _, err = cli("import", "pddl", tmp_path / "pddl" / "domain.pddl", *problems, "--out", tmp_path / "c.yaml")
+    assert code == 0, err
+    assert not load_taskset(tmp_path / "c.yaml").scene_dict().get("added_predicates")  # it has its own
+    runs = {}
+    for label, path in (("own", resolve_taskset_path("cover")), ("imported", tmp_path / "c.yaml")):
+        code, _, err = cli("ground", path, "--out", tmp_path / label, "-q", "--jobs", "2")
+        assert code == 0, err
+        text = (tmp_path / label / "domain.pddl").read_text().lower()
+        runs[label] = text[text.index("(:action"):]
+    assert runs["own"] == runs["imported"]
