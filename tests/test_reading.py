@@ -240,7 +240,7 @@ goals: {g: ["Wv(x, p)"]}
     assert not [q for q in r.questions if q.blocking]
 
 
-def test_the_rules_are_named_and_ordered_declarations_first():
+def test_the_rules_are_a_named_documented_list_the_words_read_before_declarations_apply():
     names = [f.__name__ for f in PREDICATE_RULES]
     assert names[0] == "rule_words" and names[1] == "rule_declared_roles" and names[-1] == "rule_static"
     assert [f.__name__ for f in KIND_RULES][0] == "kind_arm" and all(f.__doc__ for f in (*PREDICATE_RULES, *KIND_RULES))
@@ -524,3 +524,72 @@ goals: {g: ["Wv(x, p)"]}
 """)
     q = [q for q in read(ts).questions if q.about == "the robot's hand"]
     assert q and q[0].blocking and "role: holding" in q[0].line and "role: handempty" in q[0].line
+
+
+def test_a_predicate_of_three_arguments_has_no_role_and_a_goal_naming_it_asks_for_none():
+    ts = ts_of(HAND + """predicates:
+  Zq: {args: [], meaning: the gripper holds nothing}
+  Hx: {args: [thing], meaning: the gripper holds it}
+  Wv: {args: [thing, object], meaning: the thing sits on it}
+  Bt: {args: [thing, top, thing], meaning: the thing lies on the top between the other things}
+init: ["Zq()", "Wv(x, tb)"]
+goals: {g: ["Bt(x, tb, y)"]}
+""")
+    r = read(ts)
+    assert r.predicates["Bt"].role is None
+    q = [q for q in r.questions if q.about == "predicate Bt"]
+    assert q and q[0].blocking and q[0].line.startswith("role: none")
+    with pytest.raises(ValueError, match="cannot be on"):
+        parse_role("on", 3)
+
+
+def test_variables_in_a_meaning_name_their_parameters():
+    cue = read_clause("?x2 is inside ?x1", 2, [["box"], ["ring"]])
+    assert cue.role == "in" and cue.first_arg_is() == "ground"  # ?x1, the first argument, is the container
+
+
+def test_complements_are_read_whatever_order_the_file_declares_them_in():
+    body = """platform: single-arm
+types: {chest: object, thing: object, top: object}
+objects:
+  c: {type: chest, description: a chest}
+  x: {type: thing, description: a ring}
+  tb: {type: top, description: the bench}
+predicates:
+  Zq: {args: [], meaning: the gripper holds nothing}
+  In: {args: [thing, chest], meaning: the ring is inside the chest}
+  On: {args: [thing, top], meaning: the ring lies on the bench}
+%s
+init: ["Zq()", "On(x, tb)", "Bq(c)"]
+goals: {g: ["In(x, c)", "Cq(c)"], h: ["Aq(c)"], k: ["Bq(c)"]}
+"""
+    lines = ["  Aq: {args: [chest], meaning: chest open}", "  Bq: {args: [chest], meaning: ''}",
+             "  Cq: {args: [chest], meaning: ''}"]
+    a = read(ts_of(body % "\n".join(lines)))
+    b = read(ts_of(body % "\n".join([lines[0], lines[2], lines[1]])))
+    assert {n: p.effective for n, p in a.predicates.items()} == {n: p.effective for n, p in b.predicates.items()}
+
+
+def test_a_zero_argument_empty_hand_on_two_arms_is_a_question():
+    ts = ts_of("""platform: dual-arm
+types: {arm: object, thing: object, top: object}
+objects: {l: arm, r: arm, x: thing, tb: top}
+predicates:
+  Hd: {args: [arm, thing], meaning: the arm holds the thing}
+  Fr: {args: [], meaning: the gripper holds nothing}
+  On: {args: [thing, top], meaning: the thing rests on the top}
+init: ["Fr()", "On(x, tb)"]
+goals: {g: ["Hd(l, x)"]}
+""")
+    assert any(q.about == "predicate Fr" and q.blocking for q in read(ts).questions)
+
+
+def test_a_copy_of_a_canonical_task_set_is_read_as_canonical():
+    from dataclasses import replace as copy_of
+
+    from cabto.scene.orientation import canonical
+
+    ts = load_taskset(DATA / "dev_watchmaker.yaml")  # declares {on: [support, thing]}-like orders
+    c = canonical(ts)
+    again = read(copy_of(c, name="copy"))  # no reading attached: read afresh
+    assert not again.support_first and again.kinds == read(ts).kinds

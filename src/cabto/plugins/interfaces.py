@@ -204,7 +204,7 @@ class Simulator(ABC):
                             **({"size_class": o.size} if o.size else {}),
                             "line": f"kind: {o.kind.value}"} for n, o in reading.objects.items()},
             "arms": {}, "predicates": {p: observed(p) for p in arity},
-            "reading": {n: {"role": r.describe(), "confidence": str(r.confidence), "evidence": list(r.evidence),
+            "reading": {n: {"role": r.describe(arity[n]), "confidence": str(r.confidence), "evidence": list(r.evidence),
                             "line": r.yaml_line(arity[n])} for n, r in reading.predicates.items()},
             "support_first": sorted(reading.support_first),
             "questions": [{"about": q.about, "field": q.field, "inferred": q.inferred, "line": q.line,

@@ -109,8 +109,7 @@ HAND_WORDS = frozenset({"gripper", "hand", "hands", "claw", "claws", "finger", "
 GRIP_NOUNS = HAND_WORDS - {"agent", "arm", "arms", "robot", "robots", "picker", "manipulator", "cobot", "droid", "android",
                            "bot", "actuator", "wrist"} | {"grip", "grasp", "clutches", "clasp", "hold"}
 #: Robot product names (robotics): a description "the left Franka arm".
-ROBOT_NAMES = frozenset({"franka", "panda", "fetch", "kuka", "iiwa", "ur5", "ur10", "ur3", "xarm", "sawyer",
-                         "baxter", "kinova", "jaco", "tiago", "pr2", "yumi", "spot", "stretch", "husky"})
+ROBOT_NAMES = frozenset({"franka", "kuka", "iiwa", "xarm", "sawyer", "baxter", "kinova", "jaco", "tiago", "yumi"})
 #: Adjectives of a hand that holds nothing (thesaurus of "empty", "free").
 FREE_HAND_WORDS = frozenset({"empty", "free", "idle", "ready", "available", "vacant", "unoccupied", "unladen",
                              "unloaded", "unburdened", "open", "clear", "spare", "emptyhanded", "unengaged"})

@@ -35,9 +35,9 @@ def flip(atoms: Iterable[Atom], reverse: frozenset[str]) -> frozenset[Atom]:
 
 
 def canonical(ts: TaskSet) -> TaskSet:
-    """``ts`` with the arguments of its reversed relations swapped (in the predicates, the initial
-    state and the goals); ``ts`` itself when it has none. The result carries the reading of ``ts``
-    turned round, so it is never read (nor turned) again, in this process or a worker's."""
+    """``ts`` with the arguments of its reversed relations swapped (in the predicates, their declared
+    roles, the initial state and the goals); ``ts`` itself when it has none. The result carries the
+    reading of ``ts`` turned round (and read again it gives the same: a copy of it is canonical too)."""
     reading = read(ts)
     rev = reading.support_first
     if not rev:
@@ -45,9 +45,13 @@ def canonical(ts: TaskSet) -> TaskSet:
     cached = ts.__dict__.get("_canonical")
     if cached is not None:
         return cached
+    scene = ts.scene_dict()
+    for n, value in (scene.get("roles") or {}).items():  # {on: [support, thing]} -> {on: [thing, support]}
+        if n in rev and isinstance(value, dict):
+            scene["roles"][n] = {k: list(v)[::-1] for k, v in value.items()}
     out = replace(ts, predicates=tuple(replace(p, params=p.params[::-1]) if p.name in rev else p
                                        for p in ts.predicates),
-                  init=flip(ts.init, rev), goals=tuple((n, flip(g, rev)) for n, g in ts.goals))
+                  init=flip(ts.init, rev), goals=tuple((n, flip(g, rev)) for n, g in ts.goals), scene=scene)
     attach(out, reading.canonical())
     object.__setattr__(ts, "_canonical", out)
     return out

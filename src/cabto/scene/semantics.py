@@ -58,6 +58,7 @@ class Semantics:
         self.kinds = kinds
         self.types = {o.name: o.type for o in ts.objects}
         self._fit: dict[tuple[str, tuple[str, ...]], bool] = {}  # (predicate, args) -> well typed
+        self._typed_cache: dict[str, list[tuple[str, ...]]] = {}
         in_goals = {a.predicate for _, g in ts.goals for a in g}
         self.roles: dict[str, str] = {}
         self.static: dict[str, frozenset[Atom]] = {}
@@ -100,12 +101,13 @@ class Semantics:
         Such a predicate is a scene constant: the task set declaring which arm can grasp what.
         The state sampler honours it, so sampled starts never have an arm holding what it cannot
         grasp."""
-        for name in self._grasp:
-            atoms, arity = self.static[name], self.preds[name].arity
-            if arity == 2:
-                return Atom(name, (arm, x)) in atoms
-            if arity == 1:
-                return Atom(name, (x,)) in atoms
+        for name in self._grasp:  # every such predicate that fits the pair must say so, either way round
+            atoms, pred = self.static[name], self.preds[name]
+            if pred.arity == 2 and (self.fits(pred, (arm, x)) or self.fits(pred, (x, arm))):
+                if Atom(name, (arm, x)) not in atoms and Atom(name, (x, arm)) not in atoms:
+                    return False
+            elif pred.arity == 1 and self.fits(pred, (x,)) and Atom(name, (x,)) not in atoms:
+                return False
         return True
 
     @property
@@ -125,7 +127,14 @@ class Semantics:
         return hit
 
     def _typed(self, pred: Predicate) -> list[tuple[str, ...]]:
-        """Every well-typed argument tuple of a one-argument predicate (of two: every pair)."""
+        """Every well-typed argument tuple of a one-argument predicate (of two: every pair); once per
+        predicate (observation asks on every step)."""
+        got = self._typed_cache.get(pred.name)
+        if got is None:
+            got = self._typed_cache[pred.name] = self._typed_tuples(pred)
+        return got
+
+    def _typed_tuples(self, pred: Predicate) -> list[tuple[str, ...]]:
         objs = [o.name for o in self.ts.objects]
         if pred.arity == 1:
             return [(o,) for o in objs if self.fits(pred, (o,))]

@@ -64,7 +64,9 @@ def read_clause(text: str, arity: int, mentions: Sequence[Sequence[str]] = (),
         return Cue(None, why="says what the thing is, not a state of it")
     pos = mention_positions(toks, mentions) if mentions else []
     neg = Negation(c)
-    reader = (_nullary, _unary, _binary)[min(arity, 2)]
+    if arity > 2:
+        return None  # no role relates three things
+    reader = (_nullary, _unary, _binary)[arity]
     return reader(c, pos, neg, arm_args)
 
 

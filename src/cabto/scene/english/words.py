@@ -214,7 +214,10 @@ def mention_positions(toks: Sequence[Token], mentions: Sequence[Sequence[str]]) 
     or by one of its words (its type's name, a supertype's, an object's; a compound at its head)."""
     variables = [i for i, t in enumerate(toks) if t.text.startswith("?")]
     if mentions and len(variables) >= len(mentions):
-        return variables[:len(mentions)]
+        # "?x2 is inside ?x1": the parameters' own names (?x1, ?x2; ?x for one) say which is which
+        by_name = {"?x": 0, **{f"?x{j + 1}": j for j in range(len(mentions))}}
+        named = [next((i for i in variables if by_name.get(toks[i].text) == j), -1) for j in range(len(mentions))]
+        return named if all(i >= 0 for i in named) else variables[:len(mentions)]
     out = []
     for ws in mentions:
         best = -1

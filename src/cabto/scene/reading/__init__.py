@@ -9,7 +9,8 @@ unsure of is a :class:`Question` naming the line of YAML that settles it.
 The reading is a named, ordered list of rules (:data:`PREDICATE_RULES`, :data:`KIND_RULES`), each
 tested on its own. Structure comes before words, because it holds in any language and naming:
 
-1. *Declarations win*: a predicate's ``role:`` and an object's ``kind:``.
+1. *Declarations win*: a predicate's ``role:`` and an object's ``kind:`` (the words are read for
+   a declared role too, only to tell which argument is which where the declaration says not).
 2. *Words propose*: each predicate's meaning, else its name read as words
    (:func:`cabto.scene.english.read_clause`: role, negation, which argument is the subject).
 3. *Structure decides*: who holds things (the holders are the arms, and on the dual-arm platform
@@ -49,8 +50,8 @@ __all__ = ["ARITY_ROLES", "KIND_RULES", "PARTS", "PREDICATE_RULES", "Confidence"
 
 
 def read(ts: TaskSet) -> SceneReading:
-    """The reading of ``ts``, computed once per task set object (and carried with it to worker
-    processes: it travels in the pickled object)."""
+    """The reading of ``ts``, computed once per task set object and kept on it (a worker process
+    reads its own from the task-set file it loads)."""
     got = ts.__dict__.get("_scene_reading")
     if got is not None:
         return got

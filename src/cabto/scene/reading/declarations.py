@@ -8,7 +8,7 @@ from typing import Any
 from cabto.core.tasks import TaskSet
 from cabto.errors import InputError
 from cabto.scene.english import ROLES
-from cabto.scene.reading.model import ARITY_ROLES, PART_WORDS, PARTS, Confidence, PredicateReading
+from cabto.scene.reading.model import PART_WORDS, PARTS, Confidence, PredicateReading, roles_of_arity
 
 
 def parse_role(value: Any, arity: int, where: str = "") -> PredicateReading:
@@ -54,9 +54,10 @@ def parse_role(value: Any, arity: int, where: str = "") -> PredicateReading:
     if role not in ROLES:
         raise ValueError(f"unknown role {value!r}; a role is one of {allowed}, or none for a scene constant "
                          "(optionally 'not ...')")
-    fits = ARITY_ROLES[min(arity, 2)]
+    fits = roles_of_arity(arity)
     if role not in fits:
-        raise ValueError(f"a predicate of {arity} argument(s) cannot be {role}; it can be {', '.join(fits)} or none")
+        raise ValueError(f"a predicate of {arity} argument(s) cannot be {role}; it can be "
+                         f"{', '.join(fits) + ' or ' if fits else ''}none")
     return PredicateReading("", role, False, negated, Confidence.DECLARED, (f"declared (role: {value})",), None, True)
 
 

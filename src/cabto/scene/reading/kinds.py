@@ -181,7 +181,9 @@ def kind_container(w, n, r):
     called, described = _words_of(w, n)
     if described & L.DRAWER_WORDS:
         return Kind.DRAWER, Confidence.LIKELY, "things are in it, and it is described with a drawer"
-    if described & (L.LID_WORDS - {"top", "cover", "panel", "leaf"}) and w.said_of(("open", "closed")):
+    lids = [p for p in w.ts.predicates if p.arity == 1 and w.role(p.name) in ("open", "closed")
+            and w.ts.types.is_subtype(next(o.type for o in w.ts.objects if o.name == n), p.params[0].type)]
+    if described & (L.LID_WORDS - {"top", "cover", "panel", "leaf"}) and lids:
         return Kind.DOOR, Confidence.LIKELY, "things are in it, and it is described with a door or lid"
     return Kind.BOX, Confidence.SURE, "things are in it"
 

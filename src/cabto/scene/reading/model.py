@@ -15,6 +15,11 @@ from cabto.scene.kind import Kind
 STATE_ROLES = ("open", "closed", "switchedon", "switchedoff", "full", "halffull", "empty", "clear")
 #: Roles by arity: what a predicate of that many arguments can mean.
 ARITY_ROLES = {0: ("handempty",), 1: ("holding", "handempty", *STATE_ROLES), 2: ("on", "in", "holding")}
+
+
+def roles_of_arity(arity: int) -> tuple[str, ...]:
+    """The roles a predicate of ``arity`` arguments can have (none for three or more)."""
+    return ARITY_ROLES.get(arity, ())
 #: What each argument of a relation is, by role, in the canonical order.
 PARTS = {"on": ("thing", "support"), "in": ("thing", "container"), "holding": ("arm", "thing")}
 #: Words a declaration may use for each part (``role: {on: [support, thing]}``).
@@ -66,11 +71,12 @@ class PredicateReading:
             return COMPLEMENT.get(self.role)
         return self.role
 
-    def describe(self) -> str:
+    def describe(self, arity: int = 2) -> str:
+        """The reading in words: "on(support, thing)", "not open", "no physical role"."""
         if self.role is None:
             return "no physical role" + (f" (says what can be: {self.ability})" if self.ability else "")
         order = ""
-        if self.role in PARTS:
+        if self.role in PARTS and arity == 2:
             parts = PARTS[self.role][::-1] if self.support_first else PARTS[self.role]
             order = f"({', '.join(parts)})"
         return ("not " if self.negated else "") + self.role + order

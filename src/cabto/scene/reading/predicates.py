@@ -8,8 +8,8 @@ from typing import Callable
 from cabto.scene.english import COMPLEMENT, Cue, read_clause, split_name
 from cabto.scene.kind import Kind
 from cabto.scene.reading.evidence import (Evidence, arm_objects, declared_order, functional, level_types, mentions,
-                                         moved, moves_along, trade)
-from cabto.scene.reading.model import ARITY_ROLES, PARTS, Confidence, PredicateReading
+                                         moves_along, trade)
+from cabto.scene.reading.model import PARTS, Confidence, PredicateReading, roles_of_arity
 
 
 def _cue(w: Evidence, pred, arm_types: set[str]) -> tuple[Cue | None, str]:
@@ -56,7 +56,7 @@ def rule_words(w: Evidence) -> None:
                                                       evidence=(f"{where} {cue.why}",), ability=cue.ability)
                 continue
             role = cue.role
-            if role not in ARITY_ROLES[min(pred.arity, 2)]:
+            if role not in roles_of_arity(pred.arity):
                 w.preds[pred.name] = PredicateReading(pred.name, None, evidence=(
                     f"{where} reads as {role}, which a predicate of {pred.arity} argument(s) cannot be",))
                 continue
@@ -172,7 +172,6 @@ def rule_structure_roles(w: Evidence) -> None:
     where the goals move things along it, one support each, standing on (lying in, where the
     supports open and close or things are said to be in them)."""
     arms = arm_objects(w)
-    goes = moved(w)
     opened = w.said_of(("open", "closed"))
     for pred in w.ts.predicates:
         r = w.preds.get(pred.name)
@@ -184,11 +183,15 @@ def rule_structure_roles(w: Evidence) -> None:
             continue
         a0 = {x for x, _ in pairs}
         a1 = {y for _, y in pairs}
-        if a0 <= arms and not a1 & arms and in_goal:
+        # between the arms and things nothing else rests on or in (where an arm stands is no holding),
+        # and only where no predicate is read as holding already
+        grounds = {y for _, role, _, y in w.placements() if role in ("on", "in")}
+        holding = any(p.role == "holding" for p in w.preds.values())
+        if a0 <= arms and not a1 & (arms | grounds) and in_goal and not holding:
             w.preds[pred.name] = replace(r, role="holding", confidence=Confidence.LIKELY, evidence=r.evidence + (
                 "its first arguments are the arms and its second things: holding",))
             continue
-        if a1 <= arms and not a0 & arms and in_goal:
+        if a1 <= arms and not a0 & (arms | grounds) and in_goal and not holding:
             w.preds[pred.name] = replace(r, role="holding", support_first=True, confidence=Confidence.LIKELY,
                                          evidence=r.evidence + ("its second arguments are the arms: holding",))
             continue
@@ -197,9 +200,9 @@ def rule_structure_roles(w: Evidence) -> None:
         which = functional(w, pred.name)
         if which is None:
             continue
-        things, supports = (a1, a0) if which == 1 else (a0, a1)
-        if not things & goes and not in_goal:
-            continue
+        supports = a0 if which == 1 else a1
+        if not moves_along(w, pred.name, which):
+            continue  # the goals move nothing along it: no sign it is where things rest
         containers = {y for _, role, _, y in w.placements() if role == "in"}
         inside = bool(supports & (opened | containers))
         role = "in" if inside else "on"
@@ -217,34 +220,35 @@ def rule_complements(w: Evidence) -> None:
     "open" "lid_raised" is closed); where both read as the same state, the one the words read as
     weaker is its complement."""
     unary = [p for p in w.ts.predicates if p.arity == 1]
-    for p in unary:
-        r = w.preds.get(p.name)
-        if r is None or r.declared:
-            continue
-        partners = []
-        for q in unary:
-            if q.name == p.name:
-                continue
-            rq = w.preds.get(q.name)
-            if rq is None or rq.effective not in COMPLEMENT:
-                continue
-            if trade(w, p.name, q.name):
-                partners.append((q.name, rq.effective))
-        roles = {COMPLEMENT[role] for _, role in partners}
-        if r.role is None and len(roles) == 1 and not r.ability:
-            role = roles.pop()
-            names = ", ".join(n for n, _ in partners)
-            w.preds[p.name] = replace(r, role=role, confidence=Confidence.LIKELY, evidence=r.evidence + (
-                f"it trades places with {names} ({COMPLEMENT[role]}) between the initial state and the goals, "
-                f"and is never said with it: {role}",))
-        elif r.effective in COMPLEMENT and r.effective in {role for _, role in partners}:
-            # both read as the same state: the weaker reading is the complement
-            for qn, role in partners:
-                rq = w.preds[qn]
-                if rq.effective == r.effective and r.confidence < rq.confidence:
-                    w.preds[p.name] = replace(r, role=COMPLEMENT[role], negated=False, evidence=r.evidence + (
-                        f"but {qn} says {role} more surely and trades places with it: {COMPLEMENT[role]}",))
-                    break
+    for _ in range(len(unary)):  # each pass reads a snapshot: the file's order decides nothing
+        seen = dict(w.preds)
+        for p in unary:
+            _complement(w, p, unary, seen)
+        if w.preds == seen:
+            break
+
+
+def _complement(w: Evidence, p, unary, seen: dict) -> None:
+    r = seen.get(p.name)
+    if r is None or r.declared:
+        return
+    partners = [(q.name, rq.effective) for q in unary if q.name != p.name
+                and (rq := seen.get(q.name)) is not None and rq.effective in COMPLEMENT and trade(w, p.name, q.name)]
+    roles = {COMPLEMENT[role] for _, role in partners}
+    if r.role is None and len(roles) == 1 and not r.ability:
+        role = roles.pop()
+        names = ", ".join(n for n, _ in partners)
+        w.preds[p.name] = replace(r, role=role, confidence=Confidence.LIKELY, evidence=r.evidence + (
+            f"it trades places with {names} ({COMPLEMENT[role]}) between the initial state and the goals, "
+            f"and is never said with it: {role}",))
+    elif r.effective in COMPLEMENT and r.effective in {role for _, role in partners}:
+        # both read as the same state: the weaker reading is the complement
+        for qn, role in partners:
+            rq = seen[qn]
+            if rq.effective == r.effective and r.confidence < rq.confidence:
+                w.preds[p.name] = replace(r, role=COMPLEMENT[role], negated=False, evidence=r.evidence + (
+                    f"but {qn} says {role} more surely and trades places with it: {COMPLEMENT[role]}",))
+                return
 
 
 def rule_hand_states(w: Evidence) -> None:
@@ -262,17 +266,15 @@ def rule_hand_states(w: Evidence) -> None:
         if r.role in ("empty", "clear") and (p.arity == 0 or p.arity == 1 and p.params[0].type in arm_types):
             w.preds[p.name] = replace(r, role="handempty", evidence=r.evidence + ("said of the hand: the hand is empty",))
         elif r.role in ("empty", "clear") and p.arity == 1:
-            objs = set(w.objects_of(p.params[0].type))
             said = {a.args[0] for st in w.states for a in st if a.predicate == p.name and a.args}
             vessels = w.said_of(("full", "halffull")) | {o for t in level_types(w) for o in w.objects_of(t)}
             stack = said & movers & supports
             if r.role == "empty" and stack and not said & vessels and not (said & (supports - movers)):
                 w.preds[p.name] = replace(r, role="clear", evidence=r.evidence + (
                     "said of things that themselves rest on others: clear",))
-            elif r.role == "clear" and said and not said & movers and said <= supports | objs:
-                if said - movers:
-                    w.preds[p.name] = replace(r, role="empty", evidence=r.evidence + (
-                        "said of supports that never move: empty",))
+            elif r.role == "clear" and said and not said & movers and said <= supports:
+                w.preds[p.name] = replace(r, role="empty", evidence=r.evidence + (
+                    "said of supports that never move: empty",))
 
 
 def rule_static(w: Evidence) -> None:

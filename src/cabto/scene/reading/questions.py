@@ -26,7 +26,7 @@ def rule_questions(w: Evidence) -> None:
         elif r.role is not None and r.confidence == Confidence.GUESS and p.name in in_goals:
             w.questions.append(Question(
                 f"predicate {p.name}", f"predicates.{p.name}",
-                f"a goal names it, and it is read as {r.describe()} only by a guess ({'; '.join(r.evidence)})",
+                f"a goal names it, and it is read as {r.describe(p.arity)} only by a guess ({'; '.join(r.evidence)})",
                 r.yaml_line(p.arity) + "  (if that is what it means)"))
     in_goal_atoms = {x for _, g in w.ts.goals for a in g for x in a.args}
     acted = {x for st in w.states for a in st for x in a.args}
@@ -49,6 +49,12 @@ def rule_questions(w: Evidence) -> None:
             "name and a place has no precondition it could state (cabto import pddl adds its own)",
             f"holding: {{args: [{arm}object], role: holding}} and handempty: {{args: [{arm.rstrip(', ')}], "
             f"role: handempty}} (and handempty({arms[0] if arms else ''}) in init)"))
+    nullary = [p.name for p in w.ts.predicates if p.arity == 0 and (r := w.preds.get(p.name)) and r.role == "handempty"]
+    if w.ts.platform == Platform.DUAL_ARM and nullary:
+        w.questions.append(Question(
+            f"predicate {nullary[0]}", f"predicates.{nullary[0]}",
+            "it says a hand is empty without naming the arm, and there are two: it could never be observed",
+            "args: [ARM_TYPE]  (the arm whose hand it is, with each atom naming it)"))
     if w.ts.platform == Platform.DUAL_ARM and len(arms) != 2:
         cands = [o.name for o in w.ts.objects if o.name not in arms][:2]
         w.questions.append(Question(
@@ -60,6 +66,9 @@ def rule_questions(w: Evidence) -> None:
 def _guess_line(w: Evidence, p) -> str:
     """The ``role:`` line to add, with the other values it may take."""
     unverified = "; none if no sensor can tell it (its effects then go unverified)"
+    if p.arity > 2:
+        return ("role: none  (no role relates three things: no sensor can tell it, its effects go unverified; or "
+                "state it with predicates of one or two arguments)")
     if p.arity == 2:
         return "role: {on: [thing, support]}  (or {in: [thing, container]}, {holding: [arm, thing]}" + unverified + ")"
     if p.arity == 1:
