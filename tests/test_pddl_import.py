@@ -181,3 +181,17 @@ def test_a_typed_problem_with_a_hand_predicate_learns_the_models_its_task_set_le
         text = (tmp_path / label / "domain.pddl").read_text().lower()
         runs[label] = text[text.index("(:action"):]
     assert runs["own"] == runs["imported"]
+
+
+def test_a_task_set_goal_may_ask_that_something_not_hold():
+    from cabto.io.taskset import dump_taskset, parse_taskset
+
+    text = resolve_taskset_path("tidy_home").read_text().replace(
+        'hard: ["In(banana, fridge)", "IsClosed(fridge)"]', 'hard: ["In(banana, fridge)", "not IsOpened(fridge)"]')
+    assert "not IsOpened" in text
+    ts = parse_taskset(text, "tidy.yaml")
+    assert dict(ts.goals)["hard"] == {Atom("In", ("banana", "fridge")), Atom("not_IsOpened", ("fridge",))}
+    assert {a for a in ts.init if a.predicate == "not_IsOpened"} == {Atom("not_IsOpened", ("fridge",)),
+                                                                     Atom("not_IsOpened", ("cabinet",))}
+    assert read(ts).predicates["not_IsOpened"].effective == "closed"
+    assert parse_taskset(dump_taskset(ts)) == ts  # written back, it reads the same

@@ -221,14 +221,18 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
 
     vocab = at(("objects",), lambda: at(("predicates",), lambda: Vocabulary(types, tuple(preds), tuple(objects))))
 
-    def atoms(texts: list[str], path: tuple, where: str) -> frozenset[Atom]:
+    negatives: dict[str, frozenset[Atom]] = {}  # goal -> the atoms it asks not to hold ("not Open(door)")
+
+    def atoms(texts: list[str], path: tuple, where: str, negated: set | None = None) -> frozenset[Atom]:
         out = set()
         for i, t in enumerate(texts):
-            a = at(path + (i,), lambda: parse_atom(t))
+            text = t.strip() if isinstance(t, str) else t
+            negative = isinstance(text, str) and text[:4].lower() == "not " and negated is not None
+            a = at(path + (i,), lambda: parse_atom(text[4:].strip() if negative else t))
             if not a.is_ground:
                 raise fail(f"atom {a}: parameters ('?x') are not allowed here", path + (i,))
             at(path + (i,), lambda: vocab.check_atom(a, where))
-            out.add(a)
+            (negated.add(a) if negative else out.add(a))
         return frozenset(out)
 
     init = atoms(spec.init, ("init",), "init")
@@ -241,7 +245,10 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
                        "with a letter)", ("goals", gname))
         if not texts:
             raise fail(f"goal {gname!r} is empty", ("goals", gname))
-        goals.append((str(gname), atoms(texts, ("goals", gname), f"goal {gname!r}")))
+        negated: set[Atom] = set()
+        goals.append((str(gname), atoms(texts, ("goals", gname), f"goal {gname!r}", negated)))
+        if negated:
+            negatives[str(gname)] = frozenset(negated)
     scene = dict(spec.scene)
     names = {o.name for o in objects}
     for name, g in (scene.get("geometry") or {}).items():  # given as a scene hint directly
@@ -271,6 +278,10 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         spec.name, types, tuple(preds), tuple(objects), init, tuple(goals),
         spec.platform, spec.description, scene,
     )
+    if negatives:  # each a goal of its own: a predicate not_P, observed as the negation of P's role
+        from cabto.scene.robot_state import negations_as_goals
+
+        ts = at(("goals",), lambda: negations_as_goals(ts, negatives))
     at(("name",), ts.validate)
     return ts
 
