@@ -195,3 +195,43 @@ def test_a_task_set_goal_may_ask_that_something_not_hold():
                                                                      Atom("not_IsOpened", ("cabinet",))}
     assert read(ts).predicates["not_IsOpened"].effective == "closed"
     assert parse_taskset(dump_taskset(ts)) == ts  # written back, it reads the same
+
+
+def test_next_to_is_read_observed_and_realised_side_by_side():
+    """"The cube stands next to the other cube": both on one support, centres close; the arrangement
+    sets asked pairs side by side and keeps the others apart, and observation tells them."""
+    import random
+
+    from cabto.plugins.registry import PluginRegistry
+    from cabto.scene.semantics import BESIDE
+
+    ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_beside.yaml")
+    assert read(ts).roles["NextTo"] == "beside"
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0)
+        start = sim.observe()
+        assert not any(a.predicate == "NextTo" for a in start)  # nothing side by side unless asked
+        state = sim.sample_state(frozenset({Atom("NextTo", ("green", "blue"))}), random.Random(1))
+        sim.reset(state)
+        seen = sim.observe()
+        assert {Atom("NextTo", ("green", "blue")), Atom("NextTo", ("blue", "green"))} <= seen
+        assert Atom("NextTo", ("red", "green")) not in seen and Atom("NextTo", ("red", "blue")) not in seen
+        gx, gy, _ = sim.robot().position("green")
+        bx, by, _ = sim.robot().position("blue")
+        assert ((gx - bx) ** 2 + (gy - by) ** 2) ** 0.5 <= BESIDE
+    finally:
+        sim.close()
+
+
+@pytest.mark.slow
+def test_things_set_side_by_side_are_learned_and_deployed(cli, tmp_path):
+    code, _, err = cli("ground", Path(__file__).resolve().parent / "data" / "dev_beside.yaml", "--out", tmp_path,
+                       "-q", "--jobs", "2")
+    assert code == 0, err
+    models = {a["model"]["name"]: a["model"] for a in json.loads((tmp_path / "system.json").read_text())["actions"]}
+    beside = next(m for n, m in models.items() if n.startswith("PlaceBeside"))
+    assert "NextTo(?x, ?y)" in beside["add"] and "On(?y, ?s)" in beside["pre"]
+    code, out, err = cli("run", Path(__file__).resolve().parent / "data" / "dev_beside.yaml", "--system",
+                         tmp_path / "system.json", "--goal", "pair", "--out", tmp_path / "run")
+    assert code == 0 and "pair: reached" in out + err, out + err

@@ -123,6 +123,15 @@ def catalogue(ts) -> list[Skill]:
         skill("stack", stack_targets)
     if box_targets:
         skill("put_in", box_targets)
+    beside = [n for n, r in sem.roles.items() if r == "beside" and sem.preds[n].arity == 2]
+    neighbours = sorted({y for n in beside for x in graspable for y in movables if y != x
+                         and (sem.fits(sem.preds[n], (x, y)) or sem.fits(sem.preds[n], (y, x)))})
+    tables = supports("on", {"surface"})
+    if neighbours and tables:  # put the held ?x down on ?s beside ?y standing there
+        params = arm_param + (x, Parameter("y", _lca(ts, neighbours)), Parameter("s", _lca(ts, tables)))
+        out.append(Skill("place_beside", params, "put the held ?x down on ?s beside ?y, which stands there"
+                         + (" (?r is the arm)" if arm_param else ""), hyper, frozenset({"physics"}),
+                         arm_objs + (tuple(graspable), tuple(neighbours), tuple(tables))))
     chests = sorted(n for n, k in kinds.items() if k in ("door", "drawer", "appliance"))
     lid_roles = {r for r in sem.roles.values()} & {"open", "closed"}
     if chests and lid_roles:

@@ -78,6 +78,8 @@ AT_PREPS = frozenset({"at"})
 #: Prepositions of standing beside, for an arm beside its table or fixture (grammar): said of two
 #: things that are not arms they relate neighbours, not a support.
 NEAR_PREPS = frozenset({"beside", "by", "near", "alongside", "before", "facing", "next", "adjacent", "front"})
+#: Words of two things side by side on one support: "next to", "beside" (grammar, thesaurus of "beside").
+BESIDE_WORDS = frozenset({"beside", "next", "alongside", "adjacent", "abut", "neighbour", "neighbor", "nextto"})
 #: Verbs of position whose subject is what rests (verbs of position, thesaurus).
 REST_VERBS = frozenset({"rest", "stand", "sit", "lie", "lay", "perch", "set", "place", "put", "position", "balance",
                         "mount", "seat", "lodge", "park", "sit", "stack", "pile", "settle", "land", "hang",

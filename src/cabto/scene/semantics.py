@@ -19,6 +19,8 @@ Decisions, documented because a model must agree with them:
 - ``IsOpened(c)``: the lid is open past 1 rad; ``IsClosed(c)``: within 0.08 rad
   of shut (in between, neither). ``IsSwitchedOn/Off(d)``: the latched state of
   the device's button.
+- ``Beside(x, y)``: ``x`` and ``y`` rest on the same support, their centres at most
+  :data:`BESIDE` apart (either order).
 - ``IsEmpty(p)``: nothing rests on a place, nothing lies in a container; a
   vessel holds at most one particle of liquid. ``IsFull``: at least three
   quarters of a vessel's capacity; ``IsHalfFull``: a quarter to three quarters.
@@ -35,6 +37,11 @@ from cabto.scene.orientation import canonical
 from cabto.scene.reading import read
 
 
+#: How far apart (m, centre to centre) two things on one support may be and still be side by side:
+#: two 4 cm cubes with a finger's room between them (3.5 cm) are 7.5 cm apart.
+BESIDE = 0.12
+
+
 @dataclass
 class Facts:
     """The physical situation, in the few relations every recognized predicate is computed from."""
@@ -46,6 +53,7 @@ class Facts:
     fill: dict[str, int] = field(default_factory=dict)  # vessel -> particles inside
     door: dict[str, str | None] = field(default_factory=dict)  # container -> "open", "closed" or None
     switched: dict[str, bool] = field(default_factory=dict)  # device -> on
+    near: set[frozenset[str]] = field(default_factory=set)  # pairs side by side on one support
 
 
 class Semantics:
@@ -181,6 +189,8 @@ class Semantics:
                 cands = [(o,) for o, st in f.door.items() if st == role]
             elif role in ("switchedon", "switchedoff"):
                 cands = [(o,) for o, on in f.switched.items() if on == (role == "switchedon")]
+            elif role == "beside":  # side by side on one support, either way round
+                cands = [(x, y) for pair in f.near for x, y in (tuple(pair), tuple(pair)[::-1])]
             elif role in ("full", "halffull"):
                 cands = [(o,) for o, k in self.kinds.items()
                          if k == "vessel" and self.level(f.fill.get(o, 0)) == role]

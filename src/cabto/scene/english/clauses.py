@@ -435,6 +435,9 @@ def _by_preposition(c: Clause, pos, order, arms, negated, ground_noun, verb: str
     near = c.find(L.NEAR_PREPS | L.AT_PREPS)
     if near >= 0 and (arms or c.has(L.ROBOT_NAMES)):
         return cue("on", "figure", f"'{c.toks[near].text}' (where an arm stands)", at=near)
+    beside = c.find(L.BESIDE_WORDS)
+    if beside >= 0:  # two things side by side: "the cup stands next to the kettle"
+        return cue("beside", "figure", f"'{c.toks[beside].text}' (side by side)", at=beside)
     at = c.find(L.AT_PREPS)
     if at >= 0:
         return cue("on", "figure", f"'{c.toks[at].text}'", 1, at=at)

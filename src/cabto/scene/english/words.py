@@ -12,7 +12,7 @@ from cabto.scene import lexicon as L
 
 #: The physical roles a predicate can have.
 ROLES = ("on", "in", "holding", "handempty", "clear", "empty", "full", "halffull", "open", "closed",
-         "switchedon", "switchedoff")
+         "switchedon", "switchedoff", "beside")
 #: Roles that are the exact opposite of each other: "not open" is read as closed.
 COMPLEMENT = {"open": "closed", "closed": "open", "switchedon": "switchedoff", "switchedoff": "switchedon"}
 #: What the first argument of a relation is, given what its subject is and the other way round.

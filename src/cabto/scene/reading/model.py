@@ -14,7 +14,7 @@ from cabto.scene.kind import Kind
 #: Roles of one-argument predicates that are states of a fixture or a vessel.
 STATE_ROLES = ("open", "closed", "switchedon", "switchedoff", "full", "halffull", "empty", "clear")
 #: Roles by arity: what a predicate of that many arguments can mean.
-ARITY_ROLES = {0: ("handempty",), 1: ("holding", "handempty", *STATE_ROLES), 2: ("on", "in", "holding")}
+ARITY_ROLES = {0: ("handempty",), 1: ("holding", "handempty", *STATE_ROLES), 2: ("on", "in", "holding", "beside")}
 
 
 def roles_of_arity(arity: int) -> tuple[str, ...]:

@@ -18,6 +18,7 @@ from cabto.scene import Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.panda import DOWN, HOME, side
 from cabto.sim.pybullet.scene import CHEST_SIDE, REACH_IN, REACH_OUT, WALL, ObjectSpec
+from cabto.scene.semantics import BESIDE
 from cabto.sim.pybullet.observation import article
 
 
@@ -267,7 +268,11 @@ class Arrangement:
             xyz = (tgt.xy[0], tgt.xy[1], self.top(target) + hz + 0.001)
         elif tgt.kind == Kind.SURFACE:
             prefer = self._spots.get(o.name) if self._spots_for == state else o.xy
-            xy = self.free_spot(target, o, occupied, prefer=prefer, vessels=vessels_at.get(target, ()))
+            ref = next((y for a in state if self.semantics.roles.get(a.predicate) == "beside" and o.name in a.args
+                        for y in a.args if y != o.name and y in placed), None)
+            xy = self.beside_spot(target, o, ref, occupied) if ref is not None else None
+            xy = xy or self.free_spot(target, o, occupied, prefer=prefer, vessels=vessels_at.get(target, ()),
+                                      apart=self._beside and ref is None)
             self._new_spots[o.name] = xy
             if xy is None:
                 raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
@@ -321,11 +326,30 @@ class Arrangement:
                 return True
         return False
 
-    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None, vessels=()):
+    def beside_spot(self, surface: str, o: ObjectSpec, ref: str, occupied=None, arm=None):
+        """A free spot on ``surface`` for ``o`` beside ``ref`` (centres at most ``BESIDE`` apart), the
+        nearest free one round it; None if there is none."""
+        rx, ry = p.getBasePositionAndOrientation(self.body(ref), physicsClientId=self.world.cid)[0][:2]
+        q = self.spec.objects[ref]
+        d = max(q.half[0], q.half[1]) + max(o.half[0], o.half[1]) + 0.025
+        for k in range(12):
+            a = 2 * math.pi * k / 12
+            want = (rx + d * math.cos(a), ry + d * math.sin(a))
+            got = self.free_spot(surface, o, occupied, prefer=want, arm=arm, apart=True, beside=ref)
+            if got is not None and math.hypot(got[0] - rx, got[1] - ry) <= BESIDE:
+                return got
+        return None
+
+    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None, vessels=(),
+                  apart: bool | None = None, beside: str | None = None):
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none);
         with ``arm``, one that arm reaches (else one some arm working on the surface reaches).
         ``occupied`` and ``vessels`` (x, y): what an arrangement has placed so far; without
-        ``occupied``, what stands on the surface now."""
+        ``occupied``, what stands on the surface now. Where the task set relates things side by
+        side (``apart``, the default then), the spot is further than ``BESIDE`` from every other
+        thing on the surface but ``beside``: nothing is side by side unless asked."""
+        if apart is None:
+            apart = self._beside
         s = self.spec.objects[surface]
         vessels = list(vessels)
         if occupied is None:
@@ -340,6 +364,10 @@ class Arrangement:
                         vessels.append((pos[0], pos[1]))
         # Footprints are axis-aligned rectangles (objects are reset and placed upright, yaw 0).
         taken = list(occupied.get(surface, []))
+        ref = None
+        if beside is not None:
+            ref = p.getBasePositionAndOrientation(self.body(beside), physicsClientId=self.world.cid)[0][:2]
+        neighbours = [(tx, ty) for tx, ty, _, _ in taken if ref is None or math.hypot(tx - ref[0], ty - ref[1]) > 1e-3]
         taken += [(q.xy[0], q.xy[1], q.half[0], q.half[1]) for q in self.spec.objects.values()
                   if q.kind in (Kind.PLACE, Kind.SURFACE) and q.support == surface]
         hx, hy = o.half[0], o.half[1]
@@ -385,6 +413,8 @@ class Arrangement:
                 if o.kind != Kind.VESSEL and gap == gaps[0] and any(
                         self._corridor_blocked(b, v, [(xy[0], xy[1], hx, hy)], True, margin=0.03, length=0.4)
                         for v in vessels for b in vessel_bases):
+                    continue
+                if apart and any(math.hypot(xy[0] - nx, xy[1] - ny) <= BESIDE + 0.01 for nx, ny in neighbours):
                     continue
                 if all(abs(xy[0] - tx) > hx + thx + gap or abs(xy[1] - ty) > hy + thy + gap
                        for tx, ty, thx, thy in taken):

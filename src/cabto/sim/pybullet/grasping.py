@@ -143,6 +143,20 @@ def place(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     yield from _drop(sim, arm, x, xy, sim.top(s), hp)
 
 
+def place_beside(sim, arm, x: str, y: str, s: str, hp) -> Iterator[int]:
+    """Put the held ``x`` down on ``s``, beside ``y`` standing there."""
+    if sim.spec.objects[s].kind != Kind.SURFACE:
+        raise PolicyFailure(f"{s} is not a table")
+    if sim.facts().support.get(y) != s:
+        raise PolicyFailure(f"{y} does not stand on {s}: there is nothing to put {x} beside there")
+    if arm.held == sim.body(x):
+        yield from navigate(sim, arm, s)
+    xy = sim.beside_spot(s, sim.spec.objects[x], y, arm=arm)
+    if xy is None:
+        raise PolicyFailure(f"there is no free spot beside {y} on {s}")
+    yield from _drop(sim, arm, x, xy, sim.top(s), hp)
+
+
 def stack(sim, arm, x: str, s: str, hp) -> Iterator[int]:
     if sim.spec.objects[s].kind not in (Kind.ITEM, Kind.BOX):
         raise PolicyFailure(f"{s} is not something to stack on")

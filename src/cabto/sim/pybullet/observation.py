@@ -8,11 +8,14 @@ computed from.
 from __future__ import annotations
 
 
+import math
+
 import pybullet as p
 
 from cabto.core.atoms import Atom
 from cabto.plugins.interfaces import UnrealizableState
 from cabto.scene import FIXTURES, Facts, Kind
+from cabto.scene.semantics import BESIDE
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.scene import WALL, ObjectSpec
 
@@ -86,6 +89,10 @@ class Observation:
                     sup = None
             if sup is not None:
                 f.support[o.name] = sup
+        if self._beside:  # things side by side on one support
+            on = [(x, s, poses[x][0]) for x, s in f.support.items() if x in poses]
+            f.near = {frozenset((x, y)) for i, (x, s, a) in enumerate(on) for y, t, b in on[i + 1:]
+                      if s == t and math.hypot(a[0] - b[0], a[1] - b[1]) <= BESIDE}
         f.fill = self.fill_counts()
         for name in self.chests:
             f.door[name] = self.door_state(name)

@@ -27,6 +27,7 @@ from cabto.sim.pybullet.scene import yaw_of
 #: function(sim, arm or (arm, arm), *objects, hyperparameters).
 PROGRAMS = {
     "pick": (grasping.pick, 1, 2), "place": (grasping.place, 1, 2), "stack": (grasping.stack, 1, 2),
+    "place_beside": (grasping.place_beside, 1, 3),
     "put_in": (grasping.put_in, 1, 2), "pour": (vessels.pour, 1, 3), "open": (lids.open_, 1, 1),
     "close": (lids.close, 1, 1), "press": (lids.press, 1, 1),
     "handover": (two_arms.handover, 2, 1), "lift_together": (two_arms.lift_together, 2, 2),

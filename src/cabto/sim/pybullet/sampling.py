@@ -117,6 +117,10 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
             else:
                 for arm in t.split("|"):
                     f.held[arm] = x
+        pairs = [a.args for a in required if sim.semantics.roles.get(a.predicate) == "beside" and len(a.args) == 2]
+        if any(f.support.get(x) is None or f.support.get(x) != f.support.get(y) for x, y in pairs):
+            continue  # side by side: on one support
+        f.near = {frozenset(xy) for xy in pairs}
         f.fill = _sample_fill(sim, required, rng)
         if f.fill is None:
             continue

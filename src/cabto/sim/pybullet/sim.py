@@ -92,6 +92,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                 for link in (8,) + FINGERS:
                     p.setCollisionFilterPair(arm.body, q, link, -1, 0, physicsClientId=w.cid)
         self.semantics = Semantics(taskset, self.kinds, capacity=self.spec.capacity)
+        self._beside = "beside" in self.semantics.roles.values()
         for i, o in enumerate(self.movables()):  # parked apart, out of the way
             p.resetBasePositionAndOrientation(self.body(o.name), (5 + 0.3 * i, 5, 1), (0, 0, 0, 1),
                                               physicsClientId=w.cid)
