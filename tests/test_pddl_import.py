@@ -235,3 +235,13 @@ def test_things_set_side_by_side_are_learned_and_deployed(cli, tmp_path):
     code, out, err = cli("run", Path(__file__).resolve().parent / "data" / "dev_beside.yaml", "--system",
                          tmp_path / "system.json", "--goal", "pair", "--out", tmp_path / "run")
     assert code == 0 and "pair: reached" in out + err, out + err
+
+
+def test_validate_accepts_a_negative_goal_and_says_how_import_asks_it_while_plan_refuses_it(cli):
+    dom, prob = DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl"
+    code, out, err = cli("validate", dom, prob)
+    assert code == 0 and "2 goal atoms and 1 negated (cabto import pddl asks each as a goal of its own)" in \
+        " ".join(out.split()), out + err
+    code, out, err = cli("plan", prob, "--domain", dom, "--out", DEV.parent / "never_written")
+    assert code == 1 and "negative goal (not open(cabinet_n_01_1)) is not supported" in err
+    assert not (DEV.parent / "never_written").exists()

@@ -73,9 +73,11 @@ def _validate_one(path: Path, domains: dict[str, tuple[Path, str]]) -> str:
         if found is None:
             raise InputError(f"no domain for this problem (domain {dname!r}); give its domain file too", file=str(path))
         dpath, dtext = found
-        model = P.load_pddl(dpath, [path])
+        model = P.load_pddl(dpath, [path], negative_goals=True)
         t = model.tasks[0]
-        return f"PDDL problem {t.name!r} for domain {model.domain.name!r}: {len(t.objects)} objects, {len(t.goal)} goal atoms"
+        negated = len(model.negative_goals.get(t.name, ()))
+        return (f"PDDL problem {t.name!r} for domain {model.domain.name!r}: {len(t.objects)} objects, {len(t.goal)} goal "
+                f"atoms" + (f" and {negated} negated (cabto import pddl asks each as a goal of its own)" if negated else ""))
     if path.suffix == ".pddl" or text.lstrip().startswith("("):
         raise InputError("not a PDDL domain or problem: expected '(define (domain ...' or '(define (problem ...'",
                          file=str(path), line=1)
