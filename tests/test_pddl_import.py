@@ -245,3 +245,28 @@ def test_validate_accepts_a_negative_goal_and_says_how_import_asks_it_while_plan
     code, out, err = cli("plan", prob, "--domain", dom, "--out", DEV.parent / "never_written")
     assert code == 1 and "negative goal (not open(cabinet_n_01_1)) is not supported" in err
     assert not (DEV.parent / "never_written").exists()
+
+
+HELD_OUT = Path(__file__).resolve().parent / "data" / "pddl_heldout"
+
+
+def _held_out_problems():
+    import yaml
+
+    platforms = yaml.safe_load((HELD_OUT / "platforms.yaml").read_text())
+    assert platforms, "no held-out PDDL problems"
+    return sorted(platforms.items())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, platform", _held_out_problems())
+def test_a_held_out_problem_written_for_another_system_imports_and_grounds(cli, tmp_path, name, platform):
+    """Written by a helper that had read neither src/ nor tests/data, in the style of household
+    benchmark suites; committed apart from any change to the import or the reader."""
+    out = tmp_path / f"{name}.yaml"
+    code, _, err = cli("import", "pddl", HELD_OUT / f"{name}_domain.pddl", HELD_OUT / f"{name}_problem.pddl",
+                       "--out", out, "--platform", platform)
+    assert code == 0, err
+    code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
+    assert code == 0, err
+    assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0

@@ -1,0 +1,5 @@
+(define (domain household_putting_away_dishes)
+  (:requirements :strips :typing)
+  (:types mug_n_04 bowl_n_01 cabinet_n_01 table_n_02 floor_n_01 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (nextto ?o1 ?o2) (onfloor ?o1 ?o2) (open ?o1))
+)

@@ -1,0 +1,5 @@
+(define (domain household_putting_away_laundry)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types sock_n_01 towel_n_01 cabinet_n_01 table_n_02 floor_n_01 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (onfloor ?o1 ?o2) (open ?o1))
+)

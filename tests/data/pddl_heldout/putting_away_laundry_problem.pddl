@@ -1,0 +1,10 @@
+(define (problem putting_away_laundry_0)
+  (:domain household_putting_away_laundry)
+  (:objects sock_n_01_1 sock_n_01_2 - sock_n_01 towel_n_01_1 - towel_n_01 cabinet_n_01_1 - cabinet_n_01
+            table_n_02_1 - table_n_02 floor_n_01_1 - floor_n_01 agent_n_01_1 - agent_n_01)
+  (:init (ontop sock_n_01_1 table_n_02_1) (ontop sock_n_01_2 table_n_02_1)
+         (ontop towel_n_01_1 table_n_02_1) (open cabinet_n_01_1)
+         (onfloor agent_n_01_1 floor_n_01_1))
+  (:goal (and (inside sock_n_01_1 cabinet_n_01_1) (inside sock_n_01_2 cabinet_n_01_1)
+              (not (open cabinet_n_01_1))))
+)

@@ -1,0 +1,5 @@
+(define (domain household_stocking_pantry)
+  (:requirements :strips :typing)
+  (:types apple_n_01 can_n_01 lamp_n_02 shelf_n_01 table_n_02 floor_n_01 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (onfloor ?o1 ?o2) (toggled_on ?o1))
+)

@@ -1,0 +1,5 @@
+(define (domain household_tidying_toys)
+  (:requirements :strips :typing)
+  (:types teddy_n_01 ball_n_01 block_n_01 bin_n_01 table_n_02 floor_n_01 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (inside ?o1 ?o2) (nextto ?o1 ?o2) (onfloor ?o1 ?o2) (touching ?o1 ?o2))
+)
