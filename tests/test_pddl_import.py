@@ -148,12 +148,55 @@ goals:
         build_spec(ts)
 
 
+def _domain_with(tmp_path, domain: str, problem: str, old: str, new: str):
+    """The dev problem ``domain``/``problem`` with ``old`` replaced by ``new`` in its domain file."""
+    text = (DEV / f"{domain}_domain.pddl").read_text()
+    assert old in text
+    (tmp_path / "d.pddl").write_text(text.replace(old, new))
+    return taskset_from_pddl(load_pddl(tmp_path / "d.pddl", [DEV / f"{problem}_problem.pddl"], negative_goals=True),
+                             platform="mobile")
+
+
+def test_a_converse_or_negation_no_atom_uses_is_declared_unobserved(tmp_path):
+    """``under`` beside ``ontop``, with no atom of ``under``: observed, it would hold of every table
+    under a book while the initial state says nothing of it, and nothing would be learned."""
+    ts = imported("sorting_stationery", "dual-arm")
+    assert ts.scene_dict()["unobserved_restatements"] == ["under"]
+    r = read(ts)
+    assert r.predicates["under"].role is None and "under" not in r.roles
+    assert r.roles["ontop"] == "on"
+    # a negation no atom uses: "closed" beside a used "open" (the cupboard with an open door to start)
+    opened = _domain_with(tmp_path, "cupboard", "cupboard", "(open ?o1)", "(open ?o1) (closed ?o1)")
+    assert opened.scene_dict()["unobserved_restatements"] == ["closed"]
+
+
+def test_an_unused_predicate_with_a_role_of_its_own_is_still_observed(tmp_path):
+    """Unused because nothing starts open or inside: kept (the cupboard's ``open`` is used only by its
+    negative goal, the books' ``inside`` by nothing, and no other predicate says either)."""
+    cup = imported("cupboard", "mobile")
+    assert "unobserved_restatements" not in cup.scene_dict() and read(cup).roles["open"] == "open"
+    books = imported("books", "mobile")
+    assert "unobserved_restatements" not in books.scene_dict() and read(books).roles["inside"] == "in"
+    # an unused predicate with no role at all is no restatement either
+    other = _domain_with(tmp_path, "sorting_stationery", "sorting_stationery", "(under ?o1 ?o2)",
+                         "(under ?o1 ?o2) (qx17 ?o1)")
+    assert other.scene_dict()["unobserved_restatements"] == ["under"]
+
+
+@pytest.mark.parametrize("word", ["beneath", "supports", "underneath"])
+def test_a_converse_in_other_words_is_a_restatement_too(tmp_path, word):
+    """The rule reads roles, not spellings: the converse said in other words."""
+    ts = _domain_with(tmp_path, "sorting_stationery", "sorting_stationery", "(under ?o1 ?o2)", f"({word} ?o1 ?o2)")
+    assert ts.scene_dict()["unobserved_restatements"] == [word]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name, platform", [("books", "mobile"), ("cupboard", "mobile"), ("fruit", "single-arm"),
-                                            ("pass", "dual-arm")])
+                                            ("pass", "dual-arm"), ("sorting_stationery", "dual-arm")])
 def test_a_problem_written_for_another_system_imports_and_grounds(cli, tmp_path, name, platform):
     """Untyped predicates, objects typed by dictionary senses, no predicate for the hand, the robot
-    and the floor as objects, a negative goal (the cupboard), "next to" (where the two arms stand)."""
+    and the floor as objects, a negative goal (the cupboard), "next to" (where the two arms stand), a
+    relation's converse that no atom uses (sorting stationery's ``under``)."""
     out = tmp_path / f"{name}.yaml"
     code, _, err = cli("import", "pddl", DEV / f"{name}_domain.pddl", DEV / f"{name}_problem.pddl", "--out", out,
                        "--platform", platform)

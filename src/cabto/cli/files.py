@@ -169,6 +169,11 @@ def import_pddl(
     for goal, atoms in (ts.scene_dict().get("negated_goals") or {}).items():
         err_console().print(f"goal {goal}: {', '.join(atoms)}: each asked as a predicate of its own (added, "
                             "observed as the negation)")
+    restated = ts.scene_dict().get("unobserved_restatements") or []
+    if restated:
+        err_console().print(f"{', '.join(restated)}: no atom of the problems uses {'it' if len(restated) == 1 else 'them'} "
+                            "and each restates a predicate they use: declared role: none (not observed; delete "
+                            "the declaration to observe it)")
     generated = ts.scene_dict().get("generated_meanings") or []
     if generated:
         err_console().print(f"{len(generated)} predicates have no meaning; one was generated from each name "

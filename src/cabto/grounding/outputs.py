@@ -294,6 +294,11 @@ def vocabulary_notes(ts) -> list[str]:
     if negations:
         notes.append(f"added by cabto: {', '.join(negations)}, each the negation of the predicate it names, for the "
                      "goals that ask that something not hold")
+    restated = ts.scene_dict().get("unobserved_restatements") or []
+    if restated:
+        notes.append(f"not observed by cabto: {', '.join(restated)} (no atom of the problems uses "
+                     f"{'it' if len(restated) == 1 else 'them'}, and each restates a predicate they use; "
+                     "declared role: none)")
     inferred = ts.scene_dict().get("inferred_types") or []
     if inferred:
         notes.append(f"types inferred by cabto from how the atoms use each object: {', '.join(inferred)} (the "

@@ -111,7 +111,45 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
         ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if not p.meaning else p
                                           for p in ts.predicates), scene=scene)
     ts = with_robot_state(ts) if robot_state else ts
-    return negations_as_goals(ts, model.negative_goals)
+    return negations_as_goals(unobserved_restatements(ts, model.negative_goals), model.negative_goals)
+
+
+#: The scene hint that lists the predicates an import leaves unobserved (role: none).
+RESTATEMENTS = "unobserved_restatements"
+
+
+def unobserved_restatements(ts: TaskSet, negatives: dict | None = None) -> TaskSet:
+    """``ts`` with each predicate that no atom uses (of the initial state, the goals, or the
+    negative goals ``negatives``) and that restates one an atom uses declared
+    ``role: none`` (listed in the scene hint ``unobserved_restatements``).
+
+    A domain written for another system often declares a relation and its converse or its negation
+    (``ontop`` and ``under``, ``open`` and ``closed``) while its problems state only one of them.
+    Observed, the unused one holds wherever the used one says (``under(table, notebook)`` of every
+    book on a table), yet the initial state never lists it: the models learned would need atoms no
+    state the planner reaches contains, and nothing is grounded. A predicate is a restatement where
+    the reader gives it the role, or the complement of the role, that a used predicate of the same
+    arity has; one with a role of its own (``holding`` unused because the hands start empty, ``open``
+    unused because everything starts closed) is kept, as are the predicates a file declares.
+    """
+    from cabto.scene.english import COMPLEMENT
+    from cabto.scene.reading import read
+
+    used = {a.predicate for a in ts.init}.union(*({a.predicate for a in g} for _, g in ts.goals),
+                                                *({a.predicate for a in g} for g in (negatives or {}).values()))
+    declared = set(ts.scene_dict().get("roles") or {})
+    reading = read(ts).predicates
+    arity = {p.name: p.arity for p in ts.predicates}
+    taken = {(reading[n].role, arity[n]) for n in used if n in reading and reading[n].role}
+    unused = [p.name for p in ts.predicates if p.name not in used and p.name not in declared
+              and (r := reading.get(p.name)) is not None and r.role
+              and ({(r.role, p.arity), (COMPLEMENT.get(r.role), p.arity)} & taken)]
+    if not unused:
+        return ts
+    scene = ts.scene_dict()
+    scene["roles"] = {**(scene.get("roles") or {}), **{n: "none" for n in unused}}
+    scene[RESTATEMENTS] = unused
+    return replace(ts, scene=scene).validate()
 
 
 def _generated_meaning(p) -> str:

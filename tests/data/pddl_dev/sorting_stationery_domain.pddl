@@ -1,0 +1,5 @@
+(define (domain household_sorting_stationery)
+  (:requirements :strips :typing)
+  (:types notebook_n_01 pencil_n_01 stapler_n_01 table_n_02 agent_n_01 - object)
+  (:predicates (ontop ?o1 ?o2) (nextto ?o1 ?o2) (under ?o1 ?o2))
+)
