@@ -4,11 +4,13 @@ for the hand, the robot and the floor as objects, negative goals (``cabto import
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
 
 from cabto.core import Atom
+from cabto.core.atoms import parse_atom
 from cabto.io.pddl import load_pddl, taskset_from_pddl
 from cabto.io.taskset import load_taskset, resolve_taskset_path
 from cabto.scene import Kind, read
@@ -148,26 +150,53 @@ goals:
         build_spec(ts)
 
 
-def _domain_with(tmp_path, domain: str, problem: str, old: str, new: str):
-    """The dev problem ``domain``/``problem`` with ``old`` replaced by ``new`` in its domain file."""
-    text = (DEV / f"{domain}_domain.pddl").read_text()
-    assert old in text
+def _domain_with(tmp_path, name: str, old: str, new: str, platform: str = "mobile", problem: tuple = ("", "")):
+    """The dev problem ``name`` with ``old`` replaced by ``new`` in its domain file (and
+    ``problem[0]`` by ``problem[1]`` in its problem file)."""
+    text, ptext = (DEV / f"{name}_domain.pddl").read_text(), (DEV / f"{name}_problem.pddl").read_text()
+    assert old in text and problem[0] in ptext
     (tmp_path / "d.pddl").write_text(text.replace(old, new))
-    return taskset_from_pddl(load_pddl(tmp_path / "d.pddl", [DEV / f"{problem}_problem.pddl"], negative_goals=True),
-                             platform="mobile")
+    (tmp_path / "p.pddl").write_text(ptext.replace(*problem) if problem[0] else ptext)
+    return taskset_from_pddl(load_pddl(tmp_path / "d.pddl", [tmp_path / "p.pddl"], negative_goals=True),
+                             platform=platform)
 
 
 def test_a_converse_or_negation_no_atom_uses_is_declared_unobserved(tmp_path):
     """``under`` beside ``ontop``, with no atom of ``under``: observed, it would hold of every table
     under a book while the initial state says nothing of it, and nothing would be learned."""
     ts = imported("sorting_stationery", "dual-arm")
-    assert ts.scene_dict()["unobserved_restatements"] == ["under"]
+    assert ts.scene_dict()["unobserved_restatements"] == {"under": "ontop"}
     r = read(ts)
     assert r.predicates["under"].role is None and "under" not in r.roles
     assert r.roles["ontop"] == "on"
-    # a negation no atom uses: "closed" beside a used "open" (the cupboard with an open door to start)
-    opened = _domain_with(tmp_path, "cupboard", "cupboard", "(open ?o1)", "(open ?o1) (closed ?o1)")
-    assert opened.scene_dict()["unobserved_restatements"] == ["closed"]
+    # a negation no atom uses: "closed" beside "open", which the cupboard's negative goal uses
+    shut = _domain_with(tmp_path, "cupboard", "(open ?o1)", "(open ?o1) (closed ?o1)")
+    assert shut.scene_dict()["unobserved_restatements"] == {"closed": "open"}
+
+
+def test_where_an_arm_stands_makes_nothing_a_restatement(tmp_path):
+    """``nextto(agent, bench)`` is read as "on" (where an arm stands) but says nothing of where things
+    rest: an unused ``ontop`` is no restatement of it (the tools here are inside, not on, the benches)."""
+    ts = _domain_with(tmp_path, "pass", "(ontop ?o1 ?o2)", "(inside ?o1 ?o2) (ontop ?o1 ?o2)", "dual-arm",
+                      ("(ontop ", "(inside "))
+    assert read(ts).roles["nextto"] == "on" and read(ts).roles["inside"] == "in"
+    assert "unobserved_restatements" not in ts.scene_dict()
+    assert read(ts).roles["ontop"] == "on"
+
+
+def test_a_restatement_the_user_declares_again_is_observed_and_no_longer_noted(cli, tmp_path):
+    from cabto.grounding.outputs import vocabulary_notes
+
+    out = tmp_path / "s.yaml"
+    code, _, err = cli("import", "pddl", DEV / "sorting_stationery_domain.pddl",
+                       DEV / "sorting_stationery_problem.pddl", "--out", out, "--platform", "dual-arm")
+    assert code == 0 and "under restates ontop" in " ".join(err.split()), err
+    assert any("not observed by cabto: under (restates ontop)" in n for n in vocabulary_notes(load_taskset(out)))
+    text = out.read_text()
+    assert "    under: none\n" in text
+    out.write_text(text.replace("    under: none\n", ""))  # as the import's message says
+    ts = load_taskset(out)
+    assert read(ts).roles["under"] == "on" and not any("under" in n for n in vocabulary_notes(ts))
 
 
 def test_an_unused_predicate_with_a_role_of_its_own_is_still_observed(tmp_path):
@@ -178,16 +207,29 @@ def test_an_unused_predicate_with_a_role_of_its_own_is_still_observed(tmp_path):
     books = imported("books", "mobile")
     assert "unobserved_restatements" not in books.scene_dict() and read(books).roles["inside"] == "in"
     # an unused predicate with no role at all is no restatement either
-    other = _domain_with(tmp_path, "sorting_stationery", "sorting_stationery", "(under ?o1 ?o2)",
-                         "(under ?o1 ?o2) (qx17 ?o1)")
-    assert other.scene_dict()["unobserved_restatements"] == ["under"]
+    other = _domain_with(tmp_path, "sorting_stationery", "(under ?o1 ?o2)", "(under ?o1 ?o2) (qx17 ?o1)", "dual-arm")
+    assert other.scene_dict()["unobserved_restatements"] == {"under": "ontop"}
+
+
+@pytest.mark.parametrize("decl, init", [("(handfree)", "handfree()"), ("(handfree ?a - agent_n_01)",
+                                                                       "handfree(agent_n_01_1)")])
+def test_an_empty_hand_no_atom_states_is_put_in_the_initial_state(tmp_path, cli, decl, init):
+    """A domain with a predicate for the empty hand that its problem never lists: observed, it holds
+    of the idle hand, so the initial state says it (nothing is held at the start)."""
+    ts = _domain_with(tmp_path, "cupboard", "(open ?o1)", f"(open ?o1) {decl}")
+    assert not ts.scene_dict().get("added_predicates")  # the domain has its own: none added
+    assert ts.scene_dict()["stated_empty_hands"] == ["handfree"]
+    assert parse_atom(init) in ts.init
+    from cabto.grounding.outputs import vocabulary_notes
+
+    assert any("the initial state says the hands are empty (handfree)" in n for n in vocabulary_notes(ts))
 
 
 @pytest.mark.parametrize("word", ["beneath", "supports", "underneath"])
 def test_a_converse_in_other_words_is_a_restatement_too(tmp_path, word):
     """The rule reads roles, not spellings: the converse said in other words."""
-    ts = _domain_with(tmp_path, "sorting_stationery", "sorting_stationery", "(under ?o1 ?o2)", f"({word} ?o1 ?o2)")
-    assert ts.scene_dict()["unobserved_restatements"] == [word]
+    ts = _domain_with(tmp_path, "sorting_stationery", "(under ?o1 ?o2)", f"({word} ?o1 ?o2)", "dual-arm")
+    assert ts.scene_dict()["unobserved_restatements"] == {word: "ontop"}
 
 
 @pytest.mark.slow
@@ -238,6 +280,34 @@ def test_a_task_set_goal_may_ask_that_something_not_hold():
                                                                      Atom("not_IsOpened", ("cabinet",))}
     assert read(ts).predicates["not_IsOpened"].effective == "closed"
     assert parse_taskset(dump_taskset(ts)) == ts  # written back, it reads the same
+    for other in ('"not(IsOpened(fridge))"', '"NOT   IsOpened(fridge)"', '"not (IsOpened(fridge))"'):
+        again = parse_taskset(text.replace('"not IsOpened(fridge)"', other), "tidy.yaml")
+        assert dict(again.goals)["hard"] == dict(ts.goals)["hard"], other
+
+
+@pytest.mark.parametrize("goal, init, message", [
+    ('"In(banana, fridge)", "not In(banana, fridge)"', None, "asks that In(banana, fridge) hold and not hold"),
+    ('"In(banana, fridge)"', '"not IsOpened(fridge)"', "'not' is allowed only in goals"),
+])
+def test_a_negation_where_it_cannot_be_is_a_clear_error(goal, init, message):
+    from cabto.errors import InputError
+    from cabto.io.taskset import parse_taskset
+
+    text = resolve_taskset_path("tidy_home").read_text().replace(
+        '"In(banana, fridge)", "IsClosed(fridge)"', goal)
+    if init:
+        text = text.replace('- IsClosed(fridge)', f'- {init}', 1)
+        assert init in text
+    with pytest.raises(InputError, match=re.escape(message)):
+        parse_taskset(text, "tidy.yaml")
+
+
+def test_a_pddl_goal_that_asks_an_atom_to_hold_and_not_hold_is_a_clear_error(tmp_path):
+    from cabto.errors import InputError
+
+    with pytest.raises(InputError, match=r"asks that open\(cabinet_n_01_1\) hold and not hold"):
+        _domain_with(tmp_path, "cupboard", "(open ?o1)", "(open ?o1)",
+                     problem=("(not (open cabinet_n_01_1))", "(open cabinet_n_01_1) (not (open cabinet_n_01_1))"))
 
 
 def test_next_to_is_read_observed_and_realised_side_by_side():
@@ -267,6 +337,36 @@ def test_next_to_is_read_observed_and_realised_side_by_side():
         sim.close()
 
 
+@pytest.mark.parametrize("size", [None, (0.4, 0.065)])
+def test_three_asked_side_by_side_each_stand_beside_both_others_or_the_reset_says_it_cannot(size):
+    """A thing asked beside two others stands beside both; on a bench one row wide it cannot, and the
+    reset says which it could not put beside which (it does not fall back to anywhere)."""
+    from cabto.io.taskset import parse_taskset
+    from cabto.plugins.interfaces import UnrealizableState
+    from cabto.plugins.registry import PluginRegistry
+
+    text = (Path(__file__).resolve().parent / "data" / "dev_beside.yaml").read_text()
+    if size:
+        old = "table: {type: furniture, description: the table in front of the robot}"
+        assert old in text
+        text = text.replace(old, f"table: {{type: furniture, kind: surface, size: [{size[0]}, {size[1]}, 0.02]}}")
+    cubes = ("red", "green", "blue")
+    state = frozenset({Atom("Empty", ()), *(Atom("On", (c, "table")) for c in cubes),
+                       Atom("NextTo", ("red", "green")), Atom("NextTo", ("red", "blue")), Atom("NextTo", ("green", "blue"))})
+    sim = PluginRegistry(entry_points=False).create("simulator", "pybullet")
+    try:
+        sim.load(parse_taskset(text, "beside.yaml"), seed=0)
+        if size is None:
+            sim.reset(state)
+            seen = sim.observe()
+            assert {Atom("NextTo", (x, y)) for x in cubes for y in cubes if x != y} <= seen
+        else:
+            with pytest.raises(UnrealizableState, match=r"no room beside \w+ and \w+ on table for \w+"):
+                sim.reset(state)
+    finally:
+        sim.close()
+
+
 @pytest.mark.slow
 def test_things_set_side_by_side_are_learned_and_deployed(cli, tmp_path):
     code, _, err = cli("ground", Path(__file__).resolve().parent / "data" / "dev_beside.yaml", "--out", tmp_path,
@@ -280,14 +380,14 @@ def test_things_set_side_by_side_are_learned_and_deployed(cli, tmp_path):
     assert code == 0 and "pair: reached" in out + err, out + err
 
 
-def test_validate_accepts_a_negative_goal_and_says_how_import_asks_it_while_plan_refuses_it(cli):
+def test_validate_accepts_a_negative_goal_and_says_how_import_asks_it_while_plan_refuses_it(cli, tmp_path):
     dom, prob = DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl"
     code, out, err = cli("validate", dom, prob)
-    assert code == 0 and "2 goal atoms and 1 negated (cabto import pddl asks each as a goal of its own)" in \
-        " ".join(out.split()), out + err
-    code, out, err = cli("plan", prob, "--domain", dom, "--out", DEV.parent / "never_written")
+    assert code == 0 and "2 goal atoms and 1 negated (cabto import pddl asks each through a predicate it adds: " \
+        "not_open)" in " ".join(out.split()), out + err
+    code, out, err = cli("plan", prob, "--domain", dom, "--out", tmp_path / "never_written")
     assert code == 1 and "negative goal (not open(cabinet_n_01_1)) is not supported" in err
-    assert not (DEV.parent / "never_written").exists()
+    assert not (tmp_path / "never_written").exists()
 
 
 HELD_OUT = Path(__file__).resolve().parent / "data" / "pddl_heldout"

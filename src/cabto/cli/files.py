@@ -75,9 +75,11 @@ def _validate_one(path: Path, domains: dict[str, tuple[Path, str]]) -> str:
         dpath, dtext = found
         model = P.load_pddl(dpath, [path], negative_goals=True)
         t = model.tasks[0]
-        negated = len(model.negative_goals.get(t.name, ()))
+        negated = sorted(model.negative_goals.get(t.name, ()))
+        added = ", ".join(sorted({f"not_{a.predicate}" for a in negated}))
         return (f"PDDL problem {t.name!r} for domain {model.domain.name!r}: {len(t.objects)} objects, {len(t.goal)} goal "
-                f"atoms" + (f" and {negated} negated (cabto import pddl asks each as a goal of its own)" if negated else ""))
+                f"atoms" + (f" and {len(negated)} negated (cabto import pddl asks each through a predicate it adds: "
+                            f"{added})" if negated else ""))
     if path.suffix == ".pddl" or text.lstrip().startswith("("):
         raise InputError("not a PDDL domain or problem: expected '(define (domain ...' or '(define (problem ...'",
                          file=str(path), line=1)
@@ -169,11 +171,12 @@ def import_pddl(
     for goal, atoms in (ts.scene_dict().get("negated_goals") or {}).items():
         err_console().print(f"goal {goal}: {', '.join(atoms)}: each asked as a predicate of its own (added, "
                             "observed as the negation)")
-    restated = ts.scene_dict().get("unobserved_restatements") or []
-    if restated:
-        err_console().print(f"{', '.join(restated)}: no atom of the problems uses {'it' if len(restated) == 1 else 'them'} "
-                            "and each restates a predicate they use: declared role: none (not observed; delete "
-                            "the declaration to observe it)")
+    for n in ts.scene_dict().get("stated_empty_hands") or []:
+        err_console().print(f"no atom of {n} in the initial state, and no hand holds anything: the hands start empty "
+                            f"({n} added to init)")
+    for n, m in (ts.scene_dict().get("unobserved_restatements") or {}).items():
+        err_console().print(f"{n} restates {m} and no atom of the problems uses it: not observed (declared "
+                            f"scene: roles: {n}: none in {out}; delete that line to observe it)")
     generated = ts.scene_dict().get("generated_meanings") or []
     if generated:
         err_console().print(f"{len(generated)} predicates have no meaning; one was generated from each name "

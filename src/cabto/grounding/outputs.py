@@ -279,6 +279,16 @@ def exported_domain(ts, schemas) -> tuple[Any, dict[str, str], dict[str, list[st
     return ts.domain(tuple(s for s in simpler if s.name not in vacuous)), vacuous, statics
 
 
+def unobserved_restatements(ts) -> dict[str, str]:
+    """The predicates an import left unobserved as restatements (each -> the one it restates) whose
+    declared role is still none (a user who deleted the declaration observes it again)."""
+    roles = ts.scene_dict().get("roles") or {}
+    raw = ts.scene_dict().get("unobserved_restatements") or {}
+    if not isinstance(raw, dict):  # a hand-written list of names
+        raw = {str(n): "a predicate the atoms use" for n in raw}
+    return {str(n): str(m) for n, m in raw.items() if str(roles.get(n, "")).strip().lower() == "none"}
+
+
 def vocabulary_notes(ts) -> list[str]:
     """What cabto added to the task set's own vocabulary, said in the exported domain and the report:
     predicates for the robot's hand, and types inferred from how the atoms use each object."""
@@ -290,15 +300,19 @@ def vocabulary_notes(ts) -> list[str]:
         notes.append(f"added by cabto: {', '.join(added)} (the task set named no predicate for what the hand "
                      "holds; they are observed like any other, and the problems' initial states say the hands "
                      "are empty)")
+    stated = ts.scene_dict().get("stated_empty_hands") or []
+    if stated:
+        notes.append(f"the initial state says the hands are empty ({', '.join(stated)}): the problems listed no atom "
+                     "of it, and no hand holds anything at the start")
     negations = ts.scene_dict().get("negation_predicates") or []
     if negations:
         notes.append(f"added by cabto: {', '.join(negations)}, each the negation of the predicate it names, for the "
                      "goals that ask that something not hold")
-    restated = ts.scene_dict().get("unobserved_restatements") or []
+    restated = unobserved_restatements(ts)
     if restated:
-        notes.append(f"not observed by cabto: {', '.join(restated)} (no atom of the problems uses "
-                     f"{'it' if len(restated) == 1 else 'them'}, and each restates a predicate they use; "
-                     "declared role: none)")
+        notes.append("not observed by cabto: " + ", ".join(f"{n} (restates {m})" for n, m in restated.items())
+                     + f"; no atom of the problems uses {'it' if len(restated) == 1 else 'them'}, so the import "
+                       "declared role: none")
     inferred = ts.scene_dict().get("inferred_types") or []
     if inferred:
         notes.append(f"types inferred by cabto from how the atoms use each object: {', '.join(inferred)} (the "

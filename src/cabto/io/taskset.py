@@ -12,6 +12,7 @@ Atoms are written as in the paper: ``On(a, table)``, ``IsHandEmpty()``.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, Optional, Union
 
@@ -134,6 +135,9 @@ class TaskSetFile(BaseModel):
         return v
 
 
+#: A negated goal atom: "not P(x)" or "not(P(x))" (any case and spacing).
+_NOT_RE = re.compile(r"not(?:\s*\((.*)\)|\s+(\S.*))\s*\Z", re.I | re.S)
+
 def taskset_json_schema() -> dict[str, Any]:
     return TaskSetFile.model_json_schema()
 
@@ -227,8 +231,14 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         out = set()
         for i, t in enumerate(texts):
             text = t.strip() if isinstance(t, str) else t
-            negative = isinstance(text, str) and text[:4].lower() == "not " and negated is not None
-            a = at(path + (i,), lambda: parse_atom(text[4:].strip() if negative else t))
+            # "not P(x)" or "not(P(x))", any spacing; only goals may say it
+            m = _NOT_RE.match(text) if isinstance(text, str) else None
+            if m and negated is None:
+                raise fail(f"{text!r}: 'not' is allowed only in goals; the initial state lists what holds "
+                           "(leave out what does not)", path + (i,))
+            negative = m is not None
+            body = (m.group(1) or m.group(2)).strip() if m else t
+            a = at(path + (i,), lambda: parse_atom(body))
             if not a.is_ground:
                 raise fail(f"atom {a}: parameters ('?x') are not allowed here", path + (i,))
             at(path + (i,), lambda: vocab.check_atom(a, where))

@@ -75,6 +75,41 @@ def with_robot_state(ts: TaskSet) -> TaskSet:
     return replace(ts, predicates=ts.predicates + preds, init=ts.init | init, scene=scene).validate()
 
 
+#: The scene hint that lists the hand predicates whose atoms cabto put in the initial state.
+STATED = "stated_empty_hands"
+
+
+def with_empty_hands_stated(ts: TaskSet) -> TaskSet:
+    """``ts`` with its empty hands said in the initial state where a predicate for them exists but
+    no atom of it is there (``(handfree)`` declared, never used): observed, it holds of every hand
+    that holds nothing, and a model needing it would need an atom no state the planner reaches
+    has. A hand counts as empty where no atom of the initial state says it holds something (a
+    zero-argument predicate: where nothing is held). The scene hint :data:`STATED` lists them."""
+    reading = read(ts)
+    kinds = reading.kinds
+    in_init = {a.predicate for a in ts.init}
+    holding = [a for a in ts.init if (r := reading.predicates.get(a.predicate)) and r.effective == "holding"]
+    busy = {x for a in holding for x in a.args if kinds.get(x) == Kind.ARM}
+    init, stated = set(ts.init), []
+    for p in ts.predicates:
+        r = reading.predicates.get(p.name)
+        if r is None or r.effective != "handempty" or p.name in in_init or p.arity > 1:
+            continue
+        if p.arity == 0:
+            new = set() if holding else {Atom(p.name, ())}
+        else:
+            new = {Atom(p.name, (o.name,)) for o in ts.objects if kinds.get(o.name) == Kind.ARM
+                   and o.name not in busy and ts.types.is_subtype(o.type, p.params[0].type)}
+        if new:
+            init |= new
+            stated.append(p.name)
+    if not stated:
+        return ts
+    scene = ts.scene_dict()
+    scene[STATED] = stated
+    return replace(ts, init=frozenset(init), scene=scene).validate()
+
+
 def added_predicates(ts: TaskSet) -> list[str]:
     """The predicates cabto added to ``ts`` (the scene hint :data:`ADDED`)."""
     return [str(n) for n in ts.scene_dict().get(ADDED) or []]
@@ -96,6 +131,12 @@ def negations_as_goals(ts: TaskSet, negatives: dict[str, frozenset[Atom]]) -> Ta
 
     if not negatives:
         return ts
+    goals_of = dict(ts.goals)
+    for goal, atoms in sorted(negatives.items()):
+        both = sorted(atoms & goals_of.get(goal, frozenset()))
+        if both:
+            raise InputError(f"goal {goal!r} asks that {both[0]} hold and not hold: no state reaches it",
+                             field=f"goals.{goal}")
     reading = read(ts)
     preds = {p.name: p for p in ts.predicates}
     added: dict[str, str] = {}  # P -> not_P

@@ -79,7 +79,7 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
     hint ``generated_meanings`` lists them); where no predicate says what a hand holds, cabto's own
     are added (:func:`cabto.scene.robot_state.with_robot_state`) unless ``robot_state`` is False."""
     from cabto.core import Platform
-    from cabto.scene.robot_state import negations_as_goals, with_robot_state
+    from cabto.scene.robot_state import negations_as_goals, with_empty_hands_stated, with_robot_state
 
     if not model.tasks:
         raise InputError("at least one problem file is needed to make a task set", file=file)
@@ -110,7 +110,7 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
         scene = {**ts.scene_dict(), "generated_meanings": generated}
         ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if not p.meaning else p
                                           for p in ts.predicates), scene=scene)
-    ts = with_robot_state(ts) if robot_state else ts
+    ts = with_empty_hands_stated(with_robot_state(ts) if robot_state else ts)
     return negations_as_goals(unobserved_restatements(ts, model.negative_goals), model.negative_goals)
 
 
@@ -121,7 +121,7 @@ RESTATEMENTS = "unobserved_restatements"
 def unobserved_restatements(ts: TaskSet, negatives: dict | None = None) -> TaskSet:
     """``ts`` with each predicate that no atom uses (of the initial state, the goals, or the
     negative goals ``negatives``) and that restates one an atom uses declared
-    ``role: none`` (listed in the scene hint ``unobserved_restatements``).
+    ``role: none`` (the scene hint ``unobserved_restatements`` maps each to the one it restates).
 
     A domain written for another system often declares a relation and its converse or its negation
     (``ontop`` and ``under``, ``open`` and ``closed``) while its problems state only one of them.
@@ -130,25 +130,39 @@ def unobserved_restatements(ts: TaskSet, negatives: dict | None = None) -> TaskS
     state the planner reaches contains, and nothing is grounded. A predicate is a restatement where
     the reader gives it the role, or the complement of the role, that a used predicate of the same
     arity has; one with a role of its own (``holding`` unused because the hands start empty, ``open``
-    unused because everything starts closed) is kept, as are the predicates a file declares.
+    unused because everything starts closed) is kept, as are the predicates with a declared role.
+    A relation whose every atom relates an arm (``nextto(agent, table)``, where an arm stands) is
+    read as "on" but says nothing of where things rest, so it makes nothing a restatement.
     """
     from cabto.scene.english import COMPLEMENT
+    from cabto.scene.kind import Kind
     from cabto.scene.reading import read
 
-    used = {a.predicate for a in ts.init}.union(*({a.predicate for a in g} for _, g in ts.goals),
-                                                *({a.predicate for a in g} for g in (negatives or {}).values()))
+    atoms = set(ts.init).union(*(g for _, g in ts.goals), *(negatives or {}).values())
     declared = set(ts.scene_dict().get("roles") or {})
-    reading = read(ts).predicates
+    r0 = read(ts)
+    reading, kinds = r0.predicates, r0.kinds
     arity = {p.name: p.arity for p in ts.predicates}
-    taken = {(reading[n].role, arity[n]) for n in used if n in reading and reading[n].role}
-    unused = [p.name for p in ts.predicates if p.name not in used and p.name not in declared
-              and (r := reading.get(p.name)) is not None and r.role
-              and ({(r.role, p.arity), (COMPLEMENT.get(r.role), p.arity)} & taken)]
-    if not unused:
+    taken: dict[tuple, str] = {}  # (role, arity) -> the first used predicate of it
+    for a in sorted(atoms):
+        r = reading.get(a.predicate)
+        if r is None or not r.role or (r.role in ("on", "in") and any(kinds.get(x) == Kind.ARM for x in a.args)):
+            continue
+        taken.setdefault((r.role, arity[a.predicate]), a.predicate)
+    used = {a.predicate for a in atoms}
+    restated = {}
+    for p in ts.predicates:
+        r = reading.get(p.name)
+        if p.name in used or p.name in declared or r is None or not r.role:
+            continue
+        same = taken.get((r.role, p.arity)) or taken.get((COMPLEMENT.get(r.role), p.arity))
+        if same:
+            restated[p.name] = same
+    if not restated:
         return ts
     scene = ts.scene_dict()
-    scene["roles"] = {**(scene.get("roles") or {}), **{n: "none" for n in unused}}
-    scene[RESTATEMENTS] = unused
+    scene["roles"] = {**(scene.get("roles") or {}), **{n: "none" for n in restated}}
+    scene[RESTATEMENTS] = restated
     return replace(ts, scene=scene).validate()
 
 

@@ -268,11 +268,18 @@ class Arrangement:
             xyz = (tgt.xy[0], tgt.xy[1], self.top(target) + hz + 0.001)
         elif tgt.kind == Kind.SURFACE:
             prefer = self._spots.get(o.name) if self._spots_for == state else o.xy
-            ref = next((y for a in state if self.semantics.roles.get(a.predicate) == "beside" and o.name in a.args
-                        for y in a.args if y != o.name and y in placed), None)
-            xy = self.beside_spot(target, o, ref, occupied) if ref is not None else None
-            xy = xy or self.free_spot(target, o, occupied, prefer=prefer, vessels=vessels_at.get(target, ()),
-                                      apart=self._beside and ref is None)
+            partners = sorted({y for a in state if self.semantics.roles.get(a.predicate) == "beside" and o.name in a.args
+                               for y in a.args if y != o.name and y in placed})
+            ref = partners[0] if partners else None
+            if ref is not None:  # asked side by side: beside each placed partner, or not at all
+                xy = self.beside_spot(target, o, ref, occupied, also=tuple(partners[1:]))
+                if xy is None:
+                    raise UnrealizableState(f"no room beside {' and '.join(partners)} on {target} for {o.name}",
+                                            [a for a in state if self.semantics.roles.get(a.predicate) == "beside"
+                                             and o.name in a.args])
+            else:
+                xy = self.free_spot(target, o, occupied, prefer=prefer, vessels=vessels_at.get(target, ()),
+                                    apart=self._beside)
             self._new_spots[o.name] = xy
             if xy is None:
                 raise UnrealizableState(f"no room on {target} for {o.name}", [a for a in state if o.name in a.args])
@@ -326,28 +333,33 @@ class Arrangement:
                 return True
         return False
 
-    def beside_spot(self, surface: str, o: ObjectSpec, ref: str, occupied=None, arm=None):
-        """A free spot on ``surface`` for ``o`` beside ``ref`` (centres at most ``BESIDE`` apart), the
-        nearest free one round it; None if there is none."""
-        rx, ry = p.getBasePositionAndOrientation(self.body(ref), physicsClientId=self.world.cid)[0][:2]
+    def beside_spot(self, surface: str, o: ObjectSpec, ref: str, occupied=None, arm=None, also=()):
+        """A free spot on ``surface`` for ``o`` beside ``ref`` (centres at most ``BESIDE`` apart) and
+        beside each of ``also``, the nearest free one round ``ref``; None if there is none."""
+        def xy(n):
+            return p.getBasePositionAndOrientation(self.body(n), physicsClientId=self.world.cid)[0][:2]
+
+        rx, ry = xy(ref)
+        others = [xy(n) for n in also if n != ref]
         q = self.spec.objects[ref]
         d = max(q.half[0], q.half[1]) + max(o.half[0], o.half[1]) + 0.025
         for k in range(12):
             a = 2 * math.pi * k / 12
             want = (rx + d * math.cos(a), ry + d * math.sin(a))
-            got = self.free_spot(surface, o, occupied, prefer=want, arm=arm, apart=True, beside=ref)
-            if got is not None and math.hypot(got[0] - rx, got[1] - ry) <= BESIDE:
+            got = self.free_spot(surface, o, occupied, prefer=want, arm=arm, apart=True, beside=ref,
+                                 near=tuple(n for n in also if n != ref))
+            if got is not None and all(math.hypot(got[0] - x, got[1] - y) <= BESIDE for x, y in [(rx, ry), *others]):
                 return got
         return None
 
     def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None, vessels=(),
-                  apart: bool | None = None, beside: str | None = None):
+                  apart: bool | None = None, beside: str | None = None, near: tuple[str, ...] = ()):
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none);
         with ``arm``, one that arm reaches (else one some arm working on the surface reaches).
         ``occupied`` and ``vessels`` (x, y): what an arrangement has placed so far; without
         ``occupied``, what stands on the surface now. Where the task set relates things side by
         side (``apart``, the default then), the spot is further than ``BESIDE`` from every other
-        thing on the surface but ``beside``: nothing is side by side unless asked."""
+        thing on the surface but ``beside`` and ``near``: nothing is side by side unless asked."""
         if apart is None:
             apart = self._beside
         s = self.spec.objects[surface]
@@ -364,10 +376,10 @@ class Arrangement:
                         vessels.append((pos[0], pos[1]))
         # Footprints are axis-aligned rectangles (objects are reset and placed upright, yaw 0).
         taken = list(occupied.get(surface, []))
-        ref = None
-        if beside is not None:
-            ref = p.getBasePositionAndOrientation(self.body(beside), physicsClientId=self.world.cid)[0][:2]
-        neighbours = [(tx, ty) for tx, ty, _, _ in taken if ref is None or math.hypot(tx - ref[0], ty - ref[1]) > 1e-3]
+        asked = [p.getBasePositionAndOrientation(self.body(n), physicsClientId=self.world.cid)[0][:2]
+                 for n in ((beside,) if beside is not None else ()) + tuple(near)]
+        neighbours = [(tx, ty) for tx, ty, _, _ in taken
+                      if all(math.hypot(tx - rx, ty - ry) > 1e-3 for rx, ry in asked)]
         taken += [(q.xy[0], q.xy[1], q.half[0], q.half[1]) for q in self.spec.objects.values()
                   if q.kind in (Kind.PLACE, Kind.SURFACE) and q.support == surface]
         hx, hy = o.half[0], o.half[1]
