@@ -181,6 +181,7 @@ def test_cabto_ground_on_pybullet_end_to_end_and_reproducible(cli, tmp_path):
     rep = json.loads((tmp_path / "a" / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0 and rep["metrics"]["asr"] == 1.0
     assert rep["simulator"]["policy_executions"] > 0 and rep["settings"]["seed"] == 3
+    assert "reading" not in rep and "## Reading" not in (tmp_path / "a" / "report.md").read_text()  # offline: one reader
     # same seed, two workers: byte-identical domain and the same figures
     code, _, err = cli("ground", "cover", "--out", tmp_path / "b", "--seed", "3", "--jobs", "2", "-q")
     assert code == 0, err

@@ -33,6 +33,17 @@ PLACE_P = act("PlaceOnPlace", "place", [("?x", "item"), ("?p", "place")], ["IsHo
 COVER = [PICK_S, PICK_P, PLACE_P]
 
 
+#: A correct reading of Cover (the model's first job in a grounding): it agrees with the offline reader.
+COVER_READING = json.dumps({
+    "objects": {**{n: {"kind": "item", "size": "small", "reason": "a small cube"} for n in "abc"},
+                **{f"place_{n}": {"kind": "place", "reason": "a marked square"} for n in "abc"},
+                "table": {"kind": "surface", "reason": "the table"}},
+    "predicates": {"IsHandEmpty": {"role": "handempty", "reason": "the gripper holds nothing"},
+                   "IsHolding": {"role": "holding", "reason": "the gripper holds the item"},
+                   "IsEmpty": {"role": "empty", "reason": "nothing stands on the place"},
+                   "On": {"role": "on", "arguments": ["thing", "support"], "reason": "the item rests on it"}}})
+
+
 def reply(actions):
     return json.dumps({"actions": actions})
 
@@ -142,15 +153,16 @@ def test_cli_grounds_with_planning_feedback_and_reports_tokens_and_cost(tmp_path
     """--lm MODEL through the real loop: the first proposal cannot reach the goals (nothing puts an item
     on a place), the planning contexts go back, the revised set is complete; a rerun from the cache
     alone reproduces the domain with no call."""
-    t = transcript(tmp_path, reply([PICK_S, PICK_P]), reply(COVER))
+    t = transcript(tmp_path, COVER_READING, reply([PICK_S, PICK_P]), reply(COVER))
     code, out, err = cli("ground", "cover", "--lm", MODEL, "--lm-option", f"transcript={t}", "--lm-option",
                          f"cache={tmp_path / 'cache'}", "--out", tmp_path / "run", "-q")
     assert code == 0, err
     rep = json.loads((tmp_path / "run" / "report.json").read_text())
     assert rep["metrics"]["csr"] == 1.0 and rep["metrics"]["fc"] == 1
     u = rep["lm"]["usage"]
-    assert u["calls"] == 2 and u["prompt_tokens"] > 0 and u["completion_tokens"] > 0 and u["cost_usd"] > 0
+    assert u["calls"] == 3 and u["prompt_tokens"] > 0 and u["completion_tokens"] > 0 and u["cost_usd"] > 0
     assert rep["lm"]["stats"]["model"] == MODEL
+    assert rep["reading"]["taken"] == [] and {r["used"] for r in rep["reading"]["rows"]} == {"both"}
     assert "prompt +" in (tmp_path / "run" / "report.md").read_text()
     code, out, err = cli("ground", "cover", "--lm", MODEL, "--lm-cache-only", "--lm-option",
                          f"cache={tmp_path / 'cache'}", "--out", tmp_path / "again", "-q")
@@ -184,7 +196,7 @@ def test_policy_sampling_and_refinement_through_the_lm(tmp_path):
     from cabto.grounding.pipeline import ground_taskset
 
     defective = dict(PICK_P, add=["IsHolding(?x)"])
-    t = transcript(tmp_path, reply([PICK_S, defective, PLACE_P]),
+    t = transcript(tmp_path, COVER_READING, reply([PICK_S, defective, PLACE_P]),
                    json.dumps({"params": {"gripper_force": 3}}),
                    json.dumps({"params": {"approach": 0.12, "lift": 0.15}, "why": "higher"}),
                    json.dumps({"params": {"approach": 0.08}}),
@@ -200,7 +212,7 @@ def test_policy_sampling_and_refinement_through_the_lm(tmp_path):
     assert run.result.refinements[0].why == "add +IsEmpty(?p)"
     assert run.result.complete
     st = run.report["lm"]
-    assert st["usage"]["calls"] == 5 and st["stats"]["invalid_replies"] == 1
+    assert st["usage"]["calls"] == 6 and st["stats"]["invalid_replies"] == 1
     assert "unknown hyperparameter(s) gripper_force" in st["stats"]["invalid"][0]["errors"][0]
 
 
@@ -213,7 +225,7 @@ def test_the_lm_writes_keypoint_programs_and_the_sandbox_screens_them(tmp_path):
     sk = {s.name: s for s in KeypointPolicyType().skills(ts)}
     pick = program_for(sk["pick"], {"approach": 0.11})
     place = program_for(sk["place"], {"clearance": 0.004})
-    t = transcript(tmp_path, reply(COVER), json.dumps({"program": "import os\nos.system('ls')"}),
+    t = transcript(tmp_path, COVER_READING, reply(COVER), json.dumps({"program": "import os\nos.system('ls')"}),
                    json.dumps({"program": pick}), json.dumps({"program": pick}), json.dumps({"program": place}))
     run = ground_taskset(resolve_taskset_path("cover"), tmp_path / "run", lm="litellm",
                          lm_options={"model": MODEL, "transcript": t, "cache": "off"}, policy_types=["keypoint"],
@@ -232,7 +244,7 @@ def test_the_loop_drives_the_vla_stub_like_any_policy_type(tmp_path):
     from cabto.grounding.pipeline import ground_taskset
 
     null = json.dumps({"action": None, "why": "cannot tell"})
-    t = transcript(tmp_path, reply(COVER), null, null, null)
+    t = transcript(tmp_path, COVER_READING, reply(COVER), null, null, null)
     run = ground_taskset(resolve_taskset_path("cover"), tmp_path / "run", lm="litellm",
                          lm_options={"model": MODEL, "transcript": t, "cache": "off", "policies": "off"},
                          policy_types=["vla"], entry_points=False, config=GroundingConfig(n_max=1, max_fc=0))
@@ -288,7 +300,7 @@ def test_a_model_proposed_twice_under_two_names_is_checked_once(tmp_path):
     from cabto.grounding.pipeline import ground_taskset
 
     again = dict(PICK_S, name="PickFromTable")
-    t = transcript(tmp_path, reply([PICK_S, again, PICK_P, PLACE_P]))
+    t = transcript(tmp_path, COVER_READING, reply([PICK_S, again, PICK_P, PLACE_P]))
     run = ground_taskset(resolve_taskset_path("cover"), tmp_path / "run", lm="litellm",
                          lm_options={"model": MODEL, "transcript": t, "cache": "off", "backoff": 0},
                          entry_points=False, config=GroundingConfig(max_fc=0))

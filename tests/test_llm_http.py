@@ -15,7 +15,7 @@ from cabto.lm.llm import LiteLLMBackend
 from cabto.plugins import PluginRegistry
 from cabto.plugins.interfaces import ProposalRequest
 from openai_server import ChatServer
-from test_llm import COVER, PICK_P, PICK_S, PLACE_P, reply
+from test_llm import COVER, COVER_READING, PICK_P, PICK_S, PLACE_P, reply
 
 MODEL = "openai/some-model"
 DEFECTIVE_PICK_P = dict(PICK_P, add=["IsHolding(?x)"])  # the place it leaves is not said to be empty
@@ -35,7 +35,7 @@ def _job(text: str) -> str:
     text = " ".join(text.split())
     for marker, job in (("Your reply could not be used", "repair"), ("could not reach these goals", "feedback"),
                         ("was not realized by its policy", "params"), ("No control policy made", "refine"),
-                        ("# Task set:", "propose")):
+                        ("# Scene reading of task set:", "read"), ("# Task set:", "propose")):
         if marker in text:
             return job
     raise AssertionError(f"a request the test does not expect: {text[:200]}")
@@ -55,6 +55,7 @@ class Model:
             assert _job(_first_user(body)) == "refine", "only the refinement gets a reply of the wrong shape"
             return json.dumps({"action": PICK_P, "why": "the place becomes empty"})
         return {
+            "read": COVER_READING,
             "propose": reply([PICK_S, DEFECTIVE_PICK_P]),
             "feedback": reply([PICK_S, DEFECTIVE_PICK_P, PLACE_P]),
             "params": json.dumps({"params": {"approach": 0.12}, "why": "higher"}),
@@ -79,7 +80,7 @@ def test_cabto_ground_through_an_openai_compatible_server_end_to_end(cli, tmp_pa
         assert code == 0, err
         rep = json.loads((tmp_path / "run" / "report.json").read_text())
         assert rep["metrics"]["csr"] == 1.0 and rep["metrics"]["asr"] == 1.0
-        assert model.jobs[:2] == ["propose", "feedback"]
+        assert model.jobs[:3] == ["read", "propose", "feedback"]
         assert model.jobs.count("params") == 2 and model.jobs[-2:] == ["refine", "repair"]
         # What went over the wire.
         bodies = server.bodies()
@@ -108,13 +109,14 @@ def test_cabto_ground_through_an_openai_compatible_server_end_to_end(cli, tmp_pa
         assert not server.errors
         # The key went to the server only: not to the outputs, the journal or the cache.
         assert key not in _files_text(tmp_path / "run", cache) and key not in out + err
-        # A second run answers every request from the cache: the server hears nothing.
+        # A second run answers every request from the cache but the one whose reply was of the wrong
+        # shape (only replies that parsed are cached): the server hears that one again.
         n = len(server.requests)
         code, _, err = cli(*args, "--out", tmp_path / "again")
         assert code == 0, err
-        assert len(server.requests) == n
+        assert len(server.requests) == n + 1 and _job(_last_user(server.bodies()[-1])) == "refine"
         again = json.loads((tmp_path / "again" / "report.json").read_text())
-        assert again["lm"]["stats"]["cache_hits"] == n and again["lm"]["usage"]["calls"] == 0
+        assert again["lm"]["stats"]["cache_hits"] == n - 1 and again["lm"]["usage"]["calls"] == 1
         assert (tmp_path / "again" / "domain.pddl").read_bytes() == (tmp_path / "run" / "domain.pddl").read_bytes()
 
 

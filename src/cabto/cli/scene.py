@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
+from typing import List, Optional
 
 import typer
 
-from cabto.cli.app import app, load_taskset_arg, registry
+from cabto.cli.app import app, lm_choice, load_taskset_arg, registry
 
 
 @app.command("scene")
@@ -17,17 +17,36 @@ def scene_cmd(
     sim: str = typer.Option("pybullet", "--sim", help="The simulator whose scene to describe."),
     as_json: bool = typer.Option(False, "--json", help="Print the description as JSON."),
     png: Optional[Path] = typer.Option(None, "--png", help="Also render the initial scene to this PNG file."),
+    lm: str = typer.Option("offline", "--lm", help="A language model that reads the task set beside the "
+                           "offline reader (any litellm model string, e.g. openai/gpt-4o); offline: none."),
+    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
+                                                  help="An option of the LM backend (repeatable)."),
+    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server."),
+    lm_cache_only: bool = typer.Option(False, "--lm-cache-only", help="Answer from the LM cache only."),
 ) -> None:
     """Each object's kind and the evidence for it, positions and sizes, each arm's reach, each
-    predicate's role; --png renders the initial scene."""
+    predicate's role; --png renders the initial scene; --lm MODEL shows a model's reading beside
+    the offline one, which was used and why."""
     from cabto.errors import InputError
     from cabto.io.files import write_atomic
     from cabto.io.taskset import resolve_taskset_path
     from cabto.plugins.interfaces import UnrealizableState
 
     ts = load_taskset_arg(taskset)
-    simulator = registry().create("simulator", sim)
+    reg = registry()
     where = str(resolve_taskset_path(taskset))
+    second = None
+    if lm != "offline":
+        from cabto.scene.reading.second import second_reading
+
+        name, options = lm_choice(reg, lm, lm_option, lm_base_url, lm_cache_only)
+        try:
+            second = second_reading(ts, reg.create("lm", name, **options))
+        except InputError as e:
+            raise e.located(file=where) from None
+        if second is not None and second.taken:
+            ts = second.taskset
+    simulator = reg.create("simulator", sim)
     try:
         desc = simulator.describe(ts)
     except InputError as e:  # a declaration the scene contradicts: say in which file
@@ -46,6 +65,8 @@ def scene_cmd(
         failure = e.init_error(sim, where, "check what each object stands on, or declare its kind: or position:")
     finally:
         simulator.close()
+    if second is not None:
+        desc["second_reading"] = second.to_dict()
     if as_json:
         if failure is not None:
             desc["error"] = failure.format()
@@ -88,6 +109,8 @@ def _lines(desc: dict, sim: str, png) -> list[str]:
         if r is not None:
             note += f" [{r['confidence']}: {'; '.join(r['evidence'])}]"
         lines.append(f"  {p}: {note}")
+    if desc.get("second_reading"):
+        lines += _second_lines(desc["second_reading"])
     if desc.get("questions"):
         lines += ["", "to settle what the reader is unsure of, add:"]
         for q in desc["questions"]:
@@ -96,4 +119,24 @@ def _lines(desc: dict, sim: str, png) -> list[str]:
         lines += ["", "warnings:"] + [f"  {w}" for w in desc["warnings"]]
     if png is not None and "image" in desc:
         lines += ["", f"image: {png}"]
+    return lines
+
+
+def _second_lines(second: dict) -> list[str]:
+    """Both readings of each item, which was used and why, and the lines that settle a disagreement."""
+    who = second["reader"]
+    rows = second["rows"]
+    lines = ["", f"two readers ({len(second['taken'])} of {len(rows)} items taken from {who}):"]
+    width = max((len(r["field"]) for r in rows), default=0)
+    for r in rows:
+        lm = r["lm"] if r["lm"] is not None else "(none)"
+        lines.append(f"  {r['field']:<{width}}  offline: {r['offline']} [{r['offline_confidence']}]; {who}: {lm}"
+                     f" -> {r['used']} ({r['why']})" + (f"; {who}: {r['lm_reason']}" if r["lm_reason"] else ""))
+    apart = [x for r in rows for x in r["lines"]]
+    if apart:
+        lines += ["", "to settle where the two readers disagree, add one of:"] + [f"  {x}" for x in apart]
+    if second["contradictions"]:
+        lines += ["", f"what the atoms contradicted in {who}'s reading (the offline reading kept):"]
+        lines += [f"  {c}" for c in second["contradictions"]]
+    lines += [f"  note: {n}" for n in second.get("notes", [])]
     return lines

@@ -91,7 +91,7 @@ def unlearned_skills(rep: dict, stats: dict) -> list[str]:
 
 
 def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage: dict, lm_stats: dict,
-                errors: list[dict] = ()) -> dict:
+                errors: list[dict] = (), reading: dict | None = None) -> dict:
     per_action = []
     for a in res.system.actions:
         tried = [t for t in res.attempts if t.model == a.model.name]
@@ -123,6 +123,8 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
         "simulator": runner,
         "time_s": res.phase_s,
     }
+    if reading is not None:  # a second reader (an LM) read the task set: who decided what
+        rep["reading"] = reading
     rep["vocabulary_notes"] = vocabulary_notes(res.taskset)
     rep["fell_short"] = fell_short(rep)
     if rep["fell_short"]:  # what the scene alone can explain (places no model can tell apart)
@@ -130,6 +132,29 @@ def report_dict(res: GroundingResult, *, settings: dict, runner: dict, lm_usage:
 
         rep["fell_short"] += [f"the scene: {w}" for w in scene_warnings(res.taskset, classify(res.taskset))]
     return rep
+
+
+def reading_md(reading: dict | None) -> list[str]:
+    """The report's section on a second reader: what it decided, where the readers disagree and the
+    line that settles each, and what the atoms contradicted."""
+    if not reading:
+        return []
+    rows = reading["rows"]
+    taken = [r for r in rows if r["used"] == "lm"]
+    apart = [r for r in rows if r["lines"]]
+    lines = ["", "## Reading", "", f"{reading['reader']} read the task set beside the offline reader: "
+             f"{len(taken)} of {len(rows)} items taken from it, {len(apart)} where the two disagree."]
+    if apart:
+        lines += ["", "| item | offline | " + reading["reader"] + " | used | why |", "|---|---|---|---|---|"]
+        lines += [f"| {r['field']} | {r['offline']} ({r['offline_confidence']}) | {r['lm']} | {r['used']} | "
+                  f"{r['why']} |" for r in apart]
+        lines += ["", "To settle an item either way, add one of these lines to the task set:", ""]
+        lines += [f"- `{x}`" for r in apart for x in r["lines"]]
+    if reading.get("contradictions"):
+        lines += ["", "What the atoms contradicted (the offline reading was kept for those items):", ""]
+        lines += [f"- {c}" for c in reading["contradictions"]]
+    lines += [f"- {n}" for n in reading.get("notes", [])]
+    return lines
 
 
 def report_md(rep: dict) -> str:
@@ -151,6 +176,7 @@ def report_md(rep: dict) -> str:
         lines += ["", "**The run fell short:**", ""] + [f"- {w}" for w in rep["fell_short"]]
     if rep.get("vocabulary_notes"):
         lines += [""] + [f"Note: {n}." for n in rep["vocabulary_notes"]]
+    lines += reading_md(rep.get("reading"))
     lines += ["", "## Actions", "", "| action | skill | consistency | attempts | not verified (unobservable) |",
               "|---|---|---|---|---|"]
     for a in rep["actions"]:

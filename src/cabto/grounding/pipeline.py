@@ -51,7 +51,8 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
     ``GroundingSettings.make(**fields)`` (a loop ``config=GroundingConfig(...)`` among them).
     The executor, ``jobs``, ``ray_address``, ``unit_timeout`` and ``retries`` choose where
     simulator work runs; they never change the result."""
-    from cabto.io.taskset import load_taskset
+    from cabto.io.taskset import dump_taskset, load_taskset
+    from cabto.scene.reading.second import second_reading
 
     if settings is None:
         settings = GroundingSettings.make(**fields)
@@ -78,9 +79,16 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
         raise CabtoError(f"no installed policy type runs in simulator {st.simulator!r}", field="--sim")
     options = st.lm_options_for_backend()
     backend = reg.create("lm", st.lm, **options)
+    # A backend that reads task sets (an LM) reads this one beside the offline reader; what it
+    # decided is declared in the task set every worker builds (the text they get), and reported.
+    second = second_reading(ts, backend)
+    text = ""
+    if second is not None and second.taken:
+        ts = second.taskset
+        text = dump_taskset(ts)
     spec = WorkerSpec(path, st.simulator, tuple(sorted(sim_options.items())),
                       tuple((n, tuple(sorted(pol_options.get(n, {}).items()))) for n in pts),
-                      st.seed, tuple(st.disabled), st.entry_points, plugins=tuple(st.plugins))
+                      st.seed, tuple(st.disabled), st.entry_points, taskset_text=text, plugins=tuple(st.plugins))
     config = st.loop_config()
     fingerprint = {"cabto": cabto.__version__, "world": spec.digest(),
                    "settings": json.loads(json.dumps(st.fingerprint(list(pts)), default=str)),
@@ -108,7 +116,8 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
         stats = getattr(backend, "stats", lambda: {})()
         usage = backend.usage().__dict__
         written, report = write_outputs(res, out, st.exports, settings=st.report(list(pts)), runner=runner.stats(),
-                                        lm_usage=usage, lm_stats=stats, errors=runner.errors)
+                                        lm_usage=usage, lm_stats=stats, errors=runner.errors,
+                                        reading=None if second is None else second.to_dict())
     finally:
         journal.close()
     return GroundingRun(res, report, written)

@@ -269,6 +269,12 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
             GeometrySpec.model_validate(g)
         except ValidationError as e:
             raise _pydantic_error(e, file, lines, path) from None
+    for name, value in (scene.get("size_classes") or {}).items():  # a size class (tiny, small, large)
+        path = ("scene", "size_classes", name)
+        if str(name) not in names:
+            raise fail(f"size class of {name!r}, which is not an object of the task set", path)
+        if value not in ("tiny", "small", "large"):
+            raise fail(f"size class {value!r}: one of tiny, small, large", path)
     pred_names = {p.name: p.arity for p in preds}
     for name, value in (scene.get("roles") or {}).items():  # given as a scene hint directly
         path = ("scene", "roles", name)

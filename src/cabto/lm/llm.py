@@ -53,18 +53,20 @@ from typing import Any, Callable
 from cabto.core.actions import ActionSchema
 from cabto.core.system import PolicyRef
 from cabto.errors import CabtoError
-from cabto.lm.prompting import PROMPT_VERSION, image_parts, prompt, taskset_values
+from cabto.lm.prompting import PROMPT_VERSION, image_parts, prompt, reading_values, taskset_values
 from cabto.lm.replies import (
     ReplyError,
     parse_params,
     parse_program,
     parse_proposal,
+    parse_reading,
     parse_refinement,
 )
 from cabto.plugins.interfaces import (
     LMBackend,
     PolicyRequest,
     ProposalRequest,
+    ReadingRequest,
     RefinementRequest,
     Usage,
 )
@@ -103,7 +105,7 @@ class LiteLLMBackend(LMBackend):
                  cache: str | None = None, cache_only: bool = False, retries: int = 4, backoff: float = 1.0,
                  timeout: float = 120.0, max_repairs: int = 2, max_tokens: int = 4096,
                  transcript: str | None = None, record: str | None = None, vision: bool | None = None,
-                 policies: str = "auto", **unknown: Any):
+                 policies: str = "auto", reading: str = "on", **unknown: Any):
         if "api_key" in unknown or "key" in unknown:
             raise CabtoError("API keys come from the environment only (e.g. OPENAI_API_KEY), never from "
                              "options", field="--lm-option")
@@ -118,6 +120,12 @@ class LiteLLMBackend(LMBackend):
         self.retries, self.backoff, self.timeout = int(retries), float(backoff), float(timeout)
         self.max_repairs, self.max_tokens = int(max_repairs), int(max_tokens)
         self.policies = policies
+        if str(reading).strip().lower() not in ("on", "off", "true", "false", "1", "0", "yes", "no"):
+            raise CabtoError(f"reading={reading!r}: on (the model reads the task set beside the offline reader) "
+                             "or off", field="--lm-option")
+        self.reading = _flag(reading)
+        self._reading_dialog: list[dict] | None = None
+        self._pending: tuple[str, dict] | None = None  # the last reply fetched, cached once it parses
         self._cache_dir = None if cache in ("off", "none", "") else (
             cache or os.environ.get("CABTO_LM_CACHE") or str(Path.home() / ".cache" / "cabto" / "lm"))
         self._cache = None
@@ -215,6 +223,25 @@ class LiteLLMBackend(LMBackend):
                                "refinement")
         return refined
 
+    def read_taskset(self, request: ReadingRequest):
+        """The model's reading of the task set (each object's kind and size class, each predicate's
+        role, argument order and polarity, with reasons), validated against the JSON Schema of the
+        reading and the task set (prompt ``read_taskset``; repairs as for every job). Asked again
+        with the contradictions the structure found (``reading_feedback``), in the same conversation.
+        None with ``reading=off``, or when no reply, repairs included, had a usable entry."""
+        if not self.reading:
+            return None
+        ts = request.taskset
+        if request.contradictions and self._reading_dialog:
+            self._reading_dialog.append({"role": "user", "content": prompt(
+                "reading_feedback", contradictions="\n".join(f"- {c}" for c in request.contradictions))})
+        else:
+            self._reading_dialog = [{"role": "system", "content": prompt("system")},
+                                    {"role": "user", "content": prompt("read_taskset", **reading_values(ts))}]
+        proposal, self._reading_dialog = self._ask(
+            self._reading_dialog, lambda text: parse_reading(text, ts, self.model), "scene reading")
+        return proposal
+
     def _with_images(self, text: str, contexts) -> Any:
         """The message content: ``text``, and for a vision model the before/after images of the first
         failing start of the latest execution context."""
@@ -233,6 +260,7 @@ class LiteLLMBackend(LMBackend):
             content = self._complete(msgs, what)
             try:
                 value = parse(content)
+                self._remember()  # only a reply that parsed is cached: a rerun asks again for the others
                 return value, msgs + [{"role": "assistant", "content": content}]
             except ReplyError as e:
                 self._stats["invalid_replies"] += 1
@@ -251,6 +279,13 @@ class LiteLLMBackend(LMBackend):
         return partial, list(messages) + ([{"role": "assistant", "content": _as_reply(partial)}]
                                           if partial else [])
 
+    def _remember(self) -> None:
+        """Cache the last reply fetched (not one answered from the cache), now that it parsed."""
+        pending, self._pending = self._pending, None
+        cache = self.cache()
+        if pending is not None and cache is not None:
+            cache.set(*pending)
+
     def _key(self, messages: list[dict], what: str) -> str:
         body = {"model": self.model, "messages": messages, "schema": what, "temperature": self.temperature,
                 "seed": self.seed, "max_tokens": self.max_tokens, "prompts": PROMPT_VERSION}
@@ -265,6 +300,7 @@ class LiteLLMBackend(LMBackend):
 
     def _complete(self, messages: list[dict], what: str) -> str:
         key = self._key(messages, what)
+        self._pending = None
         cache = self.cache()
         if cache is not None:
             hit = cache.get(key)
@@ -315,8 +351,7 @@ class LiteLLMBackend(LMBackend):
         self._usage.prompt_tokens += pt
         self._usage.completion_tokens += ct
         self._usage.cost_usd += cost
-        if cache is not None:
-            cache.set(key, {"content": content, "prompt_tokens": pt, "completion_tokens": ct})
+        self._pending = (key, {"content": content, "prompt_tokens": pt, "completion_tokens": ct})
         if self._record is not None:
             with self._record.open("a", encoding="utf-8") as f:
                 f.write(json.dumps(content) + "\n")

@@ -49,3 +49,21 @@ def taskset_values(ts, skills: dict[str, Skill]) -> dict[str, str]:
         "skills": "\n".join(f"- {s.name}({', '.join(param(p) for p in s.parameters)}): {s.intent}"
                             for s in skills.values()),
     }
+
+
+def reading_values(ts) -> dict[str, str]:
+    """The values of the ``read_taskset`` prompt: the task set without skills, the kinds and roles
+    a reading may give, and the reply's JSON Schema."""
+    import json
+
+    from cabto.lm.replies import reading_schema
+    from cabto.scene.reading.second import KIND_DOCS, ROLE_DOCS
+
+    values = taskset_values(ts, {})
+    del values["skills"]
+    arms = {"single-arm": "one robot arm", "dual-arm": "two robot arms", "mobile": "one arm on a mobile base"}
+    values["arms"] = arms.get(ts.platform.value, ts.platform.value)
+    values["kinds"] = "\n".join(f"- {k.value}: {doc}" for k, doc in KIND_DOCS.items())
+    values["roles"] = "\n".join(f"- {r}" for r in ROLE_DOCS)
+    values["schema"] = json.dumps(reading_schema(), indent=1)
+    return values

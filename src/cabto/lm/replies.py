@@ -218,3 +218,180 @@ def parse_program(text: str, skill: Skill) -> str:
     except ProgramRejected as e:
         raise ReplyError([f"the program is refused by the sandbox: {e.reason}"]) from None
     return reply.program
+
+
+# -- the scene reading -------------------------------------------------------------------------------
+
+def _reading_models():
+    """The pydantic models of a scene-reading reply, built from the reading's own types (kinds,
+    roles, size classes), so that the JSON Schema the prompt shows is the one replies are held to."""
+    from typing import Literal, Optional
+
+    from cabto.scene.english import ROLES
+    from cabto.scene.kind import Kind
+    from cabto.scene.reading.second import SIZE_CLASSES
+
+    kinds = Literal[tuple(k.value for k in Kind)]  # type: ignore[valid-type]
+    roles = Literal[tuple(ROLES) + ("none",)]  # type: ignore[valid-type]
+    sizes = Literal[SIZE_CLASSES]  # type: ignore[valid-type]
+
+    class ObjectReply(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+        kind: kinds = Field(description="What the object is physically.")
+        size: Optional[sizes] = Field(None, description="Its size class, or null for the usual size of its kind.")
+        reason: str = Field("", description="One line: why.")
+
+    class PredicateReply(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+        role: roles = Field(description="The physical relation or state it names, or none (a fact that never "
+                                         "changes, e.g. what can go where).")
+        arguments: Optional[list[str]] = Field(
+            None, description="For on, in and holding of two arguments: what each argument is, in order, "
+            "e.g. [thing, support], [support, thing], [thing, container], [arm, thing], [thing, arm].")
+        negated: bool = Field(False, description="True when it holds exactly when the role does not "
+                                                  "(\"not on\", \"lid shut\" read as not open).")
+        reason: str = Field("", description="One line: why.")
+
+    class ReadingReply(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+        objects: dict[str, ObjectReply]
+        predicates: dict[str, PredicateReply]
+
+    return ObjectReply, PredicateReply, ReadingReply
+
+
+def reading_schema() -> dict:
+    """The JSON Schema of a scene-reading reply."""
+    return _reading_models()[2].model_json_schema()
+
+
+def parse_reading(text: str, taskset, source: str = "the LM"):
+    """A scene-reading reply as a :class:`~cabto.scene.reading.second.ReadingProposal`, checked
+    against the task set: every object and predicate read once, each entry of the schema's shape,
+    each role one a predicate of that many arguments can have, the argument order named for a
+    relation. A reply cut off mid-JSON keeps its complete entries (``partial``)."""
+    from cabto.scene.kind import Kind
+    from cabto.scene.reading.model import PART_WORDS, PARTS, roles_of_arity
+    from cabto.scene.reading.second import ObjectProposal, PredicateProposal, ReadingProposal
+
+    ObjectReply, PredicateReply, _ = _reading_models()
+    errors: list[str] = []
+    try:
+        data = extract_json(text)
+    except ReplyError as e:
+        data = salvage_json(text)
+        if not isinstance(data, dict):
+            raise
+        errors.append(f"{e.errors[0]}: the reply looks cut off; send the whole JSON object again")
+    if not isinstance(data, dict) or not isinstance(data.get("objects"), dict) or not isinstance(
+            data.get("predicates"), dict):
+        keys = ", ".join(repr(k) for k in data) if isinstance(data, dict) else "none"
+        raise ReplyError([f"the reply needs the keys 'objects' and 'predicates', each a JSON object keyed by "
+                          f"name (its keys: {keys})"])
+    extra = set(data) - {"objects", "predicates"}
+    if extra:
+        errors.append(f"the reply has keys the form does not: {', '.join(sorted(map(str, extra)))}")
+    names = {o.name for o in taskset.objects}
+    arity = {p.name: p.arity for p in taskset.predicates}
+    objects: dict[str, ObjectProposal] = {}
+    preds: dict[str, PredicateProposal] = {}
+
+    def entry(model, section: str, name: str, value):
+        try:
+            return model.model_validate(value)
+        except ValidationError as e:
+            for err in e.errors()[:3]:
+                where = ".".join(str(x) for x in (section, name, *err["loc"]))
+                errors.append(f"{where}: {err['msg']}")
+            return None
+
+    for name, value in data["objects"].items():
+        if name not in names:
+            errors.append(f"objects.{name}: not an object of the task set")
+            continue
+        r = entry(ObjectReply, "objects", name, value)
+        if r is not None:
+            objects[name] = ObjectProposal(Kind(r.kind), r.size, r.reason.strip())
+    for name, value in data["predicates"].items():
+        if name not in arity:
+            errors.append(f"predicates.{name}: not a predicate of the task set")
+            continue
+        r = entry(PredicateReply, "predicates", name, value)
+        if r is None:
+            continue
+        if r.role == "none":
+            preds[name] = PredicateProposal(None, False, False, r.reason.strip())
+            continue
+        fits = roles_of_arity(arity[name])
+        if r.role not in fits:
+            errors.append(f"predicates.{name}.role: a predicate of {arity[name]} argument(s) cannot be {r.role}; "
+                          f"it can be {', '.join(fits) + ' or ' if fits else ''}none")
+            continue
+        first = False
+        if r.role in PARTS and arity[name] == 2:
+            parts = [str(x).strip().lower() for x in (r.arguments or [])]
+            a, b = PARTS[r.role]
+            if len(parts) == 2 and parts[0] in PART_WORDS[a] and parts[1] in PART_WORDS[b]:
+                first = False
+            elif len(parts) == 2 and parts[0] in PART_WORDS[b] and parts[1] in PART_WORDS[a]:
+                first = True
+            else:
+                errors.append(f"predicates.{name}.arguments: {r.role} of two arguments names what each is, "
+                              f"[{a}, {b}] or [{b}, {a}]; got {r.arguments}")
+                continue
+        preds[name] = PredicateProposal(r.role, first, r.negated, r.reason.strip())
+    missing_o = sorted(names - set(data["objects"]))
+    missing_p = sorted(set(arity) - set(data["predicates"]))
+    if missing_o:
+        errors.append(f"objects: every object is read; missing {', '.join(missing_o)}")
+    if missing_p:
+        errors.append(f"predicates: every predicate is read; missing {', '.join(missing_p)}")
+    proposal = ReadingProposal(objects, preds, source)
+    if errors:
+        raise ReplyError(errors, partial=proposal if objects or preds else None)
+    return proposal
+
+
+def salvage_json(text: str) -> Any:
+    """The complete part of a JSON object cut off mid-way (a reply that ran out of tokens), closed
+    at the last point where every value before it was whole; None when there is none.
+
+    Hand-written: JSON repair libraries also guess at quotes and values, which would put words in
+    the model's mouth; this only drops what was cut."""
+    if not isinstance(text, str):
+        return None
+    start = text.find("{")
+    if start < 0:
+        return None
+    body = text[start:]
+    stack: list[str] = []
+    cuts: list[tuple[int, str]] = []  # (end of a whole prefix, the closers it needs)
+    in_str = esc = False
+    for i, ch in enumerate(body):
+        if in_str:
+            if esc:
+                esc = False
+            elif ch == "\\":
+                esc = True
+            elif ch == '"':
+                in_str = False
+            continue
+        if ch == '"':
+            in_str = True
+        elif ch in "{[":
+            stack.append("}" if ch == "{" else "]")
+        elif ch in "}]":
+            if not stack:
+                break
+            stack.pop()
+            cuts.append((i + 1, "".join(reversed(stack))))
+            if not stack:
+                break
+        elif ch == ",":
+            cuts.append((i, "".join(reversed(stack))))
+    for end, closers in reversed(cuts[-200:]):
+        try:
+            return json.loads(body[:end] + closers)
+        except json.JSONDecodeError:
+            continue
+    return None

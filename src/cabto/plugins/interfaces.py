@@ -200,11 +200,12 @@ class Simulator(ABC):
 
         return {
             "taskset": taskset.name, "platform": taskset.platform.value,
-            "objects": {n: {"kind": o.kind.value, "evidence": o.why, "confidence": str(o.confidence),
+            "objects": {n: {"kind": o.kind.value, "evidence": o.why, "confidence": f"read by {o.source}" if o.source else str(o.confidence),
                             **({"size_class": o.size} if o.size else {}),
                             "line": f"kind: {o.kind.value}"} for n, o in reading.objects.items()},
             "arms": {}, "predicates": {p: observed(p) for p in arity},
-            "reading": {n: {"role": r.describe(arity[n]), "confidence": str(r.confidence), "evidence": list(r.evidence),
+            "reading": {n: {"role": r.describe(arity[n]), "confidence": f"read by {r.source}" if r.source else str(r.confidence),
+                            "evidence": list(r.evidence),
                             "line": r.yaml_line(arity[n])} for n, r in reading.predicates.items()},
             "support_first": sorted(reading.support_first),
             "questions": [{"about": q.about, "field": q.field, "inferred": q.inferred, "line": q.line,
@@ -350,6 +351,15 @@ class Usage:
     cost_usd: float = 0.0
 
 
+@dataclass(frozen=True)
+class ReadingRequest:
+    """Asks a backend for its reading of a task set (:meth:`LMBackend.read_taskset`):
+    ``contradictions`` are what the atoms said against its previous reading, when it is asked again."""
+
+    taskset: "TaskSet"
+    contradictions: tuple[str, ...] = ()
+
+
 class LMBackend(ABC):
     """A (language) model that proposes action models, samples policies and refines models."""
 
@@ -376,6 +386,10 @@ class LMBackend(ABC):
     def usage(self) -> Usage:
         """Calls, tokens and cost so far."""
         return Usage()
+
+    #: Backends that read task sets define ``read_taskset(request: ReadingRequest)``, returning a
+    #: :class:`cabto.scene.reading.second.ReadingProposal` (or ``None``: no usable reading). It is
+    #: looked up, not declared here, so that a backend without it (the offline one) is never asked.
 
 
 # -- planners and exporters -----------------------------------------------------------

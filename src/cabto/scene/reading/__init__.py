@@ -46,7 +46,7 @@ from cabto.scene.reading.predicates import PREDICATE_RULES
 from cabto.scene.reading.questions import rule_questions
 
 __all__ = ["ARITY_ROLES", "KIND_RULES", "PARTS", "PREDICATE_RULES", "Confidence", "ObjectReading", "PredicateReading",
-           "Question", "SceneReading", "attach", "declared_roles", "parse_role", "read"]
+           "Question", "SceneReading", "attach", "declared_roles", "parse_role", "read", "read_fresh"]
 
 
 def read(ts: TaskSet) -> SceneReading:
@@ -55,9 +55,16 @@ def read(ts: TaskSet) -> SceneReading:
     got = ts.__dict__.get("_scene_reading")
     if got is not None:
         return got
-    reading = _read(ts)
+    reading = read_fresh(ts)
     object.__setattr__(ts, "_scene_reading", reading)
     return reading
+
+
+def read_fresh(ts: TaskSet) -> SceneReading:
+    """The reading of ``ts``, computed now (not kept): items a second reader decided say so."""
+    from cabto.scene.reading.second import relabel
+
+    return relabel(ts, _read(ts))
 
 
 def attach(ts: TaskSet, reading: SceneReading) -> TaskSet:

@@ -281,7 +281,10 @@ def rule_kinds(w: Evidence) -> None:
 
 def _size(w: Evidence, o) -> str | None:
     """The size class the object's name and description give: large (big, heavy, for two arms),
-    tiny, small, or None (nominal)."""
+    tiny, small, or None (nominal); a declared size class (``scene: size_classes:``) wins."""
+    declared = (w.ts.scene.get("size_classes") or {}).get(o.name)
+    if declared:
+        return str(declared)
     ws = words(o.name, o.description)
     if ws & L.BIG_WORDS:
         return "large"

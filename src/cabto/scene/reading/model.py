@@ -60,6 +60,7 @@ class PredicateReading:
     declared: bool = False
     order_declared: bool = False  # a declaration that says which argument is which
     order_written: bool = False   # the words named neither argument: the order as written, a default
+    source: str = ""              # a second reader that decided it (the LM's name), else the offline reader
 
     @property
     def effective(self) -> str | None:
@@ -102,6 +103,7 @@ class ObjectReading:
     confidence: Confidence = Confidence.GUESS
     evidence: tuple[str, ...] = ()
     declared: bool = False
+    source: str = ""  # a second reader that decided it (the LM's name), else the offline reader
 
     @property
     def why(self) -> str:
