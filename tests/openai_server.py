@@ -3,7 +3,9 @@
 It listens on a free loopback port and answers ``POST /v1/chat/completions`` from a *script*:
 each entry answers one request, in order, and is either a reply's text, a dict
 (``{"content": ...}``, ``{"status": 429 | 500 | ...}``, ``{"delay": seconds, "content": ...}``,
-``{"broken": True}`` for a body that is not JSON), or a function of the request's JSON body
+``{"broken": True}`` for a body that is not JSON, ``{"no_choices": True}`` for ``"choices": []``,
+``{"content": None}`` for a message without content, ``{"finish": "length", "content": ...}`` for a
+reply cut off at max_tokens), or a function of the request's JSON body
 returning one of those (for conversations whose order the test does not fix). Every request is
 recorded (path, headers, body, arrival time), answered or not.
 """
@@ -87,15 +89,17 @@ class ChatServer:
             payload = json.dumps({"error": {"message": entry.get("content") or f"status {status}",
                                             "type": "server_error", "code": status}}).encode()
         else:
-            content = entry["content"]
+            content = entry.get("content")
             prompt = sum(len(str(m.get("content", ""))) for m in body.get("messages", [])) // 4
+            done = len(content or "") // 4
+            choices = [] if entry.get("no_choices") else [
+                {"index": 0, "message": {"role": "assistant", "content": content},
+                 "finish_reason": entry.get("finish", "stop")}]
             payload = json.dumps({
                 "id": f"chatcmpl-{len(self.requests)}", "object": "chat.completion", "created": int(time.time()),
-                "model": body.get("model", ""),
-                "choices": [{"index": 0, "message": {"role": "assistant", "content": content},
-                             "finish_reason": "stop"}],
-                "usage": {"prompt_tokens": prompt, "completion_tokens": len(content) // 4,
-                          "total_tokens": prompt + len(content) // 4}}).encode()
+                "model": body.get("model", ""), "choices": choices,
+                "usage": {"prompt_tokens": prompt, "completion_tokens": done,
+                          "total_tokens": prompt + done}}).encode()
         try:
             handler.send_response(status)
             handler.send_header("Content-Type", "application/json")

@@ -109,14 +109,15 @@ def test_cabto_ground_through_an_openai_compatible_server_end_to_end(cli, tmp_pa
         assert not server.errors
         # The key went to the server only: not to the outputs, the journal or the cache.
         assert key not in _files_text(tmp_path / "run", cache) and key not in out + err
-        # A second run answers every request from the cache but the one whose reply was of the wrong
-        # shape (only replies that parsed are cached): the server hears that one again.
+        # A second run answers every request from the cache: the server hears nothing. The reply of
+        # the wrong shape was never stored; the refinement's request gets the repaired answer at once.
         n = len(server.requests)
         code, _, err = cli(*args, "--out", tmp_path / "again")
         assert code == 0, err
-        assert len(server.requests) == n + 1 and _job(_last_user(server.bodies()[-1])) == "refine"
+        assert len(server.requests) == n
         again = json.loads((tmp_path / "again" / "report.json").read_text())
-        assert again["lm"]["stats"]["cache_hits"] == n - 1 and again["lm"]["usage"]["calls"] == 1
+        assert again["lm"]["stats"]["cache_hits"] == n - 1 and again["lm"]["usage"]["calls"] == 0
+        assert again["lm"]["stats"]["invalid_replies"] == 0
         assert (tmp_path / "again" / "domain.pddl").read_bytes() == (tmp_path / "run" / "domain.pddl").read_bytes()
 
 
@@ -172,6 +173,35 @@ def test_a_broken_body_and_a_refused_request_are_reported_not_retried_forever(co
         with pytest.raises(CabtoError, match="BadRequestError"):
             lm.propose_models(ProposalRequest(ts, skills))
     assert len(server.requests) == 1  # a bad request is not retried
+
+
+@pytest.mark.parametrize("fault", [{"no_choices": True}, {"content": None}, {"content": "  "}],
+                         ids=["no-choices", "null-content", "blank-content"])
+def test_a_completion_without_a_reply_is_retried_then_reported(fault, cover, monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-test-empty")
+    ts, skills = cover
+    with ChatServer([fault, reply(COVER)]) as server:
+        lm = LiteLLMBackend(MODEL, base_url=server.base_url, cache="off", backoff=0)
+        assert len(lm.propose_models(ProposalRequest(ts, skills))) == 3
+    assert len(server.requests) == 2 and lm.stats()["retries"] == 1
+    with ChatServer([fault, fault]) as server:
+        lm = LiteLLMBackend(MODEL, base_url=server.base_url, cache="off", backoff=0, retries=1)
+        with pytest.raises(CabtoError) as e:
+            lm.propose_models(ProposalRequest(ts, skills))
+    assert len(server.requests) == 2
+    assert f"{MODEL} at {server.base_url}: the reply has no" in str(e.value) and "after 2 attempts" in str(e.value)
+
+
+def test_a_reply_cut_off_at_max_tokens_is_asked_once_more_then_parsed(cover, monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-test-cut")
+    ts, skills = cover
+    whole = reply(COVER)
+    with ChatServer([{"finish": "length", "content": whole[:40]}, {"finish": "length", "content": whole[:40]},
+                     whole]) as server:
+        lm = LiteLLMBackend(MODEL, base_url=server.base_url, cache="off", backoff=0)
+        assert len(lm.propose_models(ProposalRequest(ts, skills))) == 3
+    # asked again once; the second cut reply went to the parser, whose repair request got the whole one
+    assert len(server.requests) == 3 and lm.stats()["retries"] == 1 and lm.stats()["repairs"] == 1
 
 
 @pytest.mark.parametrize("job", ["proposal", "policy parameters", "policy program", "refinement"])

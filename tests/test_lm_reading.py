@@ -4,7 +4,7 @@ cached only once valid, and shown by ``cabto scene`` and the grounding report. D
 own mock path (recorded transcripts) and over HTTP (tests/openai_server.py); the offline reader, the
 scene and the simulator are the real ones.
 
-``tests/data/lm_werkbank.yaml`` is written in German: the offline reader reads its relation from the
+``tests/data/lm/werkbank.yaml`` is written in German: the offline reader reads its relation from the
 structure alone and nothing else, so it stops before the scene is built (no predicate for the hand)."""
 
 import copy
@@ -22,7 +22,7 @@ from conftest import DATA
 from openai_server import ChatServer
 
 MODEL = "openai/reader-model"
-WERKBANK = DATA / "lm_werkbank.yaml"
+WERKBANK = DATA / "lm" / "werkbank.yaml"  # (not beside the sets every scene test builds: offline it cannot be built)
 
 READING = {
     "objects": {
@@ -184,24 +184,111 @@ def test_a_state_said_of_what_cannot_have_it_is_caught(werkbank):
     assert "predicates.Frei" not in comb.taken and "predicates.Greift" in comb.taken
 
 
-def test_a_second_arm_on_a_one_armed_platform_is_caught(werkbank):
+def test_supports_read_as_arms_are_caught(werkbank):
     comb = combine(werkbank, read(werkbank), _proposal(werkbank, obj__feld_1={"kind": "arm"},
                                                         obj__feld_2={"kind": "arm"}))
-    assert any("read as arms" in c.message for c in comb.contradictions), comb.contradictions
-    assert not {"objects.feld_1", "objects.feld_2"} <= set(comb.taken)
+    assert not {"objects.feld_1", "objects.feld_2"} & set(comb.taken)
+    assert {c.blames[0] for c in comb.contradictions} == {"objects.feld_1", "objects.feld_2"}
+    assert all("is read as an arm" in c.message for c in comb.contradictions)
 
 
-def test_what_a_goal_moves_cannot_be_read_as_fixed(tmp_path):
-    # the cubes' kinds are the offline reader's guess only when their words say nothing: an opaque set
-    text = WERKBANK.read_text().replace("ein kleiner roter Würfel", "x").replace(
-        "ein kleiner grüner Würfel", "x").replace("ein kleiner blauer Würfel", "x")
+GRIPPERS = """
+version: 1
+name: zwei_greifer
+platform: single-arm
+types: {greifer: object, wuerfel: object, bank: object}
+objects: {g1: greifer, g2: greifer, w: wuerfel, tisch: bank}
+predicates:
+  Greift: {args: [greifer, wuerfel]}
+  Leer: {args: [greifer]}
+  Steht: {args: [wuerfel, bank]}
+init: ["Leer(g1)", "Steht(w, tisch)"]
+goals: {g: ["Greift(g1, w)"]}
+"""
+
+
+def test_a_second_arm_on_a_one_armed_platform_is_caught_and_the_idle_one_dropped():
+    ts = parse_taskset(GRIPPERS)
+    reply = {"objects": {"g1": {"kind": "arm"}, "g2": {"kind": "arm"}, "w": {"kind": "item"},
+                         "tisch": {"kind": "surface"}},
+             "predicates": {"Greift": {"role": "holding", "arguments": ["arm", "thing"]},
+                            "Leer": {"role": "handempty"},
+                            "Steht": {"role": "on", "arguments": ["thing", "support"]}}}
+    comb = combine(ts, read(ts), parse_reading(json.dumps(reply), ts, MODEL))
+    arms = [c for c in comb.contradictions if "read as arms" in c.message]
+    assert len(arms) == 1 and "the single-arm platform has 1" in arms[0].message, comb.contradictions
+    assert arms[0].blames[0] == "objects.g2"  # the arm no atom says holds or is empty
+    assert "objects.g2" not in comb.taken and "predicates.Greift" in comb.taken
+    assert read(comb.taskset).kinds["g1"].value == "arm"
+
+
+def test_each_structural_check_blames_the_models_item(werkbank):
+    from cabto.scene.kind import Kind
+    from cabto.scene.reading.second import ObjectProposal, PredicateProposal, ReadingProposal, contradictions
+
+    handover = load_taskset(DATA.parent.parent / "tasksets" / "handover.yaml")
+
+    def check(ts, take, objects=(), predicates=()):
+        p = ReadingProposal(dict(objects), dict(predicates), MODEL)
+        return [(c.message, c.blames[0]) for c in contradictions(ts, p, set(take))]
+
+    # what a goal moves, read as a fixture
+    found = check(werkbank, {"objects.rot"}, {"rot": ObjectProposal(Kind.SURFACE)})
+    assert any("a goal moves rot, but it is read as a surface" in m and b == "objects.rot" for m, b in found), found
+    # a state of arms that arms cannot have, on two arms
+    found = check(handover, {"predicates.IsHandEmpty"}, predicates={"IsHandEmpty": PredicateProposal("clear")})
+    assert any("IsHandEmpty(left_franka): read as clear" in m for m, _ in found), found
+    # what a goal asks for, read as a fact that never changes
+    found = check(werkbank, {"predicates.Steht_auf"}, predicates={"Steht_auf": PredicateProposal(None)})
+    assert any("a goal asks for Steht_auf, but it is read as a fact that never changes" in m for m, _ in found)
+    # a container that cannot hold anything inside (the bench both readers call a surface)
+    comb = combine(werkbank, read(werkbank), _proposal(werkbank, pred__Steht_auf={
+        "role": "in", "arguments": ["thing", "container"]}))
+    assert any("read as in, so werkbank holds inside" in c.message and "is read as a surface" in c.message
+               for c in comb.contradictions), comb.contradictions
+    assert read(comb.taskset).roles["Steht_auf"] == "on"
+
+
+CABINET = """
+version: 1
+name: schrank
+platform: single-arm
+types: {moebel: object}
+objects: {schrank: moebel}
+predicates:
+  Auf: {args: [moebel]}
+  Gesperrt: {args: [moebel]}
+init: ["Auf(schrank)", "Gesperrt(schrank)"]
+goals: {g: ["Gesperrt(schrank)"]}
+"""
+
+
+def test_complementary_states_said_together_are_caught():
+    ts = parse_taskset(CABINET)
+    reply = {"objects": {"schrank": {"kind": "door"}},
+             "predicates": {"Auf": {"role": "open"}, "Gesperrt": {"role": "closed"}}}
+    comb = combine(ts, read(ts), parse_reading(json.dumps(reply), ts, MODEL))
+    assert any("Auf(schrank) and Gesperrt(schrank) are said together, but they are read as open and closed"
+               in c.message for c in comb.contradictions), comb.contradictions
+    assert not {"predicates.Auf", "predicates.Gesperrt"} <= set(comb.taken)
+
+
+def test_a_declared_kind_wins_over_both_readers():
+    text = WERKBANK.read_text().replace("werkbank: {type: bank, description: die Werkbank vor dem Roboter}",
+                                        "werkbank: {type: bank, description: die Werkbank vor dem Roboter, kind: surface}")
     ts = parse_taskset(text)
-    comb = combine(ts, read(ts), _proposal(ts, obj__rot={"kind": "surface", "reason": "wrong"}))
-    if read(ts).objects["rot"].confidence >= 2:  # the offline reader is sure: the model is not asked to decide
-        assert "objects.rot" not in comb.taken and not comb.contradictions
-    else:
-        assert any("a goal moves rot" in c.message for c in comb.contradictions)
-    assert read(comb.taskset).kinds["rot"].value == "item"
+    comb = combine(ts, read(ts), _proposal(ts, obj__werkbank={"kind": "box"}))
+    row = next(r for r in comb.rows if r.field == "objects.werkbank")
+    assert row.used == "task set" and read(comb.taskset).kinds["werkbank"].value == "surface"
+
+
+def test_size_classes_are_declared_and_validated():
+    text = WERKBANK.read_text() + "scene:\n  size_classes: {rot: large}\n"
+    assert read(parse_taskset(text)).objects["rot"].size == "large"
+    with pytest.raises(InputError, match="size class 'huge': one of tiny, small, large"):
+        parse_taskset(text.replace("large}", "huge}"))
+    with pytest.raises(InputError, match="size class of 'zeppelin', which is not an object"):
+        parse_taskset(text.replace("rot: large", "zeppelin: large"))
 
 
 def test_a_declaration_in_the_task_set_wins_over_both_readers(werkbank):
@@ -243,13 +330,15 @@ def test_only_a_valid_reply_is_cached(tmp_path, werkbank):
     lm = backend(tmp_path, {"objects": "oops"}, READING, cache=cache)
     assert second_reading(werkbank, lm).taken
     assert lm.stats()["invalid_replies"] == 1
-    # A rerun asks again for the request whose reply was invalid (it was not stored), and the
-    # server's answer now is the right one: it is used and stored.
-    again = backend(tmp_path, READING, cache=cache, name="t2.jsonl")
+    import diskcache
+
+    with diskcache.Cache(cache) as c:
+        stored = [c[k]["content"] for k in c.iterkeys()]
+    assert stored and all(json.loads(x) == READING for x in stored)  # the invalid reply is nowhere
+    # A rerun, from the cache alone, gets the answer the repair ended with, at once.
+    again = LiteLLMBackend(MODEL, cache=cache, cache_only=True)
     assert second_reading(werkbank, again).taken
-    assert again.usage().calls == 1 and again.stats()["cache_hits"] == 0
-    third = LiteLLMBackend(MODEL, cache=cache, cache_only=True)
-    assert second_reading(werkbank, third).taken and third.stats()["cache_hits"] == 1
+    assert again.stats()["cache_hits"] == 1 and again.usage().calls == 0 and again.stats()["invalid_replies"] == 0
 
 
 # -- the commands ---------------------------------------------------------------------------------
@@ -260,8 +349,9 @@ def test_cabto_scene_shows_both_readings_and_the_lines_to_settle_them(cli, tmp_p
                          "--lm-option", "cache=off")
     assert code == 0, err
     assert "two readers (3 of 11 items taken from openai/reader-model)" in out
-    assert "predicates.Greift" in out and "-> lm (the offline reader found no role)" in out
-    assert "objects.werkbank" in out and "-> offline (the offline reader is sure" in out
+    assert ("predicates.Greift" in out and "openai/reader-model: holding (the gripper holds the cube) -> lm: the "
+            "offline reader was unsure (likely: no physical role)" in out)
+    assert "objects.werkbank" in out and "-> offline: the offline reader is sure" in out
     assert "objects.werkbank: kind: item  # openai/reader-model" in out
     assert "Greift: read as holding [read by openai/reader-model: the gripper holds the cube]" in out
     code, out, err = cli("scene", WERKBANK)  # offline: as before
@@ -280,6 +370,16 @@ def test_cabto_scene_with_a_reply_cut_off_twice_reports_it_and_goes_on(cli, tmp_
     rows = {r["field"]: r for r in desc["second_reading"]["rows"]}
     assert rows["predicates.Greift"]["used"] == "lm"
     assert rows["predicates.Frei"]["lm"] is None and "gave no reading" in rows["predicates.Frei"]["why"]
+    assert any("reply was not whole" in n and "cut off" in n for n in desc["second_reading"]["notes"])
+
+
+def test_a_reading_that_stays_unusable_is_said_and_the_offline_reading_used(cli, tmp_path):
+    t = transcript(tmp_path, "no json at all", "still none", "nothing")
+    code, out, err = cli("scene", WERKBANK, "--lm", MODEL, "--lm-option", f"transcript={t}", "--lm-option",
+                         "cache=off")
+    assert code == 1 and "no predicate says what a hand holds" in err  # the offline reading, as without --lm
+    assert "two readers (0 of 11 items taken" in out
+    assert "openai/reader-model's reply was not whole: the reply contains no JSON object" in out
 
 
 def _job(body):
@@ -320,6 +420,10 @@ def test_a_set_the_offline_reader_cannot_build_grounds_over_http_with_a_correct_
     assert sorted(rep["reading"]["taken"]) == ["predicates.Frei", "predicates.Greifer_leer", "predicates.Greift"]
     md = (tmp_path / "run" / "report.md").read_text()
     assert "## Reading" in md and "`predicates.Greift: role: holding  # openai/reader-model`" in md
+    assert rep["lm"]["stats"]["unusable_readings"] == 0 and not rep["fell_short"]
+    # the key went to the server only
+    files = [p for d in (tmp_path / "run", tmp_path / "cache") for p in d.rglob("*") if p.is_file()]
+    assert files and not any(b"sk-test-reader-0123456789" in p.read_bytes() for p in files)
 
 
 def test_a_wrong_reading_over_http_is_reported_and_the_run_goes_on_on_what_is_sure(cli, tmp_path, key):

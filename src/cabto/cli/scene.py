@@ -44,7 +44,7 @@ def scene_cmd(
             second = second_reading(ts, reg.create("lm", name, **options))
         except InputError as e:
             raise e.located(file=where) from None
-        if second is not None and second.taken:
+        if second is not None and second.declares:
             ts = second.taskset
     simulator = reg.create("simulator", sim)
     try:
@@ -130,13 +130,15 @@ def _second_lines(second: dict) -> list[str]:
     width = max((len(r["field"]) for r in rows), default=0)
     for r in rows:
         lm = r["lm"] if r["lm"] is not None else "(none)"
-        lines.append(f"  {r['field']:<{width}}  offline: {r['offline']} [{r['offline_confidence']}]; {who}: {lm}"
-                     f" -> {r['used']} ({r['why']})" + (f"; {who}: {r['lm_reason']}" if r["lm_reason"] else ""))
+        because = f" ({r['lm_reason']})" if r["lm_reason"] else ""
+        lines.append(f"  {r['field']:<{width}}  offline: {r['offline']} [{r['offline_confidence']}]; "
+                     f"{who}: {lm}{because} -> {r['used']}: {r['why']}")
     apart = [x for r in rows for x in r["lines"]]
     if apart:
         lines += ["", "to settle where the two readers disagree, add one of:"] + [f"  {x}" for x in apart]
     if second["contradictions"]:
         lines += ["", f"what the atoms contradicted in {who}'s reading (the offline reading kept):"]
         lines += [f"  {c}" for c in second["contradictions"]]
-    lines += [f"  note: {n}" for n in second.get("notes", [])]
+    if second.get("notes"):
+        lines += ["", "notes:"] + [f"  {n}" for n in second["notes"]]
     return lines

@@ -153,7 +153,10 @@ def reading_md(reading: dict | None) -> list[str]:
     if reading.get("contradictions"):
         lines += ["", "What the atoms contradicted (the offline reading was kept for those items):", ""]
         lines += [f"- {c}" for c in reading["contradictions"]]
-    lines += [f"- {n}" for n in reading.get("notes", [])]
+    if reading.get("notes"):
+        lines += ["", "Notes:", ""] + [f"- {n}" for n in reading["notes"]]
+    lines += ["", f"Every item's two readings, and why one was used: report.json, `reading.rows` "
+              f"({len(rows) - len(apart)} where both agree)."]
     return lines
 
 

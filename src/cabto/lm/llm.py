@@ -62,6 +62,7 @@ from cabto.lm.replies import (
     parse_reading,
     parse_refinement,
 )
+from cabto.scene.reading.second import ReadingProposal
 from cabto.plugins.interfaces import (
     LMBackend,
     PolicyRequest,
@@ -133,7 +134,8 @@ class LiteLLMBackend(LMBackend):
         self._record = Path(record) if record else None
         self._vision = vision if vision is None else _flag(vision)
         self._usage = Usage()
-        self._stats = {"cache_hits": 0, "invalid_replies": 0, "unusable_replies": 0, "retries": 0, "repairs": 0}
+        self._stats = {"cache_hits": 0, "invalid_replies": 0, "unusable_replies": 0, "unusable_readings": 0,
+                       "retries": 0, "repairs": 0}
         self.invalid: list[dict] = []
         self.unusable: list[dict] = []  # requests whose every reply, repairs included, was invalid
         self._dialog: list[dict] | None = None
@@ -238,8 +240,24 @@ class LiteLLMBackend(LMBackend):
         else:
             self._reading_dialog = [{"role": "system", "content": prompt("system")},
                                     {"role": "user", "content": prompt("read_taskset", **reading_values(ts))}]
-        proposal, self._reading_dialog = self._ask(
-            self._reading_dialog, lambda text: parse_reading(text, ts, self.model), "scene reading")
+        seen: list = []  # the sound entries of every reply so far: a repair that sends only part adds to them
+
+        def parse(text: str):
+            try:
+                return parse_reading(text, ts, self.model)
+            except ReplyError as e:
+                if e.partial is not None:
+                    seen.append(e.partial)
+                if seen:
+                    e.partial = ReadingProposal(
+                        {k: v for p in seen for k, v in p.objects.items()},
+                        {k: v for p in seen for k, v in p.predicates.items()}, self.model, seen[-1].errors)
+                raise
+
+        proposal, self._reading_dialog = self._ask(self._reading_dialog, parse, "scene reading")
+        if proposal is None:  # no reply had a sound entry: say so, and read offline
+            errors = self.unusable[-1]["errors"] if self.unusable else ["no usable reply"]
+            return ReadingProposal({}, {}, self.model, tuple(errors))
         return proposal
 
     def _with_images(self, text: str, contexts) -> Any:
@@ -255,13 +273,18 @@ class LiteLLMBackend(LMBackend):
         usable of the last reply, or ``None``) and the conversation with the accepted reply."""
         msgs = list(messages)
         partial = None
+        first = self._key(msgs, what)
         for attempt in range(self.max_repairs + 1):
             self.last_messages = msgs  # what went out last (for tests and debugging; never a key)
             content = self._complete(msgs, what)
             try:
                 value = parse(content)
-                self._remember()  # only a reply that parsed is cached: a rerun asks again for the others
-                return value, msgs + [{"role": "assistant", "content": content}]
+                # Only a reply that parsed is cached, and under the first request's key too, so a
+                # rerun (--lm-cache-only, --resume) gets the answer the repairs ended with at once.
+                self._remember(also=first if attempt else None)
+                # The conversation goes on without the failed turns: the same whether the answer
+                # came after repairs or from the cache.
+                return value, list(messages) + [{"role": "assistant", "content": content}]
             except ReplyError as e:
                 self._stats["invalid_replies"] += 1
                 self.invalid.append({"job": what, "errors": e.errors[:5]})
@@ -274,17 +297,22 @@ class LiteLLMBackend(LMBackend):
         # The last reply did not parse: keep what was usable, and the conversation without the failed turns.
         # The request itself went unanswered: counted apart, so the report can say so (a reply of the
         # wrong shape is never read as an empty answer).
-        self._stats["unusable_replies"] += 1
+        # (a scene reading left unusable is reported with the reading, and the offline one used: the
+        # run does not fall short for it)
+        self._stats["unusable_readings" if what == "scene reading" else "unusable_replies"] += 1
         self.unusable.append({"job": what, "replies": self.max_repairs + 1, "errors": self.invalid[-1]["errors"]})
         return partial, list(messages) + ([{"role": "assistant", "content": _as_reply(partial)}]
                                           if partial else [])
 
-    def _remember(self) -> None:
-        """Cache the last reply fetched (not one answered from the cache), now that it parsed."""
+    def _remember(self, also: str | None = None) -> None:
+        """Cache the last reply fetched (not one answered from the cache), now that it parsed; ``also``
+        under that key (the request the repairs began with)."""
         pending, self._pending = self._pending, None
         cache = self.cache()
         if pending is not None and cache is not None:
             cache.set(*pending)
+            if also is not None:
+                cache.set(also, pending[1])
 
     def _key(self, messages: list[dict], what: str) -> str:
         body = {"model": self.model, "messages": messages, "schema": what, "temperature": self.temperature,
@@ -323,12 +351,27 @@ class LiteLLMBackend(LMBackend):
                                   "drop_params": True, "response_format": {"type": "json_object"}}
         if self.base_url:
             kwargs["api_base"] = self.base_url
+        cut_off = 0
         for attempt in range(self.retries + 1):
             if self._transcript is not None:
                 kwargs["mock_response"] = self._next_mock(lm)
             try:
                 resp = lm.completion(**kwargs)
+                # A reply with no choices or no content is a failed exchange, retried like a transport
+                # error; one cut off at max_tokens is asked once more, then parsed as it is (the
+                # parser keeps its whole part and asks for the rest).
+                empty = _empty_reply(resp)
+                if empty:
+                    raise _Unanswered(empty)
+                if _finish(resp) == "length" and cut_off < 1 and attempt < self.retries:
+                    cut_off += 1
+                    raise _Unanswered(f"the reply was cut off at max_tokens={self.max_tokens}")
                 break
+            except _Unanswered as e:
+                self._stats["retries"] += 1
+                if attempt == self.retries:
+                    raise CabtoError(self._failure("EmptyReply", str(e), attempt + 1), field="--lm") from None
+                time.sleep(self.backoff * 2 ** attempt)
             except Exception as e:  # litellm maps every provider's errors to its own classes
                 kind = type(e).__name__
                 if kind == "AuthenticationError":
@@ -364,6 +407,8 @@ class LiteLLMBackend(LMBackend):
         if kind == "Timeout":
             return (f"{who} did not answer within {self.timeout:g} s{tries}; a slow server needs a longer "
                     "limit: --lm-option timeout=SECONDS")
+        if kind == "EmptyReply":
+            return f"{who}: {detail}{tries}; check the server and the model's limits (--lm-option max_tokens=N)"
         if "Expecting value" in detail or "JSONDecodeError" in detail:
             return f"{who}: the server's reply is not a chat completion (its body is not JSON){tries}"
         return f"{who}: {kind}{tries}: {scrub(detail)[:300]}"
@@ -387,6 +432,28 @@ class LiteLLMBackend(LMBackend):
         if isinstance(entry, dict) and "content" in entry:
             entry = entry["content"]
         return entry if isinstance(entry, str) else json.dumps(entry)
+
+
+class _Unanswered(Exception):
+    """A completion that came back without a usable reply (no choices, no content, cut off)."""
+
+
+def _empty_reply(resp) -> str | None:
+    """Why a completion holds no reply (None when it holds one)."""
+    choices = getattr(resp, "choices", None)
+    if not choices:
+        return "the reply has no choices"
+    message = getattr(choices[0], "message", None)
+    if message is None or not (getattr(message, "content", None) or "").strip():
+        return "the reply has no content" + (f" (finish reason {_finish(resp)})" if _finish(resp) else "")
+    return None
+
+
+def _finish(resp) -> str | None:
+    try:
+        return resp.choices[0].finish_reason
+    except (AttributeError, IndexError):
+        return None
 
 
 def _flag(v: Any) -> bool:

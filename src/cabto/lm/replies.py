@@ -279,10 +279,12 @@ def parse_reading(text: str, taskset, source: str = "the LM"):
     try:
         data = extract_json(text)
     except ReplyError as e:
-        data = salvage_json(text)
+        data = salvage_json(text, depth=2)  # whole entries of "objects" and "predicates" only
         if not isinstance(data, dict):
             raise
         errors.append(f"{e.errors[0]}: the reply looks cut off; send the whole JSON object again")
+        data.setdefault("objects", {})
+        data.setdefault("predicates", {})
     if not isinstance(data, dict) or not isinstance(data.get("objects"), dict) or not isinstance(
             data.get("predicates"), dict):
         keys = ", ".join(repr(k) for k in data) if isinstance(data, dict) else "none"
@@ -346,15 +348,16 @@ def parse_reading(text: str, taskset, source: str = "the LM"):
         errors.append(f"objects: every object is read; missing {', '.join(missing_o)}")
     if missing_p:
         errors.append(f"predicates: every predicate is read; missing {', '.join(missing_p)}")
-    proposal = ReadingProposal(objects, preds, source)
     if errors:
-        raise ReplyError(errors, partial=proposal if objects or preds else None)
-    return proposal
+        partial = ReadingProposal(objects, preds, source, tuple(errors)) if objects or preds else None
+        raise ReplyError(errors, partial=partial)
+    return ReadingProposal(objects, preds, source)
 
 
-def salvage_json(text: str) -> Any:
+def salvage_json(text: str, depth: int | None = None) -> Any:
     """The complete part of a JSON object cut off mid-way (a reply that ran out of tokens), closed
-    at the last point where every value before it was whole; None when there is none.
+    at the last point where every value before it was whole and (with ``depth``) that lies at most
+    ``depth`` containers deep, so that no entry is kept half written; None when there is none.
 
     Hand-written: JSON repair libraries also guess at quotes and values, which would put words in
     the model's mouth; this only drops what was cut."""
@@ -384,10 +387,11 @@ def salvage_json(text: str) -> Any:
             if not stack:
                 break
             stack.pop()
-            cuts.append((i + 1, "".join(reversed(stack))))
+            if depth is None or len(stack) <= depth:
+                cuts.append((i + 1, "".join(reversed(stack))))
             if not stack:
                 break
-        elif ch == ",":
+        elif ch == "," and (depth is None or len(stack) <= depth):
             cuts.append((i, "".join(reversed(stack))))
     for end, closers in reversed(cuts[-200:]):
         try:

@@ -104,6 +104,7 @@ class ReadingProposal:
     objects: Mapping[str, ObjectProposal]
     predicates: Mapping[str, PredicateProposal]
     source: str = "the LM"
+    errors: tuple[str, ...] = ()  # what was wrong with the reply, where only its sound part is here
 
 
 @dataclass(frozen=True)
@@ -154,9 +155,10 @@ class Combination:
         return [r.field for r in self.rows if r.used == "lm"]
 
     @property
-    def disagreements(self) -> list[ReadingRow]:
-        return [r for r in self.rows if r.lm is not None and r.used not in ("both",)
-                and r.lm != r.offline]
+    def declares(self) -> bool:
+        """Whether :attr:`taskset` differs from the file: items taken from the model, or pinned
+        where both readers agree."""
+        return any(r.used in ("lm", "both") for r in self.rows)
 
     def to_dict(self) -> dict:
         return {"reader": self.source, "taken": self.taken, "rows": [r.to_dict() for r in self.rows],
@@ -165,13 +167,11 @@ class Combination:
 
 # -- which reading each item gets ----------------------------------------------------------------
 
-def _offline_pred(p: PredicateReading) -> tuple:
+def _pred_key(p: PredicateReading) -> tuple:
+    """What a predicate reading says, for comparing two readers: "not open" and "closed" are one."""
+    order = p.support_first if p.role in PARTS else False
     eff = p.effective
-    return (eff, p.support_first if p.role in PARTS else False) if eff or not p.role else (p.role, p.negated)
-
-
-def _lm_pred(name: str, q: PredicateProposal) -> tuple:
-    return _offline_pred(q.reading(name))
+    return (eff, False, order) if eff else (p.role, p.negated, order)
 
 
 def _size(size: str | None) -> str | None:
@@ -179,7 +179,14 @@ def _size(size: str | None) -> str | None:
 
 
 def _agree_object(o, q: ObjectProposal) -> bool:
-    return o.kind == q.kind and _size(q.size) == _size(o.size)
+    """The same kind, and no other size class (a reader that gives none leaves the other's)."""
+    return o.kind == q.kind and (q.size is None or _size(q.size) == _size(o.size))
+
+
+def _unread(p: PredicateReading, questions: set[str]) -> bool:
+    """Whether the offline reader has, in truth, no reading of ``p``: no role, only guessed, or a
+    question of its own (a goal predicate the reader could give no role)."""
+    return p.role is None and (p.confidence <= Confidence.GUESS or p.name in questions)
 
 
 def candidates(offline: SceneReading, proposal: ReadingProposal) -> tuple[dict[str, str], dict[str, str]]:
@@ -187,6 +194,7 @@ def candidates(offline: SceneReading, proposal: ReadingProposal) -> tuple[dict[s
     "task set"}``, and why."""
     choice: dict[str, str] = {}
     why: dict[str, str] = {}
+    asked = {q.field.split(".", 1)[1].split(".")[0] for q in offline.questions if q.field.startswith("predicates.")}
     for n, o in offline.objects.items():
         f = f"objects.{n}"
         q = proposal.objects.get(n)
@@ -205,42 +213,52 @@ def candidates(offline: SceneReading, proposal: ReadingProposal) -> tuple[dict[s
     for n, p in offline.predicates.items():
         f = f"predicates.{n}"
         q = proposal.predicates.get(n)
+        unread = _unread(p, asked)
         if p.declared:
             choice[f], why[f] = "task set", "declared in the task set"
         elif q is None:
             choice[f], why[f] = "offline", f"{proposal.source} gave no reading"
-        elif _offline_pred(p) == _lm_pred(n, q):
+        elif not unread and _pred_key(p) == _pred_key(q.reading(n)):
             choice[f], why[f] = "both", "both readers agree"
-        elif p.role is not None and p.confidence >= Confidence.SURE:
+        elif not unread and p.confidence >= Confidence.SURE:
             choice[f], why[f] = "offline", "the offline reader is sure (the atoms and its words agree)"
         else:
-            choice[f], why[f] = "lm", ("the offline reader found no role" if p.role is None
-                                       else f"the offline reader was unsure ({p.confidence})")
+            choice[f], why[f] = "lm", ("the offline reader found no role" if unread
+                                       else f"the offline reader was unsure ({p.confidence}: "
+                                            f"{p.describe(2) if p.role else 'no physical role'})")
     return choice, why
 
 
+def _offline_proposal(offline: SceneReading, source: str) -> ReadingProposal:
+    """The offline reading in a proposal's shape (what the items both readers agree on are pinned to)."""
+    return ReadingProposal(
+        {n: ObjectProposal(o.kind, o.size) for n, o in offline.objects.items()},
+        {n: PredicateProposal(p.role, p.support_first, p.negated) for n, p in offline.predicates.items()}, source)
+
+
 def declared_with(ts: TaskSet, proposal: ReadingProposal, take: set[str],
-                  agreed: Mapping[str, str] = MappingProxyType({})) -> TaskSet:
+                  agreed: Mapping[str, str] = MappingProxyType({}), offline: ReadingProposal | None = None) -> TaskSet:
     """``ts`` with the model's items in ``take`` declared (``scene: roles:``, ``kinds:``,
     ``size_classes:``) and recorded under ``scene: read_by:`` with their reasons; the items both
-    readers agree on (``agreed``: field -> the offline reader's evidence) are declared too, so that
-    what the model decided cannot change them."""
+    readers agree on (``agreed``: field -> the offline reader's evidence) are declared too, as the
+    ``offline`` reading has them, so that what the model decided cannot change them."""
     scene = ts.scene_dict()
     arity = {p.name: p.arity for p in ts.predicates}
     roles, kinds, sizes = dict(scene.get("roles") or {}), dict(scene.get("kinds") or {}), dict(scene.get("size_classes") or {})
     reasons = {}
     for f in sorted(set(take) | set(agreed)):
         section, name = f.split(".", 1)
+        source = offline if (f in agreed and offline is not None) else proposal
         if section == "objects":
-            q = proposal.objects[name]
+            q = source.objects[name]
             kinds[name] = q.kind.value
             if q.size:
                 sizes[name] = q.size
-            reasons[f] = q.reason
+            reasons[f] = proposal.objects[name].reason
         else:
-            qp = proposal.predicates[name]
+            qp = source.predicates[name]
             roles[name] = qp.declaration(arity[name])
-            reasons[f] = qp.reason
+            reasons[f] = proposal.predicates[name].reason
     if roles:
         scene["roles"] = roles
     if kinds:
@@ -249,50 +267,95 @@ def declared_with(ts: TaskSet, proposal: ReadingProposal, take: set[str],
         scene["size_classes"] = sizes
     if take or agreed:
         scene[READ_BY] = {"reader": proposal.source, "reasons": {f: r for f, r in reasons.items() if f in take},
-                          "agreed": {f: f"{agreed[f]}; {proposal.source} agrees" + (f": {reasons[f]}" if reasons[f] else "")
+                          "agreed": {f: agreed[f] if agreed[f].startswith("kept from") else
+                                     f"{agreed[f]}; {proposal.source} agrees" + (f": {reasons[f]}" if reasons[f] else "")
                                      for f in sorted(agreed)}}
     return TaskSet(ts.name, ts.types, ts.predicates, ts.objects, ts.init, ts.goals, ts.platform, ts.description, scene)
 
 
 # -- the structural checks ------------------------------------------------------------------------
 
+#: What may bear a thing ("on") and hold one inside ("in").
+SUPPORTS = frozenset(Kind) - {Kind.ARM, Kind.SWITCH, Kind.VESSEL}
+CONTAINERS = frozenset({Kind.BOX, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE})
+#: The kinds each one-argument state may be said of.
+STATE_KINDS = {
+    "open": CHESTS, "closed": CHESTS,
+    "switchedon": (Kind.SWITCH, Kind.APPLIANCE), "switchedoff": (Kind.SWITCH, Kind.APPLIANCE),
+    "full": (Kind.VESSEL,), "halffull": (Kind.VESSEL,),
+    "empty": tuple(frozenset(Kind) - {Kind.ARM, Kind.SWITCH}), "clear": tuple(frozenset(Kind) - {Kind.ARM, Kind.SWITCH}),
+    "handempty": (Kind.ARM,),
+}
+_NEED = {CHESTS: "a door, a drawer or an appliance", (Kind.SWITCH, Kind.APPLIANCE): "a switch or an appliance",
+         (Kind.VESSEL,): "a vessel", (Kind.ARM,): "an arm"}
+
+
+def _a(kind: Kind) -> str:
+    return ("an " if kind.value[0] in "aeiou" else "a ") + kind.value
+
+
 def contradictions(ts: TaskSet, proposal: ReadingProposal, take: set[str],
-                   agreed: Mapping[str, str] = MappingProxyType({})) -> list[Contradiction]:
+                   agreed: Mapping[str, str] = MappingProxyType({}),
+                   offline: ReadingProposal | None = None) -> list[Contradiction]:
     """What the atoms of ``ts`` say against the reading with the model's items ``take`` (and the
     ``agreed`` ones; the offline reader's for the rest): each contradiction blames the taken items
-    it rests on."""
+    it rests on, the likeliest first; one contradiction per blamed item."""
     from cabto.scene.reading import read_fresh  # the reader itself, uncached (it imports this module)
 
-    decl = declared_with(ts, proposal, take, agreed)
+    decl = declared_with(ts, proposal, take, agreed, offline)
     try:
         reading = read_fresh(decl)
     except InputError as e:  # a kind an atom contradicts (a place that rests on something)
-        named = [f for f in sorted(take) if (e.field or "").startswith(f + ".") or e.field == f
-                 or (f.startswith("predicates.") and f"{f.split('.', 1)[1]}(" in e.message)]
-        return [Contradiction(e.message.replace(" is declared a ", " is read as a "), tuple(named) or tuple(sorted(take)))]
+        msg = e.message.replace(" is declared a ", " is read as a ")
+        named = [(f, pos) for f in take for pos in [_position(f, e.field, msg)] if pos is not None]
+        return [Contradiction(msg, tuple(f for f, _ in sorted(named, key=lambda x: x[1])) or tuple(sorted(take)))]
     w = Evidence(decl, {}, {}, dict(reading.predicates), dict(reading.objects))
     out: list[Contradiction] = []
 
     def lm(*fields: str) -> tuple[str, ...]:
-        return tuple(f for f in fields if f in take)
+        return tuple(dict.fromkeys(f for f in fields if f in take))
 
     kinds = {n: o.kind for n, o in reading.objects.items()}
-    # Who holds is an arm, what is held is movable.
+    in_goals = {a.predicate for _, g in ts.goals for a in g}
+    # What a goal asks for is something the robot changes.
+    for name in sorted(in_goals):
+        r = reading.predicates.get(name)
+        if r is not None and r.role is None and f"predicates.{name}" in take:
+            out.append(Contradiction(f"a goal asks for {name}, but it is read as a fact that never changes (none)",
+                                     (f"predicates.{name}",)))
     for i, st in enumerate(w.states):
         where = "the initial state" if i == 0 else f"goal {ts.goals[i - 1][0]!r}"
         for a in sorted(st):
             p = reading.predicates.get(a.predicate)
-            if p is None or p.negated or p.role != "holding" or len(a.args) != 2:
+            if p is None or p.negated or any(x not in kinds for x in a.args):
                 continue
-            arm, thing = a.args[::-1] if p.support_first else a.args
-            if kinds.get(arm) != Kind.ARM:
-                out.append(Contradiction(f"{a} in {where}: read as holding(arm, thing), {arm} holds something, "
-                                         f"but {arm} is read as a {kinds[arm].value}",
-                                         lm(f"predicates.{a.predicate}", f"objects.{arm}")))
-            elif kinds.get(thing) not in MOVABLE:
-                out.append(Contradiction(f"{a} in {where}: {thing} is held, but it is read as a "
-                                         f"{kinds[thing].value}, which cannot be lifted",
-                                         lm(f"objects.{thing}", f"predicates.{a.predicate}")))
+            role, pf = p.role, f"predicates.{a.predicate}"
+            # Who holds is an arm, what is held is movable.
+            if role == "holding":
+                arm, thing = (a.args[::-1] if p.support_first else a.args) if len(a.args) == 2 else (None, a.args[-1])
+                if arm is not None and kinds[arm] != Kind.ARM:
+                    out.append(Contradiction(f"{a} in {where}: read as holding(arm, thing), so {arm} holds "
+                                             f"something, but {arm} is read as {_a(kinds[arm])}",
+                                             lm(pf, f"objects.{arm}")))
+                elif kinds[thing] not in MOVABLE:
+                    out.append(Contradiction(f"{a} in {where}: {thing} is held, but it is read as "
+                                             f"{_a(kinds[thing])}, which cannot be lifted", lm(f"objects.{thing}", pf)))
+            # What bears a thing can, what holds one inside can.
+            elif role in ("on", "in") and len(a.args) == 2:
+                thing, under = a.args[::-1] if p.support_first else a.args
+                fits = SUPPORTS if role == "on" else CONTAINERS
+                if kinds[under] not in fits:
+                    what = "bears" if role == "on" else "holds inside"
+                    out.append(Contradiction(f"{a} in {where}: read as {role}, so {under} {what} {thing}, but "
+                                             f"{under} is read as {_a(kinds[under])}", lm(f"objects.{under}", pf)))
+            # A state fits the kind it is said of.
+            elif len(a.args) == 1 and (p.effective or role) in STATE_KINDS:
+                state, x = p.effective or role, a.args[0]
+                allowed = STATE_KINDS[state]
+                if kinds[x] not in allowed:
+                    need = _NEED.get(tuple(allowed), "a thing, a place or a fixture")
+                    out.append(Contradiction(f"{a}: read as {state}, which needs {need}, but {x} is read as "
+                                             f"{_a(kinds[x])}", lm(f"objects.{x}", pf)))
     # A thing rests on one support in each state: the functional argument of "on"/"in" is the thing.
     for p in ts.predicates:
         r = reading.predicates.get(p.name)
@@ -309,26 +372,9 @@ def contradictions(ts: TaskSet, proposal: ReadingProposal, take: set[str],
     # What a goal moves can be moved.
     for n in sorted(moved(w)):
         if kinds.get(n) not in MOVABLE:
-            along = sorted(f"predicates.{a.predicate}" for st in w.states for a in st if n in a.args)
-            out.append(Contradiction(f"a goal moves {n}, but it is read as a {kinds[n].value}, which stays put",
-                                     lm(f"objects.{n}", *dict.fromkeys(along))))
-    # Opening and switching need a fixture that does.
-    for a in sorted(set().union(ts.init, *(g for _, g in ts.goals))):
-        p = reading.predicates.get(a.predicate)
-        if p is None or len(a.args) != 1 or kinds.get(a.args[0]) is None:
-            continue
-        role = p.effective or p.role
-        x, k = a.args[0], kinds[a.args[0]]
-        if role in ("open", "closed") and k not in CHESTS:
-            need = "a door, a drawer or an appliance"
-        elif role in ("switchedon", "switchedoff") and k not in (Kind.SWITCH, Kind.APPLIANCE):
-            need = "a switch or an appliance"
-        elif role in ("full", "halffull") and k != Kind.VESSEL:
-            need = "a vessel"
-        else:
-            continue
-        out.append(Contradiction(f"{a}: read as {role}, which needs {need}, but {x} is read as a {k.value}",
-                                 lm(f"objects.{x}", f"predicates.{a.predicate}")))
+            along = [f"predicates.{a.predicate}" for st in w.states for a in sorted(st) if n in a.args]
+            out.append(Contradiction(f"a goal moves {n}, but it is read as {_a(kinds[n])}, which stays put",
+                                     lm(f"objects.{n}", *along)))
     # Complementary states are never said of one object at once.
     for i, st in enumerate(w.states):
         said: dict[tuple[str, str], str] = {}
@@ -342,14 +388,36 @@ def contradictions(ts: TaskSet, proposal: ReadingProposal, take: set[str],
                                          f"{COMPLEMENT[p.effective]} and {p.effective}",
                                          lm(f"predicates.{a.predicate}", f"predicates.{other}")))
             said[(a.args[0], p.effective)] = a.predicate
-    # The platform has as many arms as it has.
+    # The platform has as many arms as it has (an arm no atom says holds or is empty is the likeliest wrong).
     arms = sorted(n for n, k in kinds.items() if k == Kind.ARM)
     most = 2 if ts.platform == Platform.DUAL_ARM else 1
     if len(arms) > most:
+        hands = {x for st in w.states for a in st for x in a.args
+                 if (r := reading.predicates.get(a.predicate)) and r.role in ("holding", "handempty")}
+        order = sorted(arms, key=lambda n: (n in hands, n))
         out.append(Contradiction(f"{len(arms)} objects are read as arms ({', '.join(arms)}), but the "
-                                 f"{ts.platform.value} platform has {most}",
-                                 lm(*(f"objects.{n}" for n in arms))))
-    return [c for c in out if c.blames]
+                                 f"{ts.platform.value} platform has {most}", lm(*(f"objects.{n}" for n in order))))
+    # One contradiction per item blamed first (the first found says why).
+    seen: set[str] = set()
+    kept = []
+    for c in out:
+        if c.blames and c.blames[0] not in seen:
+            seen.add(c.blames[0])
+            kept.append(c)
+    return kept
+
+
+def _position(f: str, field: str | None, message: str) -> int | None:
+    """Where a message names the item ``f`` (its field, or a predicate's atom), or None."""
+    import re
+
+    name = f.split(".", 1)[1]
+    if field and (field == f or field.startswith(f + ".")):
+        return -1
+    pattern = rf"(?<![A-Za-z0-9_]){re.escape(name)}\(" if f.startswith("predicates.") else \
+        rf"(?<![A-Za-z0-9_]){re.escape(name)}(?![A-Za-z0-9_])"
+    m = re.search(pattern, message)
+    return m.start() if m else None
 
 
 def combine(ts: TaskSet, offline: SceneReading, proposal: ReadingProposal) -> Combination:
@@ -358,20 +426,22 @@ def combine(ts: TaskSet, offline: SceneReading, proposal: ReadingProposal) -> Co
     choice, why = candidates(offline, proposal)
     take = {f for f, c in choice.items() if c == "lm"}
     agreed = {f: _evidence(offline, f) for f, c in choice.items() if c == "both"}
+    pinned = _offline_proposal(offline, proposal.source)
     found: list[Contradiction] = []
     for _ in range(len(take) + 1):
-        cs = contradictions(ts, proposal, take, agreed)
+        cs = contradictions(ts, proposal, take, agreed, pinned)
         if not cs:
             break
         found += cs
         for c in cs:
-            for f in c.blames:
-                if f in take:
-                    take.discard(f)
-                    choice[f] = "offline"
-                    why[f] = f"{proposal.source}'s reading contradicts the atoms: {c.message}"
-                    break
-    final = declared_with(ts, proposal, take, agreed)
+            f = next((x for x in c.blames if x in take), None)
+            if f is not None:
+                take.discard(f)
+                choice[f] = "offline"
+                why[f] = f"{proposal.source}'s reading contradicts the atoms: {c.message}"
+                if _pinnable(offline, f):  # kept as the offline reader read it, not read afresh
+                    agreed[f] = f"kept from the offline reader: {_evidence(offline, f)}"
+    final = declared_with(ts, proposal, take, agreed, pinned)
     arity = {p.name: p.arity for p in ts.predicates}
     rows = []
     for n, o in offline.objects.items():
@@ -391,12 +461,20 @@ def combine(ts: TaskSet, offline: SceneReading, proposal: ReadingProposal) -> Co
         lm_text = None
         if q is not None:
             lm_text = q.reading(n).describe(arity[n])
-            if _offline_pred(p) != _lm_pred(n, q) and choice[f] != "task set":
+            if choice[f] not in ("task set", "both"):
                 lines = (f"{f}: {p.yaml_line(arity[n])}  # the offline reading",
                          f"{f}: {q.reading(n).yaml_line(arity[n])}  # {proposal.source}")
-        rows.append(ReadingRow(f, p.describe(arity[n]), str(p.confidence) if p.role else "none", lm_text,
+        rows.append(ReadingRow(f, p.describe(arity[n]), str(p.confidence), lm_text,
                                "" if q is None else q.reason, choice[f], why[f], lines))
-    return Combination(final, proposal.source, tuple(rows), tuple(found))
+    notes = tuple(f"{proposal.source}'s reply was not whole: {e}" for e in proposal.errors)
+    return Combination(final, proposal.source, tuple(rows), tuple(found), notes)
+
+
+def _pinnable(reading: SceneReading, f: str) -> bool:
+    """Whether the offline reading of ``f`` is a reading to pin (an object's kind; a predicate's role
+    where it found one: a predicate it could not read stays a question)."""
+    section, name = f.split(".", 1)
+    return section == "objects" or reading.predicates[name].role is not None
 
 
 def _evidence(reading: SceneReading, f: str) -> str:
@@ -426,7 +504,8 @@ def relabel(ts: TaskSet, reading: SceneReading) -> SceneReading:
     preds = dict(reading.predicates)
     both = f"{who} and the offline reader"
     for f, (reason, by) in {**{f: (r, who) for f, r in reasons.items()},
-                            **{f: (r, both) for f, r in (rb.get("agreed") or {}).items()}}.items():
+                            **{f: (r, "the offline reader" if r.startswith("kept from") else both)
+                               for f, r in (rb.get("agreed") or {}).items()}}.items():
         section, name = f.split(".", 1)
         ev = (reason or "(no reason given)",)
         if section == "objects" and name in objs:
