@@ -167,6 +167,7 @@ def test_cli_grounds_with_planning_feedback_and_reports_tokens_and_cost(tmp_path
     code, out, err = cli("ground", "cover", "--lm", MODEL, "--lm-cache-only", "--lm-option",
                          f"cache={tmp_path / 'cache'}", "--out", tmp_path / "again", "-q")
     assert code == 0, err
+    assert "3 LM answer(s) came from the cache (0 request(s) went out)" in err
     assert (tmp_path / "again" / "domain.pddl").read_text() == (tmp_path / "run" / "domain.pddl").read_text()
     assert json.loads((tmp_path / "again" / "report.json").read_text())["lm"]["usage"]["calls"] == 0
     code, out, err = cli("ground", "cover", "--lm", "nonsense", "--out", tmp_path / "x")

@@ -14,7 +14,7 @@ from cabto.cli.app import app, err_console, lm_choice, parse_options, registry
 @app.command("ground")
 def ground_cmd(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
-    out: Path = typer.Option(..., "--out", help="Run directory: domain.pddl, problems/, bt/, system.json, "
+    out: str = typer.Option(..., "--out", help="Run directory: domain.pddl, problems/, bt/, system.json, "
                                                 "report.json, report.md and the journal."),
     lm: str = typer.Option("offline", "--lm", help="LM backend: offline (no network), a plugin's backend, or "
                            "any litellm model string (openai/gpt-4o, anthropic/..., ollama/llama3)."),
@@ -43,6 +43,8 @@ def ground_cmd(
                                                  "run before its worker is replaced and the unit retried."),
     retries: int = typer.Option(2, "--retries", min=0, help="Retries of a unit whose worker crashed or hung."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted run from its journal."),
+    force: bool = typer.Option(False, "--force", help="Write the run into a folder that holds files cabto "
+                               "did not write (they are left as they are)."),
     n_max: int = typer.Option(3, "--n-max", min=1, help="Policy attempts per action model (N_max)."),
     starts: int = typer.Option(5, "--starts", min=1, help="Sampled starts per consistency check."),
     min_rate: float = typer.Option(0.8, "--min-rate", min=0.0, max=1.0,
@@ -83,15 +85,22 @@ def ground_cmd(
         unit_timeout=unit_timeout, retries=retries)
     try:
         with status_to_stderr(quiet):
-            run = ground_taskset(path, out, settings)
-    except KeyboardInterrupt:
-        console.print(f"interrupted: what was verified is in {out / 'journal.jsonl'}; "
+            run = ground_taskset(path, out, settings, force=force)  # checks --out before any work
+    except KeyboardInterrupt as e:
+        from cabto.cli import stop_code
+
+        code, word = stop_code(e)
+        console.print(f"{word}: what was verified is in {Path(out) / 'journal.jsonl'}; "
                       "rerun the same command with --resume to continue", markup=False)
-        raise typer.Exit(130)
+        raise typer.Exit(code)
     m = run.report["metrics"]
     console.print(f"{run.result.taskset.name}: ASR {m['asr']:.0%}, CSR {m['csr']:.0%}, FC {m['fc']}, "
                   f"{m['acts']} actions, {m['conds']} condition predicates; "
                   f"{run.report['time_s']['total']:.1f} s", markup=False)
+    hits = (run.report["lm"].get("stats") or {}).get("cache_hits", 0)
+    if hits:
+        console.print(f"{hits} LM answer(s) came from the cache ({run.report['lm']['usage']['calls']} request(s) "
+                      "went out); --lm-option cache=off asks the model again", markup=False)
     typer.echo(str(Path(out) / "report.json"))
     if run.report["fell_short"]:
         for why in run.report["fell_short"]:

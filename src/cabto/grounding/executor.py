@@ -123,10 +123,29 @@ def _run_in(world: Worker | UnitFailure, unit):
     return world if isinstance(world, UnitFailure) else world.run_guarded(unit)
 
 
-def _init_worker(spec: WorkerSpec) -> None:
+def _init_worker(spec: WorkerSpec, parent: int | None = None) -> None:
     global _WORLD
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    if parent is not None:
+        _die_with(parent)
     _WORLD = _build_world(spec)
+
+
+def _die_with(parent: int) -> None:
+    """End this worker when the process that started it ends, however it ends (``kill -9``
+    included, which leaves a pool's workers blocked on their pipe forever): a daemon thread
+    watches the parent's id. (Linux's parent-death signal is not used: it fires when the *thread*
+    that spawned the worker ends, which need not be the process.)"""
+    import threading
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    if os.getppid() != parent:
+        os._exit(1)
+    threading.Thread(target=watch, name="cabto-parent-watch", daemon=True).start()
 
 
 def _run_unit(unit):
@@ -150,7 +169,7 @@ class PoolExecutor(Executor):
     def _ensure(self) -> ProcessPoolExecutor:
         if self._pool is None:
             self._pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
-                                             initializer=_init_worker, initargs=(self.spec,))
+                                             initializer=_init_worker, initargs=(self.spec, os.getpid()))
         return self._pool
 
     def worker_pids(self) -> list[int]:

@@ -7,6 +7,7 @@ policy types) comes from the plugin registry by name.
 from __future__ import annotations
 
 import json
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -20,9 +21,11 @@ from cabto.grounding.outputs import write_outputs
 from cabto.grounding.runner import Runner
 from cabto.grounding.settings import FETCH_OPTIONS, GroundingSettings
 from cabto.grounding.work import Worker, WorkerSpec, plugin_registry
+from cabto.io.files import check_output_dir, publish
 from cabto.plugins.interfaces import UnrealizableState
 
 JOURNAL = "journal.jsonl"
+STAGING = ".staging"  # where outputs are written before they are moved into the run directory
 
 
 @dataclass
@@ -44,13 +47,14 @@ def build_worker(spec: WorkerSpec) -> Worker:
 
 
 def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSettings | None = None, *,
-                   progress: Progress | None = None, **fields: Any) -> GroundingRun:
+                   progress: Progress | None = None, force: bool = False, **fields: Any) -> GroundingRun:
     """Ground the task set in file ``taskset`` and write the run directory ``out``.
 
     ``settings`` holds every choice of the run; keyword ``fields`` are shorthand for
     ``GroundingSettings.make(**fields)`` (a loop ``config=GroundingConfig(...)`` among them).
     The executor, ``jobs``, ``ray_address``, ``unit_timeout`` and ``retries`` choose where
-    simulator work runs; they never change the result."""
+    simulator work runs; they never change the result. ``out`` is checked before any work
+    (:func:`~cabto.io.files.check_output_dir`; ``force`` writes beside files cabto did not write)."""
     from cabto.io.taskset import dump_taskset, load_taskset
     from cabto.scene.reading.second import second_reading
 
@@ -59,6 +63,7 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
     elif fields:
         raise TypeError("give either settings or keyword fields, not both")
     st = settings
+    out = check_output_dir(out, force=force or st.resume)  # before any work
     path = str(Path(taskset).resolve())
     ts = load_taskset(path)
     reg = plugin_registry(st.disabled, st.entry_points, st.plugins)
@@ -83,7 +88,7 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
     # decided is declared in the task set every worker builds (the text they get), and reported.
     second = second_reading(ts, backend)
     text = ""
-    if second is not None and second.taken:
+    if second is not None and second.declares:
         ts = second.taskset
         text = dump_taskset(ts)
     spec = WorkerSpec(path, st.simulator, tuple(sorted(sim_options.items())),
@@ -95,10 +100,15 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
                    "lm_options": json.loads(json.dumps({k: v for k, v in options.items() if k not in FETCH_OPTIONS},
                                                          sort_keys=True, default=str))}
     jobs, executor, unit_timeout = st.jobs, st.executor, st.unit_timeout
-    out = Path(out)
     # Built here, before anything is written, so that a scene that cannot be built stops the run at
     # once with one error, whichever executor would have run it.
-    world: Worker | None = build_worker(spec)
+    try:
+        world: Worker | None = build_worker(spec)
+    except CabtoError as e:
+        if second is not None and second.taken:  # say what the model decided: it may be the cause
+            e.message += (f" (the scene was read with {len(second.taken)} item(s) from {second.source}: "
+                          f"{', '.join(second.taken[:6])}; --lm-option reading=off reads it offline)")
+        raise
     if not (executor == "in-process" or (executor == "auto" and jobs <= 1 and not unit_timeout)):
         world.close()  # the workers build their own
         world = None
@@ -115,9 +125,19 @@ def ground_taskset(taskset: str | Path, out: str | Path, settings: GroundingSett
             res = Cabto(ts, lm=backend, policy_types=pts, runner=runner, config=config, progress=progress).run()
         stats = getattr(backend, "stats", lambda: {})()
         usage = backend.usage().__dict__
-        written, report = write_outputs(res, out, st.exports, settings=st.report(list(pts)), runner=runner.stats(),
-                                        lm_usage=usage, lm_stats=stats, errors=runner.errors,
-                                        reading=None if second is None else second.to_dict())
+        # Written to a staging folder and moved into place once every file is written: an export
+        # that fails (a full disk, a file-size limit) leaves nothing that looks like a result.
+        stage = out / STAGING
+        shutil.rmtree(stage, ignore_errors=True)
+        try:
+            staged, report = write_outputs(res, stage, st.exports, settings=st.report(list(pts)),
+                                           runner=runner.stats(), lm_usage=usage, lm_stats=stats,
+                                           errors=runner.errors, reading=None if second is None else second.to_dict())
+            moved = publish(stage, out)
+        except BaseException:
+            shutil.rmtree(stage, ignore_errors=True)
+            raise
+        written = [moved.get(p, p) for p in staged]
     finally:
         journal.close()
     return GroundingRun(res, report, written)

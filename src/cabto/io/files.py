@@ -75,3 +75,82 @@ def write_atomic(path: str | os.PathLike[str], text: str | bytes) -> Path:
             pass
         raise
     return p
+
+
+#: Where no run directory may go: kernel file systems and devices.
+_SPECIAL = ("/proc", "/sys", "/dev")
+#: What cabto writes into a run directory (a folder holding anything else is not its own).
+RUN_FILES = ("journal.jsonl", "journal.jsonl.lock", "report.json", "report.md", "system.json", "domain.pddl",
+             "problems", "bt", ".staging")
+
+
+def check_output_dir(path: str | os.PathLike[str], *, what: str = "--out", force: bool = False) -> Path:
+    """The run directory ``path``, made if needed, after checking that it can hold a run: not
+    empty as a path, not a file or under one, not on a kernel file system, writable, and (unless
+    ``force``) holding nothing but what cabto writes. Raises :class:`InputError` saying which."""
+    text = os.fspath(path)
+    if not text.strip():
+        raise InputError("an empty path; name the folder the run is written to", field=what)
+    p = Path(text).expanduser()
+    absolute = Path(os.path.abspath(p))
+    if any(absolute == Path(s) or Path(s) in absolute.parents for s in _SPECIAL):
+        raise InputError(f"{absolute} is on a kernel file system ({absolute.parts[1]}); choose a folder on disk",
+                         field=what)
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{p} is a file, not a folder; choose a folder (new or cabto's own)", field=what)
+    for parent in absolute.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise InputError(f"{p} lies under {parent}, which is a file", field=what)
+            break
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+        probe = tempfile.NamedTemporaryFile(dir=p, prefix=".cabto-probe-", delete=True)
+        probe.close()
+    except OSError as e:
+        raise InputError(f"cannot write to {p}: {e.strerror or e}{_hint(e)}", field=what) from None
+    foreign = sorted(x.name for x in p.iterdir() if x.name not in RUN_FILES and not x.name.startswith(".cabto-"))
+    if foreign and not force:
+        shown = ", ".join(foreign[:4]) + (f" and {len(foreign) - 4} more" if len(foreign) > 4 else "")
+        raise InputError(f"{p} holds files cabto did not write ({shown}); choose a new or empty folder, or "
+                         "pass --force to write beside them", field=what)
+    return p
+
+
+def _hint(e: OSError) -> str:
+    import errno
+
+    return {errno.ENOSPC: " (the disk is full: free some space or choose another folder)",
+            errno.EDQUOT: " (the disk quota is used up)",
+            errno.EFBIG: " (a file-size limit stopped the write: see ulimit -f)",
+            errno.EROFS: " (a read-only file system: choose another folder)",
+            errno.EACCES: " (permission denied: choose a folder you may write to)",
+            errno.EPERM: " (not permitted: choose a folder you may write to)",
+            errno.ENAMETOOLONG: " (a name is too long for the file system)"}.get(e.errno, "")
+
+
+def os_error_line(e: OSError) -> str:
+    """One line for an OSError met while reading or writing: the path, the cause, what to do."""
+    where = f"{e.filename}: " if e.filename else ""
+    return f"{where}{e.strerror or e}{_hint(e)}"
+
+
+def publish(stage: Path, out: Path, last: tuple[str, ...] = ("report.md", "report.json")) -> dict[Path, Path]:
+    """Move everything under ``stage`` into ``out`` (replacing what is there), the names in ``last``
+    last, then remove ``stage``: a result appears only once every file of it was written, and its
+    report is the last to appear. Returns each staged path's new path."""
+    import shutil
+
+    moved: dict[Path, Path] = {}
+    entries = sorted(stage.iterdir(), key=lambda x: (x.name in last, last.index(x.name) if x.name in last else 0))
+    for src in entries:
+        dst = out / src.name
+        if dst.is_dir() and not dst.is_symlink():
+            shutil.rmtree(dst)
+        os.replace(src, dst)
+        if dst.is_dir():
+            moved.update({src / f.relative_to(dst): f for f in dst.rglob("*")})
+        else:
+            moved[src] = dst
+    stage.rmdir()
+    return moved
