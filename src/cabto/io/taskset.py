@@ -108,7 +108,8 @@ class TaskSetFile(BaseModel):
     model_config = ConfigDict(extra="forbid", title="cabto task set")
 
     version: int = Field(FORMAT_VERSION, description="Format version; 1 is the only one so far.")
-    name: str = Field(description="The task set's name (letters, digits, '_' and '-').")
+    name: str = Field(description="The task set's name (ASCII letters, digits, '_' and '-', starting with a "
+                      "letter, at most 100 characters).")
     description: str = Field("", description="What the task set is about.")
     platform: Platform = Field(description="The robot platform: single-arm, dual-arm or mobile.")
     types: dict[str, str] = Field(
@@ -133,6 +134,21 @@ class TaskSetFile(BaseModel):
         if v != FORMAT_VERSION:
             raise ValueError(f"unknown format version {v}; this cabto reads version {FORMAT_VERSION}")
         return v
+
+
+#: Names in a task set: what every output (PDDL, file names, BT.CPP XML) can write as it is.
+NAME_MAX = 100
+NAME_RULE = (f"ASCII letters, digits, '_' or '-', starting with a letter, at most {NAME_MAX} characters; "
+             "PDDL keywords are renamed on export (object -> object_)")
+
+
+def valid_name(name: str) -> bool:
+    """Whether ``name`` may name an object, predicate, goal or task set (:data:`NAME_RULE`)."""
+    return bool(NAME_RE.match(name)) and len(name) <= NAME_MAX
+
+
+def _shown(name: str) -> str:
+    return repr(name) if len(name) <= 60 else repr(name[:40]) + f"... ({len(name)} characters)"
 
 
 #: A negated goal atom: "not P(x)" or "not(P(x))" (any case and spacing).
@@ -192,12 +208,15 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     kinds: dict[str, str] = {}  # declared kinds: kept with the scene hints (scene: kinds:)
     geometry: dict[str, dict] = {}  # declared size, colour, position (scene: geometry:)
     for name, o in spec.objects.items():
-        if not NAME_RE.match(str(name)):
-            raise fail(f"object name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
-                       "with a letter)", ("objects", name))
+        if not valid_name(str(name)):
+            raise fail(f"object name {_shown(str(name))} is not a valid name ({NAME_RULE})", ("objects", name))
         o = ObjectSpec(type=o) if isinstance(o, str) else o
         if o.type not in types:
             raise fail(f"object {name!r} has undeclared type {o.type!r}", ("objects", name))
+        twin = next((x.name for x in objects if x.name.lower() == str(name).lower()), None)
+        if twin is not None:
+            raise fail(f"object name {name!r} differs from object {twin!r} only in case, which PDDL does not "
+                       "tell apart", ("objects", name))
         objects.append(Object(str(name), o.type, o.description))
         if o.kind is not None:
             kinds[str(name)] = o.kind.value
@@ -208,9 +227,14 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     preds = []
     roles: dict[str, Any] = {}  # declared roles: kept with the scene hints (scene: roles:)
     for name, p in spec.predicates.items():
-        if not NAME_RE.match(str(name)):
-            raise fail(f"predicate name {name!r} is not a valid name (letters, digits, '_' or '-', starting "
-                       "with a letter)", ("predicates", name))
+        if not valid_name(str(name)):
+            raise fail(f"predicate name {_shown(str(name))} is not a valid name ({NAME_RULE})", ("predicates", name))
+        # PDDL is case-insensitive, and a writer that renames keywords makes one name of `or` and
+        # `or_`'s twin: a name names one object or predicate, whatever its case.
+        twin = next((o.name for o in objects if o.name.lower() == str(name).lower()), None)
+        if twin is not None:
+            raise fail(f"predicate name {name!r} is also the name of object {twin!r} (PDDL does not tell case "
+                       "apart): a name names one object or predicate", ("predicates", name))
         for i, t in enumerate(p.args):
             if t not in types:
                 raise fail(f"predicate {name!r}: argument type {t!r} is not declared", ("predicates", name, "args", i))
@@ -249,10 +273,14 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     goals = []
     if not spec.goals:
         raise fail("at least one goal is required", ("goals",))
+    seen_goals: dict[str, str] = {}
     for gname, texts in spec.goals.items():
-        if not NAME_RE.match(str(gname)):
-            raise fail(f"goal name {gname!r} is not a valid name (letters, digits, '_' or '-', starting "
-                       "with a letter)", ("goals", gname))
+        if str(gname).lower() in seen_goals:  # each goal is a file: problems/<goal>.pddl, bt/<goal>.xml
+            raise fail(f"goal name {gname!r} differs from goal {seen_goals[str(gname).lower()]!r} only in case; their "
+                       "files would be one on many file systems", ("goals", gname))
+        seen_goals[str(gname).lower()] = str(gname)
+        if not valid_name(str(gname)):
+            raise fail(f"goal name {_shown(str(gname))} is not a valid name ({NAME_RULE})", ("goals", gname))
         if not texts:
             raise fail(f"goal {gname!r} is empty", ("goals", gname))
         negated: set[Atom] = set()
@@ -298,6 +326,8 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         from cabto.scene.robot_state import negations_as_goals
 
         ts = at(("goals",), lambda: negations_as_goals(ts, negatives))
+    if not valid_name(str(spec.name)):
+        raise fail(f"task set name {_shown(str(spec.name))} is not a valid name ({NAME_RULE})", ("name",))
     at(("name",), ts.validate)
     return ts
 

@@ -256,6 +256,12 @@ def writer_class():
         from unified_planning.model import Action as UPAction, Parameter as UPParameter
 
         class ScopedParameterWriter(PDDLWriter):
+            def __init__(self, *args, **kwargs):
+                super().__init__(*args, **kwargs)
+                # `object` is PDDL's root type: an object, predicate or action of that name is
+                # renamed like every other keyword (`object_`), or no PDDL parser reads the file.
+                self.pddl_keywords = set(pddl_keywords())
+
             def _get_mangled_name(self, item):
                 # Parameters are scoped to their predicate or action, and actions
                 # have a namespace of their own (tyreworld's action and predicate
@@ -288,10 +294,32 @@ def rename_header(text: str, kind: str, name: str, domain_name: str) -> str:
     # UP's writer names the domain "<problem name>-domain" and the problem
     # "<problem name>-problem"; a domain and its problems must agree on the
     # domain's name and each problem keeps its own, so set both names here.
+    name, domain_name = pddl_name(name), pddl_name(domain_name)
     text = re.sub(rf"\(define \({kind} [^)\s]+\)", f"(define ({kind} {name})", text, count=1)
     if kind == "problem":
         text = re.sub(r"\(:domain [^)\s]+\)", f"(:domain {domain_name})", text, count=1)
     return text
+
+
+def pddl_name(name: str) -> str:
+    """``name`` as a PDDL file may write it: a keyword (or ``object``) gets a ``_``, as UP's writer
+    renames every other name."""
+    return name + "_" if name.lower() in pddl_keywords() else name
+
+
+#: Words the ``pddl`` package reserves beyond unified-planning's STRIPS keywords (its
+#: ``ALL_SYMBOLS``; a test checks that this list holds them all).
+PDDL_PACKAGE_RESERVED = frozenset({"assign", "decrease", "increase", "maximize", "minimize", "oneof",
+                                   "scale-down", "scale-up", "total-cost", ROOT_TYPE})
+
+
+def pddl_keywords() -> frozenset[str]:
+    """The names cabto's writer renames (``and`` -> ``and_``): unified-planning's STRIPS keywords,
+    the words the ``pddl`` package reserves, and ``object`` (PDDL's root type). Temporal words
+    (``at``, ``over``) are not among them: IPC domains use them as names."""
+    from unified_planning.io.pddl_writer import GENERAL_PDDL_KEYWORDS
+
+    return frozenset(GENERAL_PDDL_KEYWORDS | PDDL_PACKAGE_RESERVED)
 
 
 def drop_object_self_subtype(text: str) -> str:
