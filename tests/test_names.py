@@ -116,8 +116,16 @@ def test_the_writer_renames_every_word_the_pddl_package_reserves():
 
     from cabto.io.pddl.up_adapter import pddl_keywords
 
-    words = {s for s in ALL_SYMBOLS if s[0].isalpha()}
+    from unified_planning.io.pddl_writer import GENERAL_PDDL_KEYWORDS
+
+    words = {s for s in ALL_SYMBOLS if s[0].isalpha()} | set(GENERAL_PDDL_KEYWORDS)
     assert words <= pddl_keywords(), words - pddl_keywords()
+
+
+@pytest.mark.parametrize("first, second", [("or", "or_"), ("a", "A"), ("Object_", "object")])
+def test_names_pddl_would_write_as_one_are_refused(first, second):
+    with pytest.raises(InputError, match="would be one name in PDDL"):
+        parse_taskset(_taskset_text([first, second] + OBJECTS[2:], PREDICATES, GOALS))
 
 
 @pytest.mark.parametrize("name", ["object", "either", "define", "oneof"])

@@ -36,6 +36,7 @@ from cabto.core.atoms import NAME_RE
 from cabto.core.types import default_param_names
 from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
+from cabto.io.names import NAME_RULE, shown, twin, valid_name
 from cabto.io.yamlfile import dotted, line_of, load_yaml
 from cabto.scene.geometry import parse_colour, parse_position, parse_size
 from cabto.scene.kind import Kind
@@ -136,21 +137,6 @@ class TaskSetFile(BaseModel):
         return v
 
 
-#: Names in a task set: what every output (PDDL, file names, BT.CPP XML) can write as it is.
-NAME_MAX = 100
-NAME_RULE = (f"ASCII letters, digits, '_' or '-', starting with a letter, at most {NAME_MAX} characters; "
-             "PDDL keywords are renamed on export (object -> object_)")
-
-
-def valid_name(name: str) -> bool:
-    """Whether ``name`` may name an object, predicate, goal or task set (:data:`NAME_RULE`)."""
-    return bool(NAME_RE.match(name)) and len(name) <= NAME_MAX
-
-
-def _shown(name: str) -> str:
-    return repr(name) if len(name) <= 60 else repr(name[:40]) + f"... ({len(name)} characters)"
-
-
 #: A negated goal atom: "not P(x)" or "not(P(x))" (any case and spacing).
 _NOT_RE = re.compile(r"not(?:\s*\((.*)\)|\s+(\S.*))\s*\Z", re.I | re.S)
 
@@ -209,14 +195,14 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     geometry: dict[str, dict] = {}  # declared size, colour, position (scene: geometry:)
     for name, o in spec.objects.items():
         if not valid_name(str(name)):
-            raise fail(f"object name {_shown(str(name))} is not a valid name ({NAME_RULE})", ("objects", name))
+            raise fail(f"object name {shown(str(name))} is not a valid name ({NAME_RULE})", ("objects", name))
         o = ObjectSpec(type=o) if isinstance(o, str) else o
         if o.type not in types:
             raise fail(f"object {name!r} has undeclared type {o.type!r}", ("objects", name))
-        twin = next((x.name for x in objects if x.name.lower() == str(name).lower()), None)
-        if twin is not None:
-            raise fail(f"object name {name!r} differs from object {twin!r} only in case, which PDDL does not "
-                       "tell apart", ("objects", name))
+        other = twin(str(name), [x.name for x in objects])
+        if other is not None:
+            raise fail(f"object name {name!r} and object {other!r} would be one name in PDDL (which does not tell "
+                       "case apart, and writes a keyword with a '_')", ("objects", name))
         objects.append(Object(str(name), o.type, o.description))
         if o.kind is not None:
             kinds[str(name)] = o.kind.value
@@ -228,13 +214,14 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     roles: dict[str, Any] = {}  # declared roles: kept with the scene hints (scene: roles:)
     for name, p in spec.predicates.items():
         if not valid_name(str(name)):
-            raise fail(f"predicate name {_shown(str(name))} is not a valid name ({NAME_RULE})", ("predicates", name))
-        # PDDL is case-insensitive, and a writer that renames keywords makes one name of `or` and
-        # `or_`'s twin: a name names one object or predicate, whatever its case.
-        twin = next((o.name for o in objects if o.name.lower() == str(name).lower()), None)
-        if twin is not None:
-            raise fail(f"predicate name {name!r} is also the name of object {twin!r} (PDDL does not tell case "
-                       "apart): a name names one object or predicate", ("predicates", name))
+            raise fail(f"predicate name {shown(str(name))} is not a valid name ({NAME_RULE})", ("predicates", name))
+        # PDDL does not tell case apart, and its writer makes one name of `or` and `or_`: a name
+        # names one object or predicate.
+        other = twin(str(name), [o.name for o in objects] + [p.name for p in preds])
+        if other is not None:
+            raise fail(f"predicate name {name!r} and {other!r} would be one name in PDDL (which does not tell "
+                       "case apart, and writes a keyword with a '_'): a name names one object or predicate",
+                       ("predicates", name))
         for i, t in enumerate(p.args):
             if t not in types:
                 raise fail(f"predicate {name!r}: argument type {t!r} is not declared", ("predicates", name, "args", i))
@@ -275,12 +262,13 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         raise fail("at least one goal is required", ("goals",))
     seen_goals: dict[str, str] = {}
     for gname, texts in spec.goals.items():
-        if str(gname).lower() in seen_goals:  # each goal is a file: problems/<goal>.pddl, bt/<goal>.xml
-            raise fail(f"goal name {gname!r} differs from goal {seen_goals[str(gname).lower()]!r} only in case; their "
-                       "files would be one on many file systems", ("goals", gname))
-        seen_goals[str(gname).lower()] = str(gname)
+        other = twin(str(gname), list(seen_goals))  # each goal is a file: problems/<goal>.pddl, bt/<goal>.xml
+        if other is not None:
+            raise fail(f"goal name {gname!r} and goal {other!r} would be one file name on many file systems (which "
+                       "do not tell case apart) or in PDDL", ("goals", gname))
+        seen_goals[str(gname)] = str(gname)
         if not valid_name(str(gname)):
-            raise fail(f"goal name {_shown(str(gname))} is not a valid name ({NAME_RULE})", ("goals", gname))
+            raise fail(f"goal name {shown(str(gname))} is not a valid name ({NAME_RULE})", ("goals", gname))
         if not texts:
             raise fail(f"goal {gname!r} is empty", ("goals", gname))
         negated: set[Atom] = set()
@@ -327,7 +315,7 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
 
         ts = at(("goals",), lambda: negations_as_goals(ts, negatives))
     if not valid_name(str(spec.name)):
-        raise fail(f"task set name {_shown(str(spec.name))} is not a valid name ({NAME_RULE})", ("name",))
+        raise fail(f"task set name {shown(str(spec.name))} is not a valid name ({NAME_RULE})", ("name",))
     at(("name",), ts.validate)
     return ts
 

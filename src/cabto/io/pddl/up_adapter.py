@@ -27,6 +27,7 @@ import warnings
 
 from cabto.core import ROOT_TYPE
 from cabto.errors import CabtoError, InputError
+from cabto.io.names import KEYWORDS, pddl_name
 
 COMMENT_RE = re.compile(r";[^\n]*")
 LINE_RE = re.compile(r"line:?\s*(\d+)", re.I)
@@ -301,25 +302,9 @@ def rename_header(text: str, kind: str, name: str, domain_name: str) -> str:
     return text
 
 
-def pddl_name(name: str) -> str:
-    """``name`` as a PDDL file may write it: a keyword (or ``object``) gets a ``_``, as UP's writer
-    renames every other name."""
-    return name + "_" if name.lower() in pddl_keywords() else name
-
-
-#: Words the ``pddl`` package reserves beyond unified-planning's STRIPS keywords (its
-#: ``ALL_SYMBOLS``; a test checks that this list holds them all).
-PDDL_PACKAGE_RESERVED = frozenset({"assign", "decrease", "increase", "maximize", "minimize", "oneof",
-                                   "scale-down", "scale-up", "total-cost", ROOT_TYPE})
-
-
 def pddl_keywords() -> frozenset[str]:
-    """The names cabto's writer renames (``and`` -> ``and_``): unified-planning's STRIPS keywords,
-    the words the ``pddl`` package reserves, and ``object`` (PDDL's root type). Temporal words
-    (``at``, ``over``) are not among them: IPC domains use them as names."""
-    from unified_planning.io.pddl_writer import GENERAL_PDDL_KEYWORDS
-
-    return frozenset(GENERAL_PDDL_KEYWORDS | PDDL_PACKAGE_RESERVED)
+    """The names cabto's writer renames (:data:`cabto.io.names.KEYWORDS`)."""
+    return KEYWORDS
 
 
 def drop_object_self_subtype(text: str) -> str:
