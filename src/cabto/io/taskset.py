@@ -32,7 +32,6 @@ from cabto.core import (
     format_atoms,
     parse_atom,
 )
-from cabto.core.atoms import NAME_RE
 from cabto.core.types import default_param_names
 from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
