@@ -67,3 +67,29 @@ def test_no_module_imports_another_modules_private_names():
                 bad += [(_package(p), node.module, a.name) for a in node.names
                         if a.name.startswith("_") and not a.name.startswith("__")]
     assert not bad, bad
+
+
+def test_readme_names_every_package_and_every_file_it_names_exists():
+    """README's "Layout" lists each package of src/cabto, and each path or module it names exists."""
+    import re
+
+    readme = (SRC.parent.parent / "README.md").read_text()
+    layout = readme.split("## Layout", 1)[1].split("\n## ", 1)[0]
+    packages = {p.name for p in SRC.iterdir() if (p / "__init__.py").exists()}
+    listed = set(re.findall(r"`src/cabto/(\w+)`", layout))
+    assert listed == packages, (sorted(packages - listed), sorted(listed - packages))
+    for line in layout.splitlines():
+        m = re.match(r"- `src/cabto/(\w+)`", line)
+        if not m:
+            continue
+        root = SRC / m.group(1)
+        for name in re.findall(r"`([\w/]+(?:\.py|/))`", line):
+            path = name.rstrip("/")
+            hits = [p for p in root.rglob(Path(path).name)] + ([root.parent / path] if (root.parent / path).exists() else [])
+            assert hits, f"README names {name} under src/cabto/{m.group(1)}, which has no such file"
+
+
+def test_the_package_ships_its_type_marker():
+    from importlib.resources import files
+
+    assert (files("cabto") / "py.typed").is_file()
