@@ -93,3 +93,14 @@ def test_the_package_ships_its_type_marker():
     from importlib.resources import files
 
     assert (files("cabto") / "py.typed").is_file()
+
+
+def test_no_two_public_functions_or_classes_share_a_name():
+    """One name per idea: a public function or class is defined in one module (others import it)."""
+    where: dict[str, list[str]] = {}
+    for p in MODULES:
+        for node in ast.parse(p.read_text(), str(p)).body:
+            if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and not node.name.startswith("_"):
+                where.setdefault(node.name, []).append(_package(p))
+    twice = {n: ms for n, ms in where.items() if len(ms) > 1}
+    assert not twice, twice

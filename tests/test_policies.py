@@ -210,7 +210,7 @@ class ReachAndGrasp:
         self.target = instruction.split()[2]  # "pick up X from S ..."
 
     def act(self, obs):
-        from cabto.policies.vla import Action, ActionChunk
+        from cabto.policies.vla import ActionChunk, VLAAction as Action
 
         assert obs.image[:8] == b"\x89PNG\r\n\x1a\n"
         tx, ty, tz = obs.objects[self.target]

@@ -474,7 +474,7 @@ def summary(report: dict) -> dict:
 
 def run_bench(cfg: BenchConfig, out: str | Path, progress=None) -> dict:
     """Run the bench and write report.json, report.md and report.html to ``out``."""
-    from cabto.evaluation.report import report_html, report_md
+    from cabto.evaluation.report import bench_report_md, report_html
     from cabto.io.files import write_atomic
 
     if not cfg.tasksets:
@@ -486,7 +486,7 @@ def run_bench(cfg: BenchConfig, out: str | Path, progress=None) -> dict:
     report = bench.run()
     out = Path(out)
     text = json.dumps(report, indent=2, sort_keys=True, default=str) + "\n"
-    write_atomic(out / "report.md", report_md(report))
+    write_atomic(out / "report.md", bench_report_md(report))
     write_atomic(out / "report.html", report_html(report, bench.media))
     write_atomic(out / "report.json", text)
     return json.loads(text)

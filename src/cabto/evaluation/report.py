@@ -95,7 +95,7 @@ def tables(report: dict) -> list[tuple[str, list[str], list[list[str]]]]:
     return out
 
 
-def report_md(report: dict) -> str:
+def bench_report_md(report: dict) -> str:
     lines = ["# cabto bench", "", f"LM backend: {report['settings']['lm']}; trials: {report['settings']['trials']}; "
              f"seed: {report['settings']['seed']}; {report.get('time_s', 0):.0f} s", ""]
     for title, header, rows in tables(report):

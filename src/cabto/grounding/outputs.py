@@ -308,7 +308,7 @@ def exported_domain(ts, schemas) -> tuple[Any, dict[str, str], dict[str, list[st
     return ts.domain(tuple(s for s in simpler if s.name not in vacuous)), vacuous, statics
 
 
-def unobserved_restatements(ts) -> dict[str, str]:
+def restatements_in_force(ts) -> dict[str, str]:
     """The predicates an import left unobserved as restatements (each -> the one it restates) whose
     declared role is still none (a user who deleted the declaration observes it again)."""
     roles = ts.scene_dict().get("roles") or {}
@@ -337,7 +337,7 @@ def vocabulary_notes(ts) -> list[str]:
     if negations:
         notes.append(f"added by cabto: {', '.join(negations)}, each the negation of the predicate it names, for the "
                      "goals that ask that something not hold")
-    restated = unobserved_restatements(ts)
+    restated = restatements_in_force(ts)
     if restated:
         notes.append("not observed by cabto: " + ", ".join(f"{n} (restates {m})" for n, m in restated.items())
                      + f"; no atom of the problems uses {'it' if len(restated) == 1 else 'them'}, so the import "

@@ -27,7 +27,7 @@ from dataclasses import replace
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom, parse_atom, parse_atoms
 from cabto.errors import CabtoError
-from cabto.lm.sam import Learner, canonical, lift
+from cabto.lm.sam import Learner, atom_key, lift
 from cabto.plugins.interfaces import LMBackend, ProposalRequest, RefinementRequest
 from cabto.core.system import policy_call
 
@@ -176,7 +176,7 @@ def refine(model: ActionSchema, contexts, taskset=None) -> ActionSchema | None:
         votes: dict[tuple, int] = {}
         for e in effects:
             votes[e] = votes.get(e, 0) + 1
-        (add, delete), n = max(sorted(votes.items(), key=lambda kv: (canonical(kv[0][0]), canonical(kv[0][1]))),
+        (add, delete), n = max(sorted(votes.items(), key=lambda kv: (atom_key(kv[0][0]), atom_key(kv[0][1]))),
                                key=lambda kv: kv[1])
         if n * 2 > len(effects) and (add, delete - add) != (model.add, model.delete - model.add):
             return replace(model, add=add, delete=delete - add)

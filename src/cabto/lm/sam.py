@@ -45,14 +45,14 @@ SLACK = 2
 MAX_BINDINGS = 400
 
 
-def canonical(atoms: Iterable[Atom]) -> tuple[str, ...]:
+def atom_key(atoms: Iterable[Atom]) -> tuple[str, ...]:
     """A set of atoms in a fixed order. (A frozenset's repr follows string hashing, which differs
     between processes: sorting by it made runs depend on PYTHONHASHSEED.)"""
     return tuple(sorted(map(str, atoms)))
 
 
 def _order(g: "Group") -> tuple:
-    return (g.skill, g.typing, canonical(g.add), canonical(g.delete))
+    return (g.skill, g.typing, atom_key(g.add), atom_key(g.delete))
 
 
 def camel(name: str) -> str:
@@ -555,7 +555,7 @@ class Learner:
             for g in groups:
                 structs.setdefault((g.pre, g.add, g.delete), []).append(g.typing)
             chosen: list[tuple[tuple, tuple[str, ...]]] = []
-            for struct, typings in sorted(structs.items(), key=lambda kv: tuple(map(canonical, kv[0]))):
+            for struct, typings in sorted(structs.items(), key=lambda kv: tuple(map(atom_key, kv[0]))):
                 merged = tuple(self._lca(col) for col in zip(*typings))
                 covered = [(s, t) for s, ts in structs.items() if s != struct for t in ts
                            if all(self.ts.types.is_subtype(a, b) for a, b in zip(t, merged))]

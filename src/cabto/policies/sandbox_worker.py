@@ -32,7 +32,7 @@ def _limit(cpu_s, memory_mb):
             pass
 
 
-def main():
+def serve():
     inp, out = sys.stdin, sys.stdout
     first = json.loads(inp.readline())
     _limit(int(first["cpu_s"]), int(first["memory_mb"]))
@@ -104,4 +104,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    serve()

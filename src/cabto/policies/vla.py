@@ -31,7 +31,7 @@ MODEL_GROUP = "cabto.vla_models"
 
 
 @dataclass(frozen=True)
-class Observation:
+class VLAObservation:
     """What a VLA model sees at one step."""
 
     instruction: str  # the skill's intent with its arguments, e.g. "pick up a from table with the gripper"
@@ -46,7 +46,7 @@ class Observation:
 
 
 @dataclass(frozen=True)
-class Action:
+class VLAAction:
     """One end-effector action: a displacement of the grasp point (m), a yaw, and the gripper."""
 
     dx: float = 0.0
@@ -58,15 +58,20 @@ class Action:
 
 @dataclass(frozen=True)
 class ActionChunk:
-    actions: tuple[Action, ...] = ()
+    actions: tuple[VLAAction, ...] = ()
     done: bool = False  # the model thinks the instruction is carried out
+
+
+#: The names these classes had before (a VLA plugin may import them): the same classes.
+Observation = VLAObservation
+Action = VLAAction
 
 
 class VLAModel(ABC):
     """What a plugin that brings weights implements."""
 
     @abstractmethod
-    def act(self, observation: Observation) -> ActionChunk:
+    def act(self, observation: VLAObservation) -> ActionChunk:
         """The next actions for ``observation``."""
 
     def reset(self, instruction: str, seed: int) -> None:
@@ -190,9 +195,9 @@ class VLAPolicyType(PolicyType):
                         yield from robot.open_gripper(arm)
             raise PolicyFailure(f"the VLA model did not finish within {self.max_actions} chunks")
 
-    def _observe(self, robot, arm, instruction, n) -> Observation:
+    def _observe(self, robot, arm, instruction, n) -> VLAObservation:
         objects = {o: robot.position(o) for o in robot.objects() if robot.has(o)}
-        return Observation(instruction, robot.image(), robot.gripper_position(arm), robot.gripper_open(arm),
+        return VLAObservation(instruction, robot.image(), robot.gripper_position(arm), robot.gripper_open(arm),
                            robot.holding(arm), robot.joints(arm), objects, n)
 
 

@@ -16,12 +16,12 @@ from cabto.scene.kind import CHESTS, FIXTURES, MOVABLE, Kind
 from cabto.scene.orientation import flip
 from cabto.scene.reading import read
 
-__all__ = ["CHESTS", "FIXTURES", "MOVABLE", "Kind", "classify", "declared_kinds", "explain_kinds", "words"]
+__all__ = ["CHESTS", "FIXTURES", "MOVABLE", "Kind", "classify", "declared_kinds", "explain_kinds", "plain_words"]
 
 _WORD = re.compile(r"[a-z]+")
 
 
-def words(*texts: str) -> set[str]:
+def plain_words(*texts: str) -> set[str]:
     """The lower-case words of ``texts`` (``big_box`` is two words)."""
     out: set[str] = set()
     for t in texts:

@@ -10,14 +10,14 @@ import re
 
 from cabto.core.tasks import TaskSet
 from cabto.scene.geometry import declared_geometry
-from cabto.scene.kinds import words
+from cabto.scene.kinds import plain_words
 from cabto.scene.orientation import canonical
 from cabto.scene.roles import predicate_roles
 
 
 def side_of(name: str, description: str) -> float:
     """+1 for something its words put on the left, -1 on the right, 0 otherwise."""
-    w = words(name, description)
+    w = plain_words(name, description)
     return 1.0 if "left" in w else -1.0 if "right" in w else 0.0
 
 
@@ -188,7 +188,7 @@ def place_tables(ts: TaskSet, kinds: dict) -> dict[str, str]:
             continue
         # a table its description names ("a slot on the dispatch desk"), else the side its words say
         named = named_table(ts, n, tables)
-        side = side_of(n, descs[n]) or (0.0 if words(n, descs[n]) & {"centre", "center", "middle"} else None)
+        side = side_of(n, descs[n]) or (0.0 if plain_words(n, descs[n]) & {"centre", "center", "middle"} else None)
         match = [t for t in tables if sides[t] == side] if side is not None else []
         out[n] = named if named else match[0] if match else tables[0]
     return out

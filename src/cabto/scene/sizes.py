@@ -15,7 +15,7 @@ from cabto.core.tasks import TaskSet
 from cabto.scene import lexicon as L
 from cabto.scene.geometry import declared_geometry
 from cabto.scene.kind import MOVABLE, Kind
-from cabto.scene.kinds import words
+from cabto.scene.kinds import plain_words
 from cabto.scene.reading import read
 
 #: The Franka Panda opens 8 cm (every platform's arm); leave a little room.
@@ -40,7 +40,7 @@ def described_extents(description: str) -> tuple[float, float, float] | None:
     if not vals or not all(0 < v <= 2.0 for v in vals):
         return None
     if len(vals) == 1:
-        flat = bool(words(description) & {"disc", "disk", "coin", "card", "plate", "sheet", "wafer", "chip"})
+        flat = bool(plain_words(description) & {"disc", "disk", "coin", "card", "plate", "sheet", "wafer", "chip"})
         return (vals[0], vals[0], vals[0] / 3 if flat else vals[0])
     if len(vals) == 2:
         return (vals[0], vals[1], min(vals))
@@ -86,7 +86,7 @@ def movable_sizes(ts: TaskSet, kinds: dict[str, Kind]) -> dict[str, tuple[tuple[
     out = {}
     for n, k in kinds.items():
         if k in MOVABLE:
-            half, mass = movable_size(k, words(n, descs[n]), float(hint) if hint else None, descs[n],
+            half, mass = movable_size(k, plain_words(n, descs[n]), float(hint) if hint else None, descs[n],
                                       reading.objects[n].size)
             g = declared.get(n)
             out[n] = (g.half, mass) if g is not None and g.half is not None else (half, mass)

@@ -189,7 +189,7 @@ def _unread(p: PredicateReading, questions: set[str]) -> bool:
     return p.role is None and (p.confidence <= Confidence.GUESS or p.name in questions)
 
 
-def candidates(offline: SceneReading, proposal: ReadingProposal) -> tuple[dict[str, str], dict[str, str]]:
+def item_choices(offline: SceneReading, proposal: ReadingProposal) -> tuple[dict[str, str], dict[str, str]]:
     """Where each item would go before the structural checks: ``{field: "lm" | "both" | "offline" |
     "task set"}``, and why."""
     choice: dict[str, str] = {}
@@ -423,7 +423,7 @@ def _position(f: str, field: str | None, message: str) -> int | None:
 def combine(ts: TaskSet, offline: SceneReading, proposal: ReadingProposal) -> Combination:
     """The reading each item gets (see the module docstring), the task set with the model's taken
     items declared, and what contradicted the rest."""
-    choice, why = candidates(offline, proposal)
+    choice, why = item_choices(offline, proposal)
     take = {f for f, c in choice.items() if c == "lm"}
     agreed = {f: _evidence(offline, f) for f, c in choice.items() if c == "both"}
     pinned = _offline_proposal(offline, proposal.source)

@@ -17,7 +17,7 @@ from cabto.plugins.interfaces import UnrealizableState, check_state_vocabulary
 from cabto.scene import Kind
 from cabto.sim.pybullet import fixtures as FX
 from cabto.sim.pybullet.panda import DOWN, HOME, side
-from cabto.sim.pybullet.scene import CHEST_SIDE, REACH_IN, REACH_OUT, WALL, ObjectSpec
+from cabto.sim.pybullet.scene import CHEST_SIDE, REACH_IN, REACH_OUT, WALL, BodySpec
 from cabto.scene.semantics import BESIDE
 from cabto.sim.pybullet.observation import article
 
@@ -211,7 +211,7 @@ class Arrangement:
                 self._pour_into(v, want[v], bodies)
         self._park_particles(bodies)
 
-    def _place(self, o: ObjectSpec, how: str, target: str, placed, occupied, state, vessels_at) -> None:
+    def _place(self, o: BodySpec, how: str, target: str, placed, occupied, state, vessels_at) -> None:
         cid = self.world.cid
         body = self.body(o.name)
         hz = o.half[2]
@@ -303,7 +303,7 @@ class Arrangement:
             out[arm_name] = (bx, by + side * (o.half[1] - WALL / 2), bz + o.half[2] - 0.02)
         return out
 
-    def _place_held_by_two(self, o: ObjectSpec, arm_names: list[str], placed) -> None:
+    def _place_held_by_two(self, o: BodySpec, arm_names: list[str], placed) -> None:
         shared = set.intersection(*(set(self.spec.reach.get(a, ())) for a in arm_names)) or \
             {s.name for s in self.spec.of(Kind.SURFACE)}
         s = self.spec.objects[sorted(shared)[0]]
@@ -333,7 +333,7 @@ class Arrangement:
                 return True
         return False
 
-    def beside_spot(self, surface: str, o: ObjectSpec, ref: str, occupied=None, arm=None, also=()):
+    def beside_spot(self, surface: str, o: BodySpec, ref: str, occupied=None, arm=None, also=()):
         """A free spot on ``surface`` for ``o`` beside ``ref`` (centres at most ``BESIDE`` apart) and
         beside each of ``also``, the nearest free one round ``ref``; None if there is none."""
         def xy(n):
@@ -352,7 +352,7 @@ class Arrangement:
                 return got
         return None
 
-    def free_spot(self, surface: str, o: ObjectSpec, occupied=None, prefer=None, arm=None, vessels=(),
+    def free_spot(self, surface: str, o: BodySpec, occupied=None, prefer=None, arm=None, vessels=(),
                   apart: bool | None = None, beside: str | None = None, near: tuple[str, ...] = ()):
         """A spot on ``surface`` where ``o`` touches nothing and no place (None if there is none);
         with ``arm``, one that arm reaches (else one some arm working on the surface reaches).

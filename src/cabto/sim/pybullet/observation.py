@@ -17,7 +17,7 @@ from cabto.plugins.interfaces import UnrealizableState
 from cabto.scene import FIXTURES, Facts, Kind
 from cabto.scene.semantics import BESIDE
 from cabto.sim.pybullet import fixtures as FX
-from cabto.sim.pybullet.scene import WALL, ObjectSpec
+from cabto.sim.pybullet.scene import WALL, BodySpec
 
 REST_TOL = 0.012  # how far (m) a bottom may float above a support and still rest on it
 
@@ -99,7 +99,7 @@ class Observation:
         f.switched = dict(self.switched)
         return f
 
-    def _container_of(self, o: ObjectSpec, pos, poses) -> str | None:
+    def _container_of(self, o: BodySpec, pos, poses) -> str | None:
         for name, body in self.chests.items():
             if self.spec.objects[name].kind == Kind.DRAWER:  # in the sliding drawer's box
                 g = FX.DrawerGeometry(self.spec.objects[name].half)
@@ -118,7 +118,7 @@ class Observation:
                 return name
         return self._box_of(o, pos, poses)
 
-    def _box_of(self, o: ObjectSpec, pos, poses) -> str | None:
+    def _box_of(self, o: BodySpec, pos, poses) -> str | None:
         for c in self.spec.of(Kind.BOX):
             if c.name == o.name:
                 continue

@@ -16,7 +16,7 @@ from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError, UnsupportedError
 from cabto.scene import (
     CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, movable_sizes,
-    place_tables, predicate_roles, side_of, table_sides, words,
+    place_tables, predicate_roles, side_of, table_sides, plain_words,
 )
 from cabto.scene.layout import named_table
 from cabto.scene.orientation import canonical
@@ -38,7 +38,7 @@ VESSEL_WALL = 0.007
 
 
 @dataclass
-class ObjectSpec:
+class BodySpec:
     """One object of the scene: its kind, size (half extents, m), pose and colour."""
 
     name: str
@@ -57,7 +57,7 @@ class SceneSpec:
 
     platform: Platform
     arms: dict[str, tuple[float, float]]
-    objects: dict[str, ObjectSpec] = field(default_factory=dict)
+    objects: dict[str, BodySpec] = field(default_factory=dict)
     reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> surfaces it can work on
     observed_reach: dict[str, frozenset[str]] = field(default_factory=dict)  # arm -> what On(arm, s) says
     table_z: float = 0.0
@@ -67,7 +67,7 @@ class SceneSpec:
     particles: int = 0   # particles in the world (liquid is conserved)
     room: dict[str, int] = field(default_factory=dict)  # chest -> things it holds (a row across it)
 
-    def of(self, kind: Kind) -> list[ObjectSpec]:
+    def of(self, kind: Kind) -> list[BodySpec]:
         return [o for o in self.objects.values() if o.kind == kind]
 
 
@@ -112,7 +112,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         arm_xy = {arms[0] if arms else "robot": (0.0, 0.0)}
     spec = SceneSpec(ts.platform, arm_xy, table_z=table_z)
     for name in arms:
-        spec.objects[name] = ObjectSpec(name, Kind.ARM, xy=arm_xy[name])
+        spec.objects[name] = BodySpec(name, Kind.ARM, xy=arm_xy[name])
     roles = predicate_roles(ts)
     # A chest holds three things, or as many as the initial state or a goal puts in it (up to
     # CHEST_ROOM_MAX): it is made wide enough for a row of them (_fixture).
@@ -165,7 +165,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 half = (0.22 if deep else 0.16, 0.28, 0.01)
                 y = side * (abs(y) - 0.16 + half[1])
             x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
-            spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
+            spec.objects[n] = _declared(BodySpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                                    rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
         bases = {n: arm_xy[at[n]] if at.get(n) in arm_xy else min(arm_xy.values(), key=lambda b: abs(b[1] - sides[n]))
@@ -202,7 +202,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 # A crowded scene: the main table grows to what the arm reaches (places in a grid at
                 # the far side, the items' free spots nearer the base; see free_spot's reach test).
                 half, xy = (0.22, 0.5, 0.01), (0.48, 0.0)
-            spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1)),
+            spec.objects[n] = _declared(BodySpec(n, Kind.SURFACE, half=half, xy=xy, rgba=(0.72, 0.6, 0.45, 1)),
                                         geo.get(n))
         _lay_out_fixtures(spec, kinds, geo)
     # A fixture the initial state sets on a surface (a casket on the bench) stands beside it; that
@@ -212,7 +212,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             spec.objects[n].support = init_support[n]
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
-        spec.objects[n] = _declared(ObjectSpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
+        spec.objects[n] = _declared(BodySpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,
                                                xy=(base.xy[0], base.xy[1] - base.half[1] + 0.1 + 0.2 * k),
                                                rgba=(0.4, 0.3, 0.2, 1)), geo.get(n))
 
@@ -240,7 +240,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         else:
             raise UnsupportedError(f"task set {ts.name!r}: place {n!r} needs a table to lie on")
         table = place_table.get(n) if ts.platform == Platform.DUAL_ARM else None
-        spec.objects[n] = _declared(ObjectSpec(n, Kind.PLACE, half=(0.035, 0.035, 0.0005), xy=xy,  # type: ignore[arg-type]
+        spec.objects[n] = _declared(BodySpec(n, Kind.PLACE, half=(0.035, 0.035, 0.0005), xy=xy,  # type: ignore[arg-type]
                                                support=table or (main.name if main else None),
                                                rgba=(0.3, 0.3, 0.3, 1)), geo.get(n))
 
@@ -250,13 +250,13 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     for n, k in kinds.items():
         if k not in MOVABLE:
             continue
-        w = words(n, descs[n])
+        w = plain_words(n, descs[n])
         colour = next((COLOURS[c] for c in COLOURS if c in w), PALETTE[len(spec.objects) % len(PALETTE)])
         half, mass = sizes[n]
         sup = init_support.get(n)
         if sup is None or sup not in spec.objects and sup not in kinds:
             sup = tables[0] if tables else None
-        spec.objects[n] = _declared(ObjectSpec(n, k, half=half, support=sup, rgba=colour, mass=mass), geo.get(n))
+        spec.objects[n] = _declared(BodySpec(n, k, half=half, support=sup, rgba=colour, mass=mass), geo.get(n))
     # Positions: hinted ones are preferred spots; the others are chosen free at reset time.
     for o in spec.objects.values():
         if o.kind in MOVABLE:
@@ -291,7 +291,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     return spec
 
 
-def _place_grid(table: ObjectSpec, names: list[str], base, always: bool = False,
+def _place_grid(table: BodySpec, names: list[str], base, always: bool = False,
                 strip: float = 0.12) -> dict[str, tuple[float, float]]:
     """Positions for more places than fit a row (``ROW_PLACES``), or for all with ``always``: rows
     across the table from its far side towards the arm at ``base``, each as wide as the arm reaches
@@ -327,7 +327,7 @@ STAND_OFF = 0.5  # how far in front of a station the mobile robot stands
 STATION_PITCH = 0.75  # m between neighbouring stations on the circle (more than nine stations widen it)
 
 
-def _declared(o: ObjectSpec, g) -> ObjectSpec:
+def _declared(o: BodySpec, g) -> BodySpec:
     """``o`` with the size, colour and position its task set declares."""
     if g is None:
         return o
@@ -369,16 +369,16 @@ CHEST_PITCH = 0.075
 CHEST_SIDE = 0.094
 
 
-def _fixture(n: str, k: Kind, xy, facing: float, g, room: int = 3) -> ObjectSpec:
+def _fixture(n: str, k: Kind, xy, facing: float, g, room: int = 3) -> BodySpec:
     hx, hy, hz = FIXTURE_HALF[k]
     if k in CHESTS and room > 3:  # wide enough for a row of ``room`` (see PyBulletSimulator.chest_slots)
         inner = DrawerGeometry(FIXTURE_HALF[k]) if k == Kind.DRAWER else ChestGeometry(FIXTURE_HALF[k], False)
         wall = hy - inner.inner[1]
         hy = max(hy, round((room - 1) * CHEST_PITCH / 2 + CHEST_SIDE + wall, 3))
-    return _declared(ObjectSpec(n, k, half=(hx, hy, hz), xy=xy, yaw=facing, rgba=FIXTURE_RGBA[k]), g)
+    return _declared(BodySpec(n, k, half=(hx, hy, hz), xy=xy, yaw=facing, rgba=FIXTURE_RGBA[k]), g)
 
 
-def _footprint(o: ObjectSpec) -> list[tuple[float, float]]:
+def _footprint(o: BodySpec) -> list[tuple[float, float]]:
     """Points covering what a fixture takes of the floor, its drawer pulled out included."""
     hx, hy = o.half[0], o.half[1]
     front = hx + (DrawerGeometry(o.half).travel + 0.08 if o.kind == Kind.DRAWER else 0.06)
@@ -425,7 +425,7 @@ def _lay_out_fixtures(spec: SceneSpec, kinds, geo, beside: dict[str, str] | None
         taken.append(chosen)
 
 
-def _clear_of(o: ObjectSpec, taken: list[ObjectSpec]) -> bool:
+def _clear_of(o: BodySpec, taken: list[BodySpec]) -> bool:
     """Whether fixture ``o``'s footprint keeps 2 cm from every table and 5 cm from every fixture of
     ``taken`` (footprints as point sets)."""
     mine = _footprint(o)
@@ -456,7 +456,7 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene, geo)
         facing = math.atan2(-y, -x)  # the front looks at the room's centre
         k = kinds[n]
         if k == Kind.SURFACE:
-            o = _declared(ObjectSpec(n, k, half=(0.2, 0.2, 0.01), xy=(x, y), rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
+            o = _declared(BodySpec(n, k, half=(0.2, 0.2, 0.01), xy=(x, y), rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         else:
             o = _fixture(n, k, (x, y), facing, geo.get(n), spec.room.get(n, 3))
         spec.objects[n] = o

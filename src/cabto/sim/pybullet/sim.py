@@ -22,7 +22,7 @@ from cabto.sim.pybullet.panda import Panda
 from cabto.sim.pybullet import fixtures as FX
 from cabto.scene import CHESTS, MOVABLE, Kind, Semantics, classify, read, too_big_for_one_gripper
 from cabto.scene.orientation import canonical, flip, reversed_predicates
-from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL, WALL, ObjectSpec, SceneSpec, build_spec
+from cabto.sim.pybullet.scene import PARTICLE_RADIUS, VESSEL_WALL, WALL, BodySpec, SceneSpec, build_spec
 from cabto.sim.pybullet.arrangement import Arrangement
 from cabto.sim.pybullet.observation import Observation
 from cabto.sim.pybullet.physics import HZ, Physics
@@ -153,7 +153,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             return self.top(o.support) + 2 * o.half[2]
         return self.spec.table_z
 
-    def _build(self, o: ObjectSpec) -> None:
+    def _build(self, o: BodySpec) -> None:
         w, cid = self.world, self.world.cid
         if o.kind == Kind.ARM:
             w.add(o.name, self.arms[o.name].body)
@@ -382,7 +382,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
     def body(self, name: str) -> int:
         return self.world.bodies[name]
 
-    def movables(self) -> list[ObjectSpec]:
+    def movables(self) -> list[BodySpec]:
         return [o for o in self.spec.objects.values() if o.kind in MOVABLE]
 
     def too_big_for_one_gripper(self, name: str) -> bool:
