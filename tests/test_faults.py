@@ -200,23 +200,25 @@ def test_no_signal_leaves_a_worker_behind_and_the_run_resumes_to_the_same_bytes(
 
 
 @pytest.mark.slow
-def test_sigterm_and_sighup_with_one_job_stop_in_one_line_and_resume(tmp_path):
+@pytest.mark.parametrize("sig, code, word", [(signal.SIGTERM, 143, "terminated (SIGTERM)"),
+                                             (signal.SIGHUP, 129, "hung up (SIGHUP)")], ids=["SIGTERM", "SIGHUP"])
+def test_sigterm_and_sighup_with_one_job_stop_in_one_line_and_resume(tmp_path, sig, code, word):
     env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
     out = tmp_path / "run"
-    for sig, code, word in ((signal.SIGTERM, 143, "terminated (SIGTERM)"), (signal.SIGHUP, 129, "hung up (SIGHUP)")):
-        journal = out / "journal.jsonl"
-        before = journal.read_text().count("\n") if journal.exists() else 0
-        proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(out), "-q",
-                                 "--resume"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and proc.poll() is None:  # until this run has done work of its own
-            if journal.exists() and journal.read_text().count("\n") > before + 2:
-                break
-            time.sleep(0.2)
-        proc.send_signal(sig)
-        _, err = proc.communicate(timeout=60)
-        assert proc.returncode == code, err
-        assert f"{word}: what was verified is in" in err and "Traceback" not in err
+    journal = out / "journal.jsonl"
+    proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(out), "-q"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:  # until it has done some work
+        if journal.exists() and journal.read_text().count("\n") > 2:
+            break
+        time.sleep(0.1)
+    assert proc.poll() is None, "the run ended before it could be stopped"
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == code, err
+    assert f"{word}: what was verified is in" in err and "Traceback" not in err
+    assert not (out / "report.json").exists()
     done = subprocess.run([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(out), "-q", "--resume"],
                           capture_output=True, text=True, env=env, timeout=600)
     assert done.returncode == 0, done.stderr
