@@ -112,3 +112,48 @@ def test_exported_xml_loads_in_behaviortree_cpp(name):
     for goal in trees:
         tree = factory.create_tree(goal)
         assert tree is not None
+
+
+@pytest.mark.parametrize("name", builtin_taskset_names())
+def test_exported_xml_ticked_in_behaviortree_cpp_runs_the_actions_cabto_runs(name):
+    """The exported XML, ticked by the real BehaviorTree.CPP with conditions that read a STRIPS state
+    and actions that apply their effects (tests/btcpp.py), from the initial state and from every
+    state along the way: it reaches the goal with the same actions in the same order as cabto's own
+    ticking. (Nodes stubbed to SUCCESS would pass a tree whose leaves name the wrong atoms: the
+    mutation below, arguments swapped, is caught.)"""
+    from btcpp import tick_in_btcpp
+    from cabto.bt.nodes import execute
+
+    ts = load_taskset(builtin_taskset_dir() / f"{name}.yaml")
+    dom = bind_to_taskset(load_domain(reference_domain_path(name)), ts)
+    caught = swappable = 0
+    for t in ts.tasks():
+        tree = bt_expansion(instantiate(dom, t)).tree
+        xml = to_btcpp_xml({t.name: tree}, dom)
+        states = [ts.init]
+        for a in execute(tree, ts.init).actions:
+            states.append(a.apply(states[-1]))
+        for s in states:
+            status, calls, final = tick_in_btcpp(xml, t.name, dom, s)
+            assert status == "SUCCESS" and t.goal <= final, (t.name, status)
+            assert calls == [str(a) for a in execute(tree, s).actions], t.name
+        mutant, n = _swap_ports(xml)
+        if n:
+            swappable += 1
+            caught += any(tick_in_btcpp(mutant, t.name, dom, s)[1] != tick_in_btcpp(xml, t.name, dom, s)[1]
+                          for s in states)
+    assert caught == swappable
+
+
+def _swap_ports(xml: str) -> tuple[str, int]:
+    """``xml`` with the two arguments of every two-argument leaf swapped, and how many were."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(xml)
+    n = 0
+    for bt in root.findall("BehaviorTree"):
+        for el in bt.iter():
+            if "x1" in el.attrib and "x2" in el.attrib and el.attrib["x1"] != el.attrib["x2"]:
+                el.attrib["x1"], el.attrib["x2"] = el.attrib["x2"], el.attrib["x1"]
+                n += 1
+    return ET.tostring(root, encoding="unicode"), n
