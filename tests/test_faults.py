@@ -148,7 +148,8 @@ def _alive(pids) -> set[int]:
 def _start(out: Path, *extra):
     env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
     proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "cover", "--jobs", "2", "--out", str(out), "-q",
-                             *extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                             *extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=lambda: signal.signal(signal.SIGHUP, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     kids: set[int] = set()
     while time.monotonic() < deadline and proc.poll() is None:
@@ -206,8 +207,10 @@ def test_sigterm_and_sighup_with_one_job_stop_in_one_line_and_resume(tmp_path, s
     env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
     out = tmp_path / "run"
     journal = out / "journal.jsonl"
+    # as from a terminal: a runner started under nohup passes SIGHUP on ignored, which cabto respects
     proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(out), "-q"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=lambda: signal.signal(signal.SIGHUP, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and proc.poll() is None:  # until it has done some work
         if journal.exists() and journal.read_text().count("\n") > 2:
