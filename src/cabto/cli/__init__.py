@@ -6,7 +6,8 @@ short (``ground``: a goal unsolved, a check that could not run, an action left
 unverified, ...; ``run``: a goal not reached; the reasons are on stderr and in the
 report), 128 + the signal's number when stopped by one: 130 interrupted (Ctrl-C, SIGINT), 143
 terminated (SIGTERM: ``timeout``, systemd, ``docker stop``), 129 hung up (SIGHUP). Each says so in
-one line, closes the journal and stops the workers; ``ground --resume`` continues the run.
+one line, closes the journal and stops the workers; ``ground --resume`` continues the run. A signal
+the parent ignores (SIGHUP under ``nohup``) stays ignored.
 Status and progress go to stderr; results go to stdout or files.
 
 Heavy libraries (unified-planning, Fast Downward, PyBullet, litellm) are
