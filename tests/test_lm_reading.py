@@ -4,7 +4,7 @@ cached only once valid, and shown by ``cabto scene`` and the grounding report. D
 own mock path (recorded transcripts) and over HTTP (tests/openai_server.py); the offline reader, the
 scene and the simulator are the real ones.
 
-``tests/data/lm/werkbank.yaml`` is written in German: the offline reader reads its relation from the
+``tests/data/lm/dev_werkbank.yaml`` is written in German: the offline reader reads its relation from the
 structure alone and nothing else, so it stops before the scene is built (no predicate for the hand)."""
 
 import copy
@@ -22,7 +22,7 @@ from conftest import DATA
 from openai_server import ChatServer
 
 MODEL = "openai/reader-model"
-WERKBANK = DATA / "lm" / "werkbank.yaml"  # (not beside the sets every scene test builds: offline it cannot be built)
+WERKBANK = DATA / "lm" / "dev_werkbank.yaml"  # (not beside the sets every scene test builds: offline it cannot be built)
 
 READING = {
     "objects": {
@@ -316,6 +316,36 @@ def test_a_contradiction_is_sent_back_once_then_reported(tmp_path, werkbank):
     assert read(comb.taskset).roles["Steht_auf"] == "on"
 
 
+def test_a_reading_left_unusable_is_counted_apart_and_makes_no_shortfall(tmp_path, werkbank):
+    from cabto.grounding.outputs import fell_short
+
+    lm = backend(tmp_path, "no json", "none", "still none")
+    comb = second_reading(werkbank, lm)
+    assert not comb.taken and comb.notes
+    st = lm.stats()
+    assert st["unusable_optional"] == 1 and st["unusable_replies"] == 0
+    rep = {"metrics": {"goals": {}}, "lm": {"stats": st}, "actions": [{}]}
+    assert fell_short(rep) == []
+
+
+def test_a_scene_that_cannot_be_built_after_a_models_reading_names_what_the_model_decided(cli, tmp_path,
+                                                                                         monkeypatch):
+    # (the simulator's refusal is injected: a reading the structure allows and PyBullet refuses is rare)
+    from cabto.grounding import pipeline
+    from cabto.plugins.interfaces import UnrealizableState
+
+    def refuse(spec):
+        raise UnrealizableState("no room on werkbank for rot")
+
+    monkeypatch.setattr(pipeline, "Worker", refuse)
+    t = transcript(tmp_path, READING)
+    code, _, err = cli("ground", WERKBANK, "--lm", MODEL, "--lm-option", f"transcript={t}", "--lm-option",
+                       "cache=off", "--out", tmp_path / "run", "-q")
+    assert code == 1 and "Traceback" not in err
+    assert f"(the scene was read with 3 item(s) from {MODEL}: predicates.Greifer_leer" in err
+    assert "--lm-option reading=off reads it offline)" in err
+
+
 def test_offline_and_reading_off_never_ask(tmp_path, werkbank):
     from cabto.plugins import PluginRegistry
 
@@ -420,7 +450,7 @@ def test_a_set_the_offline_reader_cannot_build_grounds_over_http_with_a_correct_
     assert sorted(rep["reading"]["taken"]) == ["predicates.Frei", "predicates.Greifer_leer", "predicates.Greift"]
     md = (tmp_path / "run" / "report.md").read_text()
     assert "## Reading" in md and "`predicates.Greift: role: holding  # openai/reader-model`" in md
-    assert rep["lm"]["stats"]["unusable_readings"] == 0 and not rep["fell_short"]
+    assert rep["lm"]["stats"]["unusable_optional"] == 0 and not rep["fell_short"]
     # the key went to the server only
     files = [p for d in (tmp_path / "run", tmp_path / "cache") for p in d.rglob("*") if p.is_file()]
     assert files and not any(b"sk-test-reader-0123456789" in p.read_bytes() for p in files)

@@ -114,12 +114,12 @@ def test_what_validation_accepts_every_output_writes_and_fast_downward_agrees(tm
 def test_the_writer_renames_every_word_the_pddl_package_reserves():
     from pddl.parser.symbols import ALL_SYMBOLS
 
-    from cabto.io.pddl.up_adapter import pddl_keywords
+    from cabto.io.names import KEYWORDS
 
     from unified_planning.io.pddl_writer import GENERAL_PDDL_KEYWORDS
 
     words = {s for s in ALL_SYMBOLS if s[0].isalpha()} | set(GENERAL_PDDL_KEYWORDS)
-    assert words <= pddl_keywords(), words - pddl_keywords()
+    assert words <= KEYWORDS, words - KEYWORDS
 
 
 @pytest.mark.parametrize("first, second", [("or", "or_"), ("a", "A"), ("Object_", "object")])

@@ -259,13 +259,13 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
     goals = []
     if not spec.goals:
         raise fail("at least one goal is required", ("goals",))
-    seen_goals: dict[str, str] = {}
+    seen_goals: list[str] = []
     for gname, texts in spec.goals.items():
         other = twin(str(gname), list(seen_goals))  # each goal is a file: problems/<goal>.pddl, bt/<goal>.xml
         if other is not None:
             raise fail(f"goal name {gname!r} and goal {other!r} would be one file name on many file systems (which "
                        "do not tell case apart) or in PDDL", ("goals", gname))
-        seen_goals[str(gname)] = str(gname)
+        seen_goals.append(str(gname))
         if not valid_name(str(gname)):
             raise fail(f"goal name {shown(str(gname))} is not a valid name ({NAME_RULE})", ("goals", gname))
         if not texts:

@@ -134,7 +134,7 @@ class LiteLLMBackend(LMBackend):
         self._record = Path(record) if record else None
         self._vision = vision if vision is None else _flag(vision)
         self._usage = Usage()
-        self._stats = {"cache_hits": 0, "invalid_replies": 0, "unusable_replies": 0, "unusable_readings": 0,
+        self._stats = {"cache_hits": 0, "invalid_replies": 0, "unusable_replies": 0, "unusable_optional": 0,
                        "retries": 0, "repairs": 0}
         self.invalid: list[dict] = []
         self.unusable: list[dict] = []  # requests whose every reply, repairs included, was invalid
@@ -254,7 +254,7 @@ class LiteLLMBackend(LMBackend):
                         {k: v for p in seen for k, v in p.predicates.items()}, self.model, seen[-1].errors)
                 raise
 
-        proposal, self._reading_dialog = self._ask(self._reading_dialog, parse, "scene reading")
+        proposal, self._reading_dialog = self._ask(self._reading_dialog, parse, "scene reading", optional=True)
         if proposal is None:  # no reply had a sound entry: say so, and read offline
             errors = self.unusable[-1]["errors"] if self.unusable else ["no usable reply"]
             return ReadingProposal({}, {}, self.model, tuple(errors))
@@ -268,7 +268,8 @@ class LiteLLMBackend(LMBackend):
 
     # -- conversation, cache, retries -------------------------------------------------------
 
-    def _ask(self, messages: list[dict], parse: Callable[[str], Any], what: str) -> tuple[Any, list[dict]]:
+    def _ask(self, messages: list[dict], parse: Callable[[str], Any], what: str,
+             optional: bool = False) -> tuple[Any, list[dict]]:
         """Ask until the reply parses (at most ``max_repairs`` corrections); the parsed value (or what was
         usable of the last reply, or ``None``) and the conversation with the accepted reply."""
         msgs = list(messages)
@@ -297,9 +298,9 @@ class LiteLLMBackend(LMBackend):
         # The last reply did not parse: keep what was usable, and the conversation without the failed turns.
         # The request itself went unanswered: counted apart, so the report can say so (a reply of the
         # wrong shape is never read as an empty answer).
-        # (a scene reading left unusable is reported with the reading, and the offline one used: the
-        # run does not fall short for it)
-        self._stats["unusable_readings" if what == "scene reading" else "unusable_replies"] += 1
+        # An optional job left unusable (the scene reading: the offline one is used, and the reading
+        # reports it) is counted apart: the run does not fall short for it.
+        self._stats["unusable_optional" if optional else "unusable_replies"] += 1
         self.unusable.append({"job": what, "replies": self.max_repairs + 1, "errors": self.invalid[-1]["errors"]})
         return partial, list(messages) + ([{"role": "assistant", "content": _as_reply(partial)}]
                                           if partial else [])

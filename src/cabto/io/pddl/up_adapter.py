@@ -261,7 +261,7 @@ def writer_class():
                 super().__init__(*args, **kwargs)
                 # `object` is PDDL's root type: an object, predicate or action of that name is
                 # renamed like every other keyword (`object_`), or no PDDL parser reads the file.
-                self.pddl_keywords = set(pddl_keywords())
+                self.pddl_keywords = set(KEYWORDS)
 
             def _get_mangled_name(self, item):
                 # Parameters are scoped to their predicate or action, and actions
@@ -301,10 +301,6 @@ def rename_header(text: str, kind: str, name: str, domain_name: str) -> str:
         text = re.sub(r"\(:domain [^)\s]+\)", f"(:domain {domain_name})", text, count=1)
     return text
 
-
-def pddl_keywords() -> frozenset[str]:
-    """The names cabto's writer renames (:data:`cabto.io.names.KEYWORDS`)."""
-    return KEYWORDS
 
 
 def drop_object_self_subtype(text: str) -> str:

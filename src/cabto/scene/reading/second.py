@@ -487,12 +487,6 @@ def _kind_line(name: str, kind: Kind, size: str | None) -> str:
     return f"kind: {kind.value}" + (f", and under scene: size_classes: {{{name}: {size}}}" if _size(size) else "")
 
 
-def recorded(ts: TaskSet) -> dict[str, str]:
-    """The items of ``ts`` a second reader decided, and its reason for each (``scene: read_by:``)."""
-    rb = ts.scene_dict().get(READ_BY) or {}
-    return dict(rb.get("reasons") or {})  # (the items both readers agree on are under "agreed")
-
-
 def relabel(ts: TaskSet, reading: SceneReading) -> SceneReading:
     """``reading`` with the items a second reader decided saying so (evidence, source)."""
     rb = ts.scene_dict().get(READ_BY)
