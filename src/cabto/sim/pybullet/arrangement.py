@@ -51,6 +51,27 @@ class Arrangement:
         missing = sorted(state - got)
         if missing:
             raise UnrealizableState("after settling the scene does not show these atoms", missing)
+        self._sleep_resting()
+
+    def _sleep_resting(self) -> None:
+        """Put what rests to sleep: every movable thing no hand holds, and the liquid. Bullet then
+        skips them until something touches them (a hand, a falling thing, poured liquid wakes
+        them, and all they touch), instead of solving their resting contacts at every step of the
+        skill that follows (measured: most of a step's cost in a scene of resting things). Its own
+        timer would put them to sleep only after two seconds at rest."""
+        cid = self.world.cid
+        held = {r.held for r in self.arms.values() if r.held is not None}
+        for b in [self.body(o.name) for o in self.movables()] + list(self.particles):
+            if b not in held:
+                p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=cid)
+                p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_SLEEP, physicsClientId=cid)
+
+    def _wake(self) -> None:
+        """Wake every movable thing and the liquid (before teleporting them: a sleeping body put
+        somewhere else would hang there)."""
+        cid = self.world.cid
+        for b in [self.body(o.name) for o in self.movables()] + list(self.particles):
+            p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=cid)
 
     def arrange(self, state: frozenset[Atom]) -> None:
         """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify).

@@ -20,8 +20,11 @@ HZ = 240
 class Physics:
     """The physics client, the bodies by name, and the shared step counter."""
 
-    def __init__(self) -> None:
-        self.cid = p.connect(p.DIRECT)
+    def __init__(self, cid: int | None = None) -> None:
+        """A new DIRECT client, or client ``cid`` emptied: ``resetSimulation`` makes a new dynamics
+        world, so nothing of the old one's bodies, contacts or settings is left (a unit's bodies
+        end bitwise where they end in a new client, whatever ran before: tests/test_executors.py)."""
+        self.cid = p.connect(p.DIRECT) if cid is None else cid
         self.hz = HZ
         p.resetSimulation(physicsClientId=self.cid)
         p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.cid)

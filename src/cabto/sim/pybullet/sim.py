@@ -45,12 +45,13 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
 
     # -- building ------------------------------------------------------------------------
 
-    def load(self, taskset: TaskSet, seed: int = 0, *, meshes: bool = True) -> None:
-        """Build the scene of ``taskset`` for ``seed`` in a new physics client and reset it to the
+    def load(self, taskset: TaskSet, seed: int = 0, *, meshes: bool = True, reset: bool = True) -> None:
+        """Build the scene of ``taskset`` for ``seed`` in an empty physics world and reset it to the
         initial state. ``meshes=False`` gives the arms their collision geometry to look at instead of
-        their visual meshes (4x faster to build; physics is the same, images are plainer)."""
-        if self.world is not None:
-            self.world.close()
+        their visual meshes (4x faster to build; physics is the same, images are plainer).
+        ``reset=False`` leaves the movable things parked (for a caller that resets next)."""
+        # The client is kept and emptied (half the cost of connecting a new one, the same physics).
+        reuse = self.world.cid if self.world is not None and self.world.cid is not None else None
         # Inside, the world speaks the canonical task set (a support or container second:
         # cabto.scene.orientation); observe, reset and sample_state turn atoms at the boundary.
         read(taskset).check()  # what the reader cannot decide stops here, naming the line to add
@@ -65,7 +66,10 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         self._spots_for: frozenset[Atom] | None = None
         self._sampled = False
         self._initially: dict[str, tuple[str, str]] | None = None  # relations(init), on first use
-        self.world = w = Physics()
+        self.world = w = Physics(reuse)
+        # Without meshes nothing is rendered: the things and the liquid get no visual shapes either
+        # (half the cost of making a body; places and fixtures keep theirs, they are few).
+        self._visuals = meshes
         p.resetBasePositionAndOrientation(w.ground, (0, 0, self.spec.table_z - 0.75), (0, 0, 0, 1),
                                           physicsClientId=w.cid)
         self.chests: dict[str, int] = {}                 # container -> body (joint 0: the lid hinge)
@@ -81,7 +85,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             self._build(o)
         if self.buttons:
             w.hooks.append(self._latch)
-        self.particles = [self._particle(i) for i in range(self.spec.particles)]
+        self.particles = self._make_particles(self.spec.particles)
         # The liquid never touches the gripper: a grasp squeezes the pads a little into a vessel's
         # wall, and pads touching the particles inside pinned them there (a bottle picked up for
         # real then poured nothing, while one put in the hand by reset poured fine).
@@ -102,10 +106,11 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         self._clean = p.saveState(physicsClientId=w.cid)
         self.capabilities = frozenset({"physics", "vision", "pybullet", "robot", "tabletop"}
                                       | ({"dual-arm"} if len(self.arms) == 2 else {"single-arm"}))
-        try:
-            self._reset(taskset.init)
-        except UnrealizableState as e:
-            raise self._turned(e) from None
+        if reset:
+            try:
+                self._reset(taskset.init)
+            except UnrealizableState as e:
+                raise self._turned(e) from None
         w.steps = 0
 
     # -- the task set's own atoms (cabto.scene.orientation) -----------------------------------
@@ -133,16 +138,17 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             raise self._turned(e) from None
 
     def fresh(self, render: bool = False) -> None:
-        """Rebuild the loaded scene in a new physics client (a unit of work starts here).
+        """Rebuild the loaded scene in an emptied physics world (a unit of work starts here).
 
         Bullet keeps state that no saved state covers: the order of its contact manifolds, which
         every removal reshuffles, decides the order its solver visits contacts in. After any
         history a reset therefore settles a few ulps differently, and poured liquid turns such
         differences into other outcomes, so a unit's result depended on the units its worker ran
-        before (``--jobs 2`` gave other systems than ``--jobs 1``). Nothing short of a new client
-        clears it. Units that take no images build the arms without visual meshes, which is most
-        of the cost."""
-        self.load(self.own_ts, self._seed, meshes=render)
+        before (``--jobs 2`` gave other systems than ``--jobs 1``). Nothing short of a new dynamics
+        world clears it (``resetSimulation`` makes one; so does a new client, at twice the cost). Units that take no images build the arms without visual meshes, which is most
+        of the cost. The scene is left unarranged: the caller resets to the state it needs next
+        (every unit of work does), so the initial state is not arranged and settled for nothing."""
+        self.load(self.own_ts, self._seed, meshes=render, reset=False)
 
     def top(self, name: str) -> float:
         """The z of the top face of a surface or place (static)."""
@@ -172,7 +178,8 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
             w.add(o.name, b)
         elif o.kind == Kind.ITEM:
             col = p.createCollisionShape(p.GEOM_BOX, halfExtents=o.half, physicsClientId=cid)
-            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba, physicsClientId=cid)
+            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=o.half, rgbaColor=o.rgba,
+                                      physicsClientId=cid) if self._visuals else -1
             b = p.createMultiBody(o.mass, col, vis, (0, 0, -0.5), physicsClientId=cid)
             p.changeDynamics(b, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.0001,
                              physicsClientId=cid)
@@ -212,7 +219,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                                               collisionFramePositions=[c for _, c in parts], physicsClientId=cid)
             vis = p.createVisualShapeArray([p.GEOM_BOX] * 5, halfExtents=[h for h, _ in parts],
                                            visualFramePositions=[c for _, c in parts],
-                                           rgbaColors=[o.rgba] * 5, physicsClientId=cid)
+                                           rgbaColors=[o.rgba] * 5, physicsClientId=cid) if self._visuals else -1
             b = p.createMultiBody(o.mass, col, vis, (0, 0, -0.5), physicsClientId=cid)
             p.changeDynamics(b, -1, lateralFriction=0.8, physicsClientId=cid)
             w.add(o.name, b)
@@ -260,15 +267,21 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         s = p.getLinkState(self.chests[name], 0, computeForwardKinematics=True, physicsClientId=self.world.cid)
         return s[4], s[5]
 
-    def _particle(self, i: int) -> int:
+    def _make_particles(self, n: int) -> list[int]:
+        """``n`` particles of liquid, sharing one collision and one visual shape."""
+        if not n:
+            return []
         cid = self.world.cid
         col = p.createCollisionShape(p.GEOM_SPHERE, radius=PARTICLE_RADIUS, physicsClientId=cid)
         vis = p.createVisualShape(p.GEOM_SPHERE, radius=PARTICLE_RADIUS, rgbaColor=(0.97, 0.97, 0.95, 1),
-                                  physicsClientId=cid)
-        b = p.createMultiBody(0.003, col, vis, (0, 0, -0.5), physicsClientId=cid)
-        p.changeDynamics(b, -1, lateralFriction=0.1, rollingFriction=0.0, restitution=0.0,
-                         ccdSweptSphereRadius=0.8 * PARTICLE_RADIUS, physicsClientId=cid)
-        return b
+                                  physicsClientId=cid) if self._visuals else -1
+        out = []
+        for _ in range(n):
+            b = p.createMultiBody(0.003, col, vis, (0, 0, -0.5), physicsClientId=cid)
+            p.changeDynamics(b, -1, lateralFriction=0.1, rollingFriction=0.0, restitution=0.0,
+                             ccdSweptSphereRadius=0.8 * PARTICLE_RADIUS, physicsClientId=cid)
+            out.append(b)
+        return out
 
     def _park_particles(self, bodies) -> None:
         for i, b in enumerate(bodies):  # far away, apart: liquid that is nowhere
@@ -350,6 +363,7 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
 
         cid = self.world.cid
         before = self._observe()
+        self._wake()
         held = {r.held for r in self.arms.values() if r.held is not None}
         saved = {b: p.getBasePositionAndOrientation(b, physicsClientId=cid) for b in self.particles}
         inside = self._particles_inside()
