@@ -18,6 +18,10 @@ def pytest_addoption(parser):
 
 def pytest_collection_modifyitems(config, items):
     if config.getoption("--runslow") or os.environ.get("CABTO_RUNSLOW") == "1":
+        # The long tests first: with pytest-xdist (README's test command) the short ones then fill
+        # the gaps, instead of one long test running alone at the end (a stable sort: every worker
+        # collects the same order, as xdist requires).
+        items.sort(key=lambda item: "slow" not in item.keywords)
         return
     skip = pytest.mark.skip(reason="slow: run with --runslow")
     for item in items:

@@ -12,6 +12,10 @@ import pytest
 from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import load_taskset, reference_domain_path, resolve_taskset_path
 
+# With pytest-xdist (README's test command), one worker runs them all: they share the module's
+# grounded benchmark (about 40 s to make).
+pytestmark = pytest.mark.xdist_group("bench")
+
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 

@@ -9,6 +9,10 @@ from cabto.deploy import SimulatedEnvironment, GoalRun, deploy, load_system
 from cabto.io.taskset import load_taskset, resolve_taskset_path
 from cabto.plugins import PluginRegistry
 
+# With pytest-xdist (README's test command), one worker runs them all: they share the module's
+# grounded system.
+pytestmark = pytest.mark.xdist_group("deploy")
+
 
 @pytest.fixture(scope="module")
 def grounded(tmp_path_factory):

@@ -15,6 +15,10 @@ from cabto.io.pddl import bind_to_taskset, load_domain
 from cabto.io.taskset import builtin_taskset_dir, load_taskset, reference_domain_path
 from cabto.plugins import PluginRegistry
 
+# With pytest-xdist (README's test command), one worker runs every Ray test (two local Ray clusters at
+# once fight over the machine) and shares the module's fixtures.
+pytestmark = pytest.mark.xdist_group("ray")
+
 COVER = str(builtin_taskset_dir() / "cover.yaml")
 
 

@@ -14,6 +14,10 @@ from cabto.io.taskset import builtin_taskset_dir
 
 from conftest import REPO
 
+# With pytest-xdist (README's test command), one worker runs every Ray test (two local Ray clusters at
+# once fight over the machine) and shares the module's fixtures.
+pytestmark = pytest.mark.xdist_group("ray")
+
 COVER = str(builtin_taskset_dir() / "cover.yaml")
 TESTS = str(Path(__file__).resolve().parent)
 
