@@ -1,6 +1,7 @@
 """BT Expansion on random problems in the style of the BT Expansion paper, and on IPC instances.
 
 Run: python benchmarks/bench_expansion.py [--quick]
+     python benchmarks/bench_expansion.py --authors PATH [--quick] [--seed S]
 
 Random problems: n literals, a random start state, actions generated along
 random walks from the start (for each literal: if it holds it becomes a
@@ -14,6 +15,24 @@ of the same algorithm (frozensets, linear pruning scan), and the algorithm as
 the authors implement it (an explicit tree ticked from the start after every
 expansion). Then, for IPC instances, BT
 Expansion against Fast Downward plus plan compilation.
+
+``--authors PATH``: instead, cabto against the published code itself, not a re-implementation.
+PATH is the root of a local clone of Caiyishuai/BTExpansion-demo (fetched by you, e.g.
+``git clone https://github.com/Caiyishuai/BTExpansion-demo``; nothing of it is copied into this
+repository): its ``src/`` is put on ``sys.path`` at run time and its generator
+``bt_expansion.planning.get_act_start_goal(literals_num=n, depth=n, iters=n)`` and algorithm
+``bt_expansion.algorithm.BTExpAlgorithm.run_algorithm_selTree`` are imported from there (they need
+numpy, tabulate and py_trees installed). For 10, 20, 30 and 50 literals, several seeds each
+(``--seed S``: the first, S + 1 by default; ``random`` is seeded with each before generating, since
+the generator draws from the global ``random``), every problem is converted to cabto's input and
+solved by both, side by side in this process: which goes first alternates from problem to problem,
+the cyclic garbage collector is paused inside each timed call (and each tree is freed outside it),
+and each problem is generated and converted just before both plan it (the protocol of the authors'
+own benchmark loop: both inputs fresh). Printed per size: the problems, the
+median number of actions, the median time of each, the ratio of the medians, the median of the
+per-problem ratios, how many verdicts (solved or not) agree, and, of the problems both solve, on how
+many cabto's BT, ticked from the start, reaches the goal. About a minute and a half on one core (``--quick``:
+under a minute). Only this comparison runs with ``--authors``.
 """
 
 from __future__ import annotations
@@ -240,6 +259,120 @@ def bench_authors(n: int, count: int, seed: int) -> float:
     return amed / med
 
 
+def load_published(root: str):
+    """``get_act_start_goal`` and ``BTExpAlgorithm`` from a local clone of Caiyishuai/BTExpansion-demo
+    (``root`` is the clone's top folder; its ``src/`` goes on ``sys.path``, as its ``main.py`` does)."""
+    src = Path(root).expanduser().resolve() / "src"
+    if not (src / "bt_expansion" / "algorithm.py").is_file() or not (src / "bt_expansion" / "planning.py").is_file():
+        raise SystemExit(f"--authors {root}: expected the root of a clone of Caiyishuai/BTExpansion-demo "
+                         "(with src/bt_expansion/algorithm.py and planning.py)")
+    sys.path.insert(0, str(src))
+    try:
+        from bt_expansion.algorithm import BTExpAlgorithm
+        from bt_expansion.planning import get_act_start_goal
+    except ImportError as e:  # its imports: numpy, tabulate, py_trees (see the clone's requirements.txt)
+        raise SystemExit(f"--authors {root}: importing the published code failed ({e}); "
+                         "install what it imports (pip install numpy tabulate py_trees)") from e
+    return get_act_start_goal, BTExpAlgorithm
+
+
+def published_to_ground(n: int, start: set, goal: set, acts: list) -> GroundProblem:
+    """One of the published generator's problems (integer literals 0..n-1, actions with ``pre``,
+    ``add``, ``del_set``) as cabto's input. Their successor is (s | add) - del, a delete winning; cabto's
+    is (s - del) | add, so cabto's add is add - del (their generator never makes the two overlap)."""
+    atoms = [Atom(f"l{i}") for i in range(n)]
+
+    def of(xs) -> frozenset:
+        return frozenset(atoms[i] for i in xs)
+
+    ground = tuple(GroundAction(a.name, (), of(a.pre), of(a.add - a.del_set), of(a.del_set)) for a in acts)
+    return GroundProblem(Task("r", (), of(start), of(goal)), ground, frozenset(atoms))
+
+
+PUBLISHED_SIZES = {10: (5, 400), 20: (5, 150), 30: (5, 60), 50: (5, 20)}  # literals: (seeds, problems per seed)
+PUBLISHED_QUICK = {10: (2, 50), 20: (2, 25), 30: (2, 10), 50: (2, 4)}
+
+
+def bench_published(root: str, sizes: dict[int, tuple[int, int]], first_seed: int) -> list[float]:
+    """cabto's BT Expansion against the published code itself (see the module's doc): per literal
+    count, the medians, their ratio and the median per-problem ratio; returns the ratios of medians."""
+    import gc
+    import io
+
+    from cabto.bt.nodes import Status, execute
+
+    get_act_start_goal, BTExpAlgorithm = load_published(root)
+    sink = io.StringIO()  # their algorithm prints 'Failure' on an unsolvable problem
+
+    def theirs(start, goal, acts):
+        algo = BTExpAlgorithm()
+        algo.clear()  # sets the counters run_algorithm_selTree increments (as their own scripts do)
+        saved, sys.stdout = sys.stdout, sink
+        gc.disable()
+        t = time.perf_counter()
+        bt = algo.run_algorithm_selTree(start, goal, acts)
+        dt = time.perf_counter() - t
+        gc.enable()
+        sys.stdout = saved
+        sink.seek(0), sink.truncate()
+        return bt is not False, dt * 1000, bt
+
+    def ours(gp):
+        gc.disable()
+        t = time.perf_counter()
+        r = bt_expansion(gp)
+        r.tree  # noqa: B018 - the BT is part of the answer (theirs builds one too)
+        dt = time.perf_counter() - t
+        gc.enable()
+        return r, dt * 1000
+
+    def generate(n: int, seed: int, count: int):
+        """The problems get_act_start_goal(seed, literals_num=n, depth=n, iters=n, total_count=count)
+        makes, one at a time: each is generated just before it is planned (both inputs fresh, as in the
+        authors' own benchmark loop). The generator draws from the global ``random`` and nothing else
+        (its ``seed`` argument is unused; the module seeds ``random`` with 1 when imported), so seeding
+        it here and asking for one problem at a time gives the same problems as one call for all."""
+        random.seed(seed)
+        for _ in range(count):
+            acts, starts, goals = get_act_start_goal(seed=seed, literals_num=n, depth=n, iters=n, total_count=1)
+            yield starts[0], goals[0], acts[0]
+
+    print(f"\nagainst the published code ({Path(root).expanduser().resolve()}: get_act_start_goal(literals_num=n, "
+          "depth=n, iters=n), BTExpAlgorithm.run_algorithm_selTree), side by side, which goes first "
+          "alternating, the cyclic GC paused in each timed call:")
+    print(f"{'literals':>8} {'problems':>8} {'actions':>7} {'cabto ms':>10} {'published ms':>13} {'ratio':>7} "
+          f"{'med. ratio':>10} {'same verdict':>12} {'both solved':>11} {'BT reaches goal':>15}")
+    ratios = []
+    for n, (n_seeds, per_seed) in sizes.items():
+        for start, goal, acts in generate(n, 10**6 + n, 3):  # warm-up: first-call costs stay out of the figures
+            ours(published_to_ground(n, start, goal, acts)), theirs(start, goal, acts)
+        t_ours, t_theirs, per, n_actions = [], [], [], []
+        agree = solved = valid = k = 0
+        for seed in range(first_seed, first_seed + n_seeds):
+            for start, goal, acts in generate(n, seed, per_seed):
+                gp = published_to_ground(n, start, goal, acts)
+                if k % 2 == 0:
+                    r, a = ours(gp)
+                    q, b, bt = theirs(start, goal, acts)
+                else:
+                    q, b, bt = theirs(start, goal, acts)
+                    r, a = ours(gp)
+                k += 1
+                del bt  # freed here, outside the timed calls (as cabto's result below)
+                t_ours.append(a), t_theirs.append(b), per.append(b / a), n_actions.append(len(acts))
+                agree += r.solved == q
+                if r.solved and q:
+                    solved += 1
+                    run = execute(r.tree, gp.task.init)
+                    valid += run.status is Status.SUCCESS and gp.task.goal <= run.state
+                del r
+        mo, mt = statistics.median(t_ours), statistics.median(t_theirs)
+        ratios.append(mt / mo)
+        print(f"{n:>8} {k:>8} {statistics.median(n_actions):>7.0f} {mo:>10.4f} {mt:>13.4f} {mt / mo:>6.1f}x "
+              f"{statistics.median(per):>9.1f}x {agree:>12} {solved:>11} {valid:>15}")
+    return ratios
+
+
 def bench_ipc() -> None:
     from cabto.bt.nodes import execute
     from cabto.io.pddl import load_pddl
@@ -305,7 +438,14 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="fewer problems")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-ipc", action="store_true")
+    ap.add_argument("--authors", metavar="PATH",
+                    help="root of a local clone of Caiyishuai/BTExpansion-demo: compare with the published code "
+                         "(only that comparison runs)")
     args = ap.parse_args()
+    if args.authors:
+        ratios = bench_published(args.authors, PUBLISHED_QUICK if args.quick else PUBLISHED_SIZES, args.seed + 1)
+        print(f"smallest ratio of medians {min(ratios):.1f}x")
+        return
     counts = {10: 1000, 20: 300, 30: 100, 50: 30} if not args.quick else {10: 200, 20: 50, 30: 20, 50: 10}
     for n, count in counts.items():
         bench_random(n, count, args.seed)

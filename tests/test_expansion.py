@@ -1,11 +1,12 @@
 """BT Expansion against exhaustive search on random STRIPS problems, and its planning contexts."""
 
+import random
 from collections import deque
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from cabto.bt.nodes import Status, execute
+from cabto.bt.nodes import Action, Condition, Status, execute
 from cabto.bt.runtime import SymbolicEnvironment, run_py_trees
 from cabto.core import Atom, GroundAction, Task
 from cabto.errors import ModelError
@@ -88,6 +89,87 @@ def test_set_and_bitset_engines_give_the_same_result(gp):
         assert ca == cb
     limited = [bt_expansion(gp, engine=e, max_expanded=2, mutex_after=None) for e in ("sets", "bits")]
     assert limited[0].status == limited[1].status and limited[0].expanded == limited[1].expanded
+
+
+@st.composite
+def walk_problems(draw):
+    """Random problems in the style of the BT Expansion authors' generator (actions made along a random
+    walk from the start), 20-90 actions over 7-10 atoms, the goal a state the walk reached or a random
+    set; in a third of them no action adds one atom of the goal (unsolvable, so the search explores
+    every condition it can regress to). Some have more than ``_FEW_ACTIONS`` actions (per-atom tables
+    as configured); few explore more than ``_SET_CONDITIONS`` conditions, so the test below lowers
+    that threshold to make the search hand over."""
+    rng = random.Random(draw(st.integers(0, 2**32 - 1)))
+    atoms = [Atom(f"q{i}") for i in range(draw(st.integers(7, 10)))]
+    start = frozenset(a for a in atoms if rng.random() < 0.5)
+    dead = rng.choice(atoms) if rng.random() < 1 / 3 else None
+    actions, state = [], start
+    for k in range(draw(st.integers(20, 90))):
+        pre = {a for a in state if rng.random() < 0.5}
+        add = {a for a in atoms if a not in pre and a != dead and rng.random() < 0.25}
+        dele = {a for a in atoms if a not in add and rng.random() < 0.25}
+        actions.append(GroundAction(f"a{k}", (), frozenset(pre), frozenset(add), frozenset(dele)))
+        state = actions[-1].apply(state) if rng.random() < 0.8 else start
+    goal = state if rng.random() < 0.5 else frozenset(a for a in atoms if rng.random() < 0.5)
+    if dead is not None:
+        goal = (goal | {dead}) - (start & {dead})
+        start = start - {dead}
+    return GroundProblem(Task("w", (), start, goal or frozenset(atoms[:1])), tuple(actions), frozenset(atoms))
+
+
+def _rebuilt(node):
+    """``node`` made again by the node classes' constructors."""
+    if isinstance(node, Condition):
+        return Condition(node.atoms)
+    if isinstance(node, Action):
+        return Action(node.action)
+    return type(node)(tuple(_rebuilt(c) for c in node.children))
+
+
+def _outcome(r):
+    ctx = r.context.model_dump()
+    ctx.pop("time_s")
+    return r.status, r.expanded, r.tree, ctx
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(walk_problems(), st.sampled_from([1, 4, 16]))
+def test_hand_over_and_atom_tables_give_the_same_result(gp, hand_over_after):
+    """The fast paths against the straightforward ones: the search on sets handing its state over to
+    the bitsets (``engine="auto"``, here after ``hand_over_after`` explored conditions), and the
+    bitsets taking candidates from the per-atom tables of adders and deleters (here for any number of
+    actions), against the whole search on sets and the bitsets scanning every action's add mask. The
+    same status, expansions, BT (chain and full) and planning context, with and without h² mutexes and
+    under a work bound."""
+    from cabto.planning import expansion
+
+    def run(fast: bool, **kw):
+        with pytest.MonkeyPatch.context() as mp:
+            if fast:
+                mp.setattr(expansion, "_SET_CONDITIONS", hand_over_after)
+                mp.setattr(expansion, "_SET_ACTIONS", 0)  # the work on sets counted, whatever the size
+                mp.setattr(expansion, "_FEW_ACTIONS", 0)  # per-atom tables for any number of actions
+            else:
+                mp.setattr(expansion, "_FEW_ACTIONS", 10**9)  # every search on bitsets scans the add masks
+            return _outcome(bt_expansion(gp, **kw))
+
+    for kw in ({"mutex_after": None}, {"mutex_after": None, "output": "full"},
+               {"mutex_after": None, "max_expanded": 5}):
+        ref = run(False, engine="sets", **kw)
+        assert run(True, **kw) == ref
+        assert run(True, engine="bits", **kw) == ref
+        assert run(False, engine="bits", **kw) == ref
+        assert _outcome(bt_expansion(gp, **kw)) == ref  # as configured
+        tree = ref[2]
+        if tree is not None:  # the chain's nodes (made without their __init__) are what the constructors make
+            rebuilt = _rebuilt(tree)
+            assert rebuilt == tree and hash(rebuilt) == hash(tree) and str(rebuilt) == str(tree)
+    for kw in ({"mutex_after": 3}, {"mutex_after": 3, "max_work": 150}, {"max_work": 600}):
+        ref = run(False, engine="bits", **kw)
+        assert run(True, **kw) == ref
+        assert run(True, engine="bits", **kw) == ref
+        if len(gp.actions) > expansion._SET_ACTIONS or "max_work" not in kw:
+            assert _outcome(bt_expansion(gp, **kw)) == ref  # as configured
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])

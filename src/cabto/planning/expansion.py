@@ -8,7 +8,9 @@ The search stops as soon as the initial state satisfies a condition (solved),
 or when nothing is left to expand (unsolvable: the completeness proof).
 
 Conditions and states are bitsets (Python ints) over the grounded atoms, so
-the subset tests of the hot loop are two integer operations. With
+the subset tests of the hot loop are two integer operations; a search starts on
+the actions' own frozensets and converts to bitsets only once it has explored
+more than a few dozen conditions (most searches never do). With
 ``cost_aware=True`` the cheapest condition (by summed action cost from the
 goal) is expanded first, in the spirit of the authors' OBTEA.
 """
@@ -19,7 +21,7 @@ import heapq
 import time
 from collections import deque
 from itertools import compress
-from operator import attrgetter, lt
+from operator import attrgetter
 from enum import Enum
 from functools import partial
 from typing import Iterator, Literal
@@ -33,10 +35,14 @@ from cabto.planning.instantiate import GroundProblem
 
 
 _FEW_ACTIONS = 48  # up to this many ground actions, candidates come from scanning every add mask
-# Tiny searches run on frozensets (measured, benchmarks/bench_expansion.py: at n = 10 literals and
-# 20 actions the bitsets' conversion was most of the time; at 40 actions the bitsets win).
-_SET_ACTIONS = 24
+# Searches start on frozensets and hand over to the bitsets past this many explored conditions
+# (measured, benchmarks/bench_expansion.py: on small searches converting every action to bitsets
+# was most of the time; past that, the bitsets win). The hand-over keeps the search's state, so
+# nothing is searched twice.
 _SET_CONDITIONS = 64
+# Up to this many actions, the part of a search done on frozensets is not counted towards
+# ``max_work`` (as before the hand-over existed, when only such problems started on sets).
+_SET_ACTIONS = 24
 _ADD = attrgetter("add")
 _DEL = attrgetter("delete")
 _NEG_PRE = attrgetter("neg_pre")
@@ -117,6 +123,21 @@ def adders_index(add: list[int]) -> dict[int, list[int]]:
             adders.setdefault(low, []).append(i)
             m ^= low
     return adders
+
+
+def actions_by_atom(sets: list, bit: dict[Atom, int], n_atoms: int) -> list[int]:
+    """For each atom (by its bit position, ``bit``), the actions whose set in ``sets`` (one set of
+    atoms per action, e.g. their adds) holds it, as a bitset over action indices. Built as rows of
+    bytes turned into ints once (or-ing bits into growing ints one at a time copies the int each time;
+    measured: 1.5x faster than going through the actions' masks)."""
+    rows = [bytearray((len(sets) + 7) >> 3) for _ in range(n_atoms)]
+    for ai, atoms in enumerate(sets):
+        byte, b = ai >> 3, 1 << (ai & 7)
+        for atom in atoms:
+            i = bit.get(atom)
+            if i is not None:  # an atom outside the index (a delete never reachable) is in no condition
+                rows[i][byte] |= b
+    return [int.from_bytes(r, "little") for r in rows]
 
 
 def candidates(c: int, adders: dict[int, list[int]]) -> list[int]:
@@ -280,14 +301,16 @@ def bt_expansion(
 
     ``engine``: conditions as bitsets (``"bits"``: subset tests are integer operations, the hot loop
     of large problems) or as the frozensets the actions already hold (``"sets"``: no conversion, which
-    is most of the time on tiny problems). ``"auto"`` takes sets for at most ``_SET_ACTIONS`` actions
-    and hands the search to the bitsets once it explores more than ``_SET_CONDITIONS`` conditions or
-    reaches ``mutex_after`` expansions. Both give the same result.
+    is most of the time on tiny problems). ``"auto"`` (unless ``cost_aware``) starts on sets, whatever
+    the number of actions, and hands the search over to the bitsets, which go on from where it stopped,
+    once it explores more than ``_SET_CONDITIONS`` conditions or reaches ``mutex_after`` expansions.
+    All three give the same result.
 
     ``max_work``: a deterministic bound on the search's cost, in pruning tests (each new condition
     costs as many as there are explored conditions to scan, or ``TRIE_WORK`` once they are in the
-    trie); past it, ``limit reached``. The tiny searches on sets stay far below any useful bound
-    (at most ``_SET_CONDITIONS``² tests per action) and are not counted.
+    trie); past it, ``limit reached``. On problems of at most ``_SET_ACTIONS`` actions the start of the
+    search, on sets, stays far below any useful bound (at most ``_SET_CONDITIONS``² tests per action)
+    and is not counted; nor is any of ``engine="sets"``.
     """
     t0 = time.perf_counter()
     actions = problem.actions
@@ -295,33 +318,48 @@ def bt_expansion(
         a = next(a for a in actions if a.neg_pre)
         raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
-    if engine == "sets" or (engine == "auto" and not cost_aware and len(actions) <= _SET_ACTIONS):
-        found = _search_sets(problem, max_expanded, time_limit, t0,
-                             None if engine == "sets" else mutex_after, engine == "sets")
-        if found is not None:
-            conds, parent, flags, solved_at, status, pending, n_expanded = found
+    resume = None
+    if engine == "sets" or (engine == "auto" and not cost_aware):
+        whole = engine == "sets"
+        # The work of the search on sets counts towards ``max_work`` exactly as the bitset search would
+        # count it, except on the tiny problems (at most ``_SET_ACTIONS`` actions) that the sets always
+        # searched uncounted.
+        found = _search_sets(problem, max_expanded, time_limit, t0, None if whole else mutex_after, whole,
+                             None if whole or len(actions) <= _SET_ACTIONS else max_work)
+        if found[0] is not None:
+            status, conds, parent, flags, solved_at, pending, n_expanded = found
             return result_of(problem, conds.__getitem__, len(conds), parent, flags, solved_at, status, pending,
                            n_expanded, output, t0, sketch_lines, frontier_items)
+        resume = found[1:]
     return _search_bits(problem, max_expanded, time_limit, output, cost_aware, sketch_lines, frontier_items,
-                        mutex_after, t0, max_work)
+                        mutex_after, t0, max_work, resume)
 
 
 def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: float | None, output: str,
                  cost_aware: bool, sketch_lines: int, frontier_items: int, mutex_after: int | None,
-                 t0: float, max_work: int | None = None) -> ExpansionResult:
+                 t0: float, max_work: int | None = None, resume: tuple | None = None) -> ExpansionResult:
     """BT Expansion over bitsets (see :func:`bt_expansion`). A function of its own: its nested
-    helpers make cells that every call would otherwise create, the tiny searches on sets included."""
+    helpers make cells that every call would otherwise create, the tiny searches on sets included.
+
+    ``resume``: ``(conds, parent, n_expanded, work)``, where :func:`_search_sets` stopped (not with
+    ``cost_aware``); the search goes on from there as if it had run on bitsets from the start."""
     actions = problem.actions
     idx = AtomIndex(problem.atoms)
     mask = idx.mask
     n_act = len(actions)
-    # Few actions: candidates by scanning the add masks. Many: the adders of each atom, in one pass.
-    # Preconditions and deletes only for the actions the search meets (on small problems building
-    # masks the search never reads was most of the time).
-    add = [mask(a.add) for a in actions]
-    adders = None if n_act <= _FEW_ACTIONS else adders_index(add)
+    # Few actions: candidates by scanning the add masks. Many: by the tables below, and the add masks
+    # too only for the actions the search meets, as the preconditions and deletes always are (on small
+    # problems building masks the search never reads was most of the time).
+    by_atom = n_act > _FEW_ACTIONS
+    add: list[int | None] = [None] * n_act if by_atom else [mask(a.add) for a in actions]
     pre: list[int | None] = [None] * n_act
     dele: list[int | None] = [None] * n_act
+
+    def add_of(i: int) -> int:
+        m = add[i]
+        if m is None:
+            m = add[i] = mask(actions[i].add)
+        return m
 
     def pre_of(i: int) -> int:
         m = pre[i]
@@ -334,6 +372,15 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
         if m is None:
             m = dele[i] = mask(actions[i].delete)
         return m
+
+    # Many: for each atom, the actions that add it and those that delete it, as bitsets over the
+    # actions, so that a condition's candidates are (adders of its atoms) & ~(deleters of its atoms):
+    # a few big-int operations per atom of the condition, and only the real candidates are visited
+    # (measured on the published random problems, 50 literals, 510 actions: the adders of a
+    # condition's atoms were a median of 509 actions, of which a median of 1 deletes none of it).
+    if by_atom:
+        adders_of = actions_by_atom(list(map(_ADD, actions)), idx.bit, len(idx.atoms))
+        deleters_of = actions_by_atom(list(map(_DEL, actions)), idx.bit, len(idx.atoms))
 
     s0 = idx.mask(problem.task.init)
     goal = idx.mask(problem.task.goal)
@@ -353,6 +400,16 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
         queue: deque[int] = deque([0])
     n_expanded = 0
     work = 0
+    if resume is not None:  # breadth-first so far: the first n_expanded conditions are expanded
+        conds, parent, n_expanded, work = resume
+        masks = list(map(mask, conds))
+        cost = [0.0] * len(masks)  # read only by cost_aware, which never resumes
+        expanded_flags = [True] * n_expanded + [False] * (len(masks) - n_expanded)
+        queue = deque(range(n_expanded, len(masks)))
+        if len(masks) >= SubsetIndex.SCAN:
+            trie = SubsetIndex()
+            for x in masks:
+                trie.add(x)
     status = PlanningStatus.SOLVED if solved_at >= 0 else PlanningStatus.UNSOLVABLE
 
     while solved_at < 0:
@@ -377,21 +434,37 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
             break
         n_expanded += 1
         if mutex_after is not None and n_expanded == max(1, mutex_after):
-            compat = h2_compatible(len(idx.atoms), [pre_of(i) for i in range(len(actions))], add,
+            compat = h2_compatible(len(idx.atoms), [pre_of(i) for i in range(len(actions))],
+                                   [add_of(i) for i in range(len(actions))],
                                    [dele_of(i) for i in range(len(actions))], s0)
         expanded_flags[ci] = True
         c = masks[ci]
-        cands = [ai for ai in range(n_act) if add[ai] & c] if adders is None else candidates(c, adders)
+        if by_atom:
+            adding = deleting = 0
+            m = c
+            while m:
+                low = m & -m
+                i = low.bit_length() - 1
+                adding |= adders_of[i]
+                deleting |= deleters_of[i]
+                m ^= low
+            cands = _indices(adding & ~deleting)  # ascending: index order, as the scan below
+        else:
+            cands = [ai for ai in range(n_act) if add[ai] & c]
         for ai in cands:
-            d = dele[ai]
-            if d is None:
-                d = dele_of(ai)
-            if d & c:
-                continue
+            if not by_atom:  # (the tables leave out the actions that delete an atom of c)
+                d = dele[ai]
+                if d is None:
+                    d = dele_of(ai)
+                if d & c:
+                    continue
             p = pre[ai]
             if p is None:
                 p = pre_of(ai)
-            cp = p | (c & ~add[ai])
+            a_m = add[ai]
+            if a_m is None:
+                a_m = add_of(ai)
+            cp = p | (c & ~a_m)
             if compat is not None:
                 m = cp
                 mutex = False
@@ -442,10 +515,16 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
 
 
 def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mutex_after: int | None,
-                 whole: bool = False):
-    """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``). Unless
-    ``whole``, ``None`` once it is no longer tiny (``_SET_CONDITIONS`` explored conditions: the bitset
-    search prunes by a trie from there) or reaches ``mutex_after`` expansions (it prunes by h²)."""
+                 whole: bool = False, max_work: int | None = None):
+    """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``).
+
+    Returns ``(status, conds, parent, n_expanded, solved_at, pending, n_expanded)`` once the search is
+    over. Unless ``whole``, it stops early once the search is no longer tiny (more than
+    ``_SET_CONDITIONS`` explored conditions: the bitsets' conversion then pays) or is about to make
+    the ``mutex_after``-th expansion (the bitsets prune by h²), and returns
+    ``(None, conds, parent, n_expanded, work)``: the state the bitset search goes on from (the first
+    ``n_expanded`` conditions are the expanded ones, the rest the queue). ``work`` counts the pruning
+    tests as the bitset search counts them (checked against ``max_work`` unless that is ``None``)."""
     # Written for per-call overhead, which is most of a tiny search's time (measured,
     # benchmarks/bench_expansion.py, 10 literals: a median of 2 expansions over 20 actions): the
     # conditions are their own queue (an index walks them; they are created in breadth-first order),
@@ -456,28 +535,36 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     conds = [goal]
     parent: list[tuple[int, int]] = [(-1, -1)]
     if goal <= s0:
-        return conds, parent, 0, 0, PlanningStatus.SOLVED, range(1), 0
-    adds = list(map(_ADD, actions))
+        return PlanningStatus.SOLVED, conds, parent, 0, 0, range(1), 0
     dels = list(map(_DEL, actions))
     indices = range(len(actions))
     mutex_at = None if mutex_after is None else max(1, mutex_after)
+    scan = SubsetIndex.SCAN
     ci = 0  # the next condition to expand; conds[ci:] is the queue
+    work = 0
     solved_at = -1
     status = PlanningStatus.UNSOLVABLE
     while ci < len(conds):
-        if (max_expanded is not None and ci >= max_expanded) or (
+        if (max_expanded is not None and ci >= max_expanded) or (max_work is not None and work > max_work) or (
             time_limit is not None and time.perf_counter() - t0 > time_limit
         ):
             status = PlanningStatus.LIMIT
             break
         if ci + 1 == mutex_at or (not whole and len(conds) > _SET_CONDITIONS):
-            return None
+            return None, conds, parent, ci, work
         c = conds[ci]
-        # The actions that add an atom of c and delete none, selected by loops in C: add and c not
-        # disjoint (False) while delete and c are (True) is exactly ``lt``.
-        for ai in compress(indices, map(lt, map(c.isdisjoint, adds), map(c.isdisjoint, dels))):
+        # The actions that add an atom of c and delete none, in index order: those that delete none,
+        # selected by a loop in C (isdisjoint allocates nothing), then the adders among them.
+        # Measured on the published random problems and IPC blocks, depot, gripper, logistics: a
+        # selection 1.4-1.8x faster than testing both sets of every action in C (``lt`` over two
+        # maps), which pays an lt call and a second isdisjoint for every action.
+        for ai in compress(indices, map(c.isdisjoint, dels)):
             a = actions[ai]
+            if c.isdisjoint(a.add):
+                continue
             cp = a.pre | (c - a.add)
+            if max_work is not None:  # the bitset search's count: a scan, or a trie query past ``scan``
+                work += len(conds) if len(conds) < scan else TRIE_WORK
             for x in conds:
                 if x <= cp:
                     break
@@ -493,7 +580,13 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
             break
     # The first ci conditions are the expanded ones; the rest, but a solved one, are the queue
     # (an int and a range: no lists built for a context that is rarely asked for).
-    return conds, parent, ci, solved_at, status, range(ci, len(conds) - (solved_at >= 0)), ci
+    return status, conds, parent, ci, solved_at, range(ci, len(conds) - (solved_at >= 0)), ci
+
+
+_SET_ATOMS = Condition.atoms.__set__  # the slots' setters (see result_of)
+_SET_ACTION = Action.action.__set__
+_SET_CHILDREN = Sequence.children.__set__
+_SET_FALLBACK = Fallback.children.__set__
 
 
 def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, solved_at: int,
@@ -509,12 +602,27 @@ def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags
         if output == "full":
             tree = _full_tree(problem.actions, cond, n_conds, parent, {}, 0)
         else:
+            # Fallback(Condition(c_p), Sequence(node, Action(a))) up from the solved condition, each
+            # node made by object.__new__ and its slot's setter: two calls in C where the frozen
+            # dataclass's __init__ is a Python call that goes through object.__setattr__ (the chain
+            # was a fifth of a tiny search, measured at 10 literals). The nodes are the same: these
+            # classes are slotted, frozen dataclasses whose __init__ only stores the one field
+            # (tests/test_expansion.py checks the chain against one built by the constructors).
             actions = problem.actions
+            new = object.__new__
             k = solved_at
-            node: Node = Condition(cond(k))
+            node: Node = new(Condition)
+            _SET_ATOMS(node, cond(k))
             while k:
                 p, a = parent[k]
-                node = Fallback((Condition(cond(p)), Sequence((node, Action(actions[a])))))
+                c = new(Condition)
+                _SET_ATOMS(c, cond(p))
+                act = new(Action)
+                _SET_ACTION(act, actions[a])
+                seq = new(Sequence)
+                _SET_CHILDREN(seq, (node, act))
+                node = new(Fallback)
+                _SET_FALLBACK(node, (c, seq))
                 k = p
             tree = node
     return ExpansionResult(status, tree, n_expanded,
