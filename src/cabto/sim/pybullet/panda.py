@@ -70,6 +70,7 @@ class Panda:
         for link in FINGERS:
             p.changeDynamics(self.body, link, lateralFriction=1.5, spinningFriction=0.01,
                              physicsClientId=self.cid)
+        self._ik_memo: dict = {}
         self.held: int | None = None  # body id of the attached object
         self._held_link = -1
         self._off: set[tuple[int, int]] = set()  # (body, link) pairs whose finger contacts are off
@@ -178,6 +179,27 @@ class Panda:
         configuration (deterministic). Raises PolicyFailure when the pose is out
         of reach.
         """
+        # Remembered for the life of this arm (one scene, one unit of work): a unit asks the same IK
+        # again and again (each start of a check holds a thing at the same pose; a carry tries the
+        # same poses). Kept per scene, as the IK itself is, so a unit's result depends on the unit
+        # alone (a memo shared by a process's units made results depend on the units before).
+        key = (self.base, self.yaw,
+               tuple(s[0] for s in p.getJointStates(self.body, _ALL_JOINTS, physicsClientId=self.cid)),
+               tuple(pos), tuple(orn), iterations, tol, near, self.held is None)
+        hit = self._ik_memo.get(key)
+        if hit is None:
+            try:
+                hit = tuple(self._ik(pos, orn, iterations, tol, near))
+            except PolicyFailure as e:
+                hit = e.reason
+            self._ik_memo[key] = hit
+        else:
+            self.put(self.joints())  # as a computed IK ends: the joints put back, their velocities zero
+        if isinstance(hit, str):
+            raise PolicyFailure(hit)
+        return list(hit)
+
+    def _ik(self, pos, orn, iterations: int, tol: float, near: bool) -> list[float]:
         import random
 
         saved = self.joints()
@@ -346,6 +368,10 @@ class Panda:
         self._grasp = None
         self.held = None
         self._held_link = -1
+
+
+#: Every joint of the Panda URDF (the IK's state): the arm's seven, the fixed ones, the fingers.
+_ALL_JOINTS = tuple(range(12))
 
 
 def line_path(arm: Panda, pos, orn, step: float = 0.03) -> list[list[float]]:
