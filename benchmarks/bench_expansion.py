@@ -309,11 +309,13 @@ def bench_published(root: str, sizes: dict[int, tuple[int, int]], first_seed: in
         algo.clear()  # sets the counters run_algorithm_selTree increments (as their own scripts do)
         saved, sys.stdout = sys.stdout, sink
         gc.disable()
-        t = time.perf_counter()
-        bt = algo.run_algorithm_selTree(start, goal, acts)
-        dt = time.perf_counter() - t
-        gc.enable()
-        sys.stdout = saved
+        try:
+            t = time.perf_counter()
+            bt = algo.run_algorithm_selTree(start, goal, acts)
+            dt = time.perf_counter() - t
+        finally:
+            gc.enable()
+            sys.stdout = saved
         sink.seek(0), sink.truncate()
         return bt is not False, dt * 1000, bt
 

@@ -21,8 +21,8 @@ Speed (issue 34):
 
 ``--speed`` grounds each task set in a process of its own and prints wall time, policy
 executions, executions per second per core, and the scene's raw PyBullet stepping rate (the
-initial state, arms holding still: what the physics alone costs per step) beside the steps
-the grounding ran per second of a core. With ``--baseline SRC`` every set is grounded by that
+initial state with everything awake, arms holding still: what the physics of the whole scene
+costs a step, before sleeping spares what rests). With ``--baseline SRC`` every set is grounded by that
 source tree too (an older checkout's ``src``), the two alternating who goes first, with
 ratios and whether the two domain.pddl are the same bytes. ``--profile`` grounds in this
 process (``--jobs 1``) under cProfile and splits the time by phase and unit: scene builds,
@@ -151,7 +151,8 @@ print(json.dumps({"wall": wall, "csr": run.report["metrics"]["csr"], "acts": run
                   "phases": run.report["time_s"]}))
 """
 
-#: The raw stepping rate of a scene: built, reset to its initial state, arms holding still.
+#: The raw stepping rate of a scene: built, reset to its initial state, everything awake (what the
+#: physics of the whole scene costs a step, before sleeping spares the resting things), arms still.
 _RAW = r"""
 import json, os, sys, time
 from pathlib import Path
@@ -168,6 +169,7 @@ sim.load(ts, 0, meshes=False)
 rates = []
 for _ in range(3):
     sim.reset(ts.init)
+    sim._wake()
     t = time.perf_counter()
     sim.world.step(1200)
     rates.append(1200 / (time.perf_counter() - t))
@@ -198,7 +200,7 @@ def speed(names: list[str], jobs: int, root: Path, baseline: Path | None) -> Non
     src = REPO / "src"
     print(f"\ngrounding speed, --jobs {jobs} on {os.cpu_count()} cores "
           f"(exec/s/core: policy executions per second of wall time per core used)")
-    head = f"{'task set':<34} {'wall s':>7} {'CSR':>5} {'exec':>6} {'exec/s/core':>11} {'raw steps/s':>11}"
+    head = f"{'task set':<34} {'wall s':>7} {'CSR':>5} {'exec':>6} {'exec/s/core':>11} {'awake steps/s':>13}"
     if baseline:
         head += f" {'base wall':>9} {'base exec/s/core':>16} {'speed-up':>8} {'domain':>9}"
     print(head)
@@ -217,7 +219,7 @@ def speed(names: list[str], jobs: int, root: Path, baseline: Path | None) -> Non
         raw = _child(_RAW, src, name).get("steps_per_s", float("nan"))
         rate = new["executions"] / new["wall"] / cores
         walls.append(new["wall"])
-        line = f"{name:<34} {new['wall']:>7.1f} {new['csr']:>5.0%} {new['executions']:>6} {rate:>11.2f} {raw:>11.0f}"
+        line = f"{name:<34} {new['wall']:>7.1f} {new['csr']:>5.0%} {new['executions']:>6} {rate:>11.2f} {raw:>13.0f}"
         if baseline:
             b = runs["base"]
             if "error" in b:

@@ -18,10 +18,12 @@ def pytest_addoption(parser):
 
 def pytest_collection_modifyitems(config, items):
     if config.getoption("--runslow") or os.environ.get("CABTO_RUNSLOW") == "1":
-        # The long tests first: with pytest-xdist (README's test command) the short ones then fill
-        # the gaps, instead of one long test running alone at the end (a stable sort: every worker
-        # collects the same order, as xdist requires).
-        items.sort(key=lambda item: "slow" not in item.keywords)
+        # The modules with long tests first: with pytest-xdist (README's test command) the short
+        # ones then fill the gaps, instead of one long test running alone at the end. Whole modules
+        # move, so that a module-scoped fixture is built once (a stable sort: every worker collects
+        # the same order, as xdist requires).
+        slow_modules = {item.module.__name__ for item in items if "slow" in item.keywords}
+        items.sort(key=lambda item: item.module.__name__ not in slow_modules)
         return
     skip = pytest.mark.skip(reason="slow: run with --runslow")
     for item in items:

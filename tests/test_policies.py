@@ -15,6 +15,10 @@ from cabto.policies.sandbox import Limits, ProgramRejected, run_program, screen
 from cabto.plugins.interfaces import PolicyFailure
 from cabto.sim.consistency import check_consistency as check
 
+# With pytest-xdist (README's test command), one worker runs them all: the hostile programs share one
+# mark file, which each test removes first and must not find afterwards.
+pytestmark = pytest.mark.xdist_group("policies")
+
 SECRET = "cabto-test-secret-3f9a1c"
 MARK = Path("/tmp/cabto_sandbox_escape_mark")
 

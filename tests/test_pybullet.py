@@ -341,12 +341,40 @@ def test_pouring_the_rest_empties_the_source_into_the_cup(registry, sims):
     assert counts["left_milk"] == 0 and counts["left_cup"] >= sim.spec.capacity // 2 - 1
 
 
+@pytest.mark.parametrize("name", ["pour", "cover"])
+def test_a_reset_ends_where_it_ends_in_a_new_scene_whatever_the_reset_before(registry, name):
+    """Resting things and the liquid sleep after a reset (they cost nothing until touched); the next
+    reset must wake them before it moves them, or what the last skill did not touch hangs where it
+    is put (found in review: cups 0.8 mm above the table, liquid frozen on its placement grid)."""
+    ts = load_taskset(resolve_taskset_path(name))
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0, meshes=False)
+        other = sim.sample_state(frozenset(), random.Random(5))
+        assert other != ts.init
+
+        def reset_to_other() -> list:
+            sim._sampled = False  # the layout from the state alone, as a reset on its own
+            sim.reset(other)
+            cid = sim.world.cid
+            return [p.getBasePositionAndOrientation(b, physicsClientId=cid)
+                    for b in sorted(sim.world.names) + list(sim.particles)]
+
+        sim.fresh()
+        alone = reset_to_other()
+        sim.fresh()
+        sim.reset(ts.init)
+        assert reset_to_other() == alone  # bitwise
+    finally:
+        sim.close()
+
+
 def test_a_picked_bottle_pours_half_without_spilling(registry):
     """The chain deployment runs: a real pick (not a reset into the hand), then the pour, each on a
     scene of its own laid out by a deployment seed (the module's shared scene is laid out by whatever
     ran before: the outcome depended on the order the tests ran in). In most layouts nothing spills;
-    measured over 30 layouts: 10 lose one or two particles of twelve, 12 in all (5 in these 10; before
-    resting things were put to sleep after a reset, 8 and 9 of 30, 4 in these 10)."""
+    measured over 30 layouts: 5 lose one or two particles of twelve, 6 in all (1 in these 10; before
+    resting things slept after a reset, 8 and 9 of 30, 4 in these 10)."""
     from cabto.core import PolicyRef
 
     ts = load_taskset(resolve_taskset_path("pour"))
@@ -368,7 +396,7 @@ def test_a_picked_bottle_pours_half_without_spilling(registry):
             sim.close()
         lost.append(cap - counts["left_milk"] - counts["left_cup"])
         assert cap // 4 <= counts["left_cup"] <= 3 * cap // 4 and cap // 4 <= counts["left_milk"] <= 3 * cap // 4
-    assert sum(1 for n in lost if n) <= 5 and max(lost) <= 2 and sum(lost) <= 6, lost
+    assert sum(1 for n in lost if n) <= 4 and max(lost) <= 2 and sum(lost) <= 5, lost
 
 
 def test_a_picked_cup_pours_into_a_cup_beside_it_without_knocking_it_over(registry):
@@ -376,7 +404,8 @@ def test_a_picked_cup_pours_into_a_cup_beside_it_without_knocking_it_over(regist
     about the hand in steps. Solved at once, the tilted pose was another arm configuration, and the
     joint-space move there swung the can down through the planter (3 of these 4 layouts knocked it
     off the bench and poured onto the floor). A pour may lose a drop: over 36 layouts one particle of
-    twelve was lost in 7 and never more (5 of 36 before resting things slept after a reset)."""
+    twelve was lost in 10 and never more, and one poured a quarter instead of half (5 and none of 36
+    before resting things slept after a reset; these four: one drop in one)."""
     from cabto.core import PolicyRef
 
     ts = load_taskset(Path(__file__).resolve().parent / "data" / "dev_greenhouse.yaml")

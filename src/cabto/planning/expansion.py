@@ -24,13 +24,15 @@ from itertools import compress
 from operator import attrgetter
 from enum import Enum
 from functools import partial
-from typing import Iterator, Literal
+from typing import Literal
 
 from pydantic import BaseModel, Field
 
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
 from cabto.core import Atom
 from cabto.errors import ModelError
+from cabto.planning.bitsets import (AtomIndex, SubsetIndex, set_bits, actions_by_atom, adders_index,  # noqa: F401
+                                    candidates, h2_compatible)  # (re-exported: their home was here)
 from cabto.planning.instantiate import GroundProblem
 
 
@@ -41,150 +43,14 @@ _FEW_ACTIONS = 48  # up to this many ground actions, candidates come from scanni
 # nothing is searched twice.
 _SET_CONDITIONS = 64
 # Up to this many actions, the part of a search done on frozensets is not counted towards
-# ``max_work`` (as before the hand-over existed, when only such problems started on sets).
+# ``max_work`` (such problems always started on sets, uncounted; before the hand-over, one that
+# outgrew them was searched again on bitsets from the start, counted in full).
 _SET_ACTIONS = 24
 _ADD = attrgetter("add")
 _DEL = attrgetter("delete")
 _NEG_PRE = attrgetter("neg_pre")
 MUTEX_AFTER = 200  # expansions before h² mutexes are computed (tiny problems never need them)
 TRIE_WORK = 2048  # a trie query costs about a scan of this many sets (SubsetIndex.SCAN, measured)
-
-
-class SubsetIndex:
-    """Explored conditions, answering "is any stored set a subset of this one?" quickly.
-
-    Small collections are scanned (two integer operations per set beat any
-    index; measured: the trie pays off only past a couple of thousand sets,
-    where it makes an expansion 1.1-6.9x faster on the IPC instances of
-    benchmarks/bench_expansion.py); past ``SCAN`` sets they go into a set-trie over
-    their bits in ascending order (Savnik, "Index data structure for fast
-    subset and superset queries", 2013), whose query only follows the bits the
-    query set has. Written by hand: no maintained Python library offers a
-    subset query over int bitsets.
-    """
-
-    SCAN = 2048
-    END = -1  # key marking "a stored set ends here"
-
-    def __init__(self) -> None:
-        self.sets: list[int] = []
-        self.root: dict = {}
-
-    def add(self, m: int) -> None:
-        self.sets.append(m)
-        if len(self.sets) == self.SCAN:
-            for x in self.sets:
-                self._insert(x)
-        elif len(self.sets) > self.SCAN:
-            self._insert(m)
-
-    def _insert(self, m: int) -> None:
-        node = self.root
-        for i in _indices(m):
-            node = node.setdefault(i, {})
-        node[self.END] = True
-
-    def has_subset_of(self, q: int) -> bool:
-        if len(self.sets) < self.SCAN:
-            for x in self.sets:
-                if x & q == x:
-                    return True
-            return False
-        bits = list(_indices(q))
-        # depth-first over the trie, following only the query's bits (ascending)
-        stack = [(self.root, 0)]
-        n = len(bits)
-        end = self.END
-        while stack:
-            node, i = stack.pop()
-            if end in node:
-                return True
-            for j in range(i, n):
-                child = node.get(bits[j])
-                if child is not None:
-                    stack.append((child, j + 1))
-        return False
-
-
-def _indices(m: int) -> Iterator[int]:
-    """The positions of the set bits of ``m``, lowest first."""
-    while m:
-        low = m & -m
-        yield low.bit_length() - 1
-        m ^= low
-
-
-def adders_index(add: list[int]) -> dict[int, list[int]]:
-    """For each atom bit, the actions (indices into ``add``, the add masks) that add it."""
-    adders: dict[int, list[int]] = {}
-    for i, m in enumerate(add):
-        while m:
-            low = m & -m
-            adders.setdefault(low, []).append(i)
-            m ^= low
-    return adders
-
-
-def actions_by_atom(sets: list, bit: dict[Atom, int], n_atoms: int) -> list[int]:
-    """For each atom (by its bit position, ``bit``), the actions whose set in ``sets`` (one set of
-    atoms per action, e.g. their adds) holds it, as a bitset over action indices. Built as rows of
-    bytes turned into ints once (or-ing bits into growing ints one at a time copies the int each time;
-    measured: 1.5x faster than going through the actions' masks)."""
-    rows = [bytearray((len(sets) + 7) >> 3) for _ in range(n_atoms)]
-    for ai, atoms in enumerate(sets):
-        byte, b = ai >> 3, 1 << (ai & 7)
-        for atom in atoms:
-            i = bit.get(atom)
-            if i is not None:  # an atom outside the index (a delete never reachable) is in no condition
-                rows[i][byte] |= b
-    return [int.from_bytes(r, "little") for r in rows]
-
-
-def candidates(c: int, adders: dict[int, list[int]]) -> list[int]:
-    """The actions that add an atom of condition ``c``, in index order."""
-    cand: set[int] = set()
-    while c:
-        low = c & -c
-        cand.update(adders.get(low, ()))
-        c ^= low
-    return sorted(cand)
-
-
-def h2_compatible(n_atoms: int, pre: list[int], add: list[int], dele: list[int], s0: int) -> list[int]:
-    """For each atom, the atoms it can be true together with in some reachable state (h², Haslum &
-    Geffner 2000): ``compat[q]`` has bit r set unless {q, r} is a mutex. An atom that is never
-    reachable has ``compat[q] == 0``.
-
-    Fixpoint over bitsets: an action whose precondition is reachable as a set of pairs makes its
-    adds reachable with each other, and with every atom q it does not delete that is reachable
-    together with all of its preconditions.
-    """
-    compat = [0] * n_atoms
-    for i in _indices(s0):
-        compat[i] = s0
-    reach = s0
-    changed = True
-    while changed:
-        changed = False
-        for pa, aa, da in zip(pre, add, dele):
-            if pa & reach != pa or any(compat[i] & pa != pa for i in _indices(pa)):
-                continue  # some precondition, or pair of them, is not reachable yet
-            # atoms that can hold alongside the whole precondition and survive the action
-            keep = reach & ~da & ~aa
-            for i in _indices(pa):
-                keep &= compat[i]
-            for i in _indices(aa):
-                if compat[i] | aa | keep != compat[i]:
-                    compat[i] |= aa | keep
-                    changed = True
-            for i in _indices(keep):
-                if compat[i] | aa != compat[i]:
-                    compat[i] |= aa
-                    changed = True
-            if aa & ~reach:
-                reach |= aa
-                changed = True
-    return compat
 
 
 class PlanningStatus(str, Enum):
@@ -251,31 +117,6 @@ class ExpansionResult:
         return self._context
 
 
-class AtomIndex:
-    """Bit positions of atoms; masks of sets of atoms."""
-
-    def __init__(self, atoms: tuple[Atom, ...]):
-        self.atoms = atoms
-        self.bit = {a: i for i, a in enumerate(atoms)}
-        self.val = {a: 1 << i for i, a in enumerate(atoms)}
-
-    def mask(self, atoms) -> int:
-        # The atoms of a set are distinct, so the sum of their bits is their union; sum over map runs
-        # in C (measured: 2-3x faster than or-ing in a Python loop, and masks are most of a small
-        # problem's time).
-        if not isinstance(atoms, (set, frozenset)):
-            atoms = set(atoms)
-        return sum(map(self.val.__getitem__, atoms))
-
-    def unmask(self, m: int) -> frozenset[Atom]:
-        out = []
-        while m:
-            low = m & -m
-            out.append(self.atoms[low.bit_length() - 1])
-            m ^= low
-        return frozenset(out)
-
-
 def bt_expansion(
     problem: GroundProblem,
     *,
@@ -304,7 +145,7 @@ def bt_expansion(
     is most of the time on tiny problems). ``"auto"`` (unless ``cost_aware``) starts on sets, whatever
     the number of actions, and hands the search over to the bitsets, which go on from where it stopped,
     once it explores more than ``_SET_CONDITIONS`` conditions or reaches ``mutex_after`` expansions.
-    All three give the same result.
+    All three give the same result (under ``max_work``, up to the uncounted start described below).
 
     ``max_work``: a deterministic bound on the search's cost, in pruning tests (each new condition
     costs as many as there are explored conditions to scan, or ``TRIE_WORK`` once they are in the
@@ -448,7 +289,7 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                 adding |= adders_of[i]
                 deleting |= deleters_of[i]
                 m ^= low
-            cands = _indices(adding & ~deleting)  # ascending: index order, as the scan below
+            cands = set_bits(adding & ~deleting)  # ascending: index order, as the scan below
         else:
             cands = [ai for ai in range(n_act) if add[ai] & c]
         for ai in cands:
@@ -519,7 +360,8 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``).
 
     Returns ``(status, conds, parent, n_expanded, solved_at, pending, n_expanded)`` once the search is
-    over. Unless ``whole``, it stops early once the search is no longer tiny (more than
+    over (the fourth stands for the expanded flags: the first ``n_expanded`` conditions are the
+    expanded ones). Unless ``whole``, it stops early once the search is no longer tiny (more than
     ``_SET_CONDITIONS`` explored conditions: the bitsets' conversion then pays) or is about to make
     the ``mutex_after``-th expansion (the bitsets prune by h²), and returns
     ``(None, conds, parent, n_expanded, work)``: the state the bitset search goes on from (the first

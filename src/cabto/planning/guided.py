@@ -23,8 +23,8 @@ from collections import deque
 from typing import Literal, Sequence
 
 from cabto.core import GroundAction
-from cabto.planning.expansion import (AtomIndex, ExpansionResult, PlanningStatus, SubsetIndex, adders_index,
-                                      candidates, result_of)
+from cabto.planning.bitsets import AtomIndex, SubsetIndex, adders_index, candidates
+from cabto.planning.expansion import ExpansionResult, PlanningStatus, result_of
 from cabto.planning.instantiate import GroundProblem
 
 

@@ -135,8 +135,8 @@ class Simulator(ABC):
     def fresh(self, render: bool = False) -> None:
         """Start over from the scene :meth:`load` built, forgetting everything earlier work left
         behind, including state a ``reset`` does not restore. Called before every unit of
-        grounding work, so that a unit's result depends on the unit alone; the unit's first call
-        after it is a ``reset`` (so the scene need not be arranged in any state). ``render``: the
+        grounding work, so that a unit's result depends on the unit alone; the unit resets before
+        it observes or runs anything (so the scene need not be arranged in any state). ``render``: the
         unit takes images. The default does nothing, which is right for a simulator whose ``reset``
         restores all of its state."""
 

@@ -89,7 +89,9 @@ class Robot(ABC):
 
     @abstractmethod
     def image(self) -> bytes:
-        """A PNG of the scene from its fixed camera."""
+        """A PNG of the scene from its fixed camera. Only a policy type that requires "vision"
+        is given a scene built to be looked at (the built-in simulator leaves out visual shapes
+        otherwise)."""
 
     # -- motion -----------------------------------------------------------------------
 

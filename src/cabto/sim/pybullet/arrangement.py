@@ -54,24 +54,29 @@ class Arrangement:
         self._sleep_resting()
 
     def _sleep_resting(self) -> None:
-        """Put what rests to sleep: every movable thing no hand holds, and the liquid. Bullet then
-        skips them until something touches them (a hand, a falling thing, poured liquid wakes
+        """Put what rests to sleep, at rest: every movable thing no hand holds, and the liquid. Bullet
+        then skips them until something touches them (a hand, a falling thing, poured liquid wakes
         them, and all they touch), instead of solving their resting contacts at every step of the
         skill that follows (measured: most of a step's cost in a scene of resting things). Its own
-        timer would put them to sleep only after two seconds at rest."""
+        timer would put them to sleep only after two seconds at rest. What is still settling (the
+        liquid moves at about 1 cm/s after the settling steps) is stopped first, so that it wakes
+        from rest."""
         cid = self.world.cid
         held = {r.held for r in self.arms.values() if r.held is not None}
         for b in [self.body(o.name) for o in self.movables()] + list(self.particles):
             if b not in held:
-                p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=cid)
-                p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_SLEEP, physicsClientId=cid)
+                p.resetBaseVelocity(b, (0, 0, 0), (0, 0, 0), physicsClientId=cid)
+                p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING | p.ACTIVATION_STATE_SLEEP,
+                                 physicsClientId=cid)
 
     def _wake(self) -> None:
-        """Wake every movable thing and the liquid (before teleporting them: a sleeping body put
-        somewhere else would hang there)."""
+        """Wake every movable thing and the liquid, and let none fall asleep by itself again (as
+        Bullet's bodies are by default): before anything is teleported, since a sleeping body put
+        somewhere else would hang there (neither ``restoreState`` nor a new pose wakes it)."""
         cid = self.world.cid
         for b in [self.body(o.name) for o in self.movables()] + list(self.particles):
-            p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=cid)
+            p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_WAKE_UP | p.ACTIVATION_STATE_DISABLE_SLEEPING,
+                             physicsClientId=cid)
 
     def arrange(self, state: frozenset[Atom]) -> None:
         """Put every body where ``state`` says, without stepping physics (reset = arrange + settle + verify).
@@ -98,6 +103,7 @@ class Arrangement:
         for arm in self.arms.values():
             arm.release()
             arm.restore_contacts()
+        self._wake()  # what the last reset put to sleep would hang where it is put now
         p.restoreState(self._clean, physicsClientId=cid)
         # restoreState keeps the contact pairs of the old layout; a collision pass with the
         # bodies parked apart drops them (else a stale manifold shoves the new stack apart).

@@ -192,6 +192,8 @@ class Panda:
                 hit = tuple(self._ik(pos, orn, iterations, tol, near))
             except PolicyFailure as e:
                 hit = e.reason
+            if len(self._ik_memo) >= 20_000:  # a long deployment on one scene: start afresh
+                self._ik_memo.clear()
             self._ik_memo[key] = hit
         else:
             self.put(self.joints())  # as a computed IK ends: the joints put back, their velocities zero

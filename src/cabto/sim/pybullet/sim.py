@@ -47,8 +47,9 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
 
     def load(self, taskset: TaskSet, seed: int = 0, *, meshes: bool = True, reset: bool = True) -> None:
         """Build the scene of ``taskset`` for ``seed`` in an empty physics world and reset it to the
-        initial state. ``meshes=False`` gives the arms their collision geometry to look at instead of
-        their visual meshes (4x faster to build; physics is the same, images are plainer).
+        initial state. ``meshes=False`` is for scenes that take no images: the arms get no visual
+        meshes, the things and the liquid no visual shapes (4x faster to build; the physics is the
+        same bitwise, but an image would show only the arms' collision geometry and the fixtures).
         ``reset=False`` leaves the movable things parked (for a caller that resets next)."""
         # The client is kept and emptied (half the cost of connecting a new one, the same physics).
         reuse = self.world.cid if self.world is not None and self.world.cid is not None else None
@@ -145,7 +146,8 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
         history a reset therefore settles a few ulps differently, and poured liquid turns such
         differences into other outcomes, so a unit's result depended on the units its worker ran
         before (``--jobs 2`` gave other systems than ``--jobs 1``). Nothing short of a new dynamics
-        world clears it (``resetSimulation`` makes one; so does a new client, at twice the cost). Units that take no images build the arms without visual meshes, which is most
+        world clears it (``resetSimulation`` makes one; so does a new client, at twice the
+        cost). Units that take no images build the arms without visual meshes, which is most
         of the cost. The scene is left unarranged: the caller resets to the state it needs next
         (every unit of work does), so the initial state is not arranged and settled for nothing."""
         self.load(self.own_ts, self._seed, meshes=render, reset=False)
