@@ -93,11 +93,23 @@ def test_bad_file_gives_its_exact_message(cli, path, tmp_path, lm_parsers):
     assert got == EXPECTED[_id(path)].replace("{file}", str(path))
 
 
-def test_a_yaml_alias_bomb_is_refused_in_well_under_a_second():
+def test_a_yaml_alias_bomb_is_refused_before_it_is_expanded():
+    # Refused by counting, not by walking what the aliases expand to (a billion nodes: hours). Not a
+    # speed measurement: the bound is ten times what a loaded machine needs (a 1 s bound failed
+    # under pytest-xdist at 1.1 s), and a walk of the expansion would exceed it a thousandfold;
+    # nor is anything of that size built (the memory peak).
+    import tracemalloc
+
     from cabto.errors import InputError
     from cabto.io.taskset import load_taskset
 
     t0 = time.perf_counter()
-    with pytest.raises(InputError, match="expands to more than"):
-        load_taskset(BAD / "taskset" / "alias_bomb.yaml")
-    assert time.perf_counter() - t0 < 1.0
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match="expands to more than"):
+            load_taskset(BAD / "taskset" / "alias_bomb.yaml")
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert time.perf_counter() - t0 < 10.0
+    assert peak < 20 * 2**20, peak
