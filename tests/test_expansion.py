@@ -188,7 +188,7 @@ def test_mutex_pruning_keeps_soundness_and_completeness(gp):
 @given(strips_problems())
 def test_h2_never_calls_reachable_pairs_mutex(gp):
     """Every pair of atoms that some reachable state holds is compatible by h² (no false mutex)."""
-    from cabto.planning.expansion import AtomIndex, h2_compatible
+    from cabto.planning.bitsets import AtomIndex, h2_compatible
 
     idx = AtomIndex(gp.atoms)
     compat = h2_compatible(len(gp.atoms), [idx.mask(a.pre) for a in gp.actions],
@@ -214,7 +214,7 @@ def test_h2_finds_the_blocks_world_mutexes():
     from conftest import IPC
 
     from cabto.io.pddl import load_pddl
-    from cabto.planning.expansion import AtomIndex, h2_compatible
+    from cabto.planning.bitsets import AtomIndex, h2_compatible
     from cabto.planning.instantiate import instantiate
 
     m = load_pddl(IPC / "blocks" / "domain.pddl", [IPC / "blocks" / "probBLOCKS-4-0.pddl"])

@@ -341,6 +341,32 @@ def test_pouring_the_rest_empties_the_source_into_the_cup(registry, sims):
     assert counts["left_milk"] == 0 and counts["left_cup"] >= sim.spec.capacity // 2 - 1
 
 
+def test_an_arm_remembers_its_ik_answers_and_its_refusals(registry):
+    """The IK memo of an arm (one scene): asked again from the same joints, the same answer, and an
+    unreachable pose refused again with the same message, joints where they were."""
+    from cabto.plugins.interfaces import PolicyFailure
+    from cabto.sim.pybullet.panda import DOWN
+
+    ts = load_taskset(resolve_taskset_path("cover"))
+    sim = registry.create("simulator", "pybullet")
+    try:
+        sim.load(ts, seed=0, meshes=False)
+        arm = next(iter(sim.arms.values()))
+        here = arm.ee_pose()[0]
+        near = (here[0] + 0.05, here[1] + 0.05, here[2] - 0.1)
+        start = arm.joints()
+        assert arm.ik(near, DOWN) == arm.ik(near, DOWN) and arm.joints() == start
+        msgs = []
+        for _ in range(2):
+            with pytest.raises(PolicyFailure, match="out of reach") as e:
+                arm.ik((here[0] + 3.0, here[1], here[2]), DOWN)
+            msgs.append(e.value.reason)
+        assert msgs[0] == msgs[1] and arm.joints() == start
+        assert len(arm._ik_memo) == 2  # one answer, one refusal
+    finally:
+        sim.close()
+
+
 @pytest.mark.parametrize("name", ["pour", "cover"])
 def test_a_reset_ends_where_it_ends_in_a_new_scene_whatever_the_reset_before(registry, name):
     """Resting things and the liquid sleep after a reset (they cost nothing until touched); the next

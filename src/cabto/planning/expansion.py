@@ -31,8 +31,7 @@ from pydantic import BaseModel, Field
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
 from cabto.core import Atom
 from cabto.errors import ModelError
-from cabto.planning.bitsets import (AtomIndex, SubsetIndex, set_bits, actions_by_atom, adders_index,  # noqa: F401
-                                    candidates, h2_compatible)  # (re-exported: their home was here)
+from cabto.planning.bitsets import AtomIndex, SubsetIndex, actions_by_atom, h2_compatible, set_bits
 from cabto.planning.instantiate import GroundProblem
 
 

@@ -63,18 +63,22 @@ class Arrangement:
         from rest."""
         cid = self.world.cid
         held = {r.held for r in self.arms.values() if r.held is not None}
-        for b in [self.body(o.name) for o in self.movables()] + list(self.particles):
+        for b in self._loose_bodies():
             if b not in held:
                 p.resetBaseVelocity(b, (0, 0, 0), (0, 0, 0), physicsClientId=cid)
                 p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING | p.ACTIVATION_STATE_SLEEP,
                                  physicsClientId=cid)
+
+    def _loose_bodies(self) -> list[int]:
+        """The bodies that can move: every movable thing and every particle of liquid."""
+        return [self.body(o.name) for o in self.movables()] + list(self.particles)
 
     def _wake(self) -> None:
         """Wake every movable thing and the liquid, and let none fall asleep by itself again (as
         Bullet's bodies are by default): before anything is teleported, since a sleeping body put
         somewhere else would hang there (neither ``restoreState`` nor a new pose wakes it)."""
         cid = self.world.cid
-        for b in [self.body(o.name) for o in self.movables()] + list(self.particles):
+        for b in self._loose_bodies():
             p.changeDynamics(b, -1, activationState=p.ACTIVATION_STATE_WAKE_UP | p.ACTIVATION_STATE_DISABLE_SLEEPING,
                              physicsClientId=cid)
 
