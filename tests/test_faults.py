@@ -145,21 +145,32 @@ def _alive(pids) -> set[int]:
     return out
 
 
-def _start(out: Path, *extra):
+def _descendants(pid: int) -> set[int]:
+    out, todo = set(), [pid]
+    while todo:
+        kids = _children(todo.pop()) - out
+        out |= kids
+        todo.extend(kids)
+    return out
+
+
+def _start(out: Path, *extra, taskset: str = "cover", needed: int = 3):
+    """Start a grounding with two jobs; return it and its descendants once ``needed`` of them run
+    (the pool: two workers and the resource tracker) and some work is in the journal."""
     env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
-    proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "cover", "--jobs", "2", "--out", str(out), "-q",
+    proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", taskset, "--jobs", "2", "--out", str(out), "-q",
                              *extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
                             preexec_fn=lambda: signal.signal(signal.SIGHUP, signal.SIG_DFL))
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 180
     kids: set[int] = set()
     while time.monotonic() < deadline and proc.poll() is None:
-        kids = _children(proc.pid)
+        kids = _descendants(proc.pid)
         lines = (out / "journal.jsonl").read_text().count("\n") if (out / "journal.jsonl").exists() else 0
-        if len(kids) >= 3 and lines > 3:  # two workers and the resource tracker, and work done
-            return proc, kids
+        if len(kids) >= needed and lines > 3:
+            return proc, _descendants(proc.pid)
         time.sleep(0.2)
     proc.kill()
-    raise AssertionError(f"the run did not start its workers (children {kids}, exit {proc.poll()})")
+    raise AssertionError(f"the run did not start its workers (descendants {kids}, exit {proc.poll()})")
 
 
 def _gone(pids, within: float = 15.0) -> set[int]:
@@ -226,3 +237,81 @@ def test_sigterm_and_sighup_with_one_job_stop_in_one_line_and_resume(tmp_path, s
                           capture_output=True, text=True, env=env, timeout=600)
     assert done.returncode == 0, done.stderr
     assert json.loads((out / "report.json").read_text())["metrics"]["csr"] == 1.0
+
+
+@pytest.mark.slow
+@pytest.mark.xdist_group("ray")
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc (Linux)")
+def test_no_signal_leaves_a_ray_process_behind_and_the_run_resumes_to_the_same_bytes(tmp_path):
+    """A local Ray instance is a tree of processes (GCS, raylet, two agents, one worker per actor);
+    Ray's own agents outlive a driver's kill -9 by minutes, and Ray's SIGTERM handler printed a
+    stack dump: the run must stop in one line and leave none of them."""
+    pytest.importorskip("ray", reason="the Ray executor's test needs Ray (in the test extra)")
+    out = tmp_path / "run"
+    ray = ("--executor", "ray")
+    proc, started = _start(out, *ray, needed=6)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=90)
+    assert proc.returncode == 143, err
+    assert "terminated (SIGTERM): what was verified is in" in err and "Traceback" not in err
+    assert "SIGTERM received" not in err  # Ray's C++ handler did not take the signal
+    assert [ln for ln in err.splitlines() if not ln.startswith("pybullet build time")] == [
+        ln for ln in err.splitlines() if ln.startswith("terminated (SIGTERM)")], err  # one line (PyBullet's banner aside)
+    left = _gone(started)
+    assert not left, f"Ray processes outlived a SIGTERM: {left}"
+    proc, started = _start(out, *ray, "--resume", needed=6)
+    time.sleep(1.0)  # what cabto's sentinel has seen: a process that has lived past its 0.5 s look
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=60)
+    left = _gone(started)
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert not left, f"Ray processes outlived their driver's kill -9: {left}"
+    proc.stdout.close()
+    proc.stderr.close()
+    env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
+    done = subprocess.run([sys.executable, "-m", "cabto", "ground", "cover", "--jobs", "2", *ray, "--out", str(out),
+                           "-q", "--resume"], capture_output=True, text=True, env=env, timeout=600)
+    assert done.returncode == 0, done.stderr
+    clean = subprocess.run([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(tmp_path / "clean"), "-q"],
+                           capture_output=True, text=True, env=env, timeout=600)
+    assert clean.returncode == 0, clean.stderr
+    assert (out / "domain.pddl").read_bytes() == (tmp_path / "clean" / "domain.pddl").read_bytes()
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc (Linux)")
+def test_the_sentinel_ends_what_a_killed_run_started_and_nothing_after_a_clean_end(tmp_path):
+    """cabto.grounding.reaper: a run (here a small Python process) starts the sentinel, then a
+    grandchild; kill -9 of the run ends the grandchild, a clean close() leaves it alone, and a
+    process whose start time differs (a reused id) is never touched."""
+    from cabto.grounding.reaper import _stop, start_time
+
+    script = tmp_path / "run.py"
+    script.write_text(
+        "import subprocess, sys, time\n"
+        "from cabto.grounding.reaper import Reaper\n"
+        "r = Reaper()\n"
+        "kid = subprocess.Popen(['sh', '-c', 'sleep 300'], start_new_session=True)\n"  # its own group, like Ray's
+        "print(kid.pid, flush=True)\n"
+        "if sys.argv[1] == 'clean':\n"
+        "    time.sleep(1.0); r.close(); print('closed', flush=True)\n"
+        "time.sleep(300)\n")
+    for how in ("kill", "clean"):
+        proc = subprocess.Popen([sys.executable, str(script), how], stdout=subprocess.PIPE, text=True)
+        kid = int(proc.stdout.readline())
+        if how == "kill":
+            time.sleep(1.0)  # past the sentinel's look
+            proc.kill()
+            proc.wait()
+            assert not _gone({kid}), "the sentinel did not end what the killed run started"
+        else:
+            assert proc.stdout.readline().strip() == "closed"
+            proc.kill()
+            proc.wait()
+            time.sleep(1.0)
+            assert _alive({kid}), "the sentinel ended a process after a clean close"
+            _stop({kid: "0"})  # another start time: another process under a reused id
+            assert _alive({kid})
+            _stop({kid: start_time(kid)})
+            assert not _gone({kid}, within=5)
+        proc.stdout.close()

@@ -33,7 +33,14 @@ class Stopped(KeyboardInterrupt):
         self.signum = signum
 
 
+#: The last SIGTERM or SIGHUP received: a library that turns the exception into a plain
+#: KeyboardInterrupt (Ray's ``wait`` does) must not change the exit code or the words.
+_received: int | None = None
+
+
 def _stop_on(signum: int, frame) -> None:
+    global _received
+    _received = signum
     raise Stopped(signum)
 
 
@@ -41,7 +48,7 @@ def stop_code(e: BaseException) -> tuple[int, str]:
     """The exit code (128 + the signal) and the word for how a run was stopped."""
     import signal
 
-    signum = getattr(e, "signum", signal.SIGINT)
+    signum = getattr(e, "signum", None) or _received or signal.SIGINT
     word = {signal.SIGTERM: "terminated (SIGTERM)", signal.SIGHUP: "hung up (SIGHUP)"}.get(signum, "interrupted")
     return 128 + int(signum), word
 

@@ -91,7 +91,7 @@ def ground_cmd(
 
         code, word = stop_code(e)
         console.print(f"{word}: what was verified is in {Path(out) / 'journal.jsonl'}; "
-                      "rerun the same command with --resume to continue", markup=False)
+                      "rerun the same command with --resume to continue", markup=False, soft_wrap=True)
         raise typer.Exit(code)
     m = run.report["metrics"]
     console.print(f"{run.result.taskset.name}: ASR {m['asr']:.0%}, CSR {m['csr']:.0%}, FC {m['fc']}, "

@@ -31,14 +31,17 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import signal
+import threading
 import time
 from abc import ABC, abstractmethod
 from collections import deque
+from contextlib import contextmanager
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Callable, Sequence
 
 from cabto.errors import CabtoError
+from cabto.grounding.reaper import Reaper
 from cabto.grounding.work import UnitFailure, Worker, WorkerSpec, plugin_error
 
 OnResult = Callable[[int, Any], None]
@@ -290,13 +293,22 @@ class RayExecutor(Executor):
         self.unit_timeout = unit_timeout
         self.retries = retries
         self._started_ray = False
+        self._reaper: Reaper | None = None
         if not ray.is_initialized():
             kw: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False, "logging_level": "ERROR"}
             if address:
                 kw["address"] = address
             else:
                 kw["num_cpus"] = self.workers
-            ray.init(**kw)
+                # Ray's processes outlive a driver killed with -9 by minutes: a sentinel ends them
+                self._reaper = Reaper()
+            try:
+                with _keep_signal_handlers():
+                    ray.init(**kw)
+            except BaseException:
+                if self._reaper is not None:
+                    self._reaper.close()
+                raise
             self._started_ray = True
         self._actor_class = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayWorker)
         self.actors = [self._new_actor() for _ in range(self.workers)]
@@ -369,6 +381,25 @@ class RayExecutor(Executor):
         self.actors = []
         if self._started_ray:
             self.ray.shutdown()
+            self._started_ray = False
+        if self._reaper is not None:
+            self._reaper.close()
+            self._reaper = None
+
+
+@contextmanager
+def _keep_signal_handlers():
+    """Keep the handlers of SIGTERM, SIGHUP and SIGINT across ``ray.init``, which installs its own
+    (its C++ core prints a stack dump on SIGTERM and dies, so the run could not stop cleanly)."""
+    sigs = (signal.SIGTERM, signal.SIGHUP, signal.SIGINT)
+    main = threading.current_thread() is threading.main_thread()
+    saved = {s: signal.getsignal(s) for s in sigs} if main else {}
+    try:
+        yield
+    finally:
+        for s, h in saved.items():
+            if h is not None:
+                signal.signal(s, h)
 
 
 def make_executor(spec: WorkerSpec, jobs: int = 1, executor: str = "auto", *, ray_address: str | None = None,
