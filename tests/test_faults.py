@@ -56,17 +56,22 @@ def test_a_folder_of_other_files_is_refused_unless_forced(cli, tmp_path):
     assert code == 0, err
 
 
-def test_a_folder_that_cannot_be_written_is_said_with_its_cause(tmp_path, monkeypatch):
+@pytest.mark.parametrize("there", [True, False], ids=["folder-there", "folder-to-make"])
+def test_a_folder_that_cannot_be_written_is_said_with_its_cause(tmp_path, monkeypatch, there):
     # (as root, a read-only mode does not stop writes: the file system's answer is injected)
     import tempfile
 
     def refuse(*a, **k):
         raise OSError(errno.EROFS, "Read-only file system", str(tmp_path / "run"))
 
+    if there:
+        (tmp_path / "run").mkdir()
     monkeypatch.setattr(tempfile, "NamedTemporaryFile", refuse)
+    monkeypatch.setattr(tempfile, "mkdtemp", refuse)
     with pytest.raises(InputError) as e:
-        check_output_dir(tmp_path / "run")
+        check_output_dir(tmp_path / "run" if there else tmp_path / "run" / "deeper")
     assert "cannot write to" in str(e.value) and "Read-only file system (a read-only file system" in str(e.value)
+    assert sorted(p.name for p in tmp_path.iterdir()) == (["run"] if there else [])  # nothing made
 
 
 # -- a full disk and a file-size limit while writing ----------------------------------------------

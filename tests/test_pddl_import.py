@@ -85,8 +85,13 @@ def test_import_names_the_set_after_its_problem_and_says_what_it_added(cli, tmp_
     generated = ts.scene_dict()["generated_meanings"]
     assert set(generated) == {"ontop", "inside", "open", "onfloor"}
     assert next(p.meaning for p in ts.predicates if p.name == "ontop") == "ontop (jar_n_01, countertop_n_01)"
+    before = out.read_bytes()
     code, _, err = cli("import", "pddl", DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl", "--out", out,
-                       "--name", "jars")
+                       "--name", "jars")  # a file that is there (perhaps edited since) is not replaced unasked
+    assert code == 1 and "exists; choose another name, or pass --force to replace it" in err
+    assert out.read_bytes() == before
+    code, _, err = cli("import", "pddl", DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl", "--out", out,
+                       "--name", "jars", "--force")
     assert code == 0 and load_taskset(out).name == "jars"
 
 

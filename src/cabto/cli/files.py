@@ -128,16 +128,21 @@ def export_pddl(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
     domain: Optional[Path] = typer.Option(None, "--domain", help="PDDL domain with the action models "
                                           "(default: the built-in reference domain of a built-in task set)."),
-    out: Path = typer.Option(..., "--out", help="Output folder: DIR/domain.pddl and DIR/problems/<goal>.pddl."),
+    out: str = typer.Option(..., "--out", help="Output folder: DIR/domain.pddl and DIR/problems/<goal>.pddl."),
+    force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),
 ) -> None:
     """Write a task set's domain and one PDDL problem per goal."""
+    from cabto.io.files import check_output_dir, staged
     from cabto.io.pddl import write_pddl
 
+    out = check_output_dir(out, force=force, own=("domain.pddl", "problems"))  # before any work
     ts = load_taskset_arg(taskset)
     dom = load_domain_for(ts, domain)
-    written = write_pddl(dom, ts.tasks(), out)
+    # staged: the problems replace the folder's earlier ones, the domain last, or nothing changes
+    with staged(out, last=("domain.pddl",)) as (stage, moved):
+        written = write_pddl(dom, ts.tasks(), stage)
     for p in written:
-        typer.echo(str(p))
+        typer.echo(str(moved.get(p, p)))
     err_console().print(f"wrote {len(written)} files to {out}")
 
 
@@ -145,18 +150,21 @@ def export_pddl(
 def import_pddl(
     domain: Path = typer.Argument(..., help="PDDL domain file."),
     problems: List[Path] = typer.Argument(..., help="PDDL problem files; they become the task set's goals."),
-    out: Path = typer.Option(..., "--out", help="The task-set file to write (.yaml)."),
+    out: str = typer.Option(..., "--out", help="The task-set file to write (.yaml)."),
     name: Optional[str] = typer.Option(None, "--name", help="Task-set name (default: the first problem's name)."),
     platform: str = typer.Option("single-arm", "--platform", help="single-arm, dual-arm or mobile."),
     robot_state: bool = typer.Option(True, "--robot-state/--no-robot-state",
                                      help="Add predicates for what the hand holds where the domain has none."),
+    force: bool = typer.Option(False, "--force", help="Replace the --out file if it exists."),
 ) -> None:
     """Make a task-set file from a PDDL domain and problems sharing one initial state."""
+    from cabto.io.files import check_output_file
     from cabto.io.pddl import load_pddl, taskset_from_pddl
     from cabto.io.taskset import save_taskset
 
     if platform not in ("single-arm", "dual-arm", "mobile"):
         raise typer.BadParameter("expected single-arm, dual-arm or mobile", param_hint="--platform")
+    out = check_output_file(out, force=force)  # before any work
     model = load_pddl(domain, problems, negative_goals=True)
     from cabto.scene.robot_state import added_predicates
 

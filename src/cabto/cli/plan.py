@@ -23,19 +23,16 @@ def plan_cmd(
                                      "(see cabto plugins) or any unified-planning engine."),
     export: str = typer.Option("xml,dot,ascii", "--export",
                                help="BT exporters to write: xml, dot, ascii, or a plugin's exporter."),
-    out: Path = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
+    out: str = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
     max_expanded: Optional[int] = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
     time_limit: float = typer.Option(60.0, "--time-limit", min=0.01, help="Seconds per goal (every planner)."),
     full_tree: bool = typer.Option(False, "--full-tree", help="BT Expansion: output the whole expanded tree."),
+    force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),
 ) -> None:
     """Plan one BT per goal and write it in BehaviorTree.CPP XML, dot and ASCII."""
-    import time
+    from cabto.io.files import check_output_dir, staged, write_atomic
 
-    from cabto.bt.nodes import execute, size
-    from cabto.planning.coverage import coverage
-    from cabto.planning.instantiate import instantiate
-    from cabto.io.files import write_atomic
-
+    out = check_output_dir(out, force=force, own=("bt", "summary.json"))  # before any work
     reg = registry()
     formats = list(dict.fromkeys(f.strip() for f in export.split(",") if f.strip()))
     known = reg.names("exporter")
@@ -65,6 +62,24 @@ def plan_cmd(
 
     console = err_console()
     summary: dict = {"planner": planner, "domain": dom.name, "goals": {}}
+    # staged, the summary last: the trees join the folder's others once every goal is planned
+    with staged(out, last=("summary.json",), merge=True) as (stage, _):
+        _plan_goals(tasks, dom, bt_planner, exporters, stage, summary, console, time_limit=time_limit,
+                    max_expanded=max_expanded, full_tree=full_tree)
+        write_atomic(stage / "summary.json", json.dumps(summary, indent=2) + "\n")
+    typer.echo(str(out / "summary.json"))
+
+
+def _plan_goals(tasks, dom, bt_planner, exporters, out: Path, summary: dict, console, *, time_limit: float,
+                max_expanded: Optional[int], full_tree: bool) -> None:
+    """Plan each goal, write its trees under ``out/bt/`` and its entry into ``summary``."""
+    import time
+
+    from cabto.bt.nodes import execute, size
+    from cabto.io.files import write_atomic
+    from cabto.planning.coverage import coverage
+    from cabto.planning.instantiate import instantiate
+
     for task in tasks:
         t0 = time.perf_counter()
         entry: dict = {}
@@ -88,8 +103,6 @@ def plan_cmd(
         console.print(f"{task.name}: {entry['status']}"
                       + (f", {entry['plan_length']} steps, BT size {entry['bt_size']}" if tree is not None else "")
                       + f" ({entry['time_s']:.3f} s)")
-    write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
-    typer.echo(str(out / "summary.json"))
 
 
 def _planner(reg, name: str):

@@ -26,13 +26,14 @@ def run_cmd(
     seed: int = typer.Option(0, "--seed", help="Seed of the scene layout and of the disturbance."),
     disturb: bool = typer.Option(False, "--disturb", help="Undo an effect or move an object once, mid-run, "
                                  "at a seeded moment, to show the reactive BT recovering."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Where run.json and the images go (default: "
+    out: Optional[str] = typer.Option(None, "--out", help="Where run.json and the images go (default: "
                                        "SYSTEM_DIR/run/seed-N[-disturb])."),
     sim: str = typer.Option("pybullet", "--sim", help="Simulator."),
     sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE"),
     policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
                                                       help="Option for the system's policy types (repeatable)."),
     frames: bool = typer.Option(True, "--frames/--no-frames", help="An image at the start of each action."),
+    force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),
 ) -> None:
     """Deploy a grounded system: tick each goal's BT on the robot in simulation and report."""
     from cabto.deploy import run_goals
@@ -40,11 +41,12 @@ def run_cmd(
 
     path = resolve_taskset_path(taskset)
     registry()
-    out = out or Path(system).parent / "run" / (f"seed-{seed}" + ("-disturb" if disturb else ""))
+    if out is None:  # (an empty --out is refused, not taken for the default)
+        out = str(Path(system).parent / "run" / (f"seed-{seed}" + ("-disturb" if disturb else "")))
     rep = run_goals(path, system, goals=list(dict.fromkeys(goal or ())) or None, seed=seed, disturb=disturb,
                     out=out, simulator=sim, simulator_options=parse_options(sim_option, "--sim-option"),
                     policy_options=parse_options(policy_option, "--policy-option"), frames=frames,
-                    goal_atoms=list(goal_atoms or ()) or None, planner=planner, plan_time=plan_time)
+                    goal_atoms=list(goal_atoms or ()) or None, planner=planner, plan_time=plan_time, force=force)
     console = err_console()
     for g in rep["goals"]:
         if "atoms" in g:
@@ -55,6 +57,6 @@ def run_cmd(
                       + extra + ("" if g["success"] else f" ({g['reason']})"), markup=False, soft_wrap=True)
         for note in g.get("notes", ()):
             console.print(f"  note: {note}", markup=False, soft_wrap=True)
-    typer.echo(str(out / "run.json"))
+    typer.echo(str(Path(out) / "run.json"))
     if rep["success_rate"] < 1.0:
         raise typer.Exit(FELL_SHORT)

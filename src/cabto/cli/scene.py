@@ -16,7 +16,7 @@ def scene_cmd(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
     sim: str = typer.Option("pybullet", "--sim", help="The simulator whose scene to describe."),
     as_json: bool = typer.Option(False, "--json", help="Print the description as JSON."),
-    png: Optional[Path] = typer.Option(None, "--png", help="Also render the initial scene to this PNG file."),
+    png: Optional[str] = typer.Option(None, "--png", help="Also render the initial scene to this PNG file."),
     lm: str = typer.Option("offline", "--lm", help="A language model that reads the task set beside the "
                            "offline reader (any litellm model string, e.g. openai/gpt-4o); offline: none."),
     lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
@@ -28,10 +28,12 @@ def scene_cmd(
     predicate's role; --png renders the initial scene; --lm MODEL shows a model's reading beside
     the offline one, which was used and why."""
     from cabto.errors import InputError
-    from cabto.io.files import write_atomic
+    from cabto.io.files import check_output_file, write_atomic
     from cabto.io.taskset import resolve_taskset_path
     from cabto.plugins.interfaces import UnrealizableState
 
+    if png is not None:  # before any work; a render replaces the image of an earlier one
+        png = check_output_file(png, what="--png", force=True)
     ts = load_taskset_arg(taskset)
     reg = registry()
     where = str(resolve_taskset_path(taskset))

@@ -189,11 +189,12 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
               disturb: bool = False, out: str | Path | None = None, simulator: str = "pybullet",
               simulator_options: dict | None = None, policy_options: dict | None = None,  # for every policy type
               entry_points: bool = True, frames: bool = True, goal_atoms: list[str] | None = None,
-              planner: str = "auto", plan_time: float = PLAN_TIME) -> dict:
+              planner: str = "auto", plan_time: float = PLAN_TIME, force: bool = False) -> dict:
     """``cabto run``: deploy each goal; write ``run.json`` and the images to ``out``; return the report.
     ``goal_atoms``: goals given as atoms rather than names (see :func:`with_goals`); with them and no
-    ``goals``, only those run. ``planner``: a registered planner's name (``auto``: the default)."""
-    from cabto.io.files import write_atomic
+    ``goals``, only those run. ``planner``: a registered planner's name (``auto``: the default).
+    ``out`` is checked before anything runs; ``force`` writes beside files cabto did not write."""
+    from cabto.io.files import check_output_dir, staged, write_atomic
     from cabto.io.taskset import load_taskset
     from cabto.plugins.registry import PluginRegistry
 
@@ -209,6 +210,8 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
     extra: list[str] = []
     if goal_atoms:
         ts, extra = with_goals(ts, goal_atoms)
+    if out is not None:  # before the robot moves: each goal's images go into a folder of its name
+        out = check_output_dir(out, force=force, own=("run.json", *ts.goal_names))
     reg = PluginRegistry(entry_points=entry_points)
     try:
         reg.get("planner", planner)  # an unknown planner too (the registry says what is installed)
@@ -233,18 +236,16 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
     report = {"taskset": ts.name, "system": str(system_path), "seed": seed, "disturb": disturb,
               "planner": planner, "goals": []}
     for r in results:
-        paths = {}
-        if out is not None:
-            for name, png in r.images.items():
-                if png:
-                    rel = f"{r.goal}/{name}.png"
-                    write_atomic(Path(out) / rel, png)
-                    paths[name] = rel
-        entry = r.to_dict(paths)
+        entry = r.to_dict({name: f"{r.goal}/{name}.png" for name, png in r.images.items() if png and out})
         if r.goal in extra:
             entry["atoms"] = format_atoms(ts.goal(r.goal))
         report["goals"].append(entry)
     report["success_rate"] = round(sum(r.success for r in results) / len(results), 4) if results else 0.0
-    if out is not None:
-        write_atomic(Path(out) / "run.json", json.dumps(report, indent=2) + "\n")
+    if out is not None:  # staged, run.json last: the images and the report, or nothing new
+        with staged(out, last=("run.json",), merge=True) as (stage, _):
+            for r in results:
+                for name, png in r.images.items():
+                    if png:
+                        write_atomic(stage / r.goal / f"{name}.png", png)
+            write_atomic(stage / "run.json", json.dumps(report, indent=2) + "\n")
     return report

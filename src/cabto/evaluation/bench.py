@@ -472,21 +472,27 @@ def summary(report: dict) -> dict:
     return out
 
 
-def run_bench(cfg: BenchConfig, out: str | Path, progress=None) -> dict:
-    """Run the bench and write report.json, report.md and report.html to ``out``."""
+#: What ``cabto bench`` writes into its folder.
+BENCH_FILES = ("report.md", "report.html", "report.json", "runs")
+
+
+def run_bench(cfg: BenchConfig, out: str | Path, progress=None, *, force: bool = False) -> dict:
+    """Run the bench and write report.json, report.md and report.html to ``out`` (checked before
+    any work; ``force`` writes beside files cabto did not write)."""
     from cabto.evaluation.report import bench_report_md, report_html
-    from cabto.io.files import write_atomic
+    from cabto.io.files import check_output_dir, staged, write_atomic
 
     if not cfg.tasksets:
         raise CabtoError("no task sets to bench", field="TASKSET")
     bad = [t for t in cfg.tables if t not in TABLES]
     if bad:
         raise CabtoError(f"unknown table {bad[0]!r}; expected {', '.join(TABLES)}", field="--tables")
+    out = check_output_dir(out, force=force or cfg.resume, own=BENCH_FILES)
     bench = Bench(cfg, out, progress)
     report = bench.run()
-    out = Path(out)
     text = json.dumps(report, indent=2, sort_keys=True, default=str) + "\n"
-    write_atomic(out / "report.md", bench_report_md(report))
-    write_atomic(out / "report.html", report_html(report, bench.media))
-    write_atomic(out / "report.json", text)
+    with staged(out, last=("report.json",), merge=True) as (stage, _):  # the three reports, or none
+        write_atomic(stage / "report.md", bench_report_md(report))
+        write_atomic(stage / "report.html", report_html(report, bench.media))
+        write_atomic(stage / "report.json", text)
     return json.loads(text)

@@ -30,6 +30,7 @@ class Journal:
         self.fingerprint = fingerprint
         self.entries: dict[str, dict] = {}
         self.replayed = 0
+        self._failed = False  # a write failed (a full disk): its error was raised, closing adds none
         header = {"journal": VERSION, **fingerprint}
         self.path.parent.mkdir(parents=True, exist_ok=True)
         # One run per directory: a second one would interleave its lines with ours.
@@ -109,9 +110,14 @@ class Journal:
                 f.write("\n".join(lines[:good]) + "\n")
 
     def _write(self, rec: dict) -> None:
-        self._file.write(json.dumps(rec, sort_keys=True) + "\n")
-        self._file.flush()
-        os.fsync(self._file.fileno())
+        try:
+            self._file.write(json.dumps(rec, sort_keys=True) + "\n")
+            self._file.flush()
+            os.fsync(self._file.fileno())
+        except OSError as e:  # a full disk: say which file (a write's error names none)
+            e.filename = e.filename or str(self.path)
+            self._failed = True
+            raise
 
     def get(self, key: str) -> dict | None:
         return self.entries.get(key)
@@ -123,7 +129,12 @@ class Journal:
 
     def close(self) -> None:
         if self._file is not None and not self._file.closed:
-            self._file.close()
+            try:
+                self._file.close()  # (closed even where the flush inside fails)
+            except OSError as e:
+                if not self._failed:  # else the write's own error says it, once
+                    e.filename = e.filename or str(self.path)
+                    raise
         if not self._lock.closed:
             # Removed while still held, so no other run can take a lock on a file about to vanish
             # (a second run opening it now fails to lock it, as it would have a moment earlier).

@@ -21,11 +21,10 @@ from cabto.grounding.outputs import write_outputs
 from cabto.grounding.runner import Runner
 from cabto.grounding.settings import FETCH_OPTIONS, GroundingSettings
 from cabto.grounding.work import Worker, WorkerSpec, plugin_registry
-from cabto.io.files import check_output_dir, publish
+from cabto.io.files import STAGING, check_output_dir, publish
 from cabto.plugins.interfaces import UnrealizableState
 
 JOURNAL = "journal.jsonl"
-STAGING = ".staging"  # where outputs are written before they are moved into the run directory
 
 
 @dataclass

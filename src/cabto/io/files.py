@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 from cabto.errors import InputError
@@ -68,53 +69,117 @@ def write_atomic(path: str | os.PathLike[str], text: str | bytes) -> Path:
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, p)
-    except BaseException:
+    except BaseException as e:
         try:
             os.unlink(tmp)
         except FileNotFoundError:
             pass
+        if isinstance(e, OSError) and not e.filename:  # a write's error names no file: say which
+            e.filename = str(p)
         raise
     return p
 
 
 #: Where no run directory may go: kernel file systems and devices.
 _SPECIAL = ("/proc", "/sys", "/dev")
-#: What cabto writes into a run directory (a folder holding anything else is not its own).
+#: The longest name of one file or folder that Linux, macOS and Windows file systems allow, in bytes.
+NAME_MAX = 255
+#: Where outputs are written before they are moved into their folder (see :func:`staged`).
+STAGING = ".staging"
+#: What cabto writes into a run directory (a folder holding anything else is not its own): the
+#: grounding's files, and ``run/`` where ``cabto run`` puts its runs by default.
 RUN_FILES = ("journal.jsonl", "journal.jsonl.lock", "report.json", "report.md", "system.json", "domain.pddl",
-             "problems", "bt", ".staging")
+             "problems", "bt", "run", STAGING)
 
 
-def check_output_dir(path: str | os.PathLike[str], *, what: str = "--out", force: bool = False) -> Path:
-    """The run directory ``path``, made if needed, after checking that it can hold a run: not
-    empty as a path, not a file or under one, not on a kernel file system, writable, and (unless
-    ``force``) holding nothing but what cabto writes. Raises :class:`InputError` saying which."""
-    text = os.fspath(path)
+def _check_location(text: str, what: str, noun: str) -> tuple[Path, Path]:
+    """``text`` as a path and as an absolute one, refused where nothing of cabto's can go: an
+    empty path, a kernel file system, a place under a file."""
     if not text.strip():
-        raise InputError("an empty path; name the folder the run is written to", field=what)
+        raise InputError(f"an empty path; name the {noun} to write", field=what)
     p = Path(text).expanduser()
+    long = next((part for part in p.parts if len(part.encode()) > NAME_MAX), None)
+    if long is not None:  # (asked before anything else: the file system's own answer is an OSError)
+        raise InputError(f"a name in the path is {len(long.encode())} bytes ({long[:20]}...); file systems allow "
+                         f"{NAME_MAX}", field=what)
     absolute = Path(os.path.abspath(p))
     if any(absolute == Path(s) or Path(s) in absolute.parents for s in _SPECIAL):
-        raise InputError(f"{absolute} is on a kernel file system ({absolute.parts[1]}); choose a folder on disk",
+        raise InputError(f"{absolute} is on a kernel file system ({absolute.parts[1]}); choose a {noun} on disk",
                          field=what)
-    if p.exists() and not p.is_dir():
-        raise InputError(f"{p} is a file, not a folder; choose a folder (new or cabto's own)", field=what)
     for parent in absolute.parents:
         if parent.exists():
             if not parent.is_dir():
                 raise InputError(f"{p} lies under {parent}, which is a file", field=what)
             break
+    return p, absolute
+
+
+def _probe_writable(folder: Path, what: str) -> None:
+    """Refuse a ``folder`` that cannot be written, or (not there yet) made. Nothing is left behind:
+    a folder that is not there is not made here (a run refused for its input makes none), only
+    tried beside its nearest existing parent."""
     try:
-        p.mkdir(parents=True, exist_ok=True)
-        probe = tempfile.NamedTemporaryFile(dir=p, prefix=".cabto-probe-", delete=True)
-        probe.close()
+        if folder.is_dir():
+            probe = tempfile.NamedTemporaryFile(dir=folder, prefix=".cabto-probe-", delete=True)
+            probe.close()
+            return
+        base = next(a for a in Path(os.path.abspath(folder)).parents if a.exists())
+        os.rmdir(tempfile.mkdtemp(dir=base, prefix=".cabto-probe-"))
     except OSError as e:
-        raise InputError(f"cannot write to {p}: {e.strerror or e}{_hint(e)}", field=what) from None
-    foreign = sorted(x.name for x in p.iterdir() if x.name not in RUN_FILES and not x.name.startswith(".cabto-"))
+        raise InputError(f"cannot write to {folder}: {e.strerror or e}{_hint(e)}", field=what) from None
+
+
+def check_output_dir(path: str | os.PathLike[str], *, what: str = "--out", force: bool = False,
+                     own: tuple[str, ...] = RUN_FILES) -> Path:
+    """The output folder ``path`` (not made here), after checking that it can hold the output: not
+    empty as a path, not a file or under one, not on a kernel file system, writable, and (unless
+    ``force``) holding nothing but the names in ``own`` (what the command writes; by default a
+    grounding's run directory). Raises :class:`InputError` saying which."""
+    p, _ = _check_location(os.fspath(path), what, "folder")
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{p} is a file, not a folder; choose a folder (new or cabto's own)", field=what)
+    _probe_writable(p, what)
+    mine = set(own) | {STAGING}
+    foreign = sorted(x.name for x in p.iterdir() if x.name not in mine and not x.name.startswith(".cabto-")) \
+        if p.is_dir() else []
     if foreign and not force:
         shown = ", ".join(foreign[:4]) + (f" and {len(foreign) - 4} more" if len(foreign) > 4 else "")
         raise InputError(f"{p} holds files cabto did not write ({shown}); choose a new or empty folder, or "
                          "pass --force to write beside them", field=what)
     return p
+
+
+def check_output_file(path: str | os.PathLike[str], *, what: str = "--out", force: bool = False) -> Path:
+    """The output file ``path``, after checking that it can be written: not empty as a path, not a
+    folder, not on a kernel file system or under a file, in a folder that can be written (or made),
+    and (unless ``force``) not a file that is there already. Raises :class:`InputError`."""
+    p, _ = _check_location(os.fspath(path), what, "file")
+    if p.is_dir():
+        raise InputError(f"{p} is a folder; name the file to write", field=what)
+    if p.exists() and not force:
+        raise InputError(f"{p} exists; choose another name, or pass --force to replace it", field=what)
+    _probe_writable(p.parent, what)
+    return p
+
+
+@contextmanager
+def staged(out: Path, *, last: tuple[str, ...] = ("report.md", "report.json"), merge: bool = False):
+    """A staging folder under ``out`` to write a result into: when the block ends without an error,
+    everything in it is moved into ``out`` (:func:`publish`); when it raises, the staging folder is
+    removed and ``out`` is as it was. Yields ``(stage, moved)``: ``moved`` maps each staged path to
+    its final one once published."""
+    import shutil
+
+    stage = out / STAGING
+    shutil.rmtree(stage, ignore_errors=True)
+    stage.mkdir(parents=True)
+    moved: dict[Path, Path] = {}
+    try:
+        yield stage, moved
+        moved.update(publish(stage, out, last, merge=merge))
+    except BaseException:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise
 
 
 def _hint(e: OSError) -> str:
@@ -135,16 +200,26 @@ def os_error_line(e: OSError) -> str:
     return f"{where}{e.strerror or e}{_hint(e)}"
 
 
-def publish(stage: Path, out: Path, last: tuple[str, ...] = ("report.md", "report.json")) -> dict[Path, Path]:
-    """Move everything under ``stage`` into ``out`` (replacing what is there), the names in ``last``
-    last, then remove ``stage``: a result appears only once every file of it was written, and its
-    report is the last to appear. Returns each staged path's new path."""
+def publish(stage: Path, out: Path, last: tuple[str, ...] = ("report.md", "report.json"), *,
+            merge: bool = False) -> dict[Path, Path]:
+    """Move everything under ``stage`` into ``out``, the names in ``last`` last, then remove
+    ``stage``: a result appears only once every file of it was written, and its report is the last
+    to appear. A staged folder replaces the one of its name, or with ``merge`` its files join it (a
+    plan of one goal keeps the trees of the others). Returns each staged path's new path."""
     import shutil
 
     moved: dict[Path, Path] = {}
     entries = sorted(stage.iterdir(), key=lambda x: (x.name in last, last.index(x.name) if x.name in last else 0))
     for src in entries:
         dst = out / src.name
+        if merge and src.is_dir() and dst.is_dir() and not dst.is_symlink():
+            for f in sorted(x for x in src.rglob("*") if not x.is_dir()):
+                target = dst / f.relative_to(src)
+                target.parent.mkdir(parents=True, exist_ok=True)
+                os.replace(f, target)
+                moved[f] = target
+            shutil.rmtree(src)
+            continue
         if dst.is_dir() and not dst.is_symlink():
             shutil.rmtree(dst)
         os.replace(src, dst)
