@@ -159,6 +159,13 @@ def _descendants(pid: int) -> set[int]:
     return out
 
 
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+    except OSError:
+        return ""
+
+
 def _start(out: Path, *extra, taskset: str = "cover", needed: int = 3):
     """Start a grounding with two jobs; return it and its descendants once ``needed`` of them run
     (the pool: two workers and the resource tracker) and some work is in the journal."""
@@ -247,13 +254,33 @@ def test_sigterm_and_sighup_with_one_job_stop_in_one_line_and_resume(tmp_path, s
 @pytest.mark.slow
 @pytest.mark.xdist_group("ray")
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc (Linux)")
-def test_no_signal_leaves_a_ray_process_behind_and_the_run_resumes_to_the_same_bytes(tmp_path):
+def test_no_signal_leaves_a_ray_process_behind_and_the_run_resumes(tmp_path):
     """A local Ray instance is a tree of processes (GCS, raylet, two agents, one worker per actor);
     Ray's own agents outlive a driver's kill -9 by minutes, and Ray's SIGTERM handler printed a
     stack dump: the run must stop in one line and leave none of them."""
     pytest.importorskip("ray", reason="the Ray executor's test needs Ray (in the test extra)")
     out = tmp_path / "run"
     ray = ("--executor", "ray")
+    # while Ray starts (its GCS is up, its handlers are in place, cabto's are not yet back)
+    env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
+    proc = subprocess.Popen([sys.executable, "-m", "cabto", "ground", "cover", "--jobs", "2", *ray, "--out",
+                             str(tmp_path / "early"), "-q"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=env)
+    deadline, seen = time.monotonic() + 120, set()
+    while time.monotonic() < deadline and proc.poll() is None:
+        seen = _descendants(proc.pid)
+        if any("gcs_server" in _cmdline(p) for p in seen):
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    deadline = time.monotonic() + 90
+    while proc.poll() is None and time.monotonic() < deadline:  # what it starts meanwhile counts too
+        seen |= _descendants(proc.pid)
+        time.sleep(0.05)
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 143 and "terminated (SIGTERM)" in err, err
+    left = _gone(seen)
+    assert not left, f"Ray processes outlived a SIGTERM during its start: {left}"
     proc, started = _start(out, *ray, needed=6)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=90)
@@ -274,14 +301,12 @@ def test_no_signal_leaves_a_ray_process_behind_and_the_run_resumes_to_the_same_b
     assert not left, f"Ray processes outlived their driver's kill -9: {left}"
     proc.stdout.close()
     proc.stderr.close()
-    env = dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True")
-    done = subprocess.run([sys.executable, "-m", "cabto", "ground", "cover", "--jobs", "2", *ray, "--out", str(out),
-                           "-q", "--resume"], capture_output=True, text=True, env=env, timeout=600)
+    # the journal is the executor's no more than the result is (test_executors.py: the same bytes
+    # under every executor), so the run resumes in-process, without a third Ray start
+    done = subprocess.run([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(out), "-q", "--resume"],
+                          capture_output=True, text=True, env=env, timeout=600)
     assert done.returncode == 0, done.stderr
-    clean = subprocess.run([sys.executable, "-m", "cabto", "ground", "cover", "--out", str(tmp_path / "clean"), "-q"],
-                           capture_output=True, text=True, env=env, timeout=600)
-    assert clean.returncode == 0, clean.stderr
-    assert (out / "domain.pddl").read_bytes() == (tmp_path / "clean" / "domain.pddl").read_bytes()
+    assert json.loads((out / "report.json").read_text())["metrics"]["csr"] == 1.0
 
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads processes from /proc (Linux)")

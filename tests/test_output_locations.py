@@ -6,6 +6,7 @@ the machine lets a test mount one, is a real tmpfs of a few kilobytes."""
 from __future__ import annotations
 
 import errno
+import json
 import os
 import shutil
 import subprocess
@@ -56,6 +57,7 @@ FOLDER_CASES = [
     ("/dev/null", "is on a kernel file system (dev)"),
     ("MINE", "holds files cabto did not write (notes.txt)"),
     ("d/" + "y" * 256, "a name in the path is 256 bytes"),
+    ("LINK", "LINK is a link to nowhere, which does not exist"),
 ]
 FILE_CASES = [
     ("", "an empty path"),
@@ -65,6 +67,7 @@ FILE_CASES = [
     ("/dev/null", "is on a kernel file system (dev)"),
     ("MINE", "is a folder; name the file to write"),
     ("x" * 300 + ".yaml", "a name in the path is 305 bytes (xxxxxxxxxxxxxxxxxxxx...); file systems allow 255"),
+    ("LINK", "LINK is a link to nowhere, which does not exist"),
 ]
 
 
@@ -77,10 +80,11 @@ def test_a_bad_output_folder_is_one_line_before_any_work(cli, tmp_path, monkeypa
     (tmp_path / "FILE").write_text("mine")
     (tmp_path / "MINE").mkdir()
     (tmp_path / "MINE" / "notes.txt").write_text("keep me")
+    (tmp_path / "LINK").symlink_to("nowhere")
     code, out, err = cli(*_fill(_commands(system)[command], where))
     assert code == 1 and message in err, err
     assert err.strip().count("\n") == 0 and "Traceback" not in err, err
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["FILE", "MINE"]  # nothing made
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["FILE", "LINK", "MINE"]  # nothing made
     assert [p.name for p in (tmp_path / "MINE").iterdir()] == ["notes.txt"]
     assert (tmp_path / "FILE").read_text() == "mine"
 
@@ -94,11 +98,13 @@ def test_a_bad_output_file_is_one_line_before_any_work(cli, tmp_path, monkeypatc
     monkeypatch.chdir(tmp_path)
     (tmp_path / "FILE").write_text("mine")
     (tmp_path / "MINE").mkdir()
+    (tmp_path / "LINK").symlink_to("nowhere")
     code, out, err = cli(*_fill(_commands(None)[command], where))
     what = "--png" if command == "scene" else "--out"
     assert code == 1 and message in err and what in err, err
     assert err.strip().count("\n") == 0 and "Traceback" not in err, err
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["FILE", "MINE"] and not any((tmp_path / "MINE").iterdir())
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["FILE", "LINK", "MINE"]
+    assert not any((tmp_path / "MINE").iterdir())
     assert (tmp_path / "FILE").read_text() == "mine"
 
 
@@ -118,31 +124,72 @@ def test_an_earlier_render_is_replaced_and_an_import_only_with_force(cli, tmp_pa
 
 
 def test_each_command_writes_into_its_own_folder_again_without_force(cli, tmp_path, system):
+    outputs = {"export": "domain.pddl", "plan": "summary.json", "bench": "report.json", "run": "run.json"}
     for name, args in _commands(system).items():
         if name in ("import", "scene"):
             continue
         where = tmp_path / name
         for _ in range(2):  # the second time the folder holds what the first wrote
             code, _, err = cli(*_fill(args, where))
-            assert code in (0, 3), (name, err)  # 3: ran, fell short (bench/run report their own verdicts)
+            # bench and run give their own verdicts (3: ran, fell short); the files are what matters
+            assert code == 0 or (code == 3 and name in ("bench", "run")), (name, err)
+            assert (where / outputs[name]).is_file(), name
         assert not (where / ".staging").exists()
+
+
+def test_a_users_files_among_cabtos_stay_and_a_folder_in_a_files_place_is_refused(cli, tmp_path):
+    out = tmp_path / "out"
+    assert cli("export", "pddl", "cover", "--out", out)[0] == 0
+    (out / "problems" / "mine.pddl").write_text("(define (problem mine))")
+    (out / "notes.txt").write_text("keep me")
+    code, _, err = cli("export", "pddl", "cover", "--out", out, "--force")
+    assert code == 0, err
+    assert (out / "problems" / "mine.pddl").read_text() == "(define (problem mine))"
+    assert (out / "notes.txt").read_text() == "keep me"
+    # a plan of one goal keeps the trees and the summary entries of the others
+    plan = tmp_path / "plan"
+    assert cli("plan", "cover", "--out", plan, "--export", "ascii")[0] == 0
+    goals = set(json.loads((plan / "summary.json").read_text())["goals"])
+    assert len(goals) > 1
+    one = sorted(goals)[0]
+    assert cli("plan", "cover", "--out", plan, "--export", "ascii", "--goal", one)[0] == 0
+    assert set(json.loads((plan / "summary.json").read_text())["goals"]) == goals
+    assert {p.stem for p in (plan / "bt").iterdir()} == goals
+    # a folder of the user's where cabto writes a file: refused whole, nothing moved or deleted
+    odd = tmp_path / "odd"
+    (odd / "domain.pddl").mkdir(parents=True)
+    (odd / "domain.pddl" / "precious.txt").write_text("precious")
+    code, _, err = cli("export", "pddl", "cover", "--out", odd)
+    assert code == 1 and "domain.pddl is a folder where cabto writes a file" in err, err
+    assert (odd / "domain.pddl" / "precious.txt").read_text() == "precious"
+    assert sorted(p.name for p in odd.iterdir()) == ["domain.pddl"]
+
+
+def test_dev_shm_is_a_folder_not_a_kernel_file_system(cli):
+    shm = Path("/dev/shm")
+    if not shm.is_dir() or not os.access(shm, os.W_OK):
+        pytest.skip("no writable /dev/shm on this machine")
+    out = shm / f"cabto-test-{os.getpid()}"
+    try:
+        code, _, err = cli("export", "pddl", "cover", "--out", out)
+        assert code == 0 and (out / "domain.pddl").is_file(), err
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
 
 
 def _files(folder: Path) -> dict[str, bytes]:
     return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
-@pytest.mark.parametrize("command, writer", [("export", "cabto.io.files.write_atomic"),
-                                             ("plan", "cabto.io.files.write_atomic")])
-def test_a_full_disk_leaves_the_earlier_result_whole_and_no_new_one(cli, tmp_path, monkeypatch, command, writer):
-    import importlib
+@pytest.mark.parametrize("command", ["export", "plan"])
+def test_a_full_disk_leaves_the_earlier_result_whole_and_no_new_one(cli, tmp_path, monkeypatch, command):
+    from cabto.io import files as mod  # the one writer every command writes through
 
     args = _commands(None)[command]
     earlier = tmp_path / "earlier"
     assert cli(*_fill(args, earlier))[0] == 0
     before = _files(earlier)
-    module, name = writer.rsplit(".", 1)
-    mod = importlib.import_module(module)
+    name = "write_atomic"
     real, calls = getattr(mod, name), []
 
     def full(path, text):

@@ -61,3 +61,13 @@ class InputError(CabtoError):
 
 class UnsupportedError(InputError):
     """Valid input that uses a feature cabto does not support (e.g. a PDDL requirement)."""
+
+
+class Stopped(KeyboardInterrupt):
+    """SIGTERM or SIGHUP, raised where the main thread is, so that it unwinds like Ctrl-C does
+    (journal closed, workers stopped); ``signum`` is the signal. (The CLI installs the handlers;
+    the Ray executor raises it for a signal that arrived while Ray was starting.)"""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum

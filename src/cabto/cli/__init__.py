@@ -20,17 +20,10 @@ import os
 import sys
 import traceback
 
+from cabto.errors import Stopped
+
 #: The exit code of a job that ran to its end without doing all it was asked (see the module's doc).
 FELL_SHORT = 3
-
-
-class Stopped(KeyboardInterrupt):
-    """SIGTERM or SIGHUP, raised where the main thread is, so that it unwinds like Ctrl-C does
-    (journal closed, workers stopped); ``signum`` is the signal."""
-
-    def __init__(self, signum: int):
-        super().__init__(signum)
-        self.signum = signum
 
 
 #: The last SIGTERM or SIGHUP received: a library that turns the exception into a plain
@@ -64,6 +57,8 @@ def main(argv: list[str] | None = None) -> None:
     import signal
     import threading
 
+    global _received
+    _received = None  # (a process may run several commands: the in-process test runner does)
     argv = list(sys.argv[1:] if argv is None else argv)
     debug = _debug_requested(argv)
     if threading.current_thread() is threading.main_thread():

@@ -62,12 +62,25 @@ def plan_cmd(
 
     console = err_console()
     summary: dict = {"planner": planner, "domain": dom.name, "goals": {}}
+    earlier = _earlier_goals(out / "summary.json", summary) if goal else {}
     # staged, the summary last: the trees join the folder's others once every goal is planned
-    with staged(out, last=("summary.json",), merge=True) as (stage, _):
+    with staged(out, last=("summary.json",)) as (stage, _):
         _plan_goals(tasks, dom, bt_planner, exporters, stage, summary, console, time_limit=time_limit,
                     max_expanded=max_expanded, full_tree=full_tree)
+        summary["goals"] = {**earlier, **summary["goals"]}
         write_atomic(stage / "summary.json", json.dumps(summary, indent=2) + "\n")
     typer.echo(str(out / "summary.json"))
+
+
+def _earlier_goals(path: Path, summary: dict) -> dict:
+    """The goals of an earlier ``summary.json`` of the same domain and planner: a plan of some goals
+    (``--goal``) keeps the entries of the others, as their trees stay in ``bt/``."""
+    try:
+        old = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    same = isinstance(old, dict) and all(old.get(k) == summary[k] for k in ("planner", "domain"))
+    return dict(old.get("goals") or {}) if same and isinstance(old.get("goals"), dict) else {}
 
 
 def _plan_goals(tasks, dom, bt_planner, exporters, out: Path, summary: dict, console, *, time_limit: float,

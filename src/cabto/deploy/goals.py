@@ -242,7 +242,7 @@ def run_goals(taskset_path: str | Path, system_path: str | Path, *, goals: list[
         report["goals"].append(entry)
     report["success_rate"] = round(sum(r.success for r in results) / len(results), 4) if results else 0.0
     if out is not None:  # staged, run.json last: the images and the report, or nothing new
-        with staged(out, last=("run.json",), merge=True) as (stage, _):
+        with staged(out, last=("run.json",)) as (stage, _):
             for r in results:
                 for name, png in r.images.items():
                     if png:

@@ -491,7 +491,7 @@ def run_bench(cfg: BenchConfig, out: str | Path, progress=None, *, force: bool =
     bench = Bench(cfg, out, progress)
     report = bench.run()
     text = json.dumps(report, indent=2, sort_keys=True, default=str) + "\n"
-    with staged(out, last=("report.json",), merge=True) as (stage, _):  # the three reports, or none
+    with staged(out, last=("report.json",)) as (stage, _):  # the three reports, or none
         write_atomic(stage / "report.md", bench_report_md(report))
         write_atomic(stage / "report.html", report_html(report, bench.media))
         write_atomic(stage / "report.json", text)

@@ -40,7 +40,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Callable, Sequence
 
-from cabto.errors import CabtoError
+from cabto.errors import CabtoError, Stopped
 from cabto.grounding.reaper import Reaper
 from cabto.grounding.work import UnitFailure, Worker, WorkerSpec, plugin_error
 
@@ -305,9 +305,17 @@ class RayExecutor(Executor):
             try:
                 with _keep_signal_handlers():
                     ray.init(**kw)
-            except BaseException:
-                if self._reaper is not None:
-                    self._reaper.close()
+            except BaseException as e:
+                # Not a clean end: what Ray started is shut down, and the sentinel (not told
+                # "done") ends whatever is left once this process is gone.
+                try:
+                    ray.shutdown()
+                except Exception:
+                    pass
+                if isinstance(e, SystemExit) and e.code in (signal.SIGTERM, signal.SIGHUP):
+                    # a signal during ray.init met Ray's own handler (sys.exit(signum)): stop as
+                    # cabto's handler would have
+                    raise Stopped(int(e.code)) from None
                 raise
             self._started_ray = True
         self._actor_class = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_RayWorker)
@@ -390,7 +398,10 @@ class RayExecutor(Executor):
 @contextmanager
 def _keep_signal_handlers():
     """Keep the handlers of SIGTERM, SIGHUP and SIGINT across ``ray.init``, which installs its own
-    (its C++ core prints a stack dump on SIGTERM and dies, so the run could not stop cleanly)."""
+    (its C++ core prints a stack dump on SIGTERM and dies, so the run could not stop cleanly).
+    While ``ray.init`` runs, Ray's handlers are in place: a SIGTERM then is Ray's ``sys.exit``
+    (turned into :class:`Stopped` above) or, in the last moments of the start, its C++ handler's
+    stack dump; the sentinel ends Ray's processes either way."""
     sigs = (signal.SIGTERM, signal.SIGHUP, signal.SIGINT)
     main = threading.current_thread() is threading.main_thread()
     saved = {s: signal.getsignal(s) for s in sigs} if main else {}

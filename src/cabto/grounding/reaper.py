@@ -115,7 +115,7 @@ def _zombie(pid: int) -> bool:
         return True
 
 
-def main() -> None:
+def sentinel() -> None:
     # Ctrl-C and a hang-up reach the whole process group: they are the run's to handle, and the
     # sentinel must outlive it to do its work.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -137,4 +137,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sentinel()

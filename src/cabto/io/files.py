@@ -80,8 +80,9 @@ def write_atomic(path: str | os.PathLike[str], text: str | bytes) -> Path:
     return p
 
 
-#: Where no run directory may go: kernel file systems and devices.
+#: Where no output may go: kernel file systems and devices (``/dev/shm``, a tmpfs, is a folder).
 _SPECIAL = ("/proc", "/sys", "/dev")
+_SPECIAL_EXCEPT = ("/dev/shm",)
 #: The longest name of one file or folder that Linux, macOS and Windows file systems allow, in bytes.
 NAME_MAX = 255
 #: Where outputs are written before they are moved into their folder (see :func:`staged`).
@@ -103,9 +104,16 @@ def _check_location(text: str, what: str, noun: str) -> tuple[Path, Path]:
         raise InputError(f"a name in the path is {len(long.encode())} bytes ({long[:20]}...); file systems allow "
                          f"{NAME_MAX}", field=what)
     absolute = Path(os.path.abspath(p))
-    if any(absolute == Path(s) or Path(s) in absolute.parents for s in _SPECIAL):
+
+    def under(roots) -> bool:
+        return any(absolute == Path(s) or Path(s) in absolute.parents for s in roots)
+
+    if under(_SPECIAL) and not (under(_SPECIAL_EXCEPT) and absolute != Path(_SPECIAL_EXCEPT[0])):
         raise InputError(f"{absolute} is on a kernel file system ({absolute.parts[1]}); choose a {noun} on disk",
                          field=what)
+    if p.is_symlink() and not p.exists():
+        raise InputError(f"{p} is a link to {os.readlink(p)}, which does not exist; link it to a {noun} or "
+                         "remove the link", field=what)
     for parent in absolute.parents:
         if parent.exists():
             if not parent.is_dir():
@@ -163,7 +171,7 @@ def check_output_file(path: str | os.PathLike[str], *, what: str = "--out", forc
 
 
 @contextmanager
-def staged(out: Path, *, last: tuple[str, ...] = ("report.md", "report.json"), merge: bool = False):
+def staged(out: Path, *, last: tuple[str, ...] = ("report.md", "report.json")):
     """A staging folder under ``out`` to write a result into: when the block ends without an error,
     everything in it is moved into ``out`` (:func:`publish`); when it raises, the staging folder is
     removed and ``out`` is as it was. Yields ``(stage, moved)``: ``moved`` maps each staged path to
@@ -176,7 +184,7 @@ def staged(out: Path, *, last: tuple[str, ...] = ("report.md", "report.json"), m
     moved: dict[Path, Path] = {}
     try:
         yield stage, moved
-        moved.update(publish(stage, out, last, merge=merge))
+        moved.update(publish(stage, out, last))
     except BaseException:
         shutil.rmtree(stage, ignore_errors=True)
         raise
@@ -200,32 +208,32 @@ def os_error_line(e: OSError) -> str:
     return f"{where}{e.strerror or e}{_hint(e)}"
 
 
-def publish(stage: Path, out: Path, last: tuple[str, ...] = ("report.md", "report.json"), *,
-            merge: bool = False) -> dict[Path, Path]:
-    """Move everything under ``stage`` into ``out``, the names in ``last`` last, then remove
-    ``stage``: a result appears only once every file of it was written, and its report is the last
-    to appear. A staged folder replaces the one of its name, or with ``merge`` its files join it (a
-    plan of one goal keeps the trees of the others). Returns each staged path's new path."""
+def publish(stage: Path, out: Path, last: tuple[str, ...] = ("report.md", "report.json")) -> dict[Path, Path]:
+    """Move every file under ``stage`` to the same place under ``out``, the files under the names in
+    ``last`` last, then remove ``stage``: a result appears only once every file of it was written,
+    and its report is the last to appear. Files replace their namesakes; nothing else in ``out`` is
+    touched (a user's file beside cabto's, in ``problems/`` say, stays). A staged file whose place is
+    a folder, or lies under a file, is refused before anything moves. Returns each file's new path."""
     import shutil
 
+    def rank(f: Path) -> tuple:
+        top = f.relative_to(stage).parts[0]
+        return (top in last, last.index(top) if top in last else 0, f.as_posix())
+
+    files = sorted((f for f in stage.rglob("*") if not f.is_dir()), key=rank)
+    for f in files:
+        target = out / f.relative_to(stage)
+        if target.is_dir() and not target.is_symlink():
+            raise InputError(f"{target} is a folder where cabto writes a file; move it away", field="--out")
+        blocker = next((a for a in target.parents if a != out and out in a.parents and a.exists()
+                        and not a.is_dir()), None)
+        if blocker is not None:
+            raise InputError(f"{blocker} is a file where cabto writes a folder; move it away", field="--out")
     moved: dict[Path, Path] = {}
-    entries = sorted(stage.iterdir(), key=lambda x: (x.name in last, last.index(x.name) if x.name in last else 0))
-    for src in entries:
-        dst = out / src.name
-        if merge and src.is_dir() and dst.is_dir() and not dst.is_symlink():
-            for f in sorted(x for x in src.rglob("*") if not x.is_dir()):
-                target = dst / f.relative_to(src)
-                target.parent.mkdir(parents=True, exist_ok=True)
-                os.replace(f, target)
-                moved[f] = target
-            shutil.rmtree(src)
-            continue
-        if dst.is_dir() and not dst.is_symlink():
-            shutil.rmtree(dst)
-        os.replace(src, dst)
-        if dst.is_dir():
-            moved.update({src / f.relative_to(dst): f for f in dst.rglob("*")})
-        else:
-            moved[src] = dst
-    stage.rmdir()
+    for f in files:
+        target = out / f.relative_to(stage)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(f, target)
+        moved[f] = target
+    shutil.rmtree(stage)
     return moved
