@@ -33,7 +33,7 @@ class AuthorsAction:
         self.name, self.pre, self.add, self.del_set = name, set(), set(), set()
 
     @classmethod
-    def from_state(cls, name: str, state: set, n: int, rng: random.Random) -> "AuthorsAction":
+    def from_state(cls, name: str, state: set, n: int, rng: random.Random) -> AuthorsAction:
         a = cls(name)
         for i in range(n):
             if i in state and rng.random() > 0.5:

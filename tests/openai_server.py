@@ -16,7 +16,8 @@ import json
 import threading
 import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 
 class ChatServer:
@@ -58,7 +59,7 @@ class ChatServer:
 
     # -- life cycle ------------------------------------------------------------------
 
-    def __enter__(self) -> "ChatServer":
+    def __enter__(self) -> ChatServer:
         self._thread.start()
         return self
 

@@ -162,7 +162,7 @@ def test_cabto_plan_defaults_to_auto_with_a_time_limit_and_reports_coverage(cli,
     assert code == 0, err
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["planner"] == "auto"
-    for g, e in summary["goals"].items():
+    for _g, e in summary["goals"].items():
         assert e["status"] == "solved" and e["method"] == "bt-expansion"
         assert e["coverage"]["states"] == 73 and 0 < e["coverage"]["share"] <= 1
     code, _, err = cli("plan", "cover", "--out", tmp_path / "x", "--time-limit", "0")

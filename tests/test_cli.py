@@ -65,7 +65,8 @@ def test_import_pddl_writes_a_valid_task_set(cli, tmp_path):
 
 def test_import_rejects_problems_with_different_initial_states(cli, tmp_path):
     b = IPC / "blocks"
-    code, _, err = cli("import", "pddl", b / "domain.pddl", b / "probBLOCKS-4-0.pddl", b / "probBLOCKS-4-1.pddl", "--out", tmp_path / "x.yaml")
+    code, _, err = cli("import", "pddl", b / "domain.pddl", b / "probBLOCKS-4-0.pddl", b / "probBLOCKS-4-1.pddl",
+                       "--out", tmp_path / "x.yaml")
     assert code == 1 and "different" in err and "Traceback" not in err
     assert not (tmp_path / "x.yaml").exists()
 
@@ -99,9 +100,9 @@ def test_real_entry_point_starts_without_heavy_imports(tmp_path):
 
 def test_commands_without_plugins_do_not_load_the_plugin_machinery(tmp_path):
     cover = Path(__file__).resolve().parent.parent / "tasksets" / "cover.yaml"
-    code = ("import sys, runpy; sys.argv=['cabto','--disable-plugin','x','validate',%r]\n"
+    code = (f"import sys, runpy; sys.argv=['cabto','--disable-plugin','x','validate',{str(cover)!r}]\n"
             "try:\n    runpy.run_module('cabto', run_name='__main__')\nexcept SystemExit: pass\n"
-            "print('LOADED', [m for m in ('pluggy', 'cabto.plugins') if m in sys.modules])" % str(cover))
+            "print('LOADED', [m for m in ('pluggy', 'cabto.plugins') if m in sys.modules])")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert "ok:" in r.stdout and "LOADED []" in r.stdout, r.stdout + r.stderr
 

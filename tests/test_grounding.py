@@ -561,7 +561,7 @@ def test_refinement_drops_an_add_effect_that_no_run_ever_produced():
     good = reference_models("cover")["PickFromPlace"]
     bad = replace(good, add=good.add | {parse_atom("On(c, place_c)")})
     outcomes = []
-    for i, (x, p, c_there) in enumerate([("a", "place_a", True), ("b", "place_b", False), ("a", "place_b", False),
+    for _i, (x, p, c_there) in enumerate([("a", "place_a", True), ("b", "place_b", False), ("a", "place_b", False),
                                         ("b", "place_a", True), ("a", "place_a", False)]):
         start = {"IsHandEmpty()", f"On({x}, {p})"} | ({"On(c, place_c)"} if c_there else {"IsEmpty(place_c)"})
         final = (start - {"IsHandEmpty()", f"On({x}, {p})"}) | {f"IsHolding({x})", f"IsEmpty({p})"}

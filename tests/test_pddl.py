@@ -81,7 +81,8 @@ def test_negative_preconditions_and_costs_round_trip():
       (:types lamp) (:predicates (on ?l - lamp) (broken ?l - lamp)) (:functions (total-cost) - number)
       (:action turn-on :parameters (?l - lamp) :precondition (and (not (on ?l)) (not (broken ?l)))
         :effect (and (on ?l) (increase (total-cost) 3))))"""
-    prob = "(define (problem p) (:domain sw) (:objects l1 - lamp) (:init (= (total-cost) 0)) (:goal (on l1)) (:metric minimize (total-cost)))"
+    prob = ("(define (problem p) (:domain sw) (:objects l1 - lamp) (:init (= (total-cost) 0)) (:goal (on l1)) "
+            "(:metric minimize (total-cost)))")
     d = parse_domain(text)
     (s,) = d.schemas
     assert {str(a) for a in s.neg_pre} == {"on(?l)", "broken(?l)"}
@@ -108,7 +109,8 @@ def test_costs_are_read_from_a_problem_metric():
 
 @pytest.mark.parametrize("req", [":conditional-effects", ":durative-actions", ":adl", ":fluents"])
 def test_unsupported_requirements_are_named(req):
-    text = f"(define (domain x) (:requirements :strips {req}) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (not (p))))"
+    text = (f"(define (domain x) (:requirements :strips {req}) (:predicates (p)) "
+            "(:action a :parameters () :precondition (p) :effect (not (p))))")
     with pytest.raises(UnsupportedError, match=f"requirement {req} is not supported"):
         parse_domain(text, "x.pddl")
 

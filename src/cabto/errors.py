@@ -41,7 +41,7 @@ class CabtoError(Exception):
         # One line, always: collapse whatever a parser gave us.
         return " ".join((where + self.message).split())
 
-    def located(self, *, file: str | None = None, line: int | None = None) -> "CabtoError":
+    def located(self, *, file: str | None = None, line: int | None = None) -> CabtoError:
         """Return a copy of this error with a file (and line) filled in where missing."""
         return type(self)(
             self.message,

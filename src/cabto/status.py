@@ -13,7 +13,7 @@ from __future__ import annotations
 import logging
 import sys
 from contextlib import contextmanager
-from typing import Callable, Iterator
+from collections.abc import Callable, Iterator
 
 #: A progress callback: ``say(phase, message)``.
 Progress = Callable[[str, str], None]

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
-from typing import Mapping
+from collections.abc import Mapping
 
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence, walk
 from cabto.core import Atom, Domain

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
-from typing import Iterator, Union
+from collections.abc import Iterator
 
 from cabto.core import Atom, GroundAction
 
@@ -41,15 +41,15 @@ class Action:
 
 @dataclass(frozen=True, slots=True)
 class Sequence:
-    children: tuple["Node", ...]
+    children: tuple[Node, ...]
 
 
 @dataclass(frozen=True, slots=True)
 class Fallback:
-    children: tuple["Node", ...]
+    children: tuple[Node, ...]
 
 
-Node = Union[Condition, Action, Sequence, Fallback]
+Node = Condition | Action | Sequence | Fallback
 
 
 def tick(node: Node, state: frozenset[Atom]) -> tuple[Status, GroundAction | None]:

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -45,7 +44,7 @@ def _version(value: bool) -> None:
 def _root(
     version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Show the version."),
     debug: bool = typer.Option(False, "--debug", help="Show tracebacks for errors."),
-    disable_plugin: Optional[List[str]] = typer.Option(
+    disable_plugin: list[str] | None = typer.Option(
         None, "--disable-plugin", metavar="NAME",
         help="Do not load the plugin NAME (repeatable; also CABTO_DISABLE_PLUGINS=NAME,NAME)."),
 ) -> None:
@@ -74,7 +73,7 @@ def registry():
     return _registry
 
 
-def parse_options(pairs: Optional[List[str]], flag: str) -> dict:
+def parse_options(pairs: list[str] | None, flag: str) -> dict:
     """``KEY=VALUE`` pairs (numbers and true/false parsed) into a dict."""
     out: dict = {}
     for item in pairs or ():
@@ -100,7 +99,7 @@ def load_taskset_arg(spec: str):
     return load_taskset(resolve_taskset_path(spec))
 
 
-def load_domain_for(ts, domain: Optional[Path]):
+def load_domain_for(ts, domain: Path | None):
     """The action models for ``ts``: a PDDL domain file, or the built-in reference domain."""
     from cabto.io.pddl import bind_to_taskset, load_domain
     from cabto.io.taskset import reference_domain_path

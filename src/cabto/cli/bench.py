@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -12,26 +11,26 @@ from cabto.cli.app import app, err_console, lm_choice, registry
 
 @app.command("bench")
 def bench_cmd(
-    tasksets: Optional[List[str]] = typer.Argument(None, help="Task sets (files or built-in names; default: "
+    tasksets: list[str] | None = typer.Argument(None, help="Task sets (files or built-in names; default: "
                                                    "the paper's seven)."),
     out: str = typer.Option(..., "--out", help="Directory for report.md, report.json, report.html and the runs."),
     lm: str = typer.Option("offline", "--lm", help="LM backend or litellm model string (as for ground)."),
-    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE"),
-    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url"),
+    lm_option: list[str] | None = typer.Option(None, "--lm-option", metavar="KEY=VALUE"),
+    lm_base_url: str | None = typer.Option(None, "--lm-base-url"),
     lm_cache_only: bool = typer.Option(False, "--lm-cache-only"),
     trials: int = typer.Option(1, "--trials", "-k", min=1, help="Trials (seeds) per task set and setting."),
     seed: int = typer.Option(0, "--seed", help="First seed; trial k uses seed+k."),
     tables: str = typer.Option(",".join(("proposal", "policies", "refinement", "domains", "deploy", "heldout")),
                                "--tables",
                                help="Which tables: proposal, policies, refinement, domains, deploy, heldout."),
-    policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy types compared in Table 2 "
+    policy: list[str] | None = typer.Option(None, "--policy", help="Policy types compared in Table 2 "
                                                "(default: every installed one)."),
     defects: int = typer.Option(2, "--defects", min=0, help="Injected defects per kind and task set (Table 3)."),
     starts: int = typer.Option(5, "--starts", min=1, help="Sampled starts per consistency check."),
     jobs: int = typer.Option(1, "--jobs", min=1),
     executor: str = typer.Option("auto", "--executor", help="auto, in-process, pool or ray."),
-    ray_address: Optional[str] = typer.Option(None, "--ray-address"),
-    unit_timeout: Optional[float] = typer.Option(None, "--unit-timeout", min=0.1),
+    ray_address: str | None = typer.Option(None, "--ray-address"),
+    unit_timeout: float | None = typer.Option(None, "--unit-timeout", min=0.1),
     retries: int = typer.Option(2, "--retries", min=0),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted bench from its journals."),
     images: bool = typer.Option(True, "--images/--no-images", help="Check images and deployment frames in "

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -90,7 +89,7 @@ def _validate_one(path: Path, domains: dict[str, tuple[Path, str]]) -> str:
 
 
 @app.command("validate")
-def validate_cmd(paths: List[Path] = typer.Argument(..., help="Task-set files (.yaml) and PDDL files.")) -> None:
+def validate_cmd(paths: list[Path] = typer.Argument(..., help="Task-set files (.yaml) and PDDL files.")) -> None:
     """Check task-set and PDDL files; one line per file. Exit 1 if any is invalid.
 
     A PDDL problem is checked against a domain file given alongside it (matched
@@ -126,7 +125,7 @@ def validate_cmd(paths: List[Path] = typer.Argument(..., help="Task-set files (.
 @export_app.command("pddl")
 def export_pddl(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
-    domain: Optional[Path] = typer.Option(None, "--domain", help="PDDL domain with the action models "
+    domain: Path | None = typer.Option(None, "--domain", help="PDDL domain with the action models "
                                           "(default: the built-in reference domain of a built-in task set)."),
     out: str = typer.Option(..., "--out", help="Output folder: DIR/domain.pddl and DIR/problems/<goal>.pddl."),
     force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),
@@ -149,9 +148,9 @@ def export_pddl(
 @import_app.command("pddl")
 def import_pddl(
     domain: Path = typer.Argument(..., help="PDDL domain file."),
-    problems: List[Path] = typer.Argument(..., help="PDDL problem files; they become the task set's goals."),
+    problems: list[Path] = typer.Argument(..., help="PDDL problem files; they become the task set's goals."),
     out: str = typer.Option(..., "--out", help="The task-set file to write (.yaml)."),
-    name: Optional[str] = typer.Option(None, "--name", help="Task-set name (default: the first problem's name)."),
+    name: str | None = typer.Option(None, "--name", help="Task-set name (default: the first problem's name)."),
     platform: str = typer.Option("single-arm", "--platform", help="single-arm, dual-arm or mobile."),
     robot_state: bool = typer.Option(True, "--robot-state/--no-robot-state",
                                      help="Add predicates for what the hand holds where the domain has none."),

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -18,28 +17,28 @@ def ground_cmd(
                                                 "report.json, report.md and the journal."),
     lm: str = typer.Option("offline", "--lm", help="LM backend: offline (no network), a plugin's backend, or "
                            "any litellm model string (openai/gpt-4o, anthropic/..., ollama/llama3)."),
-    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
+    lm_option: list[str] | None = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
                                                   help="Option for the LM backend (repeatable)."),
-    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server for "
+    lm_base_url: str | None = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server for "
                                               "the litellm backend (e.g. http://localhost:8000/v1)."),
     lm_cache_only: bool = typer.Option(False, "--lm-cache-only", help="Answer LM requests from the cache "
                                        "only; fail fast instead of calling out."),
     sim: str = typer.Option("pybullet", "--sim", help="Simulator: pybullet or a plugin's simulator."),
-    sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE",
+    sim_option: list[str] | None = typer.Option(None, "--sim-option", metavar="KEY=VALUE",
                                                    help="Option for the simulator (repeatable)."),
-    policy: Optional[List[str]] = typer.Option(None, "--policy", help="Policy type (repeatable; default: "
+    policy: list[str] | None = typer.Option(None, "--policy", help="Policy type (repeatable; default: "
                                                "every installed one that runs in the simulator, except the "
                                                "opt-in keypoint and vla types)."),
-    policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
+    policy_option: list[str] | None = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
                                                       help="Option for every chosen policy type (repeatable)."),
     seed: int = typer.Option(0, "--seed", help="Seed: the same seed gives the same result."),
     export: str = typer.Option("pddl,bt", "--export", help="What to write besides the report: pddl, bt."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Simulator workers (processes or Ray actors)."),
     executor: str = typer.Option("auto", "--executor", help="Where simulator work runs: auto (in-process for "
                                  "one job, else a process pool), in-process, pool, or ray (pip install 'cabto[ray]')."),
-    ray_address: Optional[str] = typer.Option(None, "--ray-address", help="An existing Ray cluster "
+    ray_address: str | None = typer.Option(None, "--ray-address", help="An existing Ray cluster "
                                               "(default: start Ray locally with --jobs CPUs)."),
-    unit_timeout: Optional[float] = typer.Option(None, "--unit-timeout", min=0.1, help="Seconds one unit may "
+    unit_timeout: float | None = typer.Option(None, "--unit-timeout", min=0.1, help="Seconds one unit may "
                                                  "run before its worker is replaced and the unit retried."),
     retries: int = typer.Option(2, "--retries", min=0, help="Retries of a unit whose worker crashed or hung."),
     resume: bool = typer.Option(False, "--resume", help="Continue an interrupted run from its journal."),
@@ -92,7 +91,7 @@ def ground_cmd(
         code, word = stop_code(e)
         console.print(f"{word}: what was verified is in {Path(out) / 'journal.jsonl'}; "
                       "rerun the same command with --resume to continue", markup=False, soft_wrap=True)
-        raise typer.Exit(code)
+        raise typer.Exit(code) from None
     m = run.report["metrics"]
     console.print(f"{run.result.taskset.name}: ASR {m['asr']:.0%}, CSR {m['csr']:.0%}, FC {m['fc']}, "
                   f"{m['acts']} actions, {m['conds']} condition predicates; "

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -15,16 +14,16 @@ from cabto.errors import InputError
 @app.command("plan")
 def plan_cmd(
     taskset: str = typer.Argument(..., help="A task-set file, a built-in task set, or a PDDL problem file."),
-    domain: Optional[Path] = typer.Option(None, "--domain", help="PDDL domain with the action models "
+    domain: Path | None = typer.Option(None, "--domain", help="PDDL domain with the action models "
                                           "(default: the built-in reference domain of a built-in task set)."),
-    goal: Optional[List[str]] = typer.Option(None, "--goal", help="Plan only this goal (repeatable)."),
+    goal: list[str] | None = typer.Option(None, "--goal", help="Plan only this goal (repeatable)."),
     planner: str = typer.Option("auto", "--planner",
                                 help="auto (the default), bt-expansion, fast-downward, pyperplan, a plugin's planner "
                                      "(see cabto plugins) or any unified-planning engine."),
     export: str = typer.Option("xml,dot,ascii", "--export",
                                help="BT exporters to write: xml, dot, ascii, or a plugin's exporter."),
     out: str = typer.Option(..., "--out", help="Output folder: DIR/bt/<goal>.<fmt> and DIR/summary.json."),
-    max_expanded: Optional[int] = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
+    max_expanded: int | None = typer.Option(None, "--max-expanded", help="BT Expansion: stop after N expansions."),
     time_limit: float = typer.Option(60.0, "--time-limit", min=0.01, help="Seconds per goal (every planner)."),
     full_tree: bool = typer.Option(False, "--full-tree", help="BT Expansion: output the whole expanded tree."),
     force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),
@@ -84,7 +83,7 @@ def _earlier_goals(path: Path, summary: dict) -> dict:
 
 
 def _plan_goals(tasks, dom, bt_planner, exporters, out: Path, summary: dict, console, *, time_limit: float,
-                max_expanded: Optional[int], full_tree: bool) -> None:
+                max_expanded: int | None, full_tree: bool) -> None:
     """Plan each goal, write its trees under ``out/bt/`` and its entry into ``summary``."""
     import time
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import sys
-from typing import Optional
 
 import typer
 
@@ -13,7 +12,7 @@ from cabto.cli.app import app, registry
 
 @app.command("plugins")
 def plugins_cmd(
-    kind: Optional[str] = typer.Option(None, "--kind", help="Only this kind: lm, policy, simulator, planner, exporter."),
+    kind: str | None = typer.Option(None, "--kind", help="Only this kind: lm, policy, simulator, planner, exporter."),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
     """List every registration of every plugin: kind, name, description, provider.

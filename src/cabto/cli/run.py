@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -15,8 +14,8 @@ from cabto.cli.app import app, err_console, parse_options, registry
 def run_cmd(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
     system: Path = typer.Option(..., "--system", help="The system.json that cabto ground wrote."),
-    goal: Optional[List[str]] = typer.Option(None, "--goal", help="Goal to run (repeatable; default: all)."),
-    goal_atoms: Optional[List[str]] = typer.Option(
+    goal: list[str] | None = typer.Option(None, "--goal", help="Goal to run (repeatable; default: all)."),
+    goal_atoms: list[str] | None = typer.Option(
         None, "--goal-atoms", metavar="ATOMS",
         help="A goal given as atoms, e.g. \"On(a, place_b), On(c, place_d)\" (repeatable; with no --goal, "
              "only these run): a goal the task set does not name, planned on the grounded models."),
@@ -26,11 +25,11 @@ def run_cmd(
     seed: int = typer.Option(0, "--seed", help="Seed of the scene layout and of the disturbance."),
     disturb: bool = typer.Option(False, "--disturb", help="Undo an effect or move an object once, mid-run, "
                                  "at a seeded moment, to show the reactive BT recovering."),
-    out: Optional[str] = typer.Option(None, "--out", help="Where run.json and the images go (default: "
+    out: str | None = typer.Option(None, "--out", help="Where run.json and the images go (default: "
                                        "SYSTEM_DIR/run/seed-N[-disturb])."),
     sim: str = typer.Option("pybullet", "--sim", help="Simulator."),
-    sim_option: Optional[List[str]] = typer.Option(None, "--sim-option", metavar="KEY=VALUE"),
-    policy_option: Optional[List[str]] = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
+    sim_option: list[str] | None = typer.Option(None, "--sim-option", metavar="KEY=VALUE"),
+    policy_option: list[str] | None = typer.Option(None, "--policy-option", metavar="KEY=VALUE",
                                                       help="Option for the system's policy types (repeatable)."),
     frames: bool = typer.Option(True, "--frames/--no-frames", help="An image at the start of each action."),
     force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-from typing import List, Optional
 
 import typer
 
@@ -15,12 +14,12 @@ def scene_cmd(
     taskset: str = typer.Argument(..., help="A task-set file or the name of a built-in task set."),
     sim: str = typer.Option("pybullet", "--sim", help="The simulator whose scene to describe."),
     as_json: bool = typer.Option(False, "--json", help="Print the description as JSON."),
-    png: Optional[str] = typer.Option(None, "--png", help="Also render the initial scene to this PNG file."),
+    png: str | None = typer.Option(None, "--png", help="Also render the initial scene to this PNG file."),
     lm: str = typer.Option("offline", "--lm", help="A language model that reads the task set beside the "
                            "offline reader (any litellm model string, e.g. openai/gpt-4o); offline: none."),
-    lm_option: Optional[List[str]] = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
+    lm_option: list[str] | None = typer.Option(None, "--lm-option", metavar="KEY=VALUE",
                                                   help="An option of the LM backend (repeatable)."),
-    lm_base_url: Optional[str] = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server."),
+    lm_base_url: str | None = typer.Option(None, "--lm-base-url", help="An OpenAI-compatible server."),
     lm_cache_only: bool = typer.Option(False, "--lm-cache-only", help="Answer from the LM cache only."),
 ) -> None:
     """Each object's kind and the evidence for it, positions and sizes, each arm's reach, each

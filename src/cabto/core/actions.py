@@ -7,7 +7,7 @@ over typed parameters; grounding substitutes objects for the parameters.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 from cabto.core.atoms import NAME_RE, Atom, format_atoms, parse_atoms
 from cabto.core.types import Parameter
@@ -65,7 +65,7 @@ class ActionSchema:
         if not (self.cost >= 0):
             raise ModelError(f"{where}: cost must be a non-negative number, got {self.cost}")
 
-    def ground(self, args: Sequence[str]) -> "GroundAction":
+    def ground(self, args: Sequence[str]) -> GroundAction:
         if len(args) != len(self.parameters):
             raise ModelError(f"action {self.name!r} takes {len(self.parameters)} argument(s), got {len(args)}")
         binding: Mapping[str, str] = {p.name: a for p, a in zip(self.parameters, args)}
@@ -94,7 +94,7 @@ class ActionSchema:
             out["distinct"] = [list(p) for p in sorted(self.distinct)]
         return out
 
-    def with_distinct_parameters(self, types) -> "ActionSchema":
+    def with_distinct_parameters(self, types) -> ActionSchema:
         """This schema with every pair of parameters whose types can hold the same object declared
         distinct: the semantics cabto's consistency check verifies a model under."""
         pairs = set(self.distinct)
@@ -113,7 +113,7 @@ class ActionSchema:
         return all(b[x] != b[y] for x, y in self.distinct)
 
     @classmethod
-    def from_dict(cls, d: Mapping) -> "ActionSchema":
+    def from_dict(cls, d: Mapping) -> ActionSchema:
         """The inverse of :meth:`to_dict`."""
         return cls(d["name"], tuple(Parameter(n, t) for n, t in d.get("parameters", ())),
                    parse_atoms(d.get("pre", ())), parse_atoms(d.get("add", ())), parse_atoms(d.get("del", ())),

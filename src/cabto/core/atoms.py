@@ -8,7 +8,8 @@ Atoms are immutable and hashable; states and conditions are frozensets of them.
 from __future__ import annotations
 
 import re
-from typing import Iterable, Mapping, NamedTuple
+from typing import NamedTuple
+from collections.abc import Iterable, Mapping
 
 from cabto.errors import ModelError
 
@@ -39,7 +40,7 @@ class Atom(NamedTuple):
     def is_ground(self) -> bool:
         return not any(a.startswith("?") for a in self.args)
 
-    def substitute(self, binding: Mapping[str, str]) -> "Atom":
+    def substitute(self, binding: Mapping[str, str]) -> Atom:
         """Replace parameters by the objects ``binding`` maps them to."""
         return Atom(self.predicate, tuple(binding.get(a, a) for a in self.args))
 

@@ -7,7 +7,8 @@ from dataclasses import dataclass, field
 from enum import Enum
 from functools import cached_property
 from types import MappingProxyType
-from typing import Any, Iterable, Mapping
+from typing import Any
+from collections.abc import Iterable, Mapping
 
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import NAME_RE, Atom
@@ -69,7 +70,7 @@ class Domain:
     def uses_costs(self) -> bool:
         return any(s.cost != 1.0 for s in self.schemas)
 
-    def validate(self) -> "Domain":
+    def validate(self) -> Domain:
         vocab = self.vocabulary
         for s in self.schemas:
             s.validate(vocab)
@@ -102,7 +103,7 @@ class Task:
     def __hash__(self) -> int:
         return hash(self._key())
 
-    def validate(self, domain: Domain) -> "Task":
+    def validate(self, domain: Domain) -> Task:
         vocab = domain.vocabulary.with_objects(self.objects)
         _check_ground(vocab, self.init, f"task {self.name!r} init")
         _check_ground(vocab, self.goal, f"task {self.name!r} goal")
@@ -172,7 +173,7 @@ class TaskSet:
     def scene_json(self) -> str:
         return json.dumps(self.scene_dict(), sort_keys=True)
 
-    def validate(self) -> "TaskSet":
+    def validate(self) -> TaskSet:
         if not NAME_RE.match(self.name):
             raise ModelError(f"task set name {self.name!r} is not a valid name")
         vocab = self.vocabulary  # checks predicates and objects

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Iterable, Mapping
+from collections.abc import Iterable, Mapping
 
 from cabto.errors import ModelError
 
@@ -42,7 +42,7 @@ class TypeHierarchy:
                     raise ModelError(f"type {name!r}: the type hierarchy has a cycle")
 
     @classmethod
-    def from_mapping(cls, parents: Mapping[str, str | None]) -> "TypeHierarchy":
+    def from_mapping(cls, parents: Mapping[str, str | None]) -> TypeHierarchy:
         return cls(tuple((n, p or ROOT_TYPE) for n, p in parents.items()))
 
     @cached_property

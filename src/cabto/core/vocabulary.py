@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Iterable
+from collections.abc import Iterable
 
 from cabto.core.atoms import NAME_RE, Atom
 from cabto.core.types import Object, Parameter, Predicate, TypeHierarchy
@@ -48,7 +48,7 @@ class Vocabulary:
     def object_map(self) -> dict[str, Object]:
         return {o.name: o for o in self.objects}
 
-    def with_objects(self, objects: Iterable[Object]) -> "Vocabulary":
+    def with_objects(self, objects: Iterable[Object]) -> Vocabulary:
         merged = dict(self.object_map)
         for o in objects:
             if o.name in merged and merged[o.name].type != o.type:

@@ -30,7 +30,8 @@ import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
@@ -210,7 +211,7 @@ class Bench:
                     elif not ctx.outcomes:
                         done[i] = True  # no start: more attempts cannot help
         rows: dict[tuple, dict] = {}
-        for i, (m, pt_name, skill, k) in enumerate(jobs):
+        for i, (m, pt_name, skill, _k) in enumerate(jobs):
             r = rows.setdefault((m.name, pt_name), {"action": m.name, "policy_type": pt_name, "skill": skill.name,
                                                     "trials": 0, "first": 0, "within": 0, "attempts": []})
             r["trials"] += 1

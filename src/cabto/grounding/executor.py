@@ -38,7 +38,8 @@ from collections import deque
 from contextlib import contextmanager
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from typing import Any, Callable, Sequence
+from typing import Any
+from collections.abc import Callable, Sequence
 
 from cabto.errors import CabtoError, Stopped
 from cabto.grounding.reaper import Reaper
@@ -64,7 +65,7 @@ class Executor(ABC):
     def map(self, units: Sequence[Any], on_result: OnResult | None = None) -> list[Any]:
         """Run ``units``; call ``on_result(index, result)`` as each completes."""
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 (a no-op default: an executor with no workers has nothing to free)
         """Free the workers."""
 
     def stats(self) -> dict:

@@ -140,7 +140,8 @@ def derive_seed(*parts: Any) -> int:
 
 def skill_of(model: ActionSchema, skills: dict[str, tuple[str, Skill]]) -> tuple[str, Skill] | None:
     """The (policy type, skill) that realizes ``model``: named in its description as ``skill: NAME``
-    (see :func:`cabto.core.system.policy_call`), or else the skill whose name is the longest prefix of the model's name (``PickFromPlace`` -> pick)."""
+    (see :func:`cabto.core.system.policy_call`), or else the skill whose name is the longest prefix
+    of the model's name (``PickFromPlace`` -> pick)."""
     name, _ = policy_call(model)
     if name in skills:
         return skills[name]
@@ -386,7 +387,7 @@ class Cabto:
         attempts count too: a check that passes because its five starts missed the table where every
         earlier attempt failed is confirmed there. Returns model key -> the merged context."""
         units, owners = [], []
-        for (m, depth, key, n, policy), ctx in zip(meta, results):
+        for (m, _depth, key, n, policy), ctx in zip(meta, results):
             if not ctx.outcomes or ctx.failure or ctx.rate < self.cfg.min_rate:
                 continue
             earlier = [o for c in history.get(key, ()) for o in c.outcomes] + self._inherited.get(key, [])

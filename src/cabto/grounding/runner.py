@@ -13,7 +13,8 @@ atoms, counted), so that a run which learns nothing says why.
 from __future__ import annotations
 
 from collections import Counter
-from typing import Any, Callable, Sequence
+from typing import Any
+from collections.abc import Callable, Sequence
 
 from cabto.grounding.executor import Executor
 from cabto.grounding.journal import Journal

@@ -62,7 +62,7 @@ class GroundingSettings(BaseModel):
     plugins: tuple[str, ...] = Field((), description="extra plugins as module:attribute")
 
     @classmethod
-    def make(cls, config: GroundingConfig | None = None, **fields: Any) -> "GroundingSettings":
+    def make(cls, config: GroundingConfig | None = None, **fields: Any) -> GroundingSettings:
         """Settings from keyword fields (and a loop :class:`GroundingConfig`, whose fields they
         override); a bad value is one clear error naming the field."""
         values = {**(config.as_dict() if config is not None else {}), **fields}

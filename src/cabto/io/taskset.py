@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Any, Optional, Union
+from typing import Any
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
@@ -49,13 +49,13 @@ class GeometrySpec(BaseModel):
     entry of the ``scene: geometry:`` hint."""
 
     model_config = ConfigDict(extra="forbid")
-    size: Optional[Union[float, list[float]]] = Field(
+    size: float | list[float] | None = Field(
         None, description="Its size for simulators: [x, y, z] extents in metres, or one number for a cube; "
         "without it a nominal size from its kind and words.")
-    colour: Optional[Union[str, list[float]]] = Field(
+    colour: str | list[float] | None = Field(
         None, description="Its colour: a name (red, green, blue, yellow, orange, purple, white, black, brown, "
         "grey, pink) or [r, g, b] in 0..1.")
-    position: Optional[list[float]] = Field(
+    position: list[float] | None = Field(
         None, description="Where it stands: [x, y] in metres in the simulator's world frame (the first arm's "
         "base at the origin, x away from it over the table); the height follows from what it stands on. "
         "On the mobile platform a table's or fixture's position is its station.")
@@ -82,7 +82,7 @@ class ObjectSpec(GeometrySpec):
     model_config = ConfigDict(extra="forbid")
     type: str = Field(description="The object's type (declared under `types`, or `object`).")
     description: str = Field("", description="A short natural-language description, for LM prompts.")
-    kind: Optional[Kind] = Field(None, description="What the object is physically, for simulators: arm, surface, "
+    kind: Kind | None = Field(None, description="What the object is physically, for simulators: arm, surface, "
                                  "place, item, box, vessel, door, drawer, appliance or switch. Without it the "
                                  "kind is inferred from the type, name, description and the atoms (`cabto scene` "
                                  "shows how); a declared kind always wins.")
@@ -94,7 +94,7 @@ class PredicateSpec(BaseModel):
     model_config = ConfigDict(extra="forbid")
     args: list[str] = Field(default_factory=list, description="The argument types, in order.")
     meaning: str = Field("", description="What the predicate means, in one line.")
-    role: Optional[Union[str, dict[str, list[str]]]] = Field(
+    role: str | dict[str, list[str]] | None = Field(
         None, description="What the predicate means physically, for simulators: on, in, holding, handempty, clear, "
         "empty, full, halffull, open, closed, switchedon, switchedoff, or none (a scene constant); 'not ROLE' "
         "for its negation. A relation may say what each argument is: {on: [thing, support]}, {on: [support, "
@@ -248,10 +248,10 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
                            "(leave out what does not)", path + (i,))
             negative = m is not None
             body = (m.group(1) or m.group(2)).strip() if m else t
-            a = at(path + (i,), lambda: parse_atom(body))
+            a = at(path + (i,), lambda body=body: parse_atom(body))
             if not a.is_ground:
                 raise fail(f"atom {a}: parameters ('?x') are not allowed here", path + (i,))
-            at(path + (i,), lambda: vocab.check_atom(a, where))
+            at(path + (i,), lambda a=a: vocab.check_atom(a, where))
             (negated.add(a) if negative else out.add(a))
         return frozenset(out)
 

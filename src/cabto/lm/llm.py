@@ -48,7 +48,8 @@ import os
 import re
 import time
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 from cabto.core.actions import ActionSchema
 from cabto.core.system import PolicyRef

@@ -252,7 +252,7 @@ def _specialize(model: ActionSchema, contexts, shown=()) -> list[ActionSchema] |
     constant. ``shown``: consistent starts of weaker policies, counted for their objects too."""
     runs = [o for ctx in contexts for o in ctx.outcomes] + list(shown)
     best = None
-    for i, p in enumerate(model.parameters):
+    for i, _p in enumerate(model.parameters):
         by_obj: dict[str, list[bool]] = {}
         for o in runs:
             by_obj.setdefault(o.args[i], []).append(o.consistent)
@@ -271,7 +271,7 @@ def _specialize(model: ActionSchema, contexts, shown=()) -> list[ActionSchema] |
     out = []
     for obj in good:
         binding = {name: obj}
-        sub = lambda atoms: frozenset(a.substitute(binding) for a in atoms)  # noqa: E731
+        sub = lambda atoms, binding=binding: frozenset(a.substitute(binding) for a in atoms)  # noqa: E731
         params = tuple(q for q in model.parameters if q.name != name)
         desc = f"skill: {skill}({', '.join(binding.get(a, a) for a in call)})" if skill else model.description
         out.append(replace(model, name=f"{model.name}_{obj}", parameters=params, pre=sub(model.pre),

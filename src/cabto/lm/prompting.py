@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import string
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -13,7 +13,7 @@ PROMPT_VERSION = "v1"
 PROMPTS = Path(__file__).with_name("prompts")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _template(name: str) -> string.Template:
     return string.Template((PROMPTS / f"{name}.{PROMPT_VERSION}.md").read_text(encoding="utf-8"))
 

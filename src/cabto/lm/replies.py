@@ -225,7 +225,7 @@ def parse_program(text: str, skill: Skill) -> str:
 def _reading_models():
     """The pydantic models of a scene-reading reply, built from the reading's own types (kinds,
     roles, size classes), so that the JSON Schema the prompt shows is the one replies are held to."""
-    from typing import Literal, Optional
+    from typing import Literal
 
     from cabto.scene.english import ROLES
     from cabto.scene.kind import Kind
@@ -238,14 +238,14 @@ def _reading_models():
     class ObjectReply(BaseModel):
         model_config = ConfigDict(extra="forbid")
         kind: kinds = Field(description="What the object is physically.")
-        size: Optional[sizes] = Field(None, description="Its size class, or null for the usual size of its kind.")
+        size: sizes | None = Field(None, description="Its size class, or null for the usual size of its kind.")
         reason: str = Field("", description="One line: why.")
 
     class PredicateReply(BaseModel):
         model_config = ConfigDict(extra="forbid")
         role: roles = Field(description="The physical relation or state it names, or none (a fact that never "
                                          "changes, e.g. what can go where).")
-        arguments: Optional[list[str]] = Field(
+        arguments: list[str] | None = Field(
             None, description="For on, in and holding of two arguments: what each argument is, in order, "
             "e.g. [thing, support], [support, thing], [thing, container], [arm, thing], [thing, arm].")
         negated: bool = Field(False, description="True when it holds exactly when the role does not "

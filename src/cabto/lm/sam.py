@@ -28,7 +28,7 @@ import random
 import re
 from collections import Counter
 from dataclasses import dataclass, field
-from typing import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
@@ -51,7 +51,7 @@ def atom_key(atoms: Iterable[Atom]) -> tuple[str, ...]:
     return tuple(sorted(map(str, atoms)))
 
 
-def _order(g: "Group") -> tuple:
+def _order(g: Group) -> tuple:
     return (g.skill, g.typing, atom_key(g.add), atom_key(g.delete))
 
 

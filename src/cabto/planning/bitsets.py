@@ -4,7 +4,7 @@ mutexes. (Moved out of :mod:`cabto.planning.expansion`, which re-exports them.)"
 
 from __future__ import annotations
 
-from typing import Iterator
+from collections.abc import Iterator
 
 from cabto.core import Atom
 

@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import time
 from collections import deque
-from typing import Literal, Sequence
+from typing import Literal
+from collections.abc import Sequence
 
 from cabto.core import GroundAction
 from cabto.planning.bitsets import AtomIndex, SubsetIndex, adders_index, candidates

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Iterator
+from collections.abc import Iterator
 
 from cabto.core import ROOT_TYPE, ActionSchema, Atom, Domain, GroundAction, Object, Task
 

@@ -15,7 +15,8 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Iterator, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+from collections.abc import Iterator, Mapping, Sequence
 
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
@@ -104,7 +105,7 @@ class UnrealizableState(Exception):
                           + (f" ({atoms})" if atoms else "") + (f"; {hint}" if hint else ""), file=file, field="init")
 
 
-def check_state_vocabulary(taskset: "TaskSet", state) -> None:
+def check_state_vocabulary(taskset: TaskSet, state) -> None:
     """Raise :class:`UnrealizableState` for atoms of ``state`` that the task set cannot express
     (what every simulator's ``reset`` checks first)."""
     bad = taskset.vocabulary.invalid_atoms(state)
@@ -129,10 +130,10 @@ class Simulator(ABC):
     steps_per_second: int = 240
 
     @abstractmethod
-    def load(self, taskset: "TaskSet", seed: int = 0) -> None:
+    def load(self, taskset: TaskSet, seed: int = 0) -> None:
         """Build the scene of ``taskset``, deterministically for ``seed``."""
 
-    def fresh(self, render: bool = False) -> None:
+    def fresh(self, render: bool = False) -> None:  # noqa: B027 (optional: a no-op where nothing lingers)
         """Start over from the scene :meth:`load` built, forgetting everything earlier work left
         behind, including state a ``reset`` does not restore. Called before every unit of
         grounding work, so that a unit's result depends on the unit alone; the unit resets before
@@ -151,7 +152,7 @@ class Simulator(ABC):
         :class:`UnrealizableState` naming the atoms that cannot be realized."""
 
     @abstractmethod
-    def sample_state(self, required: frozenset[Atom], rng: "random.Random") -> frozenset[Atom]:
+    def sample_state(self, required: frozenset[Atom], rng: random.Random) -> frozenset[Atom]:
         """A realizable state (a set of observable atoms) that includes ``required``,
         varied by ``rng``; raises :class:`UnrealizableState` if there is none."""
 
@@ -172,7 +173,7 @@ class Simulator(ABC):
     def close(self) -> None:
         """Free the simulator's resources; it may not be used afterwards."""
 
-    def describe(self, taskset: "TaskSet") -> dict:
+    def describe(self, taskset: TaskSet) -> dict:
         """What the simulator will build for ``taskset``, before anything runs (``cabto scene``):
         ``objects`` (name -> kind, evidence, confidence and, where known, position and size),
         ``arms`` (name -> the surfaces it reaches), ``predicates`` (name -> the role it is observed
@@ -214,13 +215,13 @@ class Simulator(ABC):
             "warnings": scene_warnings(taskset, kinds),
         }
 
-    def jitter(self, rng: "random.Random") -> bool:
+    def jitter(self, rng: random.Random) -> bool:
         """Vary the layout a little (objects nudged) without changing any observed atom, so that a
         deployment starts from a seeded variant of the state; ``True`` if anything moved. The
         default moves nothing."""
         return False
 
-    def robot(self) -> "Robot | None":
+    def robot(self) -> Robot | None:
         """The motion-and-perception API of the loaded scene (:class:`cabto.plugins.robot.Robot`),
         through which the scripted, keypoint and VLA policy types move the robot; ``None`` (the
         default) when the simulator offers none. A simulator that offers it lists the ``"robot"``
@@ -241,11 +242,11 @@ class PolicyType(ABC):
         return self.requires <= frozenset(getattr(sim, "capabilities", frozenset()))
 
     @abstractmethod
-    def skills(self, taskset: "TaskSet") -> list[Skill]:
+    def skills(self, taskset: TaskSet) -> list[Skill]:
         """The skill catalogue for ``taskset``: the skills a model proposer may use."""
 
     @abstractmethod
-    def sample(self, skill: Skill, rng: "random.Random",
+    def sample(self, skill: Skill, rng: random.Random,
                feedback: Sequence[Any] = ()) -> PolicyRef:
         """A policy for ``skill`` (hyperparameters drawn by ``rng``), given the
         execution contexts of earlier failed attempts in ``feedback``."""
@@ -309,9 +310,9 @@ class ProposalRequest:
     the same order, for proposers that learn models from interaction.
     """
 
-    taskset: "TaskSet"
+    taskset: TaskSet
     skills: tuple[Skill, ...]
-    feedback: Mapping[str, "PlanningContext"] = field(default_factory=dict)
+    feedback: Mapping[str, PlanningContext] = field(default_factory=dict)
     previous: tuple[ActionSchema, ...] = ()
     explore: Any = None
     #: For each skill, the policy type whose default policy a probe of it runs.
@@ -322,7 +323,7 @@ class ProposalRequest:
 class PolicyRequest:
     """What a policy sampler is given: a model, the skill to realize it, and contexts."""
 
-    taskset: "TaskSet"
+    taskset: TaskSet
     model: ActionSchema
     skill: Skill
     policy_type: str
@@ -333,12 +334,12 @@ class PolicyRequest:
 class RefinementRequest:
     """What cross-level refinement is given: a model no policy satisfied, and both contexts."""
 
-    taskset: "TaskSet"
+    taskset: TaskSet
     model: ActionSchema
     models: tuple[ActionSchema, ...]
     execution: tuple[Any, ...] = ()
-    planning: Mapping[str, "PlanningContext"] = field(default_factory=dict)
-    skill: "Skill | None" = None
+    planning: Mapping[str, PlanningContext] = field(default_factory=dict)
+    skill: Skill | None = None
     explore: Any = None
 
 
@@ -357,7 +358,7 @@ class ReadingRequest:
     """Asks a backend for its reading of a task set (:meth:`LMBackend.read_taskset`):
     ``contradictions`` are what the atoms said against its previous reading, when it is asked again."""
 
-    taskset: "TaskSet"
+    taskset: TaskSet
     contradictions: tuple[str, ...] = ()
 
 
@@ -380,7 +381,7 @@ class LMBackend(ABC):
         """A policy for the model, or ``None`` to let the policy type sample one."""
 
     @abstractmethod
-    def refine_model(self, request: RefinementRequest) -> "ActionSchema | list[ActionSchema] | None":
+    def refine_model(self, request: RefinementRequest) -> ActionSchema | list[ActionSchema] | None:
         """A corrected model (it keeps the model's name), a list of specializations (each with its own
         name, e.g. one per object a parameter may take), or ``None`` when the backend has no better one."""
 
@@ -400,9 +401,9 @@ class PlanOutcome:
     """What a planner returns for one task."""
 
     status: str  # "solved", "unsolvable", "limit reached", or a planner's own word
-    tree: "Node | None" = None
+    tree: Node | None = None
     expanded: int | None = None
-    context: "PlanningContext | None" = None
+    context: PlanningContext | None = None
     method: str = ""  # how it was found, when a planner has several routes (``auto``)
     note: str = ""
 
@@ -415,7 +416,7 @@ class Planner(ABC):
     """A BT planner: a task in, a BT (or a reason there is none) out."""
 
     @abstractmethod
-    def plan(self, domain: "Domain", task: "Task", *, time_limit: float | None = None,
+    def plan(self, domain: Domain, task: Task, *, time_limit: float | None = None,
              max_expanded: int | None = None, full_tree: bool = False) -> PlanOutcome:
         """Plan a BT that reaches ``task.goal`` from ``task.init``."""
 
@@ -427,7 +428,7 @@ class Exporter(ABC):
     suffix: str = ""
 
     @abstractmethod
-    def export(self, name: str, tree: "Node", domain: "Domain") -> str:
+    def export(self, name: str, tree: Node, domain: Domain) -> str:
         """The text of ``tree`` (the BT of goal ``name``) in this format."""
 
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from contextlib import AbstractContextManager
-from typing import Iterator, Mapping
+from collections.abc import Iterator, Mapping
 
 Point = tuple[float, float, float]
 
@@ -147,6 +147,6 @@ class Robot(ABC):
         """Within the block, a motion that would take the world past ``max_steps`` steps raises
         PolicyFailure."""
 
-    def recover(self) -> None:
+    def recover(self) -> None:  # noqa: B027 (optional: the documented default does nothing)
         """Put the world back in the symbolic state it is observed in, settled (after a policy's
         worker was killed halfway through a motion). The default does nothing."""

@@ -26,7 +26,8 @@ import math
 import random
 import string
 from dataclasses import replace
-from typing import Any, Iterator
+from typing import Any
+from collections.abc import Iterator
 
 from cabto.core.system import PolicyRef
 from cabto.plugins.interfaces import HyperParameter, PolicyFailure, PolicyType, Skill

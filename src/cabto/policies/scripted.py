@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import replace
-from typing import Iterator
+from collections.abc import Iterator
 
 from cabto.core.atoms import Atom
 from cabto.core.system import PolicyRef

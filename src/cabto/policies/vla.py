@@ -21,7 +21,7 @@ import math
 import random
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field, replace
-from typing import Iterator
+from collections.abc import Iterator
 
 from cabto.core.system import PolicyRef
 from cabto.errors import CabtoError
@@ -74,7 +74,7 @@ class VLAModel(ABC):
     def act(self, observation: VLAObservation) -> ActionChunk:
         """The next actions for ``observation``."""
 
-    def reset(self, instruction: str, seed: int) -> None:
+    def reset(self, instruction: str, seed: int) -> None:  # noqa: B027 (optional: for models with memory)
         """Called before each execution (a model with memory clears it here)."""
 
 

@@ -59,7 +59,7 @@ ON_PREPS = frozenset({"on", "onto", "upon", "atop", "over", "across", "astride"}
 #: Phrases that mean "on" (grammar).
 ON_PHRASES = (("on", "top", "of"), ("on", "top"), ("up", "on"), ("resting", "on"))
 #: Prepositions that put the support as the subject: "the saucer under the cup" (grammar).
-UNDER_PREPS = frozenset({"under", "beneath", "below", "underneath", "underneath"})
+UNDER_PREPS = frozenset({"under", "beneath", "below", "underneath"})
 #: Passive verbs whose subject is the support or container: "the mat is covered by the kettle",
 #: "the square is occupied by the pawn" (thesaurus of "cover", "occupy", "top").
 GROUND_PASSIVE_VERBS = frozenset({"cover", "top", "occupy", "weigh", "crown", "cap", "stack", "pile", "load",
@@ -82,7 +82,7 @@ NEAR_PREPS = frozenset({"beside", "by", "near", "alongside", "before", "facing",
 BESIDE_WORDS = frozenset({"beside", "next", "alongside", "adjacent", "abut", "neighbour", "neighbor", "nextto"})
 #: Verbs of position whose subject is what rests (verbs of position, thesaurus).
 REST_VERBS = frozenset({"rest", "stand", "sit", "lie", "lay", "perch", "set", "place", "put", "position", "balance",
-                        "mount", "seat", "lodge", "park", "sit", "stack", "pile", "settle", "land", "hang",
+                        "mount", "seat", "lodge", "park", "stack", "pile", "settle", "land", "hang",
                         "stay", "remain", "wait", "be", "tuck", "stow", "store", "keep", "file", "pack", "nest",
                         "slot", "drop", "load", "house", "shelve", "leave", "locate", "situate", "station",
                         "deposit", "arrange", "lean", "prop", "bed"})
@@ -145,7 +145,7 @@ ON_STATE_WORDS = frozenset({"run", "operate", "active", "activate", "lit", "glow
                             "live", "start", "enable", "engage", "work", "function", "hum", "buzz", "spin",
                             "shine", "beam", "blaze", "burn", "fire", "ignite", "power", "powered", "operational",
                             "operating", "alight", "illuminated", "illuminate", "running", "ablaze", "aglow",
-                            "kindle", "ignite", "ignited"})
+                            "kindle", "ignited"})
 #: Being switched off (thesaurus of "off", "stopped").
 OFF_STATE_WORDS = frozenset({"stop", "inactive", "deactivate", "dark", "disable", "dormant", "standby", "halt",
                              "unpowered", "unlit", "extinguish", "extinguished", "dead", "cold", "idle", "paused",

@@ -16,7 +16,7 @@ and every file it writes, sees the task set's own order.
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Iterable
+from collections.abc import Iterable
 
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet

@@ -16,7 +16,8 @@ import dataclasses
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
+from collections.abc import Sequence
 
 from cabto.core import ROOT_TYPE, ActionSchema, Atom, Domain, Object, Parameter, Predicate, Task, TypeHierarchy
 from cabto.errors import CabtoError, InputError, UnsupportedError
@@ -72,7 +73,7 @@ def domain_name_of_problem(text: str) -> str | None:
     return m.group(1).lower() if m else None
 
 
-def _types_of(pb: "upm.Problem") -> TypeHierarchy:
+def _types_of(pb: upm.Problem) -> TypeHierarchy:
     parents: list[tuple[str, str]] = []
     for t in pb.user_types:
         if t.name == ROOT_TYPE:
@@ -124,7 +125,7 @@ def _is_total_cost(fluent: Any, reqs: set[str]) -> bool:
     return ":action-costs" in reqs and fluent.name == "total-cost" and fluent.arity == 0
 
 
-def _schemas_of(pb: "upm.Problem", reqs: set[str], file: str) -> tuple[ActionSchema, ...]:
+def _schemas_of(pb: upm.Problem, reqs: set[str], file: str) -> tuple[ActionSchema, ...]:
     from unified_planning.model import InstantaneousAction
     from unified_planning.model.metrics import MinimizeActionCosts
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from collections import OrderedDict
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
+from collections.abc import Iterable
 
 from cabto.core import ROOT_TYPE, Atom, Domain, Task
 from cabto.io.pddl.up_adapter import declare_user_type, drop_object_self_subtype, rename_header, up_env, writer
@@ -13,7 +14,7 @@ if TYPE_CHECKING:  # pragma: no cover
     import unified_planning.model as upm
 
 
-def to_up_problem(domain: Domain, task: Task | None = None) -> "upm.Problem":
+def to_up_problem(domain: Domain, task: Task | None = None) -> upm.Problem:
     """Build a unified-planning Problem for ``domain`` (and ``task`` if given)."""
     env = up_env()
     from unified_planning.model import Fluent, InstantaneousAction, Object as UPObject, Problem
@@ -57,7 +58,7 @@ def to_up_problem(domain: Domain, task: Task | None = None) -> "upm.Problem":
         act = InstantaneousAction(s.name, OrderedDict((p.name.lstrip("?"), param_type(p.type)) for p in s.parameters), env)
         params = {"?" + p.name: p for p in act.parameters}
 
-        def fx(a: Atom):
+        def fx(a: Atom, params=params):
             return fluents[a.predicate](*[params[x] if x.startswith("?") else objects[x] for x in a.args])
 
         for a in sorted(s.pre):

@@ -4,7 +4,7 @@ relation of two (see :func:`read_clause`)."""
 from __future__ import annotations
 
 import re
-from typing import Sequence
+from collections.abc import Sequence
 
 from cabto.scene import lexicon as L
 from cabto.scene.english.words import (NEGATABLE, Clause, Cue, Negation, is_verb, lemmas, mention_positions, order_of,

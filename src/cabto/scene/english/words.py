@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Sequence
+from collections.abc import Sequence
 
 from cabto.scene import lexicon as L
 
@@ -120,7 +120,7 @@ def tokens(text: str) -> list[Token]:
     text = re.sub(r"'s?\b", " ", text)
     out = []
     found = re.findall(r"\?[a-z0-9_]+|[a-z]+", text.replace("-", " "))
-    for w in [part for w in found for part in split_compound(w)]:
+    for w in [part for word in found for part in split_compound(word)]:
         ls = lemmas(w)
         neg = None
         if not (ls & _STATE_LISTS or w in _STATE_LISTS):

@@ -4,7 +4,7 @@ initial state and goals under it (placements, who holds, what is functional, wha
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Iterable
+from collections.abc import Iterable
 
 from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 from cabto.core.tasks import Platform
 from cabto.core.types import ROOT_TYPE
@@ -241,10 +242,10 @@ def kind_words(w, n, r):
     for lex, ws, kind, why in checks:  # its name and type first, then its description, then compounds
         if ws & lex:
             return kind, Confidence.GUESS, f"{why} ({_said(ws, lex)}), and no atom says what it does"
-    for lex, _, kind, why in checks:
+    for lex, _, kind, _why in checks:
         if described & lex:
             return kind, Confidence.GUESS, f"described as such ({_said(described, lex)}), and no atom says what it does"
-    for lex, _, kind, why in checks:
+    for lex, _, kind, _why in checks:
         heads = _compound_head(described, lex)
         if heads:
             return kind, Confidence.GUESS, f"its words end in {', '.join(sorted(heads))}, and no atom says what it does"

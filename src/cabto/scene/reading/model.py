@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from enum import IntEnum
 from types import MappingProxyType
-from typing import Mapping
+from collections.abc import Mapping
 
 from cabto.errors import InputError
 from cabto.scene.english import COMPLEMENT
@@ -164,7 +164,7 @@ class SceneReading:
             more = f" (and {len(blocking) - 1} more: {'; '.join(str(b) for b in blocking[1:3])})" if len(blocking) > 1 else ""
             raise InputError(f"{q}{more}", file=file, field=q.field)
 
-    def canonical(self) -> "SceneReading":
+    def canonical(self) -> SceneReading:
         """This reading for the task set with its support-first relations turned round."""
         return replace(self, predicates=MappingProxyType({
             n: replace(p, support_first=False) if p.role in PARTS else p for n, p in self.predicates.items()}))

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Callable
+from collections.abc import Callable
 
 from cabto.scene.english import COMPLEMENT, Cue, read_clause, split_name
 from cabto.scene.kind import Kind

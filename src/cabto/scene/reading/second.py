@@ -24,7 +24,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
-from typing import Any, Mapping
+from typing import Any
+from collections.abc import Mapping
 
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError
@@ -376,7 +377,7 @@ def contradictions(ts: TaskSet, proposal: ReadingProposal, take: set[str],
             out.append(Contradiction(f"a goal moves {n}, but it is read as {_a(kinds[n])}, which stays put",
                                      lm(f"objects.{n}", *along)))
     # Complementary states are never said of one object at once.
-    for i, st in enumerate(w.states):
+    for st in w.states:
         said: dict[tuple[str, str], str] = {}
         for a in sorted(st):
             p = reading.predicates.get(a.predicate)

@@ -155,7 +155,7 @@ class Arrangement:
                 door[a.args[0]] = role
             elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
                 on[a.args[0]] = role == "switchedon"
-        for kind, table in (("door", door), ("switch", on)):
+        for kind, _table in (("door", door), ("switch", on)):
             for a in sorted(state):
                 r = roles.get(a.predicate)
                 if not a.args or not ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or

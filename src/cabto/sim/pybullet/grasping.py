@@ -8,7 +8,7 @@ action model is for the consistency check to observe.
 from __future__ import annotations
 
 import math
-from typing import Iterator
+from collections.abc import Iterator
 
 import pybullet as p
 

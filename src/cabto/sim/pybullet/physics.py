@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import zlib
 import struct
-from typing import Iterator
+from collections.abc import Iterator
 
 import pybullet as p
 import pybullet_data

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from contextlib import contextmanager
-from typing import Iterator, Mapping
+from collections.abc import Iterator, Mapping
 
 import pybullet as p
 

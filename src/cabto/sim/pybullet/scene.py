@@ -444,7 +444,7 @@ def _lay_out_stations(ts, spec: SceneSpec, kinds, tables: list[str], scene, geo)
     hinted = scene.get("stations", {}) or {}
     stations = tables + [n for n, k in kinds.items() if k in FIXTURES]
     free = [n for n in stations if n not in hinted]
-    for i, n in enumerate(stations):
+    for _i, n in enumerate(stations):
         if n in hinted:
             x, y = (float(v) for v in hinted[n])
         else:
