@@ -418,3 +418,37 @@ def test_a_held_out_problem_written_for_another_system_imports_and_grounds(cli, 
     code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
     assert code == 0, err
     assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
+
+
+HELD_OUT_12 = Path(__file__).resolve().parent / "data" / "pddl_heldout12"
+#: What stops each of the second round (10-12 objects) before simulation, measured when they came
+#: in: a strict xfail, so that a change that makes one build says so and moves it to the test above.
+WHY_NOT_YET = {
+    # three of four: the floor is a station, not the ground plane, so furniture onfloor is built on it
+    "garage_tidy": "the cabinet stands onfloor: it is laid on the floor station as a chest, with no room there",
+    "nursery_cleanup": "the dresser stands onfloor: built as a 16 x 18 cm shelf on the floor, no room for two things",
+    "laundry_sort": "dual-arm with one agent object: the reading finds one arm (and names the floor to declare)",
+    "pantry_restock": "the counter stands onfloor: built as a 16 x 18 cm shelf on the floor, no room for six things",
+}
+
+
+def _held_out_12():
+    import yaml
+
+    platforms = yaml.safe_load((HELD_OUT_12 / "platforms.yaml").read_text())
+    assert platforms and set(platforms) == set(WHY_NOT_YET), "the second round's problems and reasons disagree"
+    return [pytest.param(n, p, marks=pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}"), id=n)
+            for n, p in sorted(platforms.items())]
+
+
+@pytest.mark.parametrize("name, platform", _held_out_12())
+def test_a_held_out_problem_of_a_dozen_objects_imports_and_its_scene_builds(cli, tmp_path, name, platform):
+    """The second round of held-out problems (a helper that had read neither src/ nor tests/data,
+    10-12 objects, untyped predicates, no hand predicate, the robot and the floor as objects): each
+    imports, and its initial scene builds (``cabto scene`` builds it as ``ground`` would)."""
+    out = tmp_path / f"{name}.yaml"
+    code, _, err = cli("import", "pddl", HELD_OUT_12 / f"{name}_domain.pddl", HELD_OUT_12 / f"{name}_problem.pddl",
+                       "--out", out, "--platform", platform)
+    assert code == 0, err
+    code, _, err = cli("scene", out)
+    assert code == 0, err
