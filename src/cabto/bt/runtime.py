@@ -13,10 +13,13 @@
 
 from __future__ import annotations
 
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence, Status
 from cabto.core import Atom, GroundAction
+
+if TYPE_CHECKING:  # pragma: no cover
+    import py_trees
 
 
 class Environment(Protocol):
@@ -45,7 +48,7 @@ class SymbolicEnvironment:
         self.preempted.append(action)
 
 
-def to_py_trees(tree: Node, world: Environment | None):
+def to_py_trees(tree: Node, world: Environment | None) -> py_trees.behaviour.Behaviour:
     import py_trees
     from py_trees.common import Status as S
 
@@ -56,7 +59,7 @@ def to_py_trees(tree: Node, world: Environment | None):
             super().__init__(name=str(cond))
             self.cond = cond
 
-        def update(self):
+        def update(self) -> S:
             return S.SUCCESS if world is not None and self.cond.atoms <= world.state else S.FAILURE
 
     class ActionLeaf(py_trees.behaviour.Behaviour):
@@ -64,16 +67,16 @@ def to_py_trees(tree: Node, world: Environment | None):
             super().__init__(name=str(act))
             self.action = act.action
 
-        def update(self):
+        def update(self) -> S:
             if world is None or not self.action.applicable(world.state):
                 return S.FAILURE
             return conv[world.step(self.action)]
 
-        def terminate(self, new_status):
+        def terminate(self, new_status: S) -> None:
             if new_status == S.INVALID and world is not None and self.status == S.RUNNING:
                 world.preempt(self.action)
 
-    def rec(n: Node):
+    def rec(n: Node) -> py_trees.behaviour.Behaviour:
         if isinstance(n, Condition):
             return ConditionLeaf(n)
         if isinstance(n, Action):

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 from cabto.core.atoms import NAME_RE, Atom, format_atoms, parse_atoms
-from cabto.core.types import Parameter
+from cabto.core.types import Parameter, TypeHierarchy
 from cabto.core.vocabulary import Vocabulary
 from cabto.errors import ModelError
 
@@ -80,9 +81,9 @@ class ActionSchema:
     def signature(self) -> str:
         return f"{self.name}({', '.join(p.name for p in self.parameters)})"
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         """A JSON-ready form with atoms as canonical (sorted) strings."""
-        out = {"name": self.name, "parameters": [[p.name, p.type] for p in self.parameters],
+        out: dict[str, Any] = {"name": self.name, "parameters": [[p.name, p.type] for p in self.parameters],
                "pre": format_atoms(self.pre), "add": format_atoms(self.add), "del": format_atoms(self.delete)}
         if self.neg_pre:
             out["neg_pre"] = format_atoms(self.neg_pre)
@@ -94,7 +95,7 @@ class ActionSchema:
             out["distinct"] = [list(p) for p in sorted(self.distinct)]
         return out
 
-    def with_distinct_parameters(self, types) -> ActionSchema:
+    def with_distinct_parameters(self, types: TypeHierarchy) -> ActionSchema:
         """This schema with every pair of parameters whose types can hold the same object declared
         distinct: the semantics cabto's consistency check verifies a model under."""
         pairs = set(self.distinct)
@@ -113,7 +114,7 @@ class ActionSchema:
         return all(b[x] != b[y] for x, y in self.distinct)
 
     @classmethod
-    def from_dict(cls, d: Mapping) -> ActionSchema:
+    def from_dict(cls, d: Mapping[str, Any]) -> ActionSchema:
         """The inverse of :meth:`to_dict`."""
         return cls(d["name"], tuple(Parameter(n, t) for n, t in d.get("parameters", ())),
                    parse_atoms(d.get("pre", ())), parse_atoms(d.get("add", ())), parse_atoms(d.get("del", ())),

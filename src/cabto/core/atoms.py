@@ -81,6 +81,8 @@ def parse_atoms(texts: Iterable[str]) -> frozenset[Atom]:
 def split_atoms(text: str) -> list[str]:
     """``"On(a, b), Clean(a) & IsHandEmpty"`` as its atoms' texts: atoms are separated by commas or
     ``&`` outside parentheses (the commas inside separate arguments)."""
+    parts: list[str]
+    cur: list[str]
     parts, depth, cur = [], 0, []
     for ch in text:
         depth += (ch == "(") - (ch == ")")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from collections.abc import Iterable
 from typing import Any
 
 from cabto.core.actions import ActionSchema
@@ -35,7 +36,7 @@ def policy_call(model: ActionSchema) -> tuple[str | None, tuple[str, ...]]:
     return m.group(1), tuple(a.strip() for a in m.group(2).split(",") if a.strip())
 
 
-def policy_args(model: ActionSchema, args) -> tuple[str, ...]:
+def policy_args(model: ActionSchema, args: Iterable[str]) -> tuple[str, ...]:
     """The policy's arguments for the model's parameters bound to ``args``."""
     binding = {p.name: a for p, a in zip(model.parameters, args)}
     return tuple(binding.get(a, a) for a in policy_call(model)[1])

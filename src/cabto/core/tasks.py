@@ -44,7 +44,7 @@ class Domain:
         if dup:
             raise ModelError(f"action {sorted(dup)[0]!r} is defined twice")
 
-    def _key(self) -> tuple:
+    def _key(self) -> tuple[str, TypeHierarchy, frozenset[Predicate], frozenset[ActionSchema], frozenset[Object]]:
         return (self.name, self.types, frozenset(self.predicates), frozenset(self.schemas),
                 frozenset(self.constants))
 
@@ -94,7 +94,7 @@ class Task:
     init: frozenset[Atom]
     goal: frozenset[Atom]
 
-    def _key(self) -> tuple:
+    def _key(self) -> tuple[str, frozenset[Object], frozenset[Atom], frozenset[Atom]]:
         return (self.name, frozenset(self.objects), self.init, self.goal)
 
     def __eq__(self, other: object) -> bool:
@@ -168,7 +168,8 @@ class TaskSet:
         return [self.task(n) for n in self.goal_names]
 
     def scene_dict(self) -> dict[str, Any]:
-        return _thaw(self.scene)
+        thawed: dict[str, Any] = _thaw(self.scene)
+        return thawed
 
     def scene_json(self) -> str:
         return json.dumps(self.scene_dict(), sort_keys=True)

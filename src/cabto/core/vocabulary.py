@@ -58,7 +58,7 @@ class Vocabulary:
             merged[o.name] = o
         return Vocabulary(self.types, self.predicates, tuple(merged.values()))
 
-    def invalid_atoms(self, atoms, where: str = "state") -> list[tuple[Atom, str]]:
+    def invalid_atoms(self, atoms: Iterable[Atom], where: str = "state") -> list[tuple[Atom, str]]:
         """The atoms (ground, in sorted order) that ``check_atom`` rejects, each with its reason."""
         out = []
         for a in sorted(atoms):

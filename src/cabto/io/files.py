@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -105,7 +106,7 @@ def _check_location(text: str, what: str, noun: str) -> tuple[Path, Path]:
                          f"{NAME_MAX}", field=what)
     absolute = Path(os.path.abspath(p))
 
-    def under(roots) -> bool:
+    def under(roots: Iterable[str]) -> bool:
         return any(absolute == Path(s) or Path(s) in absolute.parents for s in roots)
 
     if under(_SPECIAL) and not (under(_SPECIAL_EXCEPT) and absolute != Path(_SPECIAL_EXCEPT[0])):
@@ -171,7 +172,8 @@ def check_output_file(path: str | os.PathLike[str], *, what: str = "--out", forc
 
 
 @contextmanager
-def staged(out: Path, *, last: tuple[str, ...] = ("report.md", "report.json")):
+def staged(out: Path, *,
+           last: tuple[str, ...] = ("report.md", "report.json")) -> Iterator[tuple[Path, dict[Path, Path]]]:
     """A staging folder under ``out`` to write a result into: when the block ends without an error,
     everything in it is moved into ``out`` (:func:`publish`); when it raises, the staging folder is
     removed and ``out`` is as it was. Yields ``(stage, moved)``: ``moved`` maps each staged path to
@@ -193,13 +195,15 @@ def staged(out: Path, *, last: tuple[str, ...] = ("report.md", "report.json")):
 def _hint(e: OSError) -> str:
     import errno
 
-    return {errno.ENOSPC: " (the disk is full: free some space or choose another folder)",
-            errno.EDQUOT: " (the disk quota is used up)",
-            errno.EFBIG: " (a file-size limit stopped the write: see ulimit -f)",
-            errno.EROFS: " (a read-only file system: choose another folder)",
-            errno.EACCES: " (permission denied: choose a folder you may write to)",
-            errno.EPERM: " (not permitted: choose a folder you may write to)",
-            errno.ENAMETOOLONG: " (a name is too long for the file system)"}.get(e.errno, "")
+    hints: Mapping[int | None, str] = {
+        errno.ENOSPC: " (the disk is full: free some space or choose another folder)",
+        errno.EDQUOT: " (the disk quota is used up)",
+        errno.EFBIG: " (a file-size limit stopped the write: see ulimit -f)",
+        errno.EROFS: " (a read-only file system: choose another folder)",
+        errno.EACCES: " (permission denied: choose a folder you may write to)",
+        errno.EPERM: " (not permitted: choose a folder you may write to)",
+        errno.ENAMETOOLONG: " (a name is too long for the file system)"}
+    return hints.get(e.errno, "")
 
 
 def os_error_line(e: OSError) -> str:
@@ -216,7 +220,7 @@ def publish(stage: Path, out: Path, last: tuple[str, ...] = ("report.md", "repor
     a folder, or lies under a file, is refused before anything moves. Returns each file's new path."""
     import shutil
 
-    def rank(f: Path) -> tuple:
+    def rank(f: Path) -> tuple[bool, int, str]:
         top = f.relative_to(stage).parts[0]
         return (top in last, last.index(top) if top in last else 0, f.as_posix())
 

@@ -4,6 +4,8 @@ writer (:mod:`cabto.io.pddl.up_adapter`) both read it from here."""
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from cabto.core.atoms import NAME_RE
 from cabto.core.types import ROOT_TYPE
 
@@ -43,7 +45,7 @@ def shown(name: str) -> str:
     return repr(name) if len(name) <= 60 else repr(name[:40]) + f"... ({len(name)} characters)"
 
 
-def twin(name: str, names) -> str | None:
+def twin(name: str, names: Iterable[str]) -> str | None:
     """The name among ``names`` that PDDL would write as ``name``: the same but for case, or a keyword
     and its renamed spelling (``or`` and ``or_``); None when there is none."""
     mine = {name.lower(), pddl_name(name).lower()}

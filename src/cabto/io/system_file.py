@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from cabto.core.actions import ActionSchema
 from cabto.core.system import BTSystem, GroundedAction, PolicyRef
+from cabto.core.tasks import TaskSet
 from cabto.errors import CabtoError, InputError
 
 
@@ -72,14 +73,14 @@ def system_to_json(taskset_name: str, system: BTSystem) -> str:
     return json.dumps(data, indent=2) + "\n"
 
 
-def _where(loc: tuple) -> str:
+def _where(loc: tuple[int | str, ...]) -> str:
     out = ""
     for p in loc:
         out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else str(p))
     return out
 
 
-def load_system(path: str | Path, taskset=None) -> tuple[str, BTSystem]:
+def load_system(path: str | Path, taskset: TaskSet | None = None) -> tuple[str, BTSystem]:
     """A ``system.json``: its task-set name and the BT system. With ``taskset``, every model is checked
     against the task set's vocabulary and the file must have been grounded for it."""
     from cabto.io.files import read_text
@@ -103,6 +104,8 @@ def load_system(path: str | Path, taskset=None) -> tuple[str, BTSystem]:
     if taskset is not None and spec.taskset and spec.taskset != taskset.name:
         raise InputError(f"the system was grounded for task set {spec.taskset!r}, not {taskset.name!r}",
                          file=file, field="taskset")
+    actions: list[GroundedAction]
+    names: set[str]
     actions, names = [], set()
     for i, a in enumerate(spec.actions):
         where = f"actions[{i}].model"

@@ -13,8 +13,9 @@ Atoms are written as in the paper: ``On(a, table)``, ``IsHandEmpty()``.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
@@ -36,12 +37,14 @@ from cabto.core.types import default_param_names
 from cabto.errors import CabtoError, InputError
 from cabto.io.files import read_text, write_atomic
 from cabto.io.names import NAME_RULE, shown, twin, valid_name
-from cabto.io.yamlfile import dotted, line_of, load_yaml
+from cabto.io.yamlfile import Path_, dotted, line_of, load_yaml
 from cabto.scene.geometry import parse_colour, parse_position, parse_size
 from cabto.scene.kind import Kind
 from cabto.scene.reading import parse_role
 
 FORMAT_VERSION = 1
+
+_T = TypeVar("_T")
 
 
 class GeometrySpec(BaseModel):
@@ -62,17 +65,17 @@ class GeometrySpec(BaseModel):
 
     @field_validator("size")
     @classmethod
-    def _size(cls, v):
+    def _size(cls, v: float | list[float] | None) -> list[float] | None:
         return None if v is None else list(parse_size(v))
 
     @field_validator("colour")
     @classmethod
-    def _colour(cls, v):
+    def _colour(cls, v: str | list[float] | None) -> list[float] | None:
         return None if v is None else list(parse_colour(v))
 
     @field_validator("position")
     @classmethod
-    def _position(cls, v):
+    def _position(cls, v: list[float] | None) -> list[float] | None:
         return None if v is None else list(parse_position(v))
 
 
@@ -143,7 +146,7 @@ def taskset_json_schema() -> dict[str, Any]:
     return TaskSetFile.model_json_schema()
 
 
-def _pydantic_error(e: ValidationError, file: str, lines: dict, prefix: tuple = ()) -> InputError:
+def _pydantic_error(e: ValidationError, file: str, lines: dict[Path_, int], prefix: Path_ = ()) -> InputError:
     err = e.errors()[0]
     loc = prefix + tuple(err["loc"])
     # `objects.a.ObjectSpec.type`: drop the union-branch names pydantic inserts.
@@ -170,11 +173,11 @@ def parse_taskset(text: str, file: str = "<string>") -> TaskSet:
     return _to_core(spec, file, lines)
 
 
-def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
-    def fail(msg: str, path: tuple) -> InputError:
+def _to_core(spec: TaskSetFile, file: str, lines: dict[Path_, int]) -> TaskSet:
+    def fail(msg: str, path: Path_) -> InputError:
         return InputError(msg, file=file, line=line_of(lines, path), field=dotted(path))
 
-    def at(path: tuple, fn):
+    def at(path: Path_, fn: Callable[..., _T]) -> _T:
         try:
             return fn()
         except InputError:
@@ -189,9 +192,9 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
             raise fail(f"parent type {parent!r} of {t!r} is not declared", ("types", t))
     types = at(("types",), lambda: TypeHierarchy.from_mapping(spec.types))
 
-    objects = []
+    objects: list[Object] = []
     kinds: dict[str, str] = {}  # declared kinds: kept with the scene hints (scene: kinds:)
-    geometry: dict[str, dict] = {}  # declared size, colour, position (scene: geometry:)
+    geometry: dict[str, dict[str, Any]] = {}  # declared size, colour, position (scene: geometry:)
     for name, o in spec.objects.items():
         if not valid_name(str(name)):
             raise fail(f"object name {shown(str(name))} is not a valid name ({NAME_RULE})", ("objects", name))
@@ -209,7 +212,7 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
         if g:
             geometry[str(name)] = g
 
-    preds = []
+    preds: list[Predicate] = []
     roles: dict[str, Any] = {}  # declared roles: kept with the scene hints (scene: roles:)
     for name, p in spec.predicates.items():
         if not valid_name(str(name)):
@@ -237,8 +240,8 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
 
     negatives: dict[str, frozenset[Atom]] = {}  # goal -> the atoms it asks not to hold ("not Open(door)")
 
-    def atoms(texts: list[str], path: tuple, where: str, negated: set | None = None) -> frozenset[Atom]:
-        out = set()
+    def atoms(texts: list[str], path: Path_, where: str, negated: set[Atom] | None = None) -> frozenset[Atom]:
+        out: set[Atom] = set()
         for i, t in enumerate(texts):
             text = t.strip() if isinstance(t, str) else t
             # "not P(x)" or "not(P(x))", any spacing; only goals may say it
@@ -252,7 +255,8 @@ def _to_core(spec: TaskSetFile, file: str, lines: dict) -> TaskSet:
             if not a.is_ground:
                 raise fail(f"atom {a}: parameters ('?x') are not allowed here", path + (i,))
             at(path + (i,), lambda a=a: vocab.check_atom(a, where))
-            (negated.add(a) if negative else out.add(a))
+            # mypy cannot see it: a negative atom gets here only where negated is a set (see the raise above)
+            (negated.add(a) if negative else out.add(a))  # type: ignore[union-attr]
         return frozenset(out)
 
     init = atoms(spec.init, ("init",), "init")

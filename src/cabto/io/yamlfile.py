@@ -87,7 +87,7 @@ def _construct(node: yaml.Node, path: Path_, lines: dict[Path_, int], file: str,
         return [_construct(v, path + (i,), lines, file, constructor, budget) for i, v in enumerate(node.value)]
     if path and path[-1] == "role" or len(path) >= 2 and path[-2] == "role" or len(path) >= 2 and path[-2] == "roles":
         # a role is a word: YAML 1.1 would read `role: on` as true and `off` as false
-        if node.tag == "tag:yaml.org,2002:bool" and node.style is None:
+        if node.tag == "tag:yaml.org,2002:bool" and isinstance(node, yaml.ScalarNode) and node.style is None:
             return node.value
     try:
         return constructor.construct_object(node)

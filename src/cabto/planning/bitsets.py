@@ -4,7 +4,8 @@ mutexes. (Moved out of :mod:`cabto.planning.expansion`, which re-exports them.)"
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
+from typing import Any
 
 from cabto.core import Atom
 
@@ -26,7 +27,7 @@ class SubsetIndex:
 
     def __init__(self) -> None:
         self.sets: list[int] = []
-        self.root: dict = {}
+        self.root: dict[int, Any] = {}  # a trie: bit -> child node, END -> True
 
     def add(self, m: int) -> None:
         self.sets.append(m)
@@ -83,7 +84,7 @@ def adders_index(add: list[int]) -> dict[int, list[int]]:
     return adders
 
 
-def actions_by_atom(sets: list, bit: dict[Atom, int], n_atoms: int) -> list[int]:
+def actions_by_atom(sets: list[frozenset[Atom]], bit: dict[Atom, int], n_atoms: int) -> list[int]:
     """For each atom (by its bit position, ``bit``), the actions whose set in ``sets`` (one set of
     atoms per action, e.g. their adds) holds it, as a bitset over action indices. Built as rows of
     bytes turned into ints once (or-ing bits into growing ints one at a time copies the int each time;
@@ -153,7 +154,7 @@ class AtomIndex:
         self.bit = {a: i for i, a in enumerate(atoms)}
         self.val = {a: 1 << i for i, a in enumerate(atoms)}
 
-    def mask(self, atoms) -> int:
+    def mask(self, atoms: Iterable[Atom]) -> int:
         # The atoms of a set are distinct, so the sum of their bits is their union; sum over map runs
         # in C (measured: 2-3x faster than or-ing in a Python loop, and masks are most of a small
         # problem's time).

@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
-from cabto.core import Domain, GroundAction, Task
+from cabto.core import Atom, Domain, GroundAction, Task
 from cabto.errors import CabtoError, InputError
 
 
@@ -61,7 +61,7 @@ def solve_classical(domain: Domain, task: Task, engine: str = "fast-downward",
     return ClassicalResult(solved, tuple(plan), res.status.name.lower(), engine)
 
 
-def compile_plan(plan: list[GroundAction] | tuple[GroundAction, ...], goal: frozenset) -> Node:
+def compile_plan(plan: list[GroundAction] | tuple[GroundAction, ...], goal: frozenset[Atom]) -> Node:
     """The reactive backchaining BT of ``plan`` for ``goal``."""
     conds = [frozenset(goal)]
     for a in reversed(plan):

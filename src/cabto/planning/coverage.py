@@ -12,13 +12,15 @@ from __future__ import annotations
 
 import random
 from collections import deque
+from typing import Any
 
 from cabto.bt.nodes import Condition, Node, Status, execute, walk
+from cabto.core import Atom
 from cabto.planning.instantiate import GroundProblem
 
 
 def reachable_states(problem: GroundProblem, *, enumerate_limit: int = 2000, samples: int = 300,
-                     seed: int = 0, walk_length: int = 40) -> tuple[list[frozenset], bool]:
+                     seed: int = 0, walk_length: int = 40) -> tuple[list[frozenset[Atom]], bool]:
     """(states, sampled): every reachable state when there are at most ``enumerate_limit``,
     else ``samples`` distinct ones found by random walks from the initial state."""
     init = frozenset(problem.task.init)
@@ -37,9 +39,10 @@ def reachable_states(problem: GroundProblem, *, enumerate_limit: int = 2000, sam
     return sorted(seen, key=lambda s: sorted(s)), False
 
 
-def _walks(problem: GroundProblem, init: frozenset, samples: int, seed: int, length: int) -> list[frozenset]:
+def _walks(problem: GroundProblem, init: frozenset[Atom], samples: int, seed: int,
+           length: int) -> list[frozenset[Atom]]:
     rng = random.Random(seed)
-    out: dict[frozenset, None] = {init: None}
+    out: dict[frozenset[Atom], None] = {init: None}
     tries = 0
     while len(out) < samples and tries < 20 * samples:
         tries += 1
@@ -53,8 +56,8 @@ def _walks(problem: GroundProblem, init: frozenset, samples: int, seed: int, len
     return list(out)
 
 
-def coverage(tree: Node | None, problem: GroundProblem, states: list[frozenset] | None = None, *,
-             sampled: bool = False, max_ticks: int = 2000, **options) -> dict:
+def coverage(tree: Node | None, problem: GroundProblem, states: list[frozenset[Atom]] | None = None, *,
+             sampled: bool = False, max_ticks: int = 2000, **options: Any) -> dict[str, Any]:
     """``{"states", "covered", "share", "sampled"}`` for ``tree`` on ``problem``'s goal."""
     if states is None:
         states, sampled = reachable_states(problem, **options)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import heapq
 import time
 from collections import deque
+from collections.abc import Callable, Iterable, Sequence as Seq
 from itertools import compress
 from operator import attrgetter
 from enum import Enum
@@ -29,7 +30,7 @@ from typing import Literal
 from pydantic import BaseModel, Field
 
 from cabto.bt.nodes import Action, Condition, Fallback, Node, Sequence
-from cabto.core import Atom
+from cabto.core import Atom, GroundAction
 from cabto.errors import ModelError
 from cabto.planning.bitsets import AtomIndex, SubsetIndex, actions_by_atom, h2_compatible, set_bits
 from cabto.planning.instantiate import GroundProblem
@@ -56,6 +57,12 @@ class PlanningStatus(str, Enum):
     SOLVED = "solved"
     UNSOLVABLE = "unsolvable"
     LIMIT = "limit reached"
+
+
+# _search_sets's two answers: the search finished, or stopped for the bitsets to go on (its docstring)
+_SetsFinished = tuple[PlanningStatus, list[frozenset[Atom]], list[tuple[int, int]], int, int, range, int]
+_Resume = tuple[list[frozenset[Atom]], list[tuple[int, int]], int, int]  # (conds, parent, n_expanded, work)
+_SetsStopped = tuple[None, list[frozenset[Atom]], list[tuple[int, int]], int, int]
 
 
 class PlanningContext(BaseModel):
@@ -98,7 +105,8 @@ class ExpansionResult:
 
     __slots__ = ("status", "tree", "expanded", "_make_context", "_context")
 
-    def __init__(self, status: PlanningStatus, tree: Node | None, expanded: int, make_context):
+    def __init__(self, status: PlanningStatus, tree: Node | None, expanded: int,
+                 make_context: Callable[[], PlanningContext]):
         self.status = status
         self.tree = tree
         self.expanded = expanded
@@ -158,7 +166,7 @@ def bt_expansion(
         a = next(a for a in actions if a.neg_pre)
         raise ModelError(f"action {a.name}: BT Expansion plans with positive preconditions only; "
                              "use a classical planner (--planner fast-downward) for negative preconditions")
-    resume = None
+    resume: _Resume | None = None
     if engine == "sets" or (engine == "auto" and not cost_aware):
         whole = engine == "sets"
         # The work of the search on sets counts towards ``max_work`` exactly as the bitset search would
@@ -177,7 +185,7 @@ def bt_expansion(
 
 def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: float | None, output: str,
                  cost_aware: bool, sketch_lines: int, frontier_items: int, mutex_after: int | None,
-                 t0: float, max_work: int | None = None, resume: tuple | None = None) -> ExpansionResult:
+                 t0: float, max_work: int | None = None, resume: _Resume | None = None) -> ExpansionResult:
     """BT Expansion over bitsets (see :func:`bt_expansion`). A function of its own: its nested
     helpers make cells that every call would otherwise create, the tiny searches on sets included.
 
@@ -279,6 +287,7 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                                    [dele_of(i) for i in range(len(actions))], s0)
         expanded_flags[ci] = True
         c = masks[ci]
+        cands: Iterable[int]
         if by_atom:
             adding = deleting = 0
             m = c
@@ -290,7 +299,8 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                 m ^= low
             cands = set_bits(adding & ~deleting)  # ascending: index order, as the scan below
         else:
-            cands = [ai for ai in range(n_act) if add[ai] & c]
+            # (without by_atom, add holds every action's mask: built above)
+            cands = [ai for ai in range(n_act) if add[ai] & c]  # type: ignore[operator]
         for ai in cands:
             if not by_atom:  # (the tables leave out the actions that delete an atom of c)
                 d = dele[ai]
@@ -354,8 +364,9 @@ def _search_bits(problem: GroundProblem, max_expanded: int | None, time_limit: f
                    pending, n_expanded, output, t0, sketch_lines, frontier_items)
 
 
-def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mutex_after: int | None,
-                 whole: bool = False, max_work: int | None = None):
+def _search_sets(problem: GroundProblem, max_expanded: int | None, time_limit: float | None, t0: float,
+                 mutex_after: int | None, whole: bool = False,
+                 max_work: int | None = None) -> _SetsFinished | _SetsStopped:
     """The same breadth-first search over frozensets (see :func:`bt_expansion`'s ``engine``).
 
     Returns ``(status, conds, parent, n_expanded, solved_at, pending, n_expanded)`` once the search is
@@ -424,15 +435,18 @@ def _search_sets(problem: GroundProblem, max_expanded, time_limit, t0: float, mu
     return status, conds, parent, ci, solved_at, range(ci, len(conds) - (solved_at >= 0)), ci
 
 
-_SET_ATOMS = Condition.atoms.__set__  # the slots' setters (see result_of)
-_SET_ACTION = Action.action.__set__
-_SET_CHILDREN = Sequence.children.__set__
-_SET_FALLBACK = Fallback.children.__set__
+# The slots' setters (see result_of). mypy takes a slotted dataclass's field on the class for the
+# instance attribute; it is the slot's member descriptor (whose setter checks the node's class itself).
+_SET_ATOMS: Callable[[Node, frozenset[Atom]], None] = Condition.atoms.__set__  # type: ignore[misc, attr-defined]
+_SET_ACTION: Callable[[Node, GroundAction], None] = Action.action.__set__  # type: ignore[misc, attr-defined]
+_SET_CHILDREN: Callable[[Node, tuple[Node, ...]], None] = Sequence.children.__set__  # type: ignore[misc, attr-defined]
+_SET_FALLBACK: Callable[[Node, tuple[Node, ...]], None] = Fallback.children.__set__  # type: ignore[misc, attr-defined]
 
 
-def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, solved_at: int,
-            status: PlanningStatus, pending: list[int], n_expanded: int, output: str, t0: float,
-            sketch_lines: int, frontier_items: int) -> ExpansionResult:
+def result_of(problem: GroundProblem, cond: Callable[[int], frozenset[Atom]], n_conds: int,
+              parent: list[tuple[int, int]], expanded_flags: int | list[bool], solved_at: int,
+              status: PlanningStatus, pending: Seq[int], n_expanded: int, output: str, t0: float,
+              sketch_lines: int, frontier_items: int) -> ExpansionResult:
     """The BT (chain or full) and the lazily built planning context of a finished search;
     ``cond(k)`` is the k-th explored condition as a set of atoms; ``expanded_flags`` says which were
     expanded (an int n: the first n); ``pending`` lists the unexpanded ones (any sequence)."""
@@ -471,7 +485,8 @@ def result_of(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags
                                    n_expanded, tree, time.perf_counter() - t0, sketch_lines, frontier_items))
 
 
-def _full_tree(actions, cond, n_conds: int, parent, children: dict, k: int) -> Node:
+def _full_tree(actions: tuple[GroundAction, ...], cond: Callable[[int], frozenset[Atom]], n_conds: int,
+               parent: list[tuple[int, int]], children: dict[int, list[tuple[int, int]]], k: int) -> Node:
     """The whole explored tree below condition ``k`` (``children`` is filled on first use)."""
     if not children and n_conds > 1:
         for j in range(1, n_conds):
@@ -485,8 +500,9 @@ def _full_tree(actions, cond, n_conds: int, parent, children: dict, k: int) -> N
                                            Action(actions[a]))) for ch, a in kids))
 
 
-def _context(problem: GroundProblem, cond, n_conds: int, parent, expanded_flags, status: PlanningStatus,
-             pending: list[int], n_expanded: int, tree: Node | None, elapsed: float, sketch_lines: int,
+def _context(problem: GroundProblem, cond: Callable[[int], frozenset[Atom]], n_conds: int,
+             parent: list[tuple[int, int]], expanded_flags: int | list[bool], status: PlanningStatus,
+             pending: Seq[int], n_expanded: int, tree: Node | None, elapsed: float, sketch_lines: int,
              frontier_items: int) -> PlanningContext:
     from cabto.bt.export import to_ascii
 

@@ -23,13 +23,13 @@ from collections import deque
 from typing import Literal
 from collections.abc import Sequence
 
-from cabto.core import GroundAction
+from cabto.core import Atom, GroundAction
 from cabto.planning.bitsets import AtomIndex, SubsetIndex, adders_index, candidates
 from cabto.planning.expansion import ExpansionResult, PlanningStatus, result_of
 from cabto.planning.instantiate import GroundProblem
 
 
-def regress(plan: Sequence[GroundAction], goal: frozenset) -> list[frozenset] | None:
+def regress(plan: Sequence[GroundAction], goal: frozenset[Atom]) -> list[frozenset[Atom]] | None:
     """The conditions c_0 .. c_n of goal regression along ``plan`` (c_n the goal), or ``None`` when
     an action deletes an atom the rest of the plan needs (the plan is not valid for the goal)."""
     conds = [frozenset(goal)]
@@ -42,7 +42,7 @@ def regress(plan: Sequence[GroundAction], goal: frozenset) -> list[frozenset] | 
     return conds
 
 
-def valid_plan(plan: Sequence[GroundAction], init: frozenset, goal: frozenset) -> bool:
+def valid_plan(plan: Sequence[GroundAction], init: frozenset[Atom], goal: frozenset[Atom]) -> bool:
     """Whether ``plan`` runs from ``init`` (every precondition holds in turn) and ends in ``goal``."""
     s = frozenset(init)
     for a in plan:

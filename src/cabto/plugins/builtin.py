@@ -8,15 +8,21 @@ each planner imports its engine when it plans.
 from __future__ import annotations
 
 from types import SimpleNamespace
+from typing import TYPE_CHECKING
 
 from cabto.plugins.interfaces import Exporter, PlanOutcome, Planner
 from cabto.plugins.registry import Registration, hookimpl
+
+if TYPE_CHECKING:  # pragma: no cover - typing only
+    from cabto.bt.nodes import Node
+    from cabto.core.tasks import Domain, Task
 
 
 class BTExpansionPlanner(Planner):
     """BT Expansion (Cai et al., AAAI 2021): sound and complete backward BT planning."""
 
-    def plan(self, domain, task, *, time_limit=None, max_expanded=None, full_tree=False) -> PlanOutcome:
+    def plan(self, domain: Domain, task: Task, *, time_limit: float | None = None, max_expanded: int | None = None,
+             full_tree: bool = False) -> PlanOutcome:
         from cabto.planning.expansion import bt_expansion
         from cabto.planning.instantiate import instantiate
 
@@ -29,7 +35,8 @@ class AutoPlanner(Planner):
     """The default: BT Expansion when it finishes quickly, else a Fast Downward plan regressed into a
     sound BT and grown by BT Expansion around its path; unsolvable only with a proof."""
 
-    def plan(self, domain, task, *, time_limit=None, max_expanded=None, full_tree=False) -> PlanOutcome:
+    def plan(self, domain: Domain, task: Task, *, time_limit: float | None = None, max_expanded: int | None = None,
+             full_tree: bool = False) -> PlanOutcome:
         from cabto.planning.auto import plan_auto
 
         res = plan_auto(domain, task, time_limit=time_limit, max_expanded=max_expanded,
@@ -44,7 +51,8 @@ class ClassicalPlanner(Planner):
     def __init__(self, engine: str = "fast-downward"):
         self.engine = engine
 
-    def plan(self, domain, task, *, time_limit=None, max_expanded=None, full_tree=False) -> PlanOutcome:
+    def plan(self, domain: Domain, task: Task, *, time_limit: float | None = None, max_expanded: int | None = None,
+             full_tree: bool = False) -> PlanOutcome:
         from cabto.planning.compile import compile_plan, solve_classical
 
         res = solve_classical(domain, task, self.engine, timeout=time_limit)
@@ -66,7 +74,7 @@ class BTCPPExporter(Exporter):
 
     suffix = ".xml"
 
-    def export(self, name, tree, domain) -> str:
+    def export(self, name: str, tree: Node, domain: Domain) -> str:
         from cabto.bt.export import to_btcpp_xml
 
         return to_btcpp_xml({name: tree}, domain)
@@ -77,7 +85,7 @@ class DotExporter(Exporter):
 
     suffix = ".dot"
 
-    def export(self, name, tree, domain) -> str:
+    def export(self, name: str, tree: Node, domain: Domain) -> str:
         from cabto.bt.export import to_dot
 
         return to_dot(tree, name)
@@ -88,7 +96,7 @@ class AsciiExporter(Exporter):
 
     suffix = ".txt"
 
-    def export(self, name, tree, domain) -> str:
+    def export(self, name: str, tree: Node, domain: Domain) -> str:
         from cabto.bt.export import to_ascii
 
         return to_ascii(tree) + "\n"

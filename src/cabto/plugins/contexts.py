@@ -6,12 +6,16 @@ read it (as feedback for refinement and policy sampling), the grounding loop sto
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+from typing import Any
+
 from pydantic import BaseModel, Field
 
 from cabto.core.actions import ActionSchema
+from cabto.core.atoms import Atom
 
 
-def atom_names(atoms) -> list[str]:
+def atom_names(atoms: Iterable[Atom]) -> list[str]:
     return [str(a) for a in sorted(atoms)]
 
 
@@ -36,8 +40,8 @@ class ExecutionContext(BaseModel):
     """The outcome of checking one action (model + policy) from several starts."""
 
     action: str
-    model: dict
-    policy: dict
+    model: dict[Any, Any]  # (as bare dict: pydantic checks no key or value types)
+    policy: dict[Any, Any]
     n_starts: int
     consistent_starts: int = 0
     unrealizable: list[str] = Field(default_factory=list,
@@ -82,7 +86,7 @@ class ExecutionContext(BaseModel):
         return "\n".join(lines)
 
 
-def model_dict(model: ActionSchema) -> dict:
+def model_dict(model: ActionSchema) -> dict[str, Any]:
     return {"name": model.name, "parameters": [str(p) for p in model.parameters],
             "pre": atom_names(model.pre), "add": atom_names(model.add), "del": atom_names(model.delete),
             "neg_pre": atom_names(model.neg_pre)}

@@ -24,13 +24,18 @@ function per hook it implements::
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import pluggy
+
+if TYPE_CHECKING:  # pragma: no cover - typing only (registry imports this module)
+    from cabto.plugins.registry import Registration
 
 hookspec = pluggy.HookspecMarker("cabto")
 
 
 @hookspec
-def cabto_lm_backends() -> list:
+def cabto_lm_backends() -> list[Registration]:  # type: ignore[empty-body]  # a spec: pluggy reads it, never calls it
     """Language-model backends (kind ``lm``): propose, sample and refine models.
 
     Called when the registry is first built. Returns registrations whose
@@ -41,7 +46,7 @@ def cabto_lm_backends() -> list:
 
 
 @hookspec
-def cabto_policy_types() -> list:
+def cabto_policy_types() -> list[Registration]:  # type: ignore[empty-body]  # a spec: pluggy reads it, never calls it
     """Control-policy types (kind ``policy``): scripted skills, generated code, VLA models.
 
     Called when the registry is first built. Returns registrations whose
@@ -52,7 +57,7 @@ def cabto_policy_types() -> list:
 
 
 @hookspec
-def cabto_simulators() -> list:
+def cabto_simulators() -> list[Registration]:  # type: ignore[empty-body]  # a spec: pluggy reads it, never calls it
     """Simulators (kind ``simulator``) in which consistency is checked.
 
     Called when the registry is first built. Returns registrations whose
@@ -63,7 +68,7 @@ def cabto_simulators() -> list:
 
 
 @hookspec
-def cabto_planners() -> list:
+def cabto_planners() -> list[Registration]:  # type: ignore[empty-body]  # a spec: pluggy reads it, never calls it
     """BT planners (kind ``planner``), selected by ``cabto plan --planner NAME``.
 
     Called when the registry is first built. Returns registrations whose
@@ -74,7 +79,7 @@ def cabto_planners() -> list:
 
 
 @hookspec
-def cabto_exporters() -> list:
+def cabto_exporters() -> list[Registration]:  # type: ignore[empty-body]  # a spec: pluggy reads it, never calls it
     """BT exporters (kind ``exporter``), selected by ``cabto plan --export NAME,...``.
 
     Called when the registry is first built. Returns registrations whose

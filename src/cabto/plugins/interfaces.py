@@ -16,7 +16,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
@@ -29,6 +29,7 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
 
     from cabto.bt.nodes import Node
     from cabto.core.tasks import Domain, Task, TaskSet
+    from cabto.errors import InputError
     from cabto.planning.expansion import PlanningContext
     from cabto.plugins.robot import Robot
 
@@ -96,7 +97,7 @@ class UnrealizableState(Exception):
         self.reason = reason
         self.atoms = tuple(atoms)
 
-    def init_error(self, simulator: str, file: str, hint: str = ""):
+    def init_error(self, simulator: str, file: str, hint: str = "") -> InputError:
         """The user's error when this is the task set's initial state: one line naming the atoms."""
         from cabto.errors import InputError
 
@@ -105,7 +106,7 @@ class UnrealizableState(Exception):
                           + (f" ({atoms})" if atoms else "") + (f"; {hint}" if hint else ""), file=file, field="init")
 
 
-def check_state_vocabulary(taskset: TaskSet, state) -> None:
+def check_state_vocabulary(taskset: TaskSet, state: Iterable[Atom]) -> None:
     """Raise :class:`UnrealizableState` for atoms of ``state`` that the task set cannot express
     (what every simulator's ``reset`` checks first)."""
     bad = taskset.vocabulary.invalid_atoms(state)
@@ -173,7 +174,7 @@ class Simulator(ABC):
     def close(self) -> None:
         """Free the simulator's resources; it may not be used afterwards."""
 
-    def describe(self, taskset: TaskSet) -> dict:
+    def describe(self, taskset: TaskSet) -> dict[str, Any]:
         """What the simulator will build for ``taskset``, before anything runs (``cabto scene``):
         ``objects`` (name -> kind, evidence, confidence and, where known, position and size),
         ``arms`` (name -> the surfaces it reaches), ``predicates`` (name -> the role it is observed
@@ -433,7 +434,7 @@ class Exporter(ABC):
 
 
 #: The interface each kind's factory must produce.
-INTERFACES: dict[str, type] = {
+INTERFACES: dict[str, type[ABC]] = {
     "lm": LMBackend,
     "policy": PolicyType,
     "simulator": Simulator,

@@ -215,7 +215,7 @@ class PluginRegistry:
 
     # -- loading ----------------------------------------------------------------
 
-    def _add(self, name: str, provider: Provider, load: Callable[[], Any]) -> None:
+    def _add(self, name: str, provider: Provider, load: Callable[..., Any]) -> None:
         self._known.add(name)
         if self._pm.is_blocked(name):
             return

@@ -16,6 +16,10 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from contextlib import AbstractContextManager
 from collections.abc import Iterator, Mapping
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover - typing only
+    from cabto.core.tasks import TaskSet
 
 Point = tuple[float, float, float]
 
@@ -27,7 +31,7 @@ class Robot(ABC):
 
     @property
     @abstractmethod
-    def taskset(self):
+    def taskset(self) -> TaskSet:
         """The task set whose scene is loaded."""
 
     @property

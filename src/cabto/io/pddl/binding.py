@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from cabto.core import ROOT_TYPE, ActionSchema, Atom, Domain, Parameter, TaskSet
+from cabto.core import ROOT_TYPE, ActionSchema, Atom, Domain, Parameter, Predicate, TaskSet
 from cabto.errors import CabtoError, InputError, ModelError
 from cabto.io.pddl.reading import PDDLModel
 
@@ -118,7 +118,7 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
 RESTATEMENTS = "unobserved_restatements"
 
 
-def unobserved_restatements(ts: TaskSet, negatives: dict | None = None) -> TaskSet:
+def unobserved_restatements(ts: TaskSet, negatives: dict[str, frozenset[Atom]] | None = None) -> TaskSet:
     """``ts`` with each predicate that no atom uses (of the initial state, the goals, or the
     negative goals ``negatives``) and that restates one an atom uses declared
     ``role: none`` (the scene hint ``unobserved_restatements`` maps each to the one it restates).
@@ -143,7 +143,7 @@ def unobserved_restatements(ts: TaskSet, negatives: dict | None = None) -> TaskS
     r0 = read(ts)
     reading, kinds = r0.predicates, r0.kinds
     arity = {p.name: p.arity for p in ts.predicates}
-    taken: dict[tuple, str] = {}  # (role, arity) -> the first used predicate of it
+    taken: dict[tuple[str | None, int], str] = {}  # (role, arity) -> the first used predicate of it
     for a in sorted(atoms):
         r = reading.get(a.predicate)
         if r is None or not r.role or (r.role in ("on", "in") and any(kinds.get(x) == Kind.ARM for x in a.args)):
@@ -166,7 +166,7 @@ def unobserved_restatements(ts: TaskSet, negatives: dict | None = None) -> TaskS
     return replace(ts, scene=scene).validate()
 
 
-def _generated_meaning(p) -> str:
+def _generated_meaning(p: Predicate) -> str:
     """A meaning made of a predicate's name and argument types ("ontop (object, object)"), for a
     file that gives none; read like any other by the scene reader (cabto scene marks it generated)."""
     from cabto.scene.english import split_name
@@ -183,7 +183,7 @@ def _name_of(problem: str, domain: str) -> str:
     return cleaned if cleaned and cleaned[0].isalpha() else domain
 
 
-def types_from_use(ts: TaskSet, negatives: dict | None = None) -> TaskSet:
+def types_from_use(ts: TaskSet, negatives: dict[str, frozenset[Atom]] | None = None) -> TaskSet:
     """``ts`` with each untyped predicate argument typed by the objects the atoms put there.
 
     A problem written for another system often declares its predicates untyped (``(ontop ?o1

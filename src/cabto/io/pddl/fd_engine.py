@@ -16,8 +16,8 @@ import os
 from up_fast_downward import FastDownwardPDDLPlanner
 
 
-class IsolatedFastDownward(FastDownwardPDDLPlanner):
-    def _base_cmd(self, plan_filename: str):
-        cmd = super()._base_cmd(plan_filename)
+class IsolatedFastDownward(FastDownwardPDDLPlanner):  # type: ignore[misc]  # up-fast-downward has no type information
+    def _base_cmd(self, plan_filename: str) -> list[str]:
+        cmd: list[str] = super()._base_cmd(plan_filename)
         # [python, fast-downward.py, driver options..., domain, problem, ...]: a driver option
         return cmd[:2] + ["--sas-file", os.path.join(os.path.dirname(plan_filename), "output.sas")] + cmd[2:]

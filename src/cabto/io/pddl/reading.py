@@ -276,7 +276,8 @@ def _check_ground_init(text: str, file: str) -> None:
             if depth == 0:
                 return
         elif ch == "?":
-            name = re.match(r"\?[^\s()]*", blank[i:]).group(0)
+            # (always a match: blank[i] is "?")
+            name = re.match(r"\?[^\s()]*", blank[i:]).group(0)  # type: ignore[union-attr]
             raise InputError(f"the initial state names a parameter ({name}); init atoms name objects",
                              file=file, line=text.count("\n", 0, i) + 1)
 

@@ -24,16 +24,22 @@ from __future__ import annotations
 
 import re
 import warnings
+from typing import TYPE_CHECKING, Any
 
-from cabto.core import ROOT_TYPE
+from cabto.core import ROOT_TYPE, Domain
 from cabto.errors import CabtoError, InputError
 from cabto.io.names import KEYWORDS, pddl_name
+
+if TYPE_CHECKING:  # pragma: no cover  (unified-planning has no type information: these are Any to mypy)
+    import unified_planning.model as upm
+    from unified_planning.environment import Environment
+    from unified_planning.io import PDDLWriter
 
 COMMENT_RE = re.compile(r";[^\n]*")
 LINE_RE = re.compile(r"line:?\s*(\d+)", re.I)
 
 
-def up_env():
+def up_env() -> Environment:
     """The unified-planning environment, imported on first use, banner silenced."""
     import unified_planning.shortcuts  # noqa: F401  (registers the engines)
     from unified_planning.environment import get_environment
@@ -130,7 +136,7 @@ def dedupe_predicate_params(text: str) -> str:
     return "".join(out)
 
 
-def parse_up(domain_text: str, problem_text: str | None, file: str):
+def parse_up(domain_text: str, problem_text: str | None, file: str) -> upm.Problem:
     from unified_planning.io import PDDLReader
 
     up_env()
@@ -207,7 +213,8 @@ def declare_constant(domain_text: str, name: str, type_: str) -> str:
     return domain_text[: m.start()] + decl + domain_text[m.start():]
 
 
-def parse_up_with_problem_objects(text: str, problem_text: str, file: str, first_error: InputError):
+def parse_up_with_problem_objects(text: str, problem_text: str, file: str,
+                                  first_error: InputError) -> tuple[upm.Problem, str]:
     """Read a domain that names objects only its problem declares (IPC tyreworld): declare each
     name UP reports unknown as a constant of the problem's type, and read again. Returns
     (UP problem, the patched domain text); re-raises ``first_error`` when that does not help."""
@@ -233,16 +240,16 @@ def strip_suffix(name: str, suffix: str) -> str:
     return name[: -len(suffix)] if name.endswith(suffix) and len(name) > len(suffix) else name
 
 
-def declare_user_type(pb, user_type) -> None:
+def declare_user_type(pb: upm.Problem, user_type: upm.Type) -> None:
     """Declare ``user_type`` in ``pb`` even if nothing uses it yet. UP has no public call for
     this; its own PDDL reader uses this one, and without it such a type would be dropped."""
     pb._add_user_type(user_type)
 
 
-_WRITER_CLASS = None
+_WRITER_CLASS: type[PDDLWriter] | None = None
 
 
-def writer_class():
+def writer_class() -> type[PDDLWriter]:
     """UP's PDDLWriter, keeping parameter names as the user wrote them.
 
     UP makes every name in a file unique, so ``?x - rover`` in one predicate and
@@ -256,14 +263,14 @@ def writer_class():
         from unified_planning.io.pddl_writer import _get_pddl_name
         from unified_planning.model import Action as UPAction, Parameter as UPParameter
 
-        class ScopedParameterWriter(PDDLWriter):
-            def __init__(self, *args, **kwargs):
+        class ScopedParameterWriter(PDDLWriter):  # type: ignore[misc]  # unified-planning has no type information
+            def __init__(self, *args: Any, **kwargs: Any) -> None:
                 super().__init__(*args, **kwargs)
                 # `object` is PDDL's root type: an object, predicate or action of that name is
                 # renamed like every other keyword (`object_`), or no PDDL parser reads the file.
                 self.pddl_keywords = set(KEYWORDS)
 
-            def _get_mangled_name(self, item):
+            def _get_mangled_name(self, item: Any) -> Any:  # UP's names (str), from UP's untyped calls
                 # Parameters are scoped to their predicate or action, and actions
                 # have a namespace of their own (tyreworld's action and predicate
                 # are both `open`): neither needs UP's file-wide renaming.
@@ -281,7 +288,7 @@ def writer_class():
     return _WRITER_CLASS
 
 
-def writer(pb, domain):
+def writer(pb: upm.Problem, domain: Domain) -> PDDLWriter:
     w = writer_class()(pb, needs_requirements=True)
     if any(p != ROOT_TYPE for _, p in domain.types.parents):
         # UP infers hierarchical typing from the types that objects and

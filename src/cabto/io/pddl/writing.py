@@ -32,16 +32,17 @@ def to_up_problem(domain: Domain, task: Task | None = None) -> upm.Problem:
     root = tm.UserType(ROOT_TYPE) if (root_used or not typed) else None
     utypes: dict[str, Any] = {ROOT_TYPE: root}
 
-    def param_type(name: str):
+    def param_type(name: str) -> upm.Type:
         if name not in utypes:
             parent = domain.types.parent(name)
-            utypes[name] = tm.UserType(name, param_type(parent) if parent != ROOT_TYPE else root)
+            # (parent is None only for the root type, which utypes holds from the start)
+            utypes[name] = tm.UserType(name, param_type(parent) if parent != ROOT_TYPE else root)  # type: ignore[arg-type]
         return utypes[name]
 
     pb = Problem(task.name if task else domain.name, env)
     for t in domain.types.names:
         declare_user_type(pb, param_type(t))
-    fluents = {}
+    fluents: dict[str, upm.Fluent] = {}
     for p in domain.predicates:
         f = Fluent(p.name, tm.BoolType(), OrderedDict((prm.name.lstrip("?"), param_type(prm.type)) for prm in p.params), env)
         fluents[p.name] = f
@@ -53,12 +54,12 @@ def to_up_problem(domain: Domain, task: Task | None = None) -> upm.Problem:
         objects[o.name] = UPObject(o.name, param_type(o.type), env)
         pb.add_object(objects[o.name])
 
-    costs = {}
+    costs: dict[upm.Action, upm.FNode] = {}
     for s in domain.schemas:
         act = InstantaneousAction(s.name, OrderedDict((p.name.lstrip("?"), param_type(p.type)) for p in s.parameters), env)
         params = {"?" + p.name: p for p in act.parameters}
 
-        def fx(a: Atom, params=params):
+        def fx(a: Atom, params: dict[str, upm.Parameter] = params) -> upm.FNode:
             return fluents[a.predicate](*[params[x] if x.startswith("?") else objects[x] for x in a.args])
 
         for a in sorted(s.pre):
@@ -76,7 +77,7 @@ def to_up_problem(domain: Domain, task: Task | None = None) -> upm.Problem:
     if domain.uses_costs:
         pb.add_quality_metric(MinimizeActionCosts(costs, environment=env))
     if task is not None:
-        def gx(a: Atom):
+        def gx(a: Atom) -> upm.FNode:
             return fluents[a.predicate](*[objects[x] for x in a.args])
 
         for a in sorted(task.init):
