@@ -147,3 +147,13 @@ def test_plan_rejects_unknown_goal_and_planner(cli, tmp_path):
     assert code == 1 and "no goal 'impossible'" in err
     code, _, err = cli("plan", "cover", "--planner", "nosuch", "--out", tmp_path)
     assert code == 1 and "unknown planner 'nosuch'" in err
+
+
+def test_pybullets_build_banner_is_not_printed(tmp_path):
+    """PyBullet's C library prints "pybullet build time: ..." on stderr at its first import; a
+    command that builds a scene prints only its own lines (a fresh process: the import is its first)."""
+    p = subprocess.run([sys.executable, "-m", "cabto", "scene", "cover", "--json"], capture_output=True, text=True,
+                       env=dict(os.environ, LITELLM_LOCAL_MODEL_COST_MAP="True"), timeout=300)
+    assert p.returncode == 0, p.stderr
+    assert "pybullet build time" not in p.stderr + p.stdout
+    json.loads(p.stdout)  # stdout is the JSON alone
