@@ -86,8 +86,23 @@ def test_probes_whose_starts_cannot_be_realised_are_counted_with_their_atoms(tmp
     assert starts["atoms"] and all(a["count"] > 0 for a in starts["atoms"])
     md = (tmp_path / "report.md").read_text()
     assert "## Starts the simulator could not realise" in md and starts["atoms"][0]["atom"] in md
-    out = capfd.readouterr().out
-    assert "probes found no start the simulator could realise" in out and starts["atoms"][0]["atom"] in out
+    # counted for the report, not said while exploring (on a run that succeeds it is no fault)
+    assert "found no start" not in capfd.readouterr().out
+
+
+def test_a_run_that_falls_short_says_which_starts_could_not_be_realised_and_one_that_succeeds_does_not(
+        cli, tmp_path):
+    code, _, err = cli("ground", COVER, "--sim", "symbolic", "--sim-option", "max_states=1", "--policy",
+                       "domain-action", "--max-fc", "1", "--out", tmp_path / "short")
+    assert code == 3, err
+    starts = json.loads((tmp_path / "short" / "report.json").read_text())["simulator"]["unrealized_starts"]
+    line = next(ln for ln in err.splitlines() if ln.startswith("exploration:"))
+    assert f"{starts['without_start']} of {starts['probes']} probes found no start" in line
+    assert starts["atoms"][0]["atom"] in line and "report.md" in line
+    code, _, err = cli("ground", "handover", "--out", tmp_path / "ok")  # 12 of its 36 probes find no start
+    assert code == 0, err
+    ok = json.loads((tmp_path / "ok" / "report.json").read_text())["simulator"]["unrealized_starts"]
+    assert ok["without_start"] > 0 and "found no start" not in err
 
 
 UNREALIZABLE = """

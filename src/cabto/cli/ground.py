@@ -104,4 +104,11 @@ def ground_cmd(
     if run.report["fell_short"]:
         for why in run.report["fell_short"]:
             console.print(f"fell short: {why}", markup=False, soft_wrap=True)
+        starts = run.report["simulator"].get("unrealized_starts") or {}
+        if starts.get("without_start"):  # it may be why: said here, with what could not be realised
+            common = ", ".join(f"{a['atom']} ({a['count']}x)" for a in starts["atoms"][:3]) or "none named"
+            console.print(f"exploration: {starts['without_start']} of {starts['probes']} probes found no start "
+                          f"the simulator could realise; most often: {starts['reasons'][0]['reason']}; atoms: "
+                          f"{common} (report.md: Starts the simulator could not realise)", markup=False,
+                          soft_wrap=True)
         raise typer.Exit(FELL_SHORT)

@@ -102,13 +102,12 @@ class Runner:
             return
         self.probes += len(transitions)
         missed = [t for t in transitions if t.before is None and (t.error or "").startswith("no start")]
+        # Counted for the report, not said as it happens: exploration asks for starts that cannot be
+        # (a robot standing elsewhere than it stands), and on a run that succeeds that is no fault to
+        # act on. A run that falls short says it with its reasons (starts_line).
         for t in missed:
             self.no_start[t.error.removeprefix("no start: ")] += 1
             self.unrealized.update(str(a) for a in t.unrealized)
-        if missed:
-            common = ", ".join(f"{a} ({n}x)" for a, n in self.unrealized.most_common(3)) or "none named"
-            self.say("exploration", f"{len(missed)} of {len(transitions)} probes found no start the simulator "
-                     f"could realise; most often: {self.no_start.most_common(1)[0][0]}; atoms: {common}")
 
     def unrealized_starts(self) -> dict:
         """How many probes found no start, why, and which atoms the simulator could not realise."""
