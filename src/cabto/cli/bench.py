@@ -45,17 +45,14 @@ def bench_cmd(
     force: bool = typer.Option(False, "--force", help="Write into a folder that holds files cabto did not write."),
 ) -> None:
     """Evaluate grounding the way the paper does (Tables 1-3), compare with the reference domains, deploy."""
-    from cabto.evaluation.bench import BENCH_FILES, TABLES, BenchConfig, run_bench
+    from cabto.evaluation.bench import TABLES, BenchConfig, run_bench
     from cabto.grounding.executor import EXECUTORS
     from cabto.io.taskset import resolve_taskset_path
     from cabto.plugins.registry import PluginError
     from cabto.status import status_to_stderr
 
-    from cabto.io.files import check_output_dir
-
     if executor not in EXECUTORS:
         raise typer.BadParameter(f"expected one of {', '.join(EXECUTORS)}", param_hint="--executor")
-    out = check_output_dir(out, force=force or resume, own=BENCH_FILES)  # before any work
     chosen = tuple(t.strip() for t in tables.split(",") if t.strip())
     bad = [t for t in chosen if t not in TABLES]
     if bad:
@@ -76,7 +73,7 @@ def bench_cmd(
                       retries=retries, resume=resume, entry_points=True, images=images, planner=planner,
                       plan_time=plan_time, heldout=heldout)
     with status_to_stderr(quiet, soft_wrap=True):
-        rep = run_bench(cfg, out, force=True)  # checked above
+        rep = run_bench(cfg, out, force=force)  # checks --out before any work
     s = rep["summary"]
     if "feedback" in s:
         console.print(f"Table 1: ASR {s['feedback']['asr']:.0%}, CSR {s['feedback']['csr']:.0%} with feedback; "

@@ -29,13 +29,19 @@ POLL_S = 0.5
 GRACE_S = 2.0
 
 
-def start_time(pid: int) -> str | None:
-    """The kernel's start time of ``pid`` (field 22 of ``/proc/PID/stat``), or ``None`` if gone."""
+def _stat(pid: int) -> list[str]:
+    """The fields of ``/proc/PID/stat`` after the command name (state first), or [] if gone."""
     try:
         # the command name (field 2) may hold spaces and parentheses: split after its last ')'
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[19]
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     except (OSError, IndexError):
-        return None
+        return []
+
+
+def start_time(pid: int) -> str | None:
+    """The kernel's start time of ``pid`` (field 22 of ``/proc/PID/stat``), or ``None`` if gone."""
+    fields = _stat(pid)
+    return fields[19] if len(fields) > 19 else None
 
 
 def descendants(pid: int) -> dict[int, str]:
@@ -44,10 +50,10 @@ def descendants(pid: int) -> dict[int, str]:
     for d in Path("/proc").iterdir():
         if not d.name.isdigit():
             continue
-        try:
-            ppid = int((d / "stat").read_text().rsplit(")", 1)[1].split()[1])
-        except (OSError, IndexError, ValueError):
+        fields = _stat(int(d.name))
+        if len(fields) < 2 or not fields[1].isdigit():
             continue
+        ppid = int(fields[1])
         children.setdefault(ppid, []).append(int(d.name))
     out: dict[int, str] = {}
     todo = list(children.get(pid, []))
@@ -70,10 +76,6 @@ class Reaper:
             return
         self._proc = subprocess.Popen([sys.executable, "-m", "cabto.grounding.reaper", str(os.getpid())],
                                       stdin=subprocess.PIPE, text=True, close_fds=True)
-
-    @property
-    def pid(self) -> int | None:
-        return None if self._proc is None else self._proc.pid
 
     def close(self) -> None:
         if self._proc is None:
@@ -109,10 +111,8 @@ def _stop(watched: dict[int, str]) -> None:
 
 
 def _zombie(pid: int) -> bool:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] == "Z"
-    except (OSError, IndexError):
-        return True
+    fields = _stat(pid)
+    return not fields or fields[0] == "Z"
 
 
 def sentinel() -> None:
