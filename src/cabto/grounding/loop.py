@@ -158,7 +158,7 @@ def _missing_precondition(m: ActionSchema, ctx) -> list:
     one, and that the model does not require: a precondition it lacks explains its failures (placing
     on a place that is not empty), so its check is not accepted, however high its rate."""
     from cabto.core.atoms import parse_atoms
-    from cabto.lm.sam import lift
+    from cabto.lm.lifting import lift
 
     params = [p.name for p in m.parameters]
     good, bad = [], []

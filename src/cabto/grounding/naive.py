@@ -26,7 +26,8 @@ from cabto.core.types import Parameter
 from cabto.grounding.loop import GroundingConfig, derive_seed, model_key, plan_goals
 from cabto.grounding.runner import Runner
 from cabto.grounding.work import CheckUnit
-from cabto.lm.sam import Learner, camel
+from cabto.lm.lifting import camel
+from cabto.lm.sam import Learner
 
 
 @dataclass

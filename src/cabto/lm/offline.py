@@ -27,7 +27,8 @@ from dataclasses import replace
 from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom, parse_atom, parse_atoms
 from cabto.errors import CabtoError
-from cabto.lm.sam import Learner, atom_key, lift
+from cabto.lm.lifting import atom_key, lift
+from cabto.lm.sam import Learner
 from cabto.plugins.interfaces import LMBackend, ProposalRequest, RefinementRequest
 from cabto.core.system import policy_call
 
