@@ -244,6 +244,8 @@ class Learner:
                 self.seen |= t.before | t.after
             got = self.lifted(t)
             target = (aimed or {}).get(t.probe.seed)
+            if target in self.groups and not self._can_show(self.groups[target], t):
+                target = None  # its effect held already (a lid asked to open that was open): no test of it
             if got is None:
                 self.uninformative += t.before is not None
                 if target in self.groups and t.before is not None:  # a probe that found no start
@@ -259,6 +261,16 @@ class Learner:
             if target in self.groups:
                 self.groups[target].aimed += 1
                 self.groups[target].hits += target == key
+
+    def _can_show(self, g: Group, t: Transition) -> bool:
+        """Whether a run from ``t``'s start could show group ``g``'s effect: none of its adds held
+        there already and all of its deletes did. A STRIPS start cannot ask that an atom be false,
+        so a start drawn for "open the lid" may find it open; that it then stays open says nothing
+        of whether the skill opens lids."""
+        if t.before is None:
+            return True
+        params, args = self.params(t.probe.skill), t.probe.args
+        return not bind_atoms(g.add, params, args) & t.before and bind_atoms(g.delete, params, args) <= t.before
 
     def run(self, explore: Explore, probes: list[Probe], aimed: dict[int, tuple] | None = None) -> int:
         if probes:

@@ -149,13 +149,29 @@ class Arrangement:
         roles = self.semantics.roles
         door: dict[str, str] = {}
         on: dict[str, bool] = {}
-        for a in sorted(self.ts.init) + sorted(state):  # the state overrides the initial defaults
+        for a in sorted(self.ts.init):  # the initial state's, where nothing below decides
             role = roles.get(a.predicate)
             if role in ("open", "closed") and a.args and a.args[0] in self.chests:
                 door[a.args[0]] = role
             elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
                 on[a.args[0]] = role == "switchedon"
-        for kind, _table in (("door", door), ("switch", on)):
+        # A state is whole: where a predicate of one side fits a lid (open, or switched on), its atom
+        # missing says the other side. A task set with only "open" has its open cabinets shut in a
+        # state that leaves them out (they stayed open, and the open skill was never seen to work).
+        for name, role in roles.items():
+            pred = self.semantics.preds[name]
+            if role in ("open", "closed", "switchedon", "switchedoff") and pred.arity == 1:
+                other = {"open": "closed", "closed": "open", "switchedon": False, "switchedoff": True}[role]
+                for x in (self.chests if role in ("open", "closed") else self.buttons):
+                    if self.semantics.fits(pred, (x,)) and Atom(name, (x,)) not in state:
+                        (door if role in ("open", "closed") else on)[x] = other  # type: ignore[index]
+        for a in sorted(state):  # what the state says
+            role = roles.get(a.predicate)
+            if role in ("open", "closed") and a.args and a.args[0] in self.chests:
+                door[a.args[0]] = role
+            elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
+                on[a.args[0]] = role == "switchedon"
+        for kind in ("door", "switch"):
             for a in sorted(state):
                 r = roles.get(a.predicate)
                 if not a.args or not ((kind == "door" and r in ("open", "closed") and door.get(a.args[0]) != r) or
