@@ -84,7 +84,8 @@ def test_import_names_the_set_after_its_problem_and_says_what_it_added(cli, tmp_
     assert "added holding, handempty" in " ".join(err.split()) and "not open(cabinet_n_01_1)" in err
     generated = ts.scene_dict()["generated_meanings"]
     assert set(generated) == {"ontop", "inside", "open", "onfloor"}
-    assert next(p.meaning for p in ts.predicates if p.name == "ontop") == "ontop (jar_n_01, countertop_n_01)"
+    # seen only of jars, but what stands on the counter is any movable thing (binding.movable_class)
+    assert next(p.meaning for p in ts.predicates if p.name == "ontop") == "ontop (movable, countertop_n_01)"
     before = out.read_bytes()
     code, _, err = cli("import", "pddl", DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl", "--out", out,
                        "--name", "jars")  # a file that is there (perhaps edited since) is not replaced unasked
@@ -420,34 +421,46 @@ def test_a_held_out_problem_written_for_another_system_imports_and_grounds(cli, 
     assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
 
 
-HELD_OUT_12 = Path(__file__).resolve().parent / "data" / "pddl_heldout12"
-#: What stops each of the second round (10-12 objects) before simulation, measured when they came
-#: in: a strict xfail, so that a change that makes one build says so and moves it to the test above.
+DEV_12 = Path(__file__).resolve().parent / "data" / "pddl_dev12"
+#: What stops one of the second round (10-12 objects) before simulation: a strict xfail, so that a
+#: change that makes it build says so and moves it to the grounding test.
 WHY_NOT_YET = {
-    # three of four: the floor is a station, not the ground plane, so furniture onfloor is built on it
-    "garage_tidy": "the cabinet stands onfloor: it is laid on the floor station as a chest, with no room there",
-    "nursery_cleanup": "the dresser stands onfloor: built as a 16 x 18 cm shelf on the floor, no room for two things",
-    "laundry_sort": "dual-arm with one agent object: the reading finds one arm (and names the floor to declare)",
-    "pantry_restock": "the counter stands onfloor: built as a 16 x 18 cm shelf on the floor, no room for six things",
+    "laundry_sort": "dual-arm with one agent object: the reading finds one arm, and the platform needs two",
 }
 
 
-def _held_out_12():
+def _dev_12(building: bool):
     import yaml
 
-    platforms = yaml.safe_load((HELD_OUT_12 / "platforms.yaml").read_text())
-    assert platforms and set(platforms) == set(WHY_NOT_YET), "the second round's problems and reasons disagree"
-    return [pytest.param(n, p, marks=pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}"), id=n)
-            for n, p in sorted(platforms.items())]
+    platforms = yaml.safe_load((DEV_12 / "platforms.yaml").read_text())
+    assert platforms and set(WHY_NOT_YET) <= set(platforms), "the second round's problems and reasons disagree"
+    cases = [(n, p) for n, p in sorted(platforms.items()) if (n not in WHY_NOT_YET) == building]
+    assert cases, "no problems of the second round in this test"
+    return [pytest.param(n, p, id=n, marks=() if building else
+                         pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}")) for n, p in cases]
 
 
-@pytest.mark.parametrize("name, platform", _held_out_12())
-def test_a_held_out_problem_of_a_dozen_objects_imports_and_its_scene_builds(cli, tmp_path, name, platform):
-    """The second round of held-out problems (a helper that had read neither src/ nor tests/data,
-    10-12 objects, untyped predicates, no hand predicate, the robot and the floor as objects): each
-    imports, and its initial scene builds (``cabto scene`` builds it as ``ground`` would)."""
+@pytest.mark.slow
+@pytest.mark.parametrize("name, platform", _dev_12(True))
+def test_a_problem_of_a_dozen_objects_with_furniture_on_the_floor_grounds(cli, tmp_path, name, platform):
+    """The second round (a helper that had read neither src/ nor tests/data, 10-12 objects, untyped
+    predicates, no hand predicate, the robot and the floor as objects, furniture standing on the
+    floor, "next to" between furniture, a negative goal): each imports and grounds with CSR 100%."""
     out = tmp_path / f"{name}.yaml"
-    code, _, err = cli("import", "pddl", HELD_OUT_12 / f"{name}_domain.pddl", HELD_OUT_12 / f"{name}_problem.pddl",
+    code, _, err = cli("import", "pddl", DEV_12 / f"{name}_domain.pddl", DEV_12 / f"{name}_problem.pddl",
+                       "--out", out, "--platform", platform)
+    assert code == 0, err
+    code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
+    assert code == 0, err
+    assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
+
+
+@pytest.mark.parametrize("name, platform", _dev_12(False))
+def test_a_problem_of_a_dozen_objects_imports_and_its_scene_builds(cli, tmp_path, name, platform):
+    """What the second round does not ground yet: it imports, and its initial scene builds
+    (``cabto scene`` builds it as ``ground`` would)."""
+    out = tmp_path / f"{name}.yaml"
+    code, _, err = cli("import", "pddl", DEV_12 / f"{name}_domain.pddl", DEV_12 / f"{name}_problem.pddl",
                        "--out", out, "--platform", platform)
     assert code == 0, err
     code, _, err = cli("scene", out)

@@ -5,14 +5,14 @@ from it."""
 
 from cabto.scene.geometry import COLOURS, Geometry, declared_geometry
 from cabto.scene.kinds import CHESTS, FIXTURES, MOVABLE, Kind, classify, declared_kinds, explain_kinds, plain_words
-from cabto.scene.layout import arm_reach, arm_sides, fixture_arms, place_tables, scene_warnings, side_of, table_sides
+from cabto.scene.layout import arm_reach, arm_sides, fixture_arms, grounds, place_tables, scene_warnings, side_of, table_sides
 from cabto.scene.reading import Confidence, ObjectReading, PredicateReading, Question, SceneReading, read
 from cabto.scene.roles import ROLES, predicate_roles
 from cabto.scene.semantics import Facts, Semantics
 from cabto.scene.sizes import GRIPPER_OPENING, movable_size, movable_sizes, too_big_for_one_gripper
 
 __all__ = ["CHESTS", "COLOURS", "FIXTURES", "Geometry", "declared_geometry", "GRIPPER_OPENING", "MOVABLE", "ROLES", "Facts",
-           "arm_reach", "arm_sides", "fixture_arms", "Kind", "Semantics", "classify", "declared_kinds", "explain_kinds",
+           "arm_reach", "arm_sides", "fixture_arms", "grounds", "Kind", "Semantics", "classify", "declared_kinds", "explain_kinds",
            "movable_size", "movable_sizes", "place_tables", "predicate_roles", "scene_warnings", "side_of",
            "table_sides", "too_big_for_one_gripper", "plain_words", "Confidence", "ObjectReading", "PredicateReading",
            "Question", "SceneReading", "read"]

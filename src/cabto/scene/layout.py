@@ -132,6 +132,35 @@ def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
     return out
 
 
+def grounds(ts: TaskSet, kinds: dict) -> frozenset[str]:
+    """The supports that are the ground the furniture stands on (a floor), not a table: a surface
+    that stands on nothing and bears at least two fixed things in the initial state, one of them a
+    surface (tables, cabinets, a crib standing on the floor; a container that no goal moves counts).
+    A surface standing on the ground is a table of its own, laid out where tables are, and that it
+    stands there is a scene constant, observed as the initial state says. A board on a table (a
+    chessboard, a pallet beside the crate that goes onto it) bears one fixed thing and stays a board.
+    Decided by structure, whatever the objects are called."""
+    ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
+    kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
+    roles = predicate_roles(ts)
+    rel = [(a.args[0], a.args[1], roles[a.predicate]) for a in sorted(ts.init)
+           if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2]
+    stands_on = {x for x, _, r in rel if r == "on"}
+    goal_rel = {(a.args[0], a.args[1]) for _, g in ts.goals for a in g
+                if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2}
+    moved = {x for x, _ in goal_rel} - {x for x, y, _ in rel if (x, y) in goal_rel}
+    bearers = {y for _, y, _ in rel} | {y for _, y in goal_rel}
+    out = set()
+    for s, k in kind.items():
+        if k != "surface" or s in stands_on:
+            continue
+        fixed = [x for x, y, r in rel if y == s and r == "on" and kind.get(x) != "arm" and x not in moved
+                 and (kind.get(x) in ("surface", "door", "drawer", "appliance", "switch") or x in bearers)]
+        if len(fixed) >= 2 and any(kind.get(x) == "surface" for x in fixed):
+            out.add(s)
+    return frozenset(out)
+
+
 def _phrase(text: str) -> str:
     """``text``'s lower-case words in order, one space apart (``dispatch_desk`` is "dispatch desk")."""
     return " ".join(re.findall(r"[a-z0-9]+", text.lower().replace("_", " ")))

@@ -110,6 +110,11 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
         scene = {**ts.scene_dict(), "generated_meanings": generated}
         ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if not p.meaning else p
                                           for p in ts.predicates), scene=scene)
+    untyped = {(p.name, i) for p in d.predicates for i, q in enumerate(p.params) if q.type == ROOT_TYPE}
+    if untyped:
+        ts = movable_class(ts, untyped, model.negative_goals)
+        ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if p.name in generated else p
+                                          for p in ts.predicates))
     ts = with_empty_hands_stated(with_robot_state(ts) if robot_state else ts)
     return negations_as_goals(unobserved_restatements(ts, model.negative_goals), model.negative_goals)
 
@@ -240,3 +245,53 @@ def types_from_use(ts: TaskSet, negatives: dict[str, frozenset[Atom]] | None = N
     if inferred:
         scene["inferred_types"] = inferred
     return replace(ts, types=hierarchy, predicates=tuple(new_preds), scene=scene).validate()
+
+
+def movable_class(ts: TaskSet, untyped: set[tuple[str, int]],
+                  negatives: dict[str, frozenset[Atom]] | None = None) -> TaskSet:
+    """``ts`` with the types of the things the robot moves gathered under one new parent type,
+    ``movable``, where they are two or more types directly under ``object``.
+
+    Typed by dictionary senses (``teddy_n_01``, ``sock_n_01``) and with untyped predicates, a
+    problem has no type for what can be picked up: a learned pick of the teddy and the sock is lifted
+    to ``object``, which the crib and the floor are too, and its check then tries to pick up the
+    crib. The scene's reading says which objects move (items, boxes, vessels); a top-level type all
+    of whose objects move goes under ``movable`` (where one type covers them all already, that type
+    plays its part), and an argument the file left untyped (``untyped``:
+    predicate, position) that the atoms fill only with movable things is typed ``movable``, however
+    few they are: ``(inside ?o1 ?o2)`` said of one spoon means any movable thing, not spoons alone.
+    The exported domain declares it."""
+    from cabto.core import TypeHierarchy
+    from cabto.scene.kind import MOVABLE
+    from cabto.scene.reading import read
+
+    kinds = read(ts).kinds
+    parents = dict(ts.types.parents)
+    objs = {o.name: o.type for o in ts.objects}
+    groups = [t for t, parent in parents.items() if parent == ROOT_TYPE
+              and (members := [n for n, ty in objs.items() if ts.types.is_subtype(ty, t)])
+              and all(kinds.get(n) in MOVABLE for n in members)]
+    if not groups:
+        return ts
+    if len(groups) == 1:  # one type covers what moves already (an inferred ontop_1, say): that one
+        name, hierarchy = groups[0], ts.types
+    else:
+        name = "movable"
+        while name in parents or name == ROOT_TYPE:
+            name += "_"
+        hierarchy = TypeHierarchy(((name, ROOT_TYPE), *((t, name if t in groups else parent)
+                                                        for t, parent in ts.types.parents)))
+    atoms = set(ts.init).union(*(g for _, g in ts.goals), *(negatives or {}).values())
+    preds = []
+    for p in ts.predicates:
+        params = list(p.params)
+        for i, q in enumerate(params):
+            seen = {objs[a.args[i]] for a in atoms if a.predicate == p.name and len(a.args) == p.arity
+                    and a.args[i] in objs}
+            if (p.name, i) in untyped and seen and all(hierarchy.is_subtype(t, name) for t in seen):
+                params[i] = replace(q, type=name)
+        preds.append(replace(p, params=tuple(params)))
+    scene = ts.scene_dict()
+    if len(groups) > 1:
+        scene["inferred_types"] = sorted([*scene.get("inferred_types", []), name])
+    return replace(ts, types=hierarchy, predicates=tuple(preds), scene=scene).validate()

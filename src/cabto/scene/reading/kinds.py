@@ -138,21 +138,29 @@ def kind_chest(w, n, r):
     words of its open and closed predicates say (pulled out, slid: a drawer)."""
     if n not in r.opened:
         return None
-    called, described = _words_of(w, n)
     if n in r.switched:
         return Kind.APPLIANCE, Confidence.SURE, "it is switched on or off, and opened or closed"
-    drawer = described & (L.DRAWER_WORDS - {"tray", "till"})
-    hinged = described & (L.LID_WORDS | {"hinge", "hinged"}) - {"top", "panel", "leaf", "cap"}
-    if drawer and not hinged:
-        return Kind.DRAWER, Confidence.SURE, f"it opens and closes, and is described as a drawer ({_said(drawer, drawer)})"
-    if hinged and not drawer:
-        return Kind.DOOR, Confidence.SURE, f"it opens and closes, and is described with a door ({_said(hinged, hinged)})"
+    by_words = _chest_by_words(w, n)
+    if by_words is not None:
+        return by_words
     slid = [p.name for p in w.ts.predicates if p.arity == 1 and w.role(p.name) in ("open", "closed")
             and any(a.predicate == p.name and a.args == (n,) for st in w.states for a in st)
             and _open_words_say_drawer(w, p.name)]
     if slid:
         return Kind.DRAWER, Confidence.SURE, f"it opens and closes, and {slid[0]} says it slides (a drawer)"
     return Kind.DOOR, Confidence.SURE, "it opens and closes (a hinged door or lid)"
+
+
+def _chest_by_words(w, n):
+    """A chest's kind as its own words say: a drawer (that slides) or a door or lid (on hinges)."""
+    _, described = _words_of(w, n)
+    drawer = described & (L.DRAWER_WORDS - {"tray", "till"})
+    hinged = described & (L.LID_WORDS | {"hinge", "hinged"}) - {"top", "panel", "leaf", "cap"}
+    if drawer and not hinged:
+        return Kind.DRAWER, Confidence.SURE, f"it opens and closes, and is described as a drawer ({_said(drawer, drawer)})"
+    if hinged and not drawer:
+        return Kind.DOOR, Confidence.SURE, f"it opens and closes, and is described with a door ({_said(hinged, hinged)})"
+    return None
 
 
 def _open_words_say_drawer(w, pred_name: str) -> bool:
@@ -256,9 +264,21 @@ def kind_words(w, n, r):
 
 def kind_fixed_chest(w, n, r):
     """What opens and closes and that no goal moves nor any atom holds is a chest, even where the
-    initial state sets it on a table (a casket on the bench): :func:`kind_chest`."""
-    if n in r.opened and n not in r.moved and n not in r.held:
+    initial state sets it on a table (a casket on the bench): :func:`kind_chest`. So is what
+    shares its type with such a chest, when no goal moves it nor any atom holds it: of two
+    cabinets, the problem says only that the first is open (the second is shut, and opens too)."""
+    if n in r.moved or n in r.held:
+        return None
+    if n in r.opened:
         return kind_chest(w, n, r)
+    o = next(o for o in w.ts.objects if o.name == n)
+    peer = next((x.name for x in w.ts.objects if x.type == o.type and x.name in r.opened
+                 and x.name not in r.moved and x.name not in r.held), None)
+    if peer is not None:  # its own words say which chest (a safe with a door beside a drawer cabinet)
+        kind, _, why = _chest_by_words(w, n) or kind_chest(w, peer, r)
+        detail = why.removeprefix("it opens and closes").strip(" ,")  # "(a hinged door or lid)"
+        return kind, Confidence.LIKELY, f"{peer}, of its type ({o.type}), opens and closes, so it does too" + (
+            f" {detail}" if detail.startswith("(") else f", {detail}" if detail else "")
     return None
 
 

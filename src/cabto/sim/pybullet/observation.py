@@ -44,14 +44,18 @@ class Observation:
 
     # -- observation ---------------------------------------------------------------------------
 
+    def fixed_supports(self) -> dict[str, str]:
+        """What each fixed body stands on, a scene constant: boards on their tables, fixtures by
+        theirs, tables on the ground (a floor)."""
+        return {o.name: o.support or o.stands_on for o in self.spec.objects.values()
+                if o.support and (o.kind == Kind.SURFACE or o.kind in FIXTURES) or o.stands_on}  # type: ignore[misc]
+
     def facts(self) -> Facts:
         w, cid = self.world, self.world.cid
         f = Facts(reach={a: s for a, s in self.spec.observed_reach.items() if a in self.kinds})
         for a, r in self.arms.items():  # an arm the task set does not name is ""
             f.held[a if a in self.kinds else ""] = w.name_of(r.held) if r.held is not None else None
-        for o in self.spec.objects.values():  # boards are fixed on their tables, fixtures by theirs
-            if o.support and (o.kind == Kind.SURFACE or o.kind in FIXTURES):
-                f.support[o.name] = o.support
+        f.support.update(self.fixed_supports())
         held = {x for x in f.held.values() if x}
         mov = self.movables()
         aabb = {o.name: p.getAABB(self.body(o.name), physicsClientId=cid) for o in mov}

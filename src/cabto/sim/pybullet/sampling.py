@@ -75,7 +75,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
                     and a.args[0] in reach and a.args[1] not in reach[a.args[0]])
     if cannot:
         raise UnrealizableState("an arm is asked to be where it does not reach", cannot)
-    boards = {o.name: o.support for o in sim.spec.objects.values() if o.kind.value == "surface" and o.support}
+    boards = sim.fixed_supports()
     # In a crowded scene free draws of every object rarely fit (a dozen items, a table full of places):
     # the later draws keep most unconstrained objects where the initial state has them (realisable
     # by definition), so the required atoms about a few objects still get a start.
@@ -117,7 +117,8 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
             else:
                 for arm in t.split("|"):
                     f.held[arm] = x
-        pairs = [a.args for a in required if sim.semantics.roles.get(a.predicate) == "beside" and len(a.args) == 2]
+        pairs = [a.args for a in required if sim.semantics.roles.get(a.predicate) == "beside" and len(a.args) == 2
+                 and frozenset(a.args) not in sim.semantics.fixed_beside]  # two fixed things: a constant
         if any(f.support.get(x) is None or f.support.get(x) != f.support.get(y) for x, y in pairs):
             continue  # side by side: on one support
         f.near = {frozenset(xy) for xy in pairs}

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 from cabto.core.tasks import Platform, TaskSet
 from cabto.errors import InputError, UnsupportedError
 from cabto.scene import (
-    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, movable_sizes,
-    place_tables, predicate_roles, side_of, table_sides, plain_words,
+    CHESTS, COLOURS, FIXTURES, MOVABLE, Kind, arm_reach, arm_sides, classify, declared_geometry, fixture_arms, grounds,
+    movable_sizes, place_tables, predicate_roles, side_of, table_sides, plain_words,
 )
 from cabto.scene.layout import named_table
 from cabto.scene.orientation import canonical
@@ -46,6 +46,9 @@ class BodySpec:
     half: tuple[float, float, float] = (0.02, 0.02, 0.02)
     xy: tuple[float, float] | None = (0.0, 0.0)  # items: a preferred spot, or None
     support: str | None = None  # what it stands on in the initial layout
+    #: a table standing on the ground (a floor, :func:`~cabto.scene.grounds`): laid out where tables
+    #: are, not on it; that it stands on it is a scene constant, observed as the initial state says
+    stands_on: str | None = None
     rgba: tuple[float, float, float, float] = (0.6, 0.6, 0.6, 1.0)
     yaw: float = 0.0
     mass: float = 0.05
@@ -115,11 +118,18 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         spec.objects[name] = BodySpec(name, Kind.ARM, xy=arm_xy[name])
     roles = predicate_roles(ts)
     # A chest holds three things, or as many as the initial state or a goal puts in it (up to
-    # CHEST_ROOM_MAX): it is made wide enough for a row of them (_fixture).
+    # CHEST_ROOM_MAX): it is made wide enough for a row of them (_fixture). A goal's count includes
+    # what the initial state has in it and the goal puts nowhere else (a toolbox that already holds
+    # a tape measure, and three tools go in).
     for n, k in kinds.items():
         if k in CHESTS:
-            counts = [(sum(1 for a in atoms if roles.get(a.predicate) == "in" and a.args[1:] == (n,)), where)
-                      for atoms, where in [(ts.init, "the initial state"), *((g, f"goal {gn!r}") for gn, g in ts.goals)]]
+            inside = {a.args[0] for a in ts.init if roles.get(a.predicate) == "in" and a.args[1:] == (n,)}
+            counts = [(len(inside), "the initial state")]
+            for gn, g in ts.goals:
+                elsewhere = {a.args[0] for a in g if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2
+                             and a.args[1] != n}
+                put = {a.args[0] for a in g if roles.get(a.predicate) == "in" and a.args[1:] == (n,)}
+                counts.append((len(put | (inside - elsewhere)), f"goal {gn!r}"))
             most, where = max(counts, key=lambda c: c[0])
             if most > CHEST_ROOM_MAX:
                 raise UnsupportedError(f"{where} puts {most} things in {n}, and this simulator builds a chest for "
@@ -136,8 +146,11 @@ def build_spec(ts: TaskSet) -> SceneSpec:
 
     # Surfaces: tables side by side (left/centre/right), boards on a table.
     surfaces = [n for n, k in kinds.items() if k == Kind.SURFACE]
-    boards = [n for n in surfaces if n in init_support]  # a surface that stands on another one
+    ground = grounds(ts, kinds)  # a floor: what stands on it is a table of its own
+    boards = [n for n in surfaces if n in init_support and init_support[n] not in ground]  # on another surface
     tables = [n for n in surfaces if n not in boards]
+    if ts.platform != Platform.MOBILE:  # the patch of floor is not the main table (that bears the things)
+        tables.sort(key=lambda n: n in ground)
     if ts.platform == Platform.DUAL_ARM:
         crowded = sum(1 for k in kinds.values() if k in MOVABLE) > CROWDED_MOVABLES
         slots = {1.0: (0.45, spacing / 2 + 0.12), 0.0: (0.55, 0.0), -1.0: (0.45, -spacing / 2 - 0.12)}
@@ -195,7 +208,8 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 half, xy = (0.2, 0.36, 0.01), (0.5, 0.0)
             else:  # the next side slot, on the side the table's words say if they say one
                 side = side_of(n, descs[n])
-                slot = next((t for t in slots if side * t[1][1] > 0), slots[0])
+                # the ground (a patch of floor) behind the arm, leaving its sides to the fixtures
+                slot = next((t for t in slots if side * t[1][1] > 0), slots[-1] if n in ground else slots[0])
                 slots.remove(slot)
                 half, xy = slot
             if k == 0 and (len(places_unhinted) > ROW_PLACES or on_table > 8):
@@ -210,6 +224,9 @@ def build_spec(ts: TaskSet) -> SceneSpec:
     for n, k in kinds.items():
         if k in FIXTURES and kinds.get(init_support.get(n, "")) == Kind.SURFACE and n in spec.objects:
             spec.objects[n].support = init_support[n]
+    for n in tables:
+        if init_support.get(n) in ground:
+            spec.objects[n].stands_on = init_support[n]
     for k, n in enumerate(boards):
         base = spec.objects[init_support[n]]
         spec.objects[n] = _declared(BodySpec(n, Kind.SURFACE, half=(0.08, 0.09, 0.005), support=base.name,

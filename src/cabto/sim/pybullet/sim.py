@@ -325,8 +325,8 @@ class PyBulletSimulator(Observation, Arrangement, Simulator):
                 entry["size_m"] = [round(2 * h, 3) for h in o.half]
             if o.xy is not None:
                 entry["position_m"] = [round(v, 3) for v in o.xy]
-            if o.support:
-                entry["stands_on"] = o.support
+            if o.support or o.stands_on:
+                entry["stands_on"] = o.support or o.stands_on
             if name in spec.room:
                 entry["holds"] = spec.room[name]  # things put in it, at most
         every = sorted(o.name for o in spec.of(Kind.SURFACE))  # an arm the task set does not name works on all

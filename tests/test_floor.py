@@ -1,0 +1,181 @@
+"""Furniture standing on a floor, as problems written for other systems say it (``onfloor(cabinet,
+floor)``, ``onfloor(agent, floor)``): the floor is the ground, what stands on it is laid out where
+tables are, lids a state leaves out are shut, a chest like an opened one opens too, a chest is built
+for what a goal adds to it, and the learner does not count against a model the starts that already
+had its effect (issue 38)."""
+
+from __future__ import annotations
+
+import random
+import textwrap
+from dataclasses import replace
+
+import pytest
+
+from cabto.core.atoms import parse_atom, parse_atoms
+from cabto.io.taskset import load_taskset, resolve_taskset_path
+from cabto.scene import Kind, classify, grounds
+from renaming import rename
+
+#: A mobile robot in a workroom: a bench and a rack stand on the floor, a locker (opened) and a
+#: second one of its type (shut: nothing says it is open), a crate on the floor that no goal moves.
+WORKROOM = """\
+version: 1
+name: workroom
+platform: mobile
+types:
+  thing: object
+  robot: thing
+  ground: thing
+  bench: thing
+  rack: thing
+  locker: thing
+  crate: thing
+  tool: thing
+objects:
+  bot: {type: robot}
+  ground_1: {type: ground}
+  bench_1: {type: bench}
+  rack_1: {type: rack}
+  locker_1: {type: locker}
+  locker_2: {type: locker}
+  crate_1: {type: crate}
+  awl: {type: tool}
+  file: {type: tool}
+  clamp: {type: tool}
+  level: {type: tool}
+predicates:
+  Holding: {args: [robot, thing], role: holding}
+  HandFree: {args: [robot], role: handempty}
+  OnGround: {args: [thing, ground], role: on}
+  Atop: {args: [tool, thing], role: on}
+  Within: {args: [tool, thing], role: in}
+  Ajar: {args: [locker], role: open}
+  Beside: {args: [thing, thing], role: beside}
+init: ["HandFree(bot)", "OnGround(bot, ground_1)", "OnGround(bench_1, ground_1)", "OnGround(rack_1, ground_1)",
+       "OnGround(locker_1, ground_1)", "OnGround(locker_2, ground_1)", "OnGround(crate_1, ground_1)",
+       "Ajar(locker_1)", "Beside(locker_1, bench_1)", "Atop(awl, bench_1)", "Atop(file, bench_1)",
+       "Within(clamp, locker_1)", "OnGround(level, ground_1)"]
+goals:
+  stow: ["Within(awl, locker_1)", "Within(file, locker_1)", "Within(level, locker_1)", "Atop(clamp, rack_1)"]
+  crate: ["Within(awl, crate_1)"]
+"""
+
+
+@pytest.fixture(scope="module")
+def workroom(tmp_path_factory):
+    path = tmp_path_factory.mktemp("workroom") / "workroom.yaml"
+    path.write_text(WORKROOM)
+    return load_taskset(path)
+
+
+def test_a_floor_bearing_furniture_is_the_ground_and_a_board_on_a_table_is_not(workroom):
+    assert grounds(workroom, classify(workroom)) == {"ground_1"}
+    renamed, m = rename(workroom)  # by structure: opaque names give the same ground
+    assert grounds(renamed, classify(renamed)) == {m.objects["ground_1"]}
+    storage = load_taskset(resolve_taskset_path("storage"))  # a board on the centre table
+    assert grounds(storage, classify(storage)) == frozenset()
+
+
+def test_a_chest_of_the_type_of_an_opened_one_is_a_chest_even_if_nothing_says_it_opens(workroom):
+    kinds = classify(workroom)
+    assert kinds["locker_1"] == kinds["locker_2"] == Kind.DOOR
+    assert kinds["crate_1"] == Kind.BOX  # a container of another type, that nothing opens
+    renamed, m = rename(workroom)
+    assert classify(renamed)[m.objects["locker_2"]] == Kind.DOOR
+
+
+def test_a_chest_is_built_for_what_it_holds_and_what_a_goal_adds_to_it(workroom):
+    from cabto.sim.pybullet.scene import build_spec
+
+    spec = build_spec(workroom)
+    # the clamp stays in locker_1 in goal "crate" (1), goal "stow" moves it out and puts three in
+    assert spec.room["locker_1"] == 3
+    more = replace(workroom, goals=(
+        ("all", parse_atoms(["Within(awl, locker_1)", "Within(file, locker_1)", "Within(level, locker_1)"])),))
+    assert build_spec(more).room["locker_1"] == 4  # the clamp, still there, and three more
+
+
+def test_furniture_on_the_ground_stands_at_stations_and_is_observed_where_the_file_says(workroom):
+    from cabto.sim.pybullet.sim import PyBulletSimulator
+
+    sim = PyBulletSimulator()
+    try:
+        sim.load(workroom, seed=0)
+        spec = sim.spec
+        for n in ("bench_1", "rack_1"):  # tables of their own, not boards on the floor's patch
+            assert spec.objects[n].support is None and spec.objects[n].stands_on == "ground_1"
+            assert n in spec.stands and spec.objects[n].half[0] >= 0.15
+        seen = sim.observe()
+        assert parse_atoms(["OnGround(bench_1, ground_1)", "OnGround(rack_1, ground_1)", "OnGround(locker_2, ground_1)",
+                            "Beside(locker_1, bench_1)", "Beside(bench_1, locker_1)"]) <= seen
+        assert workroom.init <= seen
+        # A state that leaves Ajar(locker_1) out has it shut (only "open" is a predicate here); the
+        # initial state said it was open, which no longer decides.
+        state = sim.sample_state(parse_atoms(["Atop(awl, bench_1)"]), random.Random(0))
+        shut = frozenset(a for a in state if a != parse_atom("Ajar(locker_1)") and a.args[-1:] != ("locker_1",)
+                         or a.predicate == "OnGround" or a.predicate == "Beside")
+        sim.reset(shut)
+        after = sim.observe()
+        assert parse_atom("Ajar(locker_1)") not in after and sim.door_state("locker_1") == "closed"
+    finally:
+        sim.close()
+
+
+def test_an_aimed_probe_whose_start_had_the_effect_already_says_nothing_of_the_model(workroom):
+    """Opening a locker that was open changes nothing: a STRIPS start cannot ask that it be shut, so
+    such a run does not count against the model "open adds Ajar" (it did, and no locker's opening
+    was ever learned when the initial state had them open)."""
+    from cabto.lm.sam import Learner
+    from cabto.plugins import Probe, Transition
+    from cabto.policies.scripted import catalogue
+
+    lr = Learner(workroom, [("scripted", s) for s in catalogue(workroom)])
+    shut = workroom.init - {parse_atom("Ajar(locker_1)")}
+    opened = shut | {parse_atom("Ajar(locker_1)")}
+    lr.observe([Transition(Probe("scripted", "open", ("bot", "locker_1"), seed=1), shut, opened)])
+    (key, group), = [(k, g) for k, g in lr.groups.items() if k[0] == "open"]
+    aimed = {2: key, 3: key}
+    lr.observe([Transition(Probe("scripted", "open", ("bot", "locker_1"), seed=2), opened, opened),  # open already
+                Transition(Probe("scripted", "open", ("bot", "locker_1"), seed=3), shut, opened)], aimed)
+    assert (group.aimed, group.hits) == (1, 1) and group.reliable
+    lr.observe([Transition(Probe("scripted", "open", ("bot", "locker_1"), seed=4), shut, shut)], {4: key})
+    assert (group.aimed, group.hits) == (2, 1)  # shut, and it stayed shut: that one counts
+
+
+IMPORTED = {
+    "domain": """\
+        (define (domain studio)
+          (:requirements :strips :typing)
+          (:types easel_n_01 stool_n_01 brush_n_01 jar_n_02 rag_n_03 agent_n_01 floor_n_01)
+          (:predicates (resting ?a ?b) (within ?a ?b) (grounded ?a ?b)))""",
+    "problem": """\
+        (define (problem studio_tidy)
+          (:domain studio)
+          (:objects easel_n_01_1 - easel_n_01 stool_n_01_1 - stool_n_01 brush_n_01_1 brush_n_01_2 - brush_n_01
+                    jar_n_02_1 - jar_n_02 rag_n_03_1 - rag_n_03 agent_n_01_1 - agent_n_01 floor_n_01_1 - floor_n_01)
+          (:init (grounded agent_n_01_1 floor_n_01_1) (grounded easel_n_01_1 floor_n_01_1)
+                 (grounded stool_n_01_1 floor_n_01_1) (resting brush_n_01_1 easel_n_01_1)
+                 (resting jar_n_02_1 stool_n_01_1) (grounded rag_n_03_1 floor_n_01_1) (grounded brush_n_01_2 floor_n_01_1))
+          (:goal (and (within brush_n_01_1 jar_n_02_1) (within rag_n_03_1 jar_n_02_1))))""",
+}
+
+
+def test_untyped_arguments_that_only_movable_things_fill_are_typed_movable(tmp_path):
+    """Typed by dictionary senses, the things the robot moves share no type: a learned pick was
+    lifted to ``object`` and tried on the easel. They go under an added ``movable``, and an untyped
+    argument only movable things fill (a brush and a rag ``within`` the jar) takes any of them."""
+    from cabto.io.pddl import load_pddl, taskset_from_pddl
+
+    for part, text in IMPORTED.items():
+        (tmp_path / f"{part}.pddl").write_text(textwrap.dedent(text))
+    ts = taskset_from_pddl(load_pddl(tmp_path / "domain.pddl", [tmp_path / "problem.pddl"]), platform="mobile")
+    parents = dict(ts.types.parents)
+    moving = ("brush_n_01", "jar_n_02", "rag_n_03")
+    assert all(ts.types.is_subtype(t, "movable") for t in moving) and "rag_n_03" in {t for t, p in parents.items()
+                                                                                     if p == "movable"}
+    assert parents["movable"] == "object" and "movable" in ts.scene_dict()["inferred_types"]
+    types = {p.name: p.types for p in ts.predicates}
+    assert types["within"][0] == "movable"  # said of a brush and a rag, meant of anything that moves
+    assert types["grounded"][0] == "object"  # the robot and the furniture stand there too
+    assert not ts.types.is_subtype("easel_n_01", "movable") and not ts.types.is_subtype("agent_n_01", "movable")
