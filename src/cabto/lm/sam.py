@@ -34,6 +34,7 @@ from cabto.core.actions import ActionSchema
 from cabto.core.atoms import Atom
 from cabto.core.types import Parameter
 from cabto.errors import CabtoError
+from cabto.lm.bindings import spread_bindings
 from cabto.lm.tally import SkillTally
 from cabto.plugins.interfaces import Probe, Skill, Transition
 
@@ -173,18 +174,14 @@ class Learner:
     def bindings(self, typing: tuple[str, ...], limit: int = MAX_BINDINGS,
                  containing: Iterable[str] = ()) -> list[tuple[str, ...]]:
         """Up to ``limit`` tuples of distinct objects of ``typing`` (that include ``containing``), in a
-        fixed order. Cached: every probe draws its arguments from these lists."""
+        fixed order. Where there are more, a sample spread over all of them (:func:`spread_bindings`),
+        not the first ones: the first 400 triples of 18 untyped objects all start with one of two
+        objects, and a pick whose first argument must be a ball was never tried on one. Cached: every
+        probe draws its arguments from these lists."""
         key = (typing, min(limit, MAX_BINDINGS), tuple(sorted(set(containing))))
         if key not in self._bindings:
             pools = [sorted(o for o, t in self.type_of.items() if t == ty) for ty in typing]
-            need = set(containing)
-            out = []
-            for combo in itertools.product(*pools):
-                if len(set(combo)) == len(combo) and need <= set(combo):
-                    out.append(combo)
-                    if len(out) >= key[1]:
-                        break
-            self._bindings[key] = out
+            self._bindings[key] = spread_bindings(pools, key[1], set(containing), repr(key))
         return self._bindings[key]
 
     # -- observing ------------------------------------------------------------------
