@@ -109,11 +109,17 @@ def write_traces(traces, folder: Path, problem: str) -> list[str]:
 
 
 def cabto_domain_text(world, schemas) -> str:
+    from dataclasses import replace
+
     from cabto.core import Domain
     from cabto.io.pddl import domain_to_pddl
 
     d = world.domain
-    return domain_to_pddl(Domain(d.name, d.types, d.predicates, tuple(schemas), d.constants))
+    learned = {s.name for s in schemas}
+    # an action cabto has no model of is written empty (as AMLGym's empty domain has it): scored, not a crash
+    empty = tuple(replace(s, pre=frozenset(), add=frozenset(), delete=frozenset(), neg_pre=frozenset())
+                  for s in d.schemas if s.name not in learned)
+    return domain_to_pddl(Domain(d.name, d.types, d.predicates, tuple(schemas) + empty, d.constants))
 
 
 # -- the learners ---------------------------------------------------------------------------------------
