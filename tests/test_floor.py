@@ -54,7 +54,7 @@ predicates:
   Beside: {args: [thing, thing], role: beside}
 init: ["HandFree(bot)", "OnGround(bot, ground_1)", "OnGround(bench_1, ground_1)", "OnGround(rack_1, ground_1)",
        "OnGround(locker_1, ground_1)", "OnGround(locker_2, ground_1)", "OnGround(crate_1, ground_1)",
-       "Ajar(locker_1)", "Beside(locker_1, bench_1)", "Atop(awl, bench_1)", "Atop(file, bench_1)",
+       "Ajar(locker_1)", "Beside(locker_1, bench_1)", "Beside(crate_1, rack_1)", "Atop(awl, bench_1)", "Atop(file, bench_1)",
        "Within(clamp, locker_1)", "OnGround(level, ground_1)"]
 goals:
   stow: ["Within(awl, locker_1)", "Within(file, locker_1)", "Within(level, locker_1)", "Atop(clamp, rack_1)"]
@@ -108,7 +108,8 @@ def test_furniture_on_the_ground_stands_at_stations_and_is_observed_where_the_fi
             assert n in spec.stands and spec.objects[n].half[0] >= 0.15
         seen = sim.observe()
         assert parse_atoms(["OnGround(bench_1, ground_1)", "OnGround(rack_1, ground_1)", "OnGround(locker_2, ground_1)",
-                            "Beside(locker_1, bench_1)", "Beside(bench_1, locker_1)"]) <= seen
+                            "Beside(locker_1, bench_1)", "Beside(bench_1, locker_1)", "Beside(crate_1, rack_1)"]) <= seen
+        assert parse_atom("Beside(awl, bench_1)") not in seen  # what moves is beside what it stands next to
         assert workroom.init <= seen
         # A state that leaves Ajar(locker_1) out has it shut (only "open" is a predicate here); the
         # initial state said it was open, which no longer decides.

@@ -34,7 +34,6 @@ from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.core.types import Predicate
 from cabto.scene.orientation import canonical
-from cabto.scene.layout import grounds
 from cabto.scene.reading import read
 
 
@@ -88,17 +87,15 @@ class Semantics:
                 if reading.predicates[pred.name].ability == "holding":
                     self._grasp.append(pred.name)
         self.preds = {p.name: p for p in ts.predicates}
-        ground = grounds(ts, kinds)
-        #: the ground (a floor) -> the fixed things standing on it (tables, cabinets)
-        self._fixed_on: dict[str, set[str]] = {}
-        for a in ts.init:
-            if self.roles.get(a.predicate) == "on" and len(a.args) == 2 and a.args[1] in ground \
-                    and a.args[0] not in self._movable and getattr(kinds.get(a.args[0]), "value", kinds.get(a.args[0])) != "arm":
-                self._fixed_on.setdefault(a.args[1], set()).add(a.args[0])
-        #: pairs of fixed things (tables, fixtures, the robot) the initial state says are side by side:
-        #: a scene constant (a cabinet beside the counter), as what a fixture stands on is
+        # Pairs the initial state says are side by side, one of them fixed (a table, a fixture, the
+        # robot) and the other fixed too or a thing no goal moves (a hamper beside the sink): a scene
+        # constant, as what a fixture stands on is. Furniture stands at stations apart; no geometry
+        # of the scene says it is side by side. (Two things that move are beside where they stand.)
+        fixed = {n for n, k in kinds.items() if n not in self._movable}
+        moved = {a.args[0] for _, g in ts.goals for a in g if self.roles.get(a.predicate) in ("on", "in")
+                 and len(a.args) == 2 and a not in ts.init}
         self.fixed_beside = frozenset(frozenset(a.args) for a in ts.init if self.roles.get(a.predicate) == "beside"
-                                      and len(set(a.args)) == 2 and not set(a.args) & self._movable)
+                                      and len(set(a.args)) == 2 and set(a.args) & fixed and not set(a.args) & moved)
         # the "on" predicates the initial state says an arm stands at a table with (Works(arm, bench));
         # another "on" predicate that an arm would fit (Lies(object, bench)) is not said of arms
         self.arm_on = frozenset(a.predicate for a in ts.init if self.roles.get(a.predicate) == "on"
@@ -204,10 +201,6 @@ class Semantics:
                 cands = [(o,) for o, on in f.switched.items() if on == (role == "switchedon")]
             elif role == "beside":  # side by side on one support, either way round
                 cands = [(x, y) for pair in f.near | self.fixed_beside for x, y in (tuple(pair), tuple(pair)[::-1])]
-                # a thing on the ground a fixed thing stands on is beside it (on the floor by the counter)
-                cands += [(x, y) for x, s in f.support.items() if x in self._movable
-                          for y in self._fixed_on.get(s, ()) if f.support.get(y) == s]
-                cands += [(y, x) for x, y in cands[:] if x in self._movable]
             elif role in ("full", "halffull"):
                 cands = [(o,) for o, k in self.kinds.items()
                          if k == "vessel" and self.level(f.fill.get(o, 0)) == role]

@@ -118,7 +118,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
                 for arm in t.split("|"):
                     f.held[arm] = x
         pairs = [a.args for a in required if sim.semantics.roles.get(a.predicate) == "beside" and len(a.args) == 2
-                 and frozenset(a.args) not in sim.semantics.fixed_beside]  # two fixed things: a constant
+                 and frozenset(a.args) not in sim.semantics.fixed_beside]  # furniture side by side: a constant
         if any(f.support.get(x) is None or f.support.get(x) != f.support.get(y) for x, y in pairs):
             continue  # side by side: on one support
         f.near = {frozenset(xy) for xy in pairs}
