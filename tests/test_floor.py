@@ -180,3 +180,50 @@ def test_untyped_arguments_that_only_movable_things_fill_are_typed_movable(tmp_p
     assert types["within"][0] == "movable"  # said of a brush and a rag, meant of anything that moves
     assert types["grounded"][0] == "object"  # the robot and the furniture stand there too
     assert not ts.types.is_subtype("easel_n_01", "movable") and not ts.types.is_subtype("agent_n_01", "movable")
+
+
+TWO_HANDS = {
+    "domain": """\
+        (define (domain loft)
+          (:requirements :strips :typing)
+          (:types droid_n_01 deck_n_01 trestle_n_01 crate_n_02 spool_n_01 peg_n_03)
+          (:predicates (perched ?a ?b) (stowed ?a ?b) (based ?a ?b) (flank ?a ?b)))""",
+    "problem": """\
+        (define (problem loft_sort)
+          (:domain loft)
+          (:objects droid_n_01_1 - droid_n_01 deck_n_01_1 - deck_n_01 trestle_n_01_1 trestle_n_01_2 - trestle_n_01
+                    crate_n_02_1 - crate_n_02 spool_n_01_1 spool_n_01_2 - spool_n_01 peg_n_03_1 - peg_n_03)
+          (:init (based droid_n_01_1 deck_n_01_1) (based trestle_n_01_1 deck_n_01_1) (based trestle_n_01_2 deck_n_01_1)
+                 (based crate_n_02_1 deck_n_01_1) (flank droid_n_01_1 trestle_n_01_1)
+                 (perched spool_n_01_1 trestle_n_01_1) (perched spool_n_01_2 trestle_n_01_1) (perched peg_n_03_1 trestle_n_01_2))
+          (:goal (and (perched spool_n_01_1 trestle_n_01_2) (stowed peg_n_03_1 crate_n_02_1))))""",
+}
+
+
+def test_one_robot_object_on_the_dual_arm_platform_is_two_arms_and_the_tables_stand_in_a_row(tmp_path):
+    """Household suites name one robot; the dual-arm platform has two arms, and a hand predicate
+    must say which holds what. The import makes the robot's two arms of its type, says of each what
+    the problem says of the robot, and the two tables between them (no arm stands at either, no word
+    says a side) stand in a row across the front, the floor's patch clear of them."""
+    from cabto.grounding.outputs import vocabulary_notes
+    from cabto.io.pddl import load_pddl, taskset_from_pddl
+    from cabto.sim.pybullet.scene import build_spec
+
+    for part, text in TWO_HANDS.items():
+        (tmp_path / f"{part}.pddl").write_text(textwrap.dedent(text))
+    ts = taskset_from_pddl(load_pddl(tmp_path / "domain.pddl", [tmp_path / "problem.pddl"]), platform="dual-arm")
+    names = {o.name: o.type for o in ts.objects}
+    left, right = "droid_n_01_1_left", "droid_n_01_1_right"
+    assert "droid_n_01_1" not in names and names[left] == names[right] == "droid_n_01"
+    assert {parse_atom(f"based({a}, deck_n_01_1)") for a in (left, right)} <= ts.init
+    assert {parse_atom(f"flank({a}, trestle_n_01_1)") for a in (left, right)} <= ts.init
+    assert {parse_atom(f"handempty({a})") for a in (left, right)} <= ts.init
+    assert classify(ts)[left] == classify(ts)[right] == Kind.ARM
+    assert any(left in n and "droid_n_01_1" in n for n in vocabulary_notes(ts))
+    spec = build_spec(ts)
+    assert spec.arms[left][1] > 0 > spec.arms[right][1]
+    one, two, deck = (spec.objects[n] for n in ("trestle_n_01_1", "trestle_n_01_2", "deck_n_01_1"))
+    assert one.xy[0] == two.xy[0] and one.xy[1] * two.xy[1] < 0  # a row across the front
+    for a in (one, two):
+        for b in (t for t in (one, two, deck) if t is not a):
+            assert abs(a.xy[0] - b.xy[0]) >= a.half[0] + b.half[0] or abs(a.xy[1] - b.xy[1]) >= a.half[1] + b.half[1]

@@ -422,46 +422,47 @@ def test_a_held_out_problem_written_for_another_system_imports_and_grounds(cli, 
 
 
 DEV_12 = Path(__file__).resolve().parent / "data" / "pddl_dev12"
-#: What stops one of the second round (10-12 objects) before simulation: a strict xfail, so that a
-#: change that makes it build says so and moves it to the grounding test.
+#: What keeps one of the second round (10-12 objects) from grounding: a strict xfail, so that a
+#: change that makes it ground says so.
 WHY_NOT_YET = {
-    "laundry_sort": "dual-arm with one agent object: the reading finds one arm, and the platform needs two",
+    "laundry_sort": "dual-arm, one agent object (now two arms): 13 actions learned, none for laid_on, the second "
+                    "'on' predicate only the goal uses; the washer is read as a movable box; CSR 0%",
 }
 
 
-def _dev_12(building: bool):
+def _dev_12():
     import yaml
 
     platforms = yaml.safe_load((DEV_12 / "platforms.yaml").read_text())
     assert platforms and set(WHY_NOT_YET) <= set(platforms), "the second round's problems and reasons disagree"
-    cases = [(n, p) for n, p in sorted(platforms.items()) if (n not in WHY_NOT_YET) == building]
-    assert cases, "no problems of the second round in this test"
-    return [pytest.param(n, p, id=n, marks=() if building else
-                         pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}")) for n, p in cases]
+    return [pytest.param(n, p, id=n, marks=[pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}")]
+                         if n in WHY_NOT_YET else []) for n, p in sorted(platforms.items())]
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name, platform", _dev_12(True))
-def test_a_problem_of_a_dozen_objects_with_furniture_on_the_floor_grounds(cli, tmp_path, name, platform):
-    """The second round (a helper that had read neither src/ nor tests/data, 10-12 objects, untyped
-    predicates, no hand predicate, the robot and the floor as objects, furniture standing on the
-    floor, "next to" between furniture, a negative goal): each imports and grounds with CSR 100%."""
+def _import_dev_12(cli, tmp_path, name, platform):
     out = tmp_path / f"{name}.yaml"
     code, _, err = cli("import", "pddl", DEV_12 / f"{name}_domain.pddl", DEV_12 / f"{name}_problem.pddl",
                        "--out", out, "--platform", platform)
     assert code == 0, err
+    return out
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, platform", _dev_12())
+def test_a_problem_of_a_dozen_objects_with_furniture_on_the_floor_grounds(cli, tmp_path, name, platform):
+    """The second round (a helper that had read neither src/ nor tests/data, 10-12 objects, untyped
+    predicates, no hand predicate, the robot and the floor as objects, furniture standing on the
+    floor, "next to" between furniture, a negative goal): each imports and grounds with CSR 100%."""
+    out = _import_dev_12(cli, tmp_path, name, platform)
     code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
     assert code == 0, err
     assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
 
 
-@pytest.mark.parametrize("name, platform", _dev_12(False))
+@pytest.mark.parametrize("name, platform", [p.values for p in _dev_12()])
 def test_a_problem_of_a_dozen_objects_imports_and_its_scene_builds(cli, tmp_path, name, platform):
-    """What the second round does not ground yet: it imports, and its initial scene builds
-    (``cabto scene`` builds it as ``ground`` would)."""
-    out = tmp_path / f"{name}.yaml"
-    code, _, err = cli("import", "pddl", DEV_12 / f"{name}_domain.pddl", DEV_12 / f"{name}_problem.pddl",
-                       "--out", out, "--platform", platform)
-    assert code == 0, err
+    """Every problem of the second round imports, and its initial scene builds (``cabto scene``
+    builds it as ``ground`` would): the floor is the ground, one agent on two arms is two arms."""
+    out = _import_dev_12(cli, tmp_path, name, platform)
     code, _, err = cli("scene", out)
     assert code == 0, err

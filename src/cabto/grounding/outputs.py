@@ -329,6 +329,9 @@ def vocabulary_notes(ts) -> list[str]:
         notes.append(f"added by cabto: {', '.join(added)} (the task set named no predicate for what the hand "
                      "holds; they are observed like any other, and the problems' initial states say the hands "
                      "are empty)")
+    for robot, arms in (ts.scene_dict().get("split_arms") or {}).items():
+        notes.append(f"added by cabto: {' and '.join(arms)}, the two arms of {robot} on the dual-arm platform (what "
+                     f"the problems say of {robot} holds of each)")
     stated = ts.scene_dict().get("stated_empty_hands") or []
     if stated:
         notes.append(f"the initial state says the hands are empty ({', '.join(stated)}): the problems listed no atom "

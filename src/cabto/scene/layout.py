@@ -36,9 +36,11 @@ def arm_reach(ts: TaskSet, kinds: dict) -> dict[str, frozenset[str]]:
     stands = {arm: frozenset(a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and a.args[:1] == (arm,))
               for arm in arms}
     claimed = frozenset().union(*stands.values()) if stands else frozenset()
-    # a surface standing on a claimed table (a board on it) belongs to that table's arm
+    # a surface standing on a claimed table (a board on it) belongs to that table's arm; one standing
+    # on the ground (a table on the floor the arms stand on) is a table of its own
+    ground = grounds(ts, kinds)
     support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2
-               and a.args[0] in surfaces and a.args[1] in surfaces}
+               and a.args[0] in surfaces and a.args[1] in surfaces and a.args[1] not in ground}
     shared = frozenset(s for s in surfaces - claimed if support.get(s) not in claimed)
     fixtures = fixture_arms(ts, kinds)
     out = {}
@@ -118,7 +120,9 @@ def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
     roles = predicate_roles(ts)
     descs = {o.name: o.description for o in ts.objects}
     arm_side = arm_sides(ts, kinds)
-    support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2}
+    ground = grounds(ts, kinds)  # a table on the floor is a table, not a board
+    support = {a.args[0]: a.args[1] for a in ts.init if roles.get(a.predicate) == "on" and len(a.args) == 2
+               and a.args[1] not in ground}
     at = {a.args[1]: a.args[0] for a in sorted(ts.init) if roles.get(a.predicate) == "on"
           and len(a.args) == 2 and kind.get(a.args[0]) == "arm"}
     out = {}

@@ -57,6 +57,8 @@ def with_robot_state(ts: TaskSet) -> TaskSet:
         return ts
     reading = read(ts)
     arms = [o.name for o in ts.objects if reading.kinds.get(o.name) == Kind.ARM]
+    if ts.platform == Platform.DUAL_ARM and len(arms) == 1:
+        ts, arms = _two_arms(ts, arms[0])
     holding, empty = _free_name(ts, "holding"), _free_name(ts, "handempty")
     if arms and (ts.platform == Platform.DUAL_ARM or len(arms) == 1):
         arm_type = _common_type(ts, arms)
@@ -73,6 +75,50 @@ def with_robot_state(ts: TaskSet) -> TaskSet:
     scene.setdefault("roles", {}).update({holding: {"holding": ["arm", "thing"]} if arms and len(preds[0].params) == 2
                                           else "holding", empty: "handempty"})
     return replace(ts, predicates=ts.predicates + preds, init=ts.init | init, scene=scene).validate()
+
+
+#: The scene hint that names, for a robot object of a dual-arm problem, the two arms cabto made of it.
+SPLIT = "split_arms"
+
+
+def _two_arms(ts: TaskSet, robot: str) -> tuple[TaskSet, list[str]]:
+    """A dual-arm problem that names one robot (``agent_n_01_1``, as household suites do) and no
+    hand: the robot's two arms, ``<robot>_left`` and ``<robot>_right``, of its type, in its place.
+    What the problem says of the robot it says of each arm (both stand on the floor, beside the
+    counter); a hand predicate needs an arm to say which hand holds what. The scene hint
+    :data:`SPLIT` records it, and the report says so."""
+    taken = {o.name for o in ts.objects}
+    left, right = (_free_object(taken, f"{robot}_{side}") for side in ("left", "right"))
+    objects = []
+    for o in ts.objects:
+        if o.name != robot:
+            objects.append(o)
+            continue
+        for arm, side in ((left, "left"), (right, "right")):
+            objects.append(replace(o, name=arm, description=(f"the {side} arm of {robot} (added by cabto: the dual-arm "
+                                                             f"platform has two){': ' + o.description if o.description else ''}")))
+
+    def split(atoms: frozenset[Atom]) -> frozenset[Atom]:
+        out = set()
+        for a in atoms:
+            if robot in a.args:
+                out |= {Atom(a.predicate, tuple(arm if x == robot else x for x in a.args)) for arm in (left, right)}
+            else:
+                out.add(a)
+        return frozenset(out)
+
+    scene = ts.scene_dict()
+    scene[SPLIT] = {robot: [left, right]}
+    return replace(ts, objects=tuple(objects), init=split(ts.init), goals=tuple((g, split(a)) for g, a in ts.goals),
+                   scene=scene).validate(), [left, right]
+
+
+def _free_object(taken: set[str], name: str) -> str:
+    out, i = name, 2
+    while out in taken:
+        out, i = f"{name}{i}", i + 1
+    taken.add(out)
+    return out
 
 
 #: The scene hint that lists the hand predicates whose atoms cabto put in the initial state.

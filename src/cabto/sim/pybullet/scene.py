@@ -25,6 +25,7 @@ from cabto.sim.pybullet.fixtures import ChestGeometry, DrawerGeometry
 #: The kinds this simulator builds.
 BUILT = {Kind.ARM, Kind.SURFACE, Kind.PLACE, Kind.ITEM, Kind.BOX, Kind.VESSEL, Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH}
 PARTICLE_RADIUS = 0.0065
+CENTRE_ROW_X = 0.45  # m in front of two arms: the centre of a row of tables between them
 #: How far (m, from the arm's base) a top-down grasp reaches with a margin (the IK limit over the
 #: table is about 0.80 m, measured), and how close to the base it still works.
 REACH_OUT = 0.76
@@ -159,8 +160,12 @@ def build_spec(ts: TaskSet) -> SceneSpec:
               and len(a.args) == 2 and kinds.get(a.args[0]) == Kind.ARM}  # table -> the arm standing at it
         sides = table_sides(ts, kinds)  # the arm's own table on its side, unless its words say
         place_table = place_tables(ts, kinds)
+        centre = [t for t in tables if sides[t] == 0.0 and t not in ground]
         for n in tables:
             side = sides[n]
+            if n in ground:  # the patch of floor: a side no other table takes (both arms stand on it)
+                side = next((sd for sd in (1.0, -1.0) if not any(sides[t] == sd for t in tables if t not in ground)),
+                            side)
             k = used.get(side, 0)
             used[side] = k + 1
             x, y = slots[side]
@@ -178,8 +183,23 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 half = (0.22 if deep else 0.16, 0.28, 0.01)
                 y = side * (abs(y) - 0.16 + half[1])
             x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
+            if side == 0.0 and len(centre) > 1 and n in centre:
+                # tables between the arms (none stands at them, no word says a side): a row across the
+                # front, within both arms' reach, not one behind the other out of reach
+                if crowded and not carries and not wet:
+                    half = (0.16, 0.2, 0.01)
+                k = centre.index(n)
+                x, y = CENTRE_ROW_X, (k - (len(centre) - 1) / 2) * (2 * half[1] + 0.02)
+                k = 0
             spec.objects[n] = _declared(BodySpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                                    rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
+        if len(centre) > 1:  # a side table keeps 2 cm clear of the row between the arms
+            edge = max(abs(spec.objects[t].xy[1]) + spec.objects[t].half[1] for t in centre) + 0.02
+            for t in tables:
+                o = spec.objects[t]
+                if t not in centre and geo.get(t) is None and abs(o.xy[1]) - o.half[1] < edge:
+                    sd = 1.0 if o.xy[1] >= 0 else -1.0
+                    o.xy = (o.xy[0], sd * (edge + o.half[1]))
         spec.camera = ((1.3, 0.0, 1.0), (0.45, 0.0, 0.0))
         bases = {n: arm_xy[at[n]] if at.get(n) in arm_xy else min(arm_xy.values(), key=lambda b: abs(b[1] - sides[n]))
                  for n in tables}
