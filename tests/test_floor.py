@@ -187,16 +187,16 @@ TWO_HANDS = {
         (define (domain loft)
           (:requirements :strips :typing)
           (:types droid_n_01 deck_n_01 trestle_n_01 crate_n_02 spool_n_01 peg_n_03)
-          (:predicates (perched ?a ?b) (stowed ?a ?b) (based ?a ?b) (flank ?a ?b)))""",
+          (:predicates (atop ?a ?b) (inside ?a ?b) (on_ground ?a ?b) (beside ?a ?b)))""",
     "problem": """\
         (define (problem loft_sort)
           (:domain loft)
           (:objects droid_n_01_1 - droid_n_01 deck_n_01_1 - deck_n_01 trestle_n_01_1 trestle_n_01_2 - trestle_n_01
                     crate_n_02_1 - crate_n_02 spool_n_01_1 spool_n_01_2 - spool_n_01 peg_n_03_1 - peg_n_03)
-          (:init (based droid_n_01_1 deck_n_01_1) (based trestle_n_01_1 deck_n_01_1) (based trestle_n_01_2 deck_n_01_1)
-                 (based crate_n_02_1 deck_n_01_1) (flank droid_n_01_1 trestle_n_01_1)
-                 (perched spool_n_01_1 trestle_n_01_1) (perched spool_n_01_2 trestle_n_01_1) (perched peg_n_03_1 trestle_n_01_2))
-          (:goal (and (perched spool_n_01_1 trestle_n_01_2) (stowed peg_n_03_1 crate_n_02_1))))""",
+          (:init (on_ground droid_n_01_1 deck_n_01_1) (on_ground trestle_n_01_1 deck_n_01_1) (on_ground trestle_n_01_2 deck_n_01_1)
+                 (on_ground crate_n_02_1 deck_n_01_1) (beside trestle_n_01_1 trestle_n_01_2)
+                 (atop spool_n_01_1 trestle_n_01_1) (atop spool_n_01_2 trestle_n_01_1) (atop peg_n_03_1 trestle_n_01_2))
+          (:goal (and (atop spool_n_01_1 trestle_n_01_2) (inside peg_n_03_1 crate_n_02_1))))""",
 }
 
 
@@ -215,8 +215,8 @@ def test_one_robot_object_on_the_dual_arm_platform_is_two_arms_and_the_tables_st
     names = {o.name: o.type for o in ts.objects}
     left, right = "droid_n_01_1_left", "droid_n_01_1_right"
     assert "droid_n_01_1" not in names and names[left] == names[right] == "droid_n_01"
-    assert {parse_atom(f"based({a}, deck_n_01_1)") for a in (left, right)} <= ts.init
-    assert {parse_atom(f"flank({a}, trestle_n_01_1)") for a in (left, right)} <= ts.init
+    assert {parse_atom(f"on_ground({a}, deck_n_01_1)") for a in (left, right)} <= ts.init
+    assert parse_atom("beside(trestle_n_01_1, trestle_n_01_2)") in ts.init
     assert {parse_atom(f"handempty({a})") for a in (left, right)} <= ts.init
     assert classify(ts)[left] == classify(ts)[right] == Kind.ARM
     assert any(left in n and "droid_n_01_1" in n for n in vocabulary_notes(ts))
@@ -227,3 +227,21 @@ def test_one_robot_object_on_the_dual_arm_platform_is_two_arms_and_the_tables_st
     for a in (one, two):
         for b in (t for t in (one, two, deck) if t is not a):
             assert abs(a.xy[0] - b.xy[0]) >= a.half[0] + b.half[0] or abs(a.xy[1] - b.xy[1]) >= a.half[1] + b.half[1]
+
+
+def test_a_place_relation_the_goal_words_otherwise_is_stated_in_the_initial_state_too(tmp_path):
+    """``atop`` in the initial state, ``rests_on`` (the same relation, other words) in the goal:
+    observed, both hold wherever a thing rests on a trestle, so the initial state says both, or a
+    pick learned with both as preconditions applies in no state the planner reaches."""
+    from cabto.grounding.outputs import vocabulary_notes
+    from cabto.io.pddl import load_pddl, taskset_from_pddl
+
+    dom = TWO_HANDS["domain"].replace("(beside ?a ?b)", "(beside ?a ?b) (rests_on ?a ?b)")
+    prob = TWO_HANDS["problem"].replace("(atop spool_n_01_1 trestle_n_01_2)", "(rests_on spool_n_01_1 trestle_n_01_2)")
+    (tmp_path / "domain.pddl").write_text(textwrap.dedent(dom))
+    (tmp_path / "problem.pddl").write_text(textwrap.dedent(prob))
+    ts = taskset_from_pddl(load_pddl(tmp_path / "domain.pddl", [tmp_path / "problem.pddl"]), platform="dual-arm")
+    assert parse_atoms(["rests_on(spool_n_01_1, trestle_n_01_1)", "rests_on(peg_n_03_1, trestle_n_01_2)"]) <= ts.init
+    assert not any(a.predicate == "rests_on" and a.args[0].startswith("droid") for a in ts.init)  # not of arms
+    assert ts.scene_dict()["stated_synonyms"] == {"rests_on": "atop"}
+    assert any("rests_on wherever it says atop" in n for n in vocabulary_notes(ts))

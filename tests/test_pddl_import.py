@@ -424,10 +424,7 @@ def test_a_held_out_problem_written_for_another_system_imports_and_grounds(cli, 
 DEV_12 = Path(__file__).resolve().parent / "data" / "pddl_dev12"
 #: What keeps one of the second round (10-12 objects) from grounding: a strict xfail, so that a
 #: change that makes it ground says so.
-WHY_NOT_YET = {
-    "laundry_sort": "dual-arm, one agent object (now two arms): 13 actions learned, none for laid_on, the second "
-                    "'on' predicate only the goal uses; the washer is read as a movable box; CSR 0%",
-}
+WHY_NOT_YET: dict[str, str] = {}  # all four ground (the laundry since its goal-only laid_on is stated)
 
 
 def _dev_12():

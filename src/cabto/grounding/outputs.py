@@ -332,6 +332,10 @@ def vocabulary_notes(ts) -> list[str]:
     for robot, arms in (ts.scene_dict().get("split_arms") or {}).items():
         notes.append(f"added by cabto: {' and '.join(arms)}, the two arms of {robot} on the dual-arm platform (what "
                      f"the problems say of {robot} holds of each)")
+    synonyms = ts.scene_dict().get("stated_synonyms") or {}
+    if synonyms:
+        notes.append("the initial state says " + ", ".join(f"{q} wherever it says {p}" for q, p in synonyms.items())
+                     + ": read as the same relation, both are observed wherever one holds")
     stated = ts.scene_dict().get("stated_empty_hands") or []
     if stated:
         notes.append(f"the initial state says the hands are empty ({', '.join(stated)}): the problems listed no atom "

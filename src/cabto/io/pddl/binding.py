@@ -116,7 +116,8 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
         ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if p.name in generated else p
                                           for p in ts.predicates))
     ts = with_empty_hands_stated(with_robot_state(ts) if robot_state else ts)
-    return negations_as_goals(unobserved_restatements(ts, model.negative_goals), model.negative_goals)
+    ts = synonyms_stated(unobserved_restatements(ts, model.negative_goals))
+    return negations_as_goals(ts, model.negative_goals)
 
 
 #: The scene hint that lists the predicates an import leaves unobserved (role: none).
@@ -295,3 +296,45 @@ def movable_class(ts: TaskSet, untyped: set[tuple[str, int]],
     if len(groups) > 1:
         scene["inferred_types"] = sorted([*scene.get("inferred_types", []), name])
     return replace(ts, types=hierarchy, predicates=tuple(preds), scene=scene).validate()
+
+
+def synonyms_stated(ts: TaskSet) -> TaskSet:
+    """``ts`` with the initial state's atoms of a place relation (``ontop``, ``inside``) restated in
+    every other predicate read as the same relation that fits them (the scene hint
+    ``stated_synonyms`` maps each such predicate to the one its atoms came from).
+
+    A problem may place things with one predicate and ask with another of the same meaning
+    (``ontop`` in the initial state, ``laid_on`` in the goal). Observed, both hold wherever a thing
+    rests on a table; the initial state said only the first, so a pick learned with both as
+    preconditions applied in no state the planner reached."""
+    from cabto.scene.kind import Kind
+    from cabto.scene.reading import read
+
+    r0 = read(ts)
+    reading, kinds = r0.predicates, r0.kinds
+    preds = {p.name: p for p in ts.predicates}
+    same: dict[str, list[str]] = {}
+    for p in ts.predicates:
+        r = reading.get(p.name)
+        if r is not None and r.role in ("on", "in") and not r.negated and p.arity == 2:
+            same.setdefault(r.role, []).append(p.name)
+    added: set[Atom] = set()
+    sources: dict[str, str] = {}
+    for a in sorted(ts.init):
+        r = reading.get(a.predicate)
+        if r is None or r.negated or r.role not in same or any(kinds.get(x) == Kind.ARM for x in a.args):
+            continue
+        flipped = reading[a.predicate].support_first
+        for q in same[r.role]:
+            if q == a.predicate:
+                continue
+            args = a.args[::-1] if flipped != reading[q].support_first else a.args
+            b = Atom(q, args)
+            if b not in ts.init and all(ts.types.is_subtype(t, prm.type) for t, prm in
+                                        zip((next(o.type for o in ts.objects if o.name == x) for x in args), preds[q].params)):
+                added.add(b)
+                sources.setdefault(q, a.predicate)
+    if not added:
+        return ts
+    scene = {**ts.scene_dict(), "stated_synonyms": dict(sorted(sources.items()))}
+    return replace(ts, init=ts.init | frozenset(added), scene=scene).validate()
