@@ -427,18 +427,26 @@ DEV_12 = Path(__file__).resolve().parent / "data" / "pddl_dev12"
 WHY_NOT_YET: dict[str, str] = {}  # all four ground (the laundry since its goal-only laid_on is stated)
 
 
+DEV_3 = Path(__file__).resolve().parent / "data" / "pddl_dev3"  # the third round's development problem
+
+
 def _dev_12():
     import yaml
 
-    platforms = yaml.safe_load((DEV_12 / "platforms.yaml").read_text())
-    assert platforms and set(WHY_NOT_YET) <= set(platforms), "the second round's problems and reasons disagree"
+    out = []
+    for folder in (DEV_12, DEV_3):
+        platforms = yaml.safe_load((folder / "platforms.yaml").read_text())
+        assert platforms, f"no problems in {folder.name}"
+        out += [(folder, n, p) for n, p in sorted(platforms.items())]
+    assert set(WHY_NOT_YET) <= {n for _, n, _ in out}, "the development problems and reasons disagree"
     return [pytest.param(n, p, id=n, marks=[pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}")]
-                         if n in WHY_NOT_YET else []) for n, p in sorted(platforms.items())]
+                         if n in WHY_NOT_YET else []) for _, n, p in out]
 
 
 def _import_dev_12(cli, tmp_path, name, platform):
+    folder = DEV_12 if (DEV_12 / f"{name}_domain.pddl").exists() else DEV_3
     out = tmp_path / f"{name}.yaml"
-    code, _, err = cli("import", "pddl", DEV_12 / f"{name}_domain.pddl", DEV_12 / f"{name}_problem.pddl",
+    code, _, err = cli("import", "pddl", folder / f"{name}_domain.pddl", folder / f"{name}_problem.pddl",
                        "--out", out, "--platform", platform)
     assert code == 0, err
     return out
@@ -461,5 +469,55 @@ def test_a_problem_of_a_dozen_objects_imports_and_its_scene_builds(cli, tmp_path
     """Every problem of the second round imports, and its initial scene builds (``cabto scene``
     builds it as ``ground`` would): the floor is the ground, one agent on two arms is two arms."""
     out = _import_dev_12(cli, tmp_path, name, platform)
+    code, _, err = cli("scene", out)
+    assert code == 0, err
+
+
+HELD_OUT_3 = Path(__file__).resolve().parent / "data" / "pddl_heldout3"
+#: The third held-out round as measured at 3a01225 (cabto import pddl, then cabto ground --jobs 2):
+#: the mobile two ground with CSR 100%, the other three do not. Strict: a change that makes one
+#: ground says so. (Each cause is the measured symptom; the problems were not looked into further,
+#: so they stay held out: whoever does makes them development data.)
+NOT_YET_3 = {
+    "office_filing": "single-arm, CSR 0%: no model supports ontop(stapler_n_01_1, desk_n_01_1) (the stapler "
+                     "starts on the floor)",
+    "classroom_supplies": "dual-arm with one agent object, CSR 0%: no model supports stored_in(scissors_n_01_1, "
+                          "bin_n_01_1) (the scissors start on the floor)",
+    "workshop_bench": "dual-arm with two arm objects on the floor, CSR 0%: no model supports atop(wrench_n_03_1, "
+                      "workbench_n_01_1) nor the put-ins into the toolbox on the workbench",
+}
+
+
+def _held_out_3():
+    import yaml
+
+    platforms = yaml.safe_load((HELD_OUT_3 / "platforms.yaml").read_text())
+    assert platforms and set(NOT_YET_3) <= set(platforms), "the third round's problems and reasons disagree"
+    return [pytest.param(n, p, id=n, marks=[pytest.mark.xfail(strict=True, reason=f"issue 38: {NOT_YET_3[n]}")]
+                         if n in NOT_YET_3 else []) for n, p in sorted(platforms.items())]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, platform", _held_out_3())
+def test_a_third_round_held_out_problem_imports_and_grounds(cli, tmp_path, name, platform):
+    """Written by a helper that had read neither src/ nor tests/ (6-12 objects, untyped predicates,
+    no hand predicate, the robot and the floor as objects, furniture on the floor, next-to, negative
+    goals, a shut chest of the type of an open one, things onto the floor, one robot for two arms),
+    committed apart from any change to the import or the reader."""
+    out = tmp_path / f"{name}.yaml"
+    code, _, err = cli("import", "pddl", HELD_OUT_3 / f"{name}_domain.pddl", HELD_OUT_3 / f"{name}_problem.pddl",
+                       "--out", out, "--platform", platform)
+    assert code == 0, err
+    code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
+    assert code == 0, err
+    assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
+
+
+@pytest.mark.parametrize("name, platform", [p.values for p in _held_out_3()])
+def test_a_third_round_held_out_problem_imports_and_its_scene_builds(cli, tmp_path, name, platform):
+    out = tmp_path / f"{name}.yaml"
+    code, _, err = cli("import", "pddl", HELD_OUT_3 / f"{name}_domain.pddl", HELD_OUT_3 / f"{name}_problem.pddl",
+                       "--out", out, "--platform", platform)
+    assert code == 0, err
     code, _, err = cli("scene", out)
     assert code == 0, err
