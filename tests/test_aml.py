@@ -18,6 +18,7 @@ def test_the_opaque_world_keeps_no_word_of_the_domain():
     assert all(len(n) <= 4 and n[0] in "paotc" and n[1:].isdigit() for n in names), names
     assert not any(word in " ".join(names) for word in ("ball", "room", "pick", "carry", "free"))
     assert "carry" in text  # (the source did have words)
+    assert "gripper" not in (w.taskset.name + w.domain.name).lower()  # nor do the names of the set and domain
     # two problems side by side: one goal each, their objects apart, the other problems held out
     assert len(w.taskset.goals) == 2 and len(w.heldout) == 2
     assert not {o.name for o in w.heldout[0].objects} & {o.name for o in w.taskset.objects}

@@ -69,12 +69,28 @@ def workroom(tmp_path_factory):
     return load_taskset(path)
 
 
-def test_a_floor_bearing_furniture_is_the_ground_and_a_board_on_a_table_is_not(workroom):
+def test_a_floor_bearing_furniture_is_the_ground_and_a_board_on_a_table_is_not(workroom, tmp_path):
     assert grounds(workroom, classify(workroom)) == {"ground_1"}
     renamed, m = rename(workroom)  # by structure: opaque names give the same ground
     assert grounds(renamed, classify(renamed)) == {m.objects["ground_1"]}
     storage = load_taskset(resolve_taskset_path("storage"))  # a board on the centre table
     assert grounds(storage, classify(storage)) == frozenset()
+    boards = textwrap.dedent("""\
+        version: 1
+        name: boards
+        platform: single-arm
+        types: {board: object, table: object, piece: object}
+        objects: {top: {type: table}, left_board: {type: board}, right_board: {type: board}, pawn: {type: piece}}
+        predicates:
+          On: {args: [object, object], role: on}
+          Holding: {args: [piece], role: holding}
+        init: ["On(left_board, top)", "On(right_board, top)", "On(pawn, left_board)"]
+        goals: {move: ["On(pawn, right_board)"]}
+        """)
+    path = tmp_path / "boards.yaml"
+    path.write_text(boards)
+    two = load_taskset(path)  # a table bearing two boards and nothing else: boards still
+    assert grounds(two, classify(two)) == frozenset()
 
 
 def test_a_chest_of_the_type_of_an_opened_one_is_a_chest_even_if_nothing_says_it_opens(workroom):
@@ -88,12 +104,12 @@ def test_a_chest_of_the_type_of_an_opened_one_is_a_chest_even_if_nothing_says_it
 def test_a_chest_is_built_for_what_it_holds_and_what_a_goal_adds_to_it(workroom):
     from cabto.sim.pybullet.scene import build_spec
 
-    spec = build_spec(workroom)
-    # the clamp stays in locker_1 in goal "crate" (1), goal "stow" moves it out and puts three in
-    assert spec.room["locker_1"] == 3
     more = replace(workroom, goals=(
         ("all", parse_atoms(["Within(awl, locker_1)", "Within(file, locker_1)", "Within(level, locker_1)"])),))
     assert build_spec(more).room["locker_1"] == 4  # the clamp, still there, and three more
+    fewer = replace(workroom, goals=(("out", parse_atoms(["Atop(clamp, rack_1)", "Within(awl, locker_1)",
+                                                          "Within(file, locker_1)", "Within(level, locker_1)"])),))
+    assert build_spec(fewer).room["locker_1"] == 3  # the clamp goes out as three go in
 
 
 def test_furniture_on_the_ground_stands_at_stations_and_is_observed_where_the_file_says(workroom):
@@ -109,7 +125,9 @@ def test_furniture_on_the_ground_stands_at_stations_and_is_observed_where_the_fi
         seen = sim.observe()
         assert parse_atoms(["OnGround(bench_1, ground_1)", "OnGround(rack_1, ground_1)", "OnGround(locker_2, ground_1)",
                             "Beside(locker_1, bench_1)", "Beside(bench_1, locker_1)", "Beside(crate_1, rack_1)"]) <= seen
-        assert parse_atom("Beside(awl, bench_1)") not in seen  # what moves is beside what it stands next to
+        # what moves is beside only what it stands next to: the level on the floor is not beside the
+        # bench and the locker standing there
+        assert not parse_atoms(["Beside(level, bench_1)", "Beside(level, locker_1)", "Beside(awl, bench_1)"]) & seen
         assert workroom.init <= seen
         # A state that leaves Ajar(locker_1) out has it shut (only "open" is a predicate here); the
         # initial state said it was open, which no longer decides.
@@ -243,5 +261,42 @@ def test_a_place_relation_the_goal_words_otherwise_is_stated_in_the_initial_stat
     ts = taskset_from_pddl(load_pddl(tmp_path / "domain.pddl", [tmp_path / "problem.pddl"]), platform="dual-arm")
     assert parse_atoms(["rests_on(spool_n_01_1, trestle_n_01_1)", "rests_on(peg_n_03_1, trestle_n_01_2)"]) <= ts.init
     assert not any(a.predicate == "rests_on" and a.args[0].startswith("droid") for a in ts.init)  # not of arms
-    assert ts.scene_dict()["stated_synonyms"] == {"rests_on": "atop"}
+    assert ts.scene_dict()["stated_synonyms"] == {"rests_on": ["atop"]}  # only into what a goal asks with
     assert any("rests_on wherever it says atop" in n for n in vocabulary_notes(ts))
+
+
+def test_tables_between_two_arms_stand_in_a_row_that_never_overlaps_whatever_their_widths(tmp_path):
+    from cabto.sim.pybullet.scene import build_spec
+
+    text = textwrap.dedent("""\
+        version: 1
+        name: row
+        platform: dual-arm
+        types: {arm: object, table: object, tub: object, cube: object, ground: object}
+        objects:
+          arm_l: {type: arm}
+          arm_r: {type: arm}
+          ground_1: {type: ground}
+          t1: {type: table}
+          t2: {type: table}
+          t3: {type: table}
+          tub_1: {type: tub}
+          c1: {type: cube}
+          c2: {type: cube}
+        predicates:
+          Holding: {args: [arm, object], role: holding}
+          Free: {args: [arm], role: handempty}
+          On: {args: [object, object], role: on}
+          In: {args: [cube, tub], role: in}
+        init: ["Free(arm_l)", "Free(arm_r)", "On(arm_l, ground_1)", "On(arm_r, ground_1)", "On(t1, ground_1)",
+               "On(t2, ground_1)", "On(t3, ground_1)", "On(tub_1, t2)", "On(c1, t1)", "On(c2, t3)"]
+        goals: {g: ["In(c1, tub_1)", "On(c2, t1)"]}
+        """)
+    (tmp_path / "row.yaml").write_text(text)
+    spec = build_spec(load_taskset(tmp_path / "row.yaml"))
+    row = sorted((spec.objects[n] for n in ("t1", "t2", "t3")), key=lambda o: o.xy[1])
+    assert len({o.xy[0] for o in row}) == 1 and row[1].half[1] > row[0].half[1]  # the tub's table is wider
+    for a, b in zip(row, row[1:]):
+        assert b.xy[1] - b.half[1] >= a.xy[1] + a.half[1] + 0.019  # 2 cm apart, whatever the widths
+    ground = spec.objects["ground_1"]
+    assert all(abs(ground.xy[1] - o.xy[1]) >= ground.half[1] + o.half[1] for o in row)  # the floor clear of it

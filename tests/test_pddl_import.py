@@ -421,30 +421,22 @@ def test_a_held_out_problem_written_for_another_system_imports_and_grounds(cli, 
     assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
 
 
-DEV_12 = Path(__file__).resolve().parent / "data" / "pddl_dev12"
-#: What keeps one of the second round (10-12 objects) from grounding: a strict xfail, so that a
-#: change that makes it ground says so.
-WHY_NOT_YET: dict[str, str] = {}  # all four ground (the laundry since its goal-only laid_on is stated)
-
-
+DEV_12 = Path(__file__).resolve().parent / "data" / "pddl_dev12"  # the second round, development data now
 DEV_3 = Path(__file__).resolve().parent / "data" / "pddl_dev3"  # the third round's development problem
 
 
-def _dev_12():
+def _dev_problems():
     import yaml
 
     out = []
     for folder in (DEV_12, DEV_3):
         platforms = yaml.safe_load((folder / "platforms.yaml").read_text())
         assert platforms, f"no problems in {folder.name}"
-        out += [(folder, n, p) for n, p in sorted(platforms.items())]
-    assert set(WHY_NOT_YET) <= {n for _, n, _ in out}, "the development problems and reasons disagree"
-    return [pytest.param(n, p, id=n, marks=[pytest.mark.xfail(strict=True, reason=f"issue 38: {WHY_NOT_YET[n]}")]
-                         if n in WHY_NOT_YET else []) for _, n, p in out]
+        out += [pytest.param(folder, n, p, id=n) for n, p in sorted(platforms.items())]
+    return out
 
 
-def _import_dev_12(cli, tmp_path, name, platform):
-    folder = DEV_12 if (DEV_12 / f"{name}_domain.pddl").exists() else DEV_3
+def _import(cli, tmp_path, folder, name, platform):
     out = tmp_path / f"{name}.yaml"
     code, _, err = cli("import", "pddl", folder / f"{name}_domain.pddl", folder / f"{name}_problem.pddl",
                        "--out", out, "--platform", platform)
@@ -453,22 +445,24 @@ def _import_dev_12(cli, tmp_path, name, platform):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name, platform", _dev_12())
-def test_a_problem_of_a_dozen_objects_with_furniture_on_the_floor_grounds(cli, tmp_path, name, platform):
+@pytest.mark.parametrize("folder, name, platform", _dev_problems())
+def test_a_development_problem_with_furniture_on_the_floor_grounds(cli, tmp_path, folder, name, platform):
     """The second round (a helper that had read neither src/ nor tests/data, 10-12 objects, untyped
     predicates, no hand predicate, the robot and the floor as objects, furniture standing on the
-    floor, "next to" between furniture, a negative goal): each imports and grounds with CSR 100%."""
-    out = _import_dev_12(cli, tmp_path, name, platform)
+    floor, "next to" between furniture, a negative goal, one robot for two arms) and the third
+    round's bathroom, which made the reader change: each imports and grounds with CSR 100%."""
+    out = _import(cli, tmp_path, folder, name, platform)
     code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
     assert code == 0, err
     assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
 
 
-@pytest.mark.parametrize("name, platform", [p.values for p in _dev_12()])
-def test_a_problem_of_a_dozen_objects_imports_and_its_scene_builds(cli, tmp_path, name, platform):
-    """Every problem of the second round imports, and its initial scene builds (``cabto scene``
-    builds it as ``ground`` would): the floor is the ground, one agent on two arms is two arms."""
-    out = _import_dev_12(cli, tmp_path, name, platform)
+@pytest.mark.parametrize("folder, name, platform", _dev_problems())
+def test_a_development_problem_with_furniture_on_the_floor_imports_and_its_scene_builds(cli, tmp_path, folder, name,
+                                                                                         platform):
+    """Each imports, and its initial scene builds (``cabto scene`` builds it as ``ground`` would):
+    the floor is the ground, one robot on the dual-arm platform is two arms."""
+    out = _import(cli, tmp_path, folder, name, platform)
     code, _, err = cli("scene", out)
     assert code == 0, err
 
@@ -504,10 +498,7 @@ def test_a_third_round_held_out_problem_imports_and_grounds(cli, tmp_path, name,
     no hand predicate, the robot and the floor as objects, furniture on the floor, next-to, negative
     goals, a shut chest of the type of an open one, things onto the floor, one robot for two arms),
     committed apart from any change to the import or the reader."""
-    out = tmp_path / f"{name}.yaml"
-    code, _, err = cli("import", "pddl", HELD_OUT_3 / f"{name}_domain.pddl", HELD_OUT_3 / f"{name}_problem.pddl",
-                       "--out", out, "--platform", platform)
-    assert code == 0, err
+    out = _import(cli, tmp_path, HELD_OUT_3, name, platform)
     code, _, err = cli("ground", out, "--out", tmp_path / "run", "-q", "--jobs", "2")
     assert code == 0, err
     assert json.loads((tmp_path / "run" / "report.json").read_text())["metrics"]["csr"] == 1.0
@@ -515,9 +506,6 @@ def test_a_third_round_held_out_problem_imports_and_grounds(cli, tmp_path, name,
 
 @pytest.mark.parametrize("name, platform", [p.values for p in _held_out_3()])
 def test_a_third_round_held_out_problem_imports_and_its_scene_builds(cli, tmp_path, name, platform):
-    out = tmp_path / f"{name}.yaml"
-    code, _, err = cli("import", "pddl", HELD_OUT_3 / f"{name}_domain.pddl", HELD_OUT_3 / f"{name}_problem.pddl",
-                       "--out", out, "--platform", platform)
-    assert code == 0, err
+    out = _import(cli, tmp_path, HELD_OUT_3, name, platform)
     code, _, err = cli("scene", out)
     assert code == 0, err

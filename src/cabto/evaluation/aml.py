@@ -14,7 +14,6 @@ others are held out for planning. :func:`learn` runs the loop and records every 
 
 from __future__ import annotations
 
-import re
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -108,7 +107,7 @@ def opaque_world(folder: str | Path, train: int = 2, heldout: int = 3) -> Opaque
                                     atoms(s.pre), atoms(s.add), atoms(s.delete - s.add), atoms(s.neg_pre), s.cost,
                                     distinct=frozenset((pm[a], pm[b]) for a, b in s.distinct)))
     constants = tuple(Object(consts[o.name], ren.types[o.type]) for o in d.constants)
-    domain = Domain(f"{_slug(folder.name)}_opaque", types, preds, tuple(schemas), constants)
+    domain = Domain("opaque", types, preds, tuple(schemas), constants)  # no word of the source, its name included
     tasks, count = [], len(constants)
     for i, t in enumerate(model.tasks):
         objs = {}
@@ -124,11 +123,6 @@ def opaque_world(folder: str | Path, train: int = 2, heldout: int = 3) -> Opaque
                  tuple((f"g{i + 1}", t.goal) for i, t in enumerate(training))).validate()
     held = tuple(Task(t.name, constants + t.objects, t.init, t.goal) for t in tasks[train:])
     return OpaqueWorld(folder.name, domain, ts, held, ren)
-
-
-def _slug(name: str) -> str:
-    s = re.sub(r"[^A-Za-z0-9_]", "_", name)
-    return s if s[:1].isalpha() else f"d_{s}"
 
 
 # -- learning ---------------------------------------------------------------------------------------

@@ -329,12 +329,16 @@ def vocabulary_notes(ts) -> list[str]:
         notes.append(f"added by cabto: {', '.join(added)} (the task set named no predicate for what the hand "
                      "holds; they are observed like any other, and the problems' initial states say the hands "
                      "are empty)")
-    for robot, arms in (ts.scene_dict().get("split_arms") or {}).items():
+    from cabto.io.pddl.binding import SYNONYMS
+    from cabto.scene.robot_state import SPLIT
+
+    for robot, arms in (ts.scene_dict().get(SPLIT) or {}).items():
         notes.append(f"added by cabto: {' and '.join(arms)}, the two arms of {robot} on the dual-arm platform (what "
                      f"the problems say of {robot} holds of each)")
-    synonyms = ts.scene_dict().get("stated_synonyms") or {}
+    synonyms = ts.scene_dict().get(SYNONYMS) or {}
     if synonyms:
-        notes.append("the initial state says " + ", ".join(f"{q} wherever it says {p}" for q, p in synonyms.items())
+        notes.append("the initial state says " + ", ".join(f"{q} wherever it says {' or '.join(ps)}"
+                                                            for q, ps in synonyms.items())
                      + ": read as the same relation, both are observed wherever one holds")
     stated = ts.scene_dict().get("stated_empty_hands") or []
     if stated:

@@ -10,6 +10,7 @@ import re
 
 from cabto.core.tasks import TaskSet
 from cabto.scene.geometry import declared_geometry
+from cabto.scene.kind import Kind
 from cabto.scene.kinds import plain_words
 from cabto.scene.orientation import canonical
 from cabto.scene.roles import predicate_roles
@@ -136,31 +137,51 @@ def table_sides(ts: TaskSet, kinds: dict) -> dict[str, float]:
     return out
 
 
+def moved_by_goals(ts: TaskSet, roles: dict[str, str]) -> frozenset[str]:
+    """The objects some goal puts somewhere the initial state does not (on, in, held, beside), in
+    the canonical task set's atoms (a support or container second)."""
+    out = set()
+    for _, g in ts.goals:
+        for a in g - ts.init:
+            role = roles.get(a.predicate)
+            if role in ("on", "in") and len(a.args) == 2:
+                out.add(a.args[0])
+            elif role == "holding" and a.args:
+                out.add(a.args[-1])
+            elif role == "beside":
+                out.update(a.args)
+    return frozenset(out)
+
+
 def grounds(ts: TaskSet, kinds: dict) -> frozenset[str]:
     """The supports that are the ground the furniture stands on (a floor), not a table: a surface
-    that stands on nothing and bears at least two fixed things in the initial state, one of them a
-    surface (tables, cabinets, a crib standing on the floor; a container that no goal moves counts).
+    that stands on nothing and, in the initial state, bears fixed things (tables, cabinets, a crib,
+    a container that no goal moves), at least one of them a surface, and either three or more of
+    them, or two where an arm stands too (the robot on the floor between a bench and a sawhorse).
     A surface standing on the ground is a table of its own, laid out where tables are, and that it
-    stands there is a scene constant, observed as the initial state says. A board on a table (a
-    chessboard, a pallet beside the crate that goes onto it) bears one fixed thing and stays a board.
-    Decided by structure, whatever the objects are called."""
+    stands there is a scene constant, observed as the initial state says. A table bearing one
+    board (a chessboard, a pallet beside the crate that goes onto it), or two and no arm, keeps
+    them as boards. Decided by structure, whatever the objects are called."""
     ts = canonical(ts)  # a support first (Supports(desk, book)) read the other way round
     kind = {n: getattr(k, "value", k) for n, k in kinds.items()}
     roles = predicate_roles(ts)
     rel = [(a.args[0], a.args[1], roles[a.predicate]) for a in sorted(ts.init)
            if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2]
-    stands_on = {x for x, _, r in rel if r == "on"}
-    goal_rel = {(a.args[0], a.args[1]) for _, g in ts.goals for a in g
-                if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2}
-    moved = {x for x, _ in goal_rel} - {x for x, y, _ in rel if (x, y) in goal_rel}
-    bearers = {y for _, y, _ in rel} | {y for _, y in goal_rel}
+    stands_on = {x for x, _, r in rel if r == "on" and kind.get(x) != "arm"}
+    moved = moved_by_goals(ts, roles)
+    bearers = {y for _, y, _ in rel} | {a.args[1] for _, g in ts.goals for a in g
+                                        if roles.get(a.predicate) in ("on", "in") and len(a.args) == 2}
+    fixtures = {k.value for k in (Kind.DOOR, Kind.DRAWER, Kind.APPLIANCE, Kind.SWITCH)}
     out = set()
     for s, k in kind.items():
         if k != "surface" or s in stands_on:
             continue
-        fixed = [x for x, y, r in rel if y == s and r == "on" and kind.get(x) != "arm" and x not in moved
-                 and (kind.get(x) in ("surface", "door", "drawer", "appliance", "switch") or x in bearers)]
-        if len(fixed) >= 2 and any(kind.get(x) == "surface" for x in fixed):
+        on_s = [x for x, y, r in rel if y == s and r == "on"]
+        fixed = [x for x in on_s if kind.get(x) != "arm" and x not in moved
+                 and (kind.get(x) == "surface" or kind.get(x) in fixtures or x in bearers)]
+        surfaces = [x for x in fixed if kind.get(x) == "surface"]
+        arm_here = any(kind.get(x) == "arm" for x in on_s)
+        if surfaces and (len(fixed) >= 3 or (len(fixed) >= 2 and arm_here)):
             out.add(s)
     return frozenset(out)
 

@@ -34,11 +34,7 @@ def needs_robot_state(ts: TaskSet) -> bool:
 
 
 def _free_name(ts: TaskSet, name: str) -> str:
-    taken = {p.name.lower() for p in ts.predicates}
-    out, i = name, 2
-    while out.lower() in taken:
-        out, i = f"{name}{i}", i + 1
-    return out
+    return _unused(name, {p.name.lower() for p in ts.predicates})
 
 
 def _common_type(ts: TaskSet, names: list[str]) -> str:
@@ -87,7 +83,7 @@ def _two_arms(ts: TaskSet, robot: str) -> tuple[TaskSet, list[str]]:
     What the problem says of the robot it says of each arm (both stand on the floor, beside the
     counter); a hand predicate needs an arm to say which hand holds what. The scene hint
     :data:`SPLIT` records it, and the report says so."""
-    taken = {o.name for o in ts.objects}
+    taken = {o.name.lower() for o in ts.objects}
     left, right = (_free_object(taken, f"{robot}_{side}") for side in ("left", "right"))
     objects = []
     for o in ts.objects:
@@ -98,26 +94,37 @@ def _two_arms(ts: TaskSet, robot: str) -> tuple[TaskSet, list[str]]:
             objects.append(replace(o, name=arm, description=(f"the {side} arm of {robot} (added by cabto: the dual-arm "
                                                              f"platform has two){': ' + o.description if o.description else ''}")))
 
-    def split(atoms: frozenset[Atom]) -> frozenset[Atom]:
-        out = set()
-        for a in atoms:
-            if robot in a.args:
-                out |= {Atom(a.predicate, tuple(arm if x == robot else x for x in a.args)) for arm in (left, right)}
-            else:
-                out.add(a)
-        return frozenset(out)
-
+    split = {robot: [left, right]}
     scene = ts.scene_dict()
-    scene[SPLIT] = {robot: [left, right]}
-    return replace(ts, objects=tuple(objects), init=split(ts.init), goals=tuple((g, split(a)) for g, a in ts.goals),
-                   scene=scene).validate(), [left, right]
+    scene[SPLIT] = split
+    return replace(ts, objects=tuple(objects), init=split_atoms(ts.init, split),
+                   goals=tuple((g, split_atoms(a, split)) for g, a in ts.goals), scene=scene).validate(), [left, right]
+
+
+def split_atoms(atoms: frozenset[Atom], split: dict[str, list[str]]) -> frozenset[Atom]:
+    """``atoms`` with each atom about a robot that :func:`_two_arms` split (``split``: robot -> its
+    arms) said of each of its arms instead."""
+    out: set[Atom] = set()
+    for a in atoms:
+        robots = [r for r in split if r in a.args]
+        if not robots:
+            out.add(a)
+            continue
+        out |= {Atom(a.predicate, tuple(arm if x == robots[0] else x for x in a.args)) for arm in split[robots[0]]}
+    return frozenset(out)
 
 
 def _free_object(taken: set[str], name: str) -> str:
+    out = _unused(name, taken)
+    taken.add(out.lower())
+    return out
+
+
+def _unused(name: str, taken: set[str]) -> str:
+    """``name``, else ``name2``, ``name3``... : the first that ``taken`` (lower case) does not hold."""
     out, i = name, 2
-    while out in taken:
+    while out.lower() in taken:
         out, i = f"{name}{i}", i + 1
-    taken.add(out)
     return out
 
 

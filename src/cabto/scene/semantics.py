@@ -34,6 +34,8 @@ from cabto.core.atoms import Atom
 from cabto.core.tasks import TaskSet
 from cabto.core.types import Predicate
 from cabto.scene.orientation import canonical
+from cabto.scene.kind import MOVABLE
+from cabto.scene.layout import moved_by_goals
 from cabto.scene.reading import read
 
 
@@ -64,7 +66,7 @@ class Semantics:
         self.capacity = capacity
         self.ts = ts
         self.kinds = kinds
-        self._movable = frozenset(n for n, k in kinds.items() if getattr(k, "value", k) in ("item", "box", "vessel"))
+        self._movable = frozenset(n for n, k in kinds.items() if getattr(k, "value", k) in {m.value for m in MOVABLE})
         self.types = {o.name: o.type for o in ts.objects}
         self._fit: dict[tuple[str, tuple[str, ...]], bool] = {}  # (predicate, args) -> well typed
         self._typed_cache: dict[str, list[tuple[str, ...]]] = {}
@@ -92,8 +94,7 @@ class Semantics:
         # constant, as what a fixture stands on is. Furniture stands at stations apart; no geometry
         # of the scene says it is side by side. (Two things that move are beside where they stand.)
         fixed = {n for n, k in kinds.items() if n not in self._movable}
-        moved = {a.args[0] for _, g in ts.goals for a in g if self.roles.get(a.predicate) in ("on", "in")
-                 and len(a.args) == 2 and a not in ts.init}
+        moved = moved_by_goals(ts, self.roles)
         self.fixed_beside = frozenset(frozenset(a.args) for a in ts.init if self.roles.get(a.predicate) == "beside"
                                       and len(set(a.args)) == 2 and set(a.args) & fixed and not set(a.args) & moved)
         # the "on" predicates the initial state says an arm stands at a table with (Works(arm, bench));

@@ -79,7 +79,7 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
     hint ``generated_meanings`` lists them); where no predicate says what a hand holds, cabto's own
     are added (:func:`cabto.scene.robot_state.with_robot_state`) unless ``robot_state`` is False."""
     from cabto.core import Platform
-    from cabto.scene.robot_state import negations_as_goals, with_empty_hands_stated, with_robot_state
+    from cabto.scene.robot_state import SPLIT, negations_as_goals, split_atoms, with_empty_hands_stated, with_robot_state
 
     if not model.tasks:
         raise InputError("at least one problem file is needed to make a task set", file=file)
@@ -116,8 +116,10 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
         ts = replace(ts, predicates=tuple(replace(p, meaning=_generated_meaning(p)) if p.name in generated else p
                                           for p in ts.predicates))
     ts = with_empty_hands_stated(with_robot_state(ts) if robot_state else ts)
-    ts = synonyms_stated(unobserved_restatements(ts, model.negative_goals))
-    return negations_as_goals(ts, model.negative_goals)
+    split = ts.scene_dict().get(SPLIT) or {}  # a robot made two arms: its negative goals too
+    negatives = {g: split_atoms(atoms, split) for g, atoms in model.negative_goals.items()}
+    ts = synonyms_stated(unobserved_restatements(ts, negatives))
+    return negations_as_goals(ts, negatives)
 
 
 #: The scene hint that lists the predicates an import leaves unobserved (role: none).
@@ -298,10 +300,14 @@ def movable_class(ts: TaskSet, untyped: set[tuple[str, int]],
     return replace(ts, types=hierarchy, predicates=tuple(preds), scene=scene).validate()
 
 
+#: The scene hint that maps each predicate whose atoms an import stated to those they came from.
+SYNONYMS = "stated_synonyms"
+
+
 def synonyms_stated(ts: TaskSet) -> TaskSet:
     """``ts`` with the initial state's atoms of a place relation (``ontop``, ``inside``) restated in
-    every other predicate read as the same relation that fits them (the scene hint
-    ``stated_synonyms`` maps each such predicate to the one its atoms came from).
+    every predicate read as the same relation that only the goals use, where it fits them (the
+    scene hint :data:`SYNONYMS` maps each such predicate to those its atoms came from).
 
     A problem may place things with one predicate and ask with another of the same meaning
     (``ontop`` in the initial state, ``laid_on`` in the goal). Observed, both hold wherever a thing
@@ -318,23 +324,24 @@ def synonyms_stated(ts: TaskSet) -> TaskSet:
         r = reading.get(p.name)
         if r is not None and r.role in ("on", "in") and not r.negated and p.arity == 2:
             same.setdefault(r.role, []).append(p.name)
+    asked = {a.predicate for _, g in ts.goals for a in g} - {a.predicate for a in ts.init}
     added: set[Atom] = set()
-    sources: dict[str, str] = {}
+    sources: dict[str, set[str]] = {}
     for a in sorted(ts.init):
         r = reading.get(a.predicate)
         if r is None or r.negated or r.role not in same or any(kinds.get(x) == Kind.ARM for x in a.args):
             continue
         flipped = reading[a.predicate].support_first
         for q in same[r.role]:
-            if q == a.predicate:
+            if q == a.predicate or q not in asked:
                 continue
             args = a.args[::-1] if flipped != reading[q].support_first else a.args
             b = Atom(q, args)
             if b not in ts.init and all(ts.types.is_subtype(t, prm.type) for t, prm in
                                         zip((next(o.type for o in ts.objects if o.name == x) for x in args), preds[q].params)):
                 added.add(b)
-                sources.setdefault(q, a.predicate)
+                sources.setdefault(q, set()).add(a.predicate)
     if not added:
         return ts
-    scene = {**ts.scene_dict(), "stated_synonyms": dict(sorted(sources.items()))}
+    scene = {**ts.scene_dict(), SYNONYMS: {q: sorted(ps) for q, ps in sorted(sources.items())}}
     return replace(ts, init=ts.init | frozenset(added), scene=scene).validate()

@@ -272,10 +272,14 @@ def kind_fixed_chest(w, n, r):
     if n in r.opened:
         return kind_chest(w, n, r)
     o = next(o for o in w.ts.objects if o.name == n)
-    peer = next((x.name for x in w.ts.objects if x.type == o.type and x.name in r.opened
-                 and x.name not in r.moved and x.name not in r.held), None)
+    kin = [x.name for x in w.ts.objects if x.type == o.type]
+    if any(x in r.arms or x in r.supports or x in r.moved or x in r.held for x in kin):
+        return None  # a broad type (one for everything, tables and arms too) says nothing of chests
+    peer = next((x for x in kin if x in r.opened), None)
     if peer is not None:  # its own words say which chest (a safe with a door beside a drawer cabinet)
         kind, _, why = _chest_by_words(w, n) or kind_chest(w, peer, r)
+        if kind == Kind.APPLIANCE:  # the peer is switched too; of this one nothing says so
+            kind, why = Kind.DOOR, "it opens and closes (a hinged door or lid)"
         detail = why.removeprefix("it opens and closes").strip(" ,")  # "(a hinged door or lid)"
         return kind, Confidence.LIKELY, f"{peer}, of its type ({o.type}), opens and closes, so it does too" + (
             f" {detail}" if detail.startswith("(") else f", {detail}" if detail else "")

@@ -155,16 +155,24 @@ class Arrangement:
                 door[a.args[0]] = role
             elif role in ("switchedon", "switchedoff") and a.args and a.args[0] in self.buttons:
                 on[a.args[0]] = role == "switchedon"
-        # A state is whole: where a predicate of one side fits a lid (open, or switched on), its atom
-        # missing says the other side. A task set with only "open" has its open cabinets shut in a
-        # state that leaves them out (they stayed open, and the open skill was never seen to work).
+        # Where the predicates that fit a lid (or a button) all say one side (open, or switched on),
+        # an atom of them missing from the state says the other side: the state is what is
+        # observed, and nothing else could observe it. (A set with only "open" had its cabinets that
+        # started open kept open in every state that left them out, and never saw the open skill
+        # work.) With predicates of both sides, a state saying neither leaves it as it starts.
+        sides: dict[str, dict[str, list[str]]] = {}  # thing -> role -> the predicates of it that fit
         for name, role in roles.items():
             pred = self.semantics.preds[name]
             if role in ("open", "closed", "switchedon", "switchedoff") and pred.arity == 1:
-                other = {"open": "closed", "closed": "open", "switchedon": False, "switchedoff": True}[role]
                 for x in (self.chests if role in ("open", "closed") else self.buttons):
-                    if self.semantics.fits(pred, (x,)) and Atom(name, (x,)) not in state:
-                        (door if role in ("open", "closed") else on)[x] = other  # type: ignore[index]
+                    if self.semantics.fits(pred, (x,)):
+                        sides.setdefault(x, {}).setdefault(role, []).append(name)
+        other = {"open": "closed", "closed": "open", "switchedon": False, "switchedoff": True}
+        for x, by_role in sides.items():
+            if len(by_role) == 1:
+                (role, names), = by_role.items()
+                if not any(Atom(n, (x,)) in state for n in names):
+                    (door if role in ("open", "closed") else on)[x] = other[role]  # type: ignore[index]
         for a in sorted(state):  # what the state says
             role = roles.get(a.predicate)
             if role in ("open", "closed") and a.args and a.args[0] in self.chests:

@@ -75,7 +75,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
                     and a.args[0] in reach and a.args[1] not in reach[a.args[0]])
     if cannot:
         raise UnrealizableState("an arm is asked to be where it does not reach", cannot)
-    boards = sim.fixed_supports()
+    standing = sim.fixed_supports()  # boards on tables, fixtures by theirs, tables on the floor
     # In a crowded scene free draws of every object rarely fit (a dozen items, a table full of places):
     # the later draws keep most unconstrained objects where the initial state has them (realisable
     # by definition), so the required atoms about a few objects still get a start.
@@ -106,7 +106,7 @@ def sample_state(sim, required: frozenset[Atom], rng: random.Random, tries: int 
                 inside[rel[x][1]] += 1
         if not _feasible(sim, rel):
             continue
-        f = Facts(reach=reach, support=dict(boards))
+        f = Facts(reach=reach, support=dict(standing))
         for arm in sim.facts_arms():
             f.held[arm] = None
         for x, (how, t) in rel.items():

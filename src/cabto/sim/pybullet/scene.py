@@ -161,6 +161,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         sides = table_sides(ts, kinds)  # the arm's own table on its side, unless its words say
         place_table = place_tables(ts, kinds)
         centre = [t for t in tables if sides[t] == 0.0 and t not in ground]
+        row_y = _row(centre, lambda t: _dual_half(t, init_support, kinds, True)[1])
         for n in tables:
             side = sides[n]
             if n in ground:  # the patch of floor: a side no other table takes (both arms stand on it)
@@ -171,7 +172,7 @@ def build_spec(ts: TaskSet) -> SceneSpec:
             x, y = slots[side]
             carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
             wet = any(init_support.get(m) == n and kinds[m] == Kind.VESSEL for m in kinds)
-            half = (0.18, 0.28, 0.01) if carries else (0.2, 0.2, 0.01) if wet else (0.14, 0.16, 0.01)
+            half = _dual_half(n, init_support, kinds, False)
             if (crowded or n in place_table.values()) and not carries and not wet and side:
                 # Room for every movable of the scene (all may end up here): the table grows outwards,
                 # its inner edge where it was, so the other arm reaches no more of it than before;
@@ -182,15 +183,12 @@ def build_spec(ts: TaskSet) -> SceneSpec:
                 deep = n_places > 2 * DUAL_ROW_PLACES or (n_places > DUAL_ROW_PLACES and n_items > CROWDED_MOVABLES)
                 half = (0.22 if deep else 0.16, 0.28, 0.01)
                 y = side * (abs(y) - 0.16 + half[1])
-            x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
             if side == 0.0 and len(centre) > 1 and n in centre:
                 # tables between the arms (none stands at them, no word says a side): a row across the
-                # front, within both arms' reach, not one behind the other out of reach
-                if crowded and not carries and not wet:
-                    half = (0.16, 0.2, 0.01)
-                k = centre.index(n)
-                x, y = CENTRE_ROW_X, (k - (len(centre) - 1) / 2) * (2 * half[1] + 0.02)
-                k = 0
+                # front, not one behind the other out of reach (two stand within both arms' reach)
+                half = _dual_half(n, init_support, kinds, True)
+                x, y, k = CENTRE_ROW_X, row_y[n], 0
+            x += 0.05 if wet else 0.0  # vessels are grasped from the side: keep them away from the base
             spec.objects[n] = _declared(BodySpec(n, Kind.SURFACE, half=half, xy=(x + 0.3 * k, y),
                                                    rgba=(0.72, 0.6, 0.45, 1)), geo.get(n))
         if len(centre) > 1:  # a side table keeps 2 cm clear of the row between the arms
@@ -326,6 +324,33 @@ def build_spec(ts: TaskSet) -> SceneSpec:
         # On(arm, s) is a scene constant: what the initial state says (the paper's convention).
         spec.observed_reach[name] = frozenset(on)
     return spec
+
+
+def _dual_half(n: str, init_support: dict[str, str], kinds, crowded_row: bool) -> tuple[float, float, float]:
+    """Half extents (m) of a dual-arm table: room for a box or board it carries, for vessels and the
+    hand that grasps them from the side, else a small table; ``crowded_row``: one of a row between
+    the arms in a crowded scene (:data:`CROWDED_MOVABLES`)."""
+    carries = any(init_support.get(m) == n and kinds[m] in (Kind.BOX, Kind.SURFACE) for m in kinds)
+    wet = any(init_support.get(m) == n and kinds[m] == Kind.VESSEL for m in kinds)
+    if carries:
+        return (0.18, 0.28, 0.01)
+    if wet:
+        return (0.2, 0.2, 0.01)
+    if crowded_row and sum(1 for k in kinds.values() if k in MOVABLE) > CROWDED_MOVABLES:
+        return (0.16, 0.2, 0.01)
+    return (0.14, 0.16, 0.01)
+
+
+def _row(names: list[str], half_y) -> dict[str, float]:
+    """The y of each table of a row across the front, 2 cm apart, centred on y = 0, each as wide as
+    ``half_y(name)`` says."""
+    widths = [2 * half_y(n) for n in names]
+    total = sum(widths) + 0.02 * max(0, len(names) - 1)
+    out, y = {}, -total / 2
+    for n, w in zip(names, widths):
+        out[n] = round(y + w / 2, 4)
+        y += w + 0.02
+    return out
 
 
 def _place_grid(table: BodySpec, names: list[str], base, always: bool = False,
