@@ -300,3 +300,18 @@ def test_tables_between_two_arms_stand_in_a_row_that_never_overlaps_whatever_the
         assert b.xy[1] - b.half[1] >= a.xy[1] + a.half[1] + 0.019  # 2 cm apart, whatever the widths
     ground = spec.objects["ground_1"]
     assert all(abs(ground.xy[1] - o.xy[1]) >= ground.half[1] + o.half[1] for o in row)  # the floor clear of it
+
+
+def test_a_negative_goal_naming_the_robot_made_two_arms_is_asked_of_each_arm(tmp_path):
+    from cabto.io.pddl import load_pddl, taskset_from_pddl
+
+    prob = TWO_HANDS["problem"].replace("(inside peg_n_03_1 crate_n_02_1))))",
+                                        "(inside peg_n_03_1 crate_n_02_1) (not (on_ground droid_n_01_1 deck_n_01_1)))))")
+    dom = TWO_HANDS["domain"].replace(":requirements :strips :typing", ":requirements :strips :typing :negative-preconditions")
+    (tmp_path / "domain.pddl").write_text(textwrap.dedent(dom))
+    (tmp_path / "problem.pddl").write_text(textwrap.dedent(prob))
+    ts = taskset_from_pddl(load_pddl(tmp_path / "domain.pddl", [tmp_path / "problem.pddl"], negative_goals=True),
+                           platform="dual-arm")
+    (_, goal), = ts.goals
+    asked = {a for a in goal if a.predicate.startswith("not_")}
+    assert {a.args for a in asked} == {("droid_n_01_1_left", "deck_n_01_1"), ("droid_n_01_1_right", "deck_n_01_1")}
