@@ -67,7 +67,9 @@ def test_pool_replaces_a_killed_worker_and_retries_its_unit(reference_results):
 @pytest.mark.slow
 def test_pool_replaces_a_hung_worker(reference_results):
     units, want = reference_results
-    with PoolExecutor(WorkerSpec(COVER), 2, unit_timeout=3.0) as ex:
+    # The timeout also covers a fresh worker's start (PyBullet, the scene): 3 s failed a retried unit
+    # three times over when CI's other worker was grounding on both cores.
+    with PoolExecutor(WorkerSpec(COVER), 2, unit_timeout=10.0) as ex:
         got = ex.map(units, _kill_first_worker_on_first_result(ex, signal.SIGSTOP, every=True))
         assert ex.retried >= 1
     assert digest(got) == want

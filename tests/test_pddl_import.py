@@ -84,8 +84,7 @@ def test_import_names_the_set_after_its_problem_and_says_what_it_added(cli, tmp_
     assert "added holding, handempty" in " ".join(err.split()) and "not open(cabinet_n_01_1)" in err
     generated = ts.scene_dict()["generated_meanings"]
     assert set(generated) == {"ontop", "inside", "open", "onfloor"}
-    # seen only of jars, but what stands on the counter is any movable thing (binding.movable_class)
-    assert next(p.meaning for p in ts.predicates if p.name == "ontop") == "ontop (movable, countertop_n_01)"
+    assert next(p.meaning for p in ts.predicates if p.name == "ontop") == "ontop (jar_n_01, countertop_n_01)"
     before = out.read_bytes()
     code, _, err = cli("import", "pddl", DEV / "cupboard_domain.pddl", DEV / "cupboard_problem.pddl", "--out", out,
                        "--name", "jars")  # a file that is there (perhaps edited since) is not replaced unasked

@@ -268,12 +268,18 @@ def movable_class(ts: TaskSet, untyped: set[tuple[str, int]],
     from cabto.scene.kind import MOVABLE
     from cabto.scene.reading import read
 
-    kinds = read(ts).kinds
+    reading = read(ts)
+    kinds = reading.kinds
     parents = dict(ts.types.parents)
     objs = {o.name: o.type for o in ts.objects}
+    atoms = set(ts.init).union(*(g for _, g in ts.goals), *(negatives or {}).values())
+    # what opens, closes or switches is a fixture, even where only a negative goal says it (the
+    # reading has not seen that goal yet: "not open(cabinet)" is added as a goal later)
+    lids = {x for a in atoms if (r := reading.predicates.get(a.predicate)) is not None
+            and r.role in ("open", "closed", "switchedon", "switchedoff") for x in a.args}
     groups = [t for t, parent in parents.items() if parent == ROOT_TYPE
               and (members := [n for n, ty in objs.items() if ts.types.is_subtype(ty, t)])
-              and all(kinds.get(n) in MOVABLE for n in members)]
+              and all(kinds.get(n) in MOVABLE and n not in lids for n in members)]
     if not groups:
         return ts
     if len(groups) == 1:  # one type covers what moves already (an inferred ontop_1, say): that one
@@ -284,7 +290,6 @@ def movable_class(ts: TaskSet, untyped: set[tuple[str, int]],
             name += "_"
         hierarchy = TypeHierarchy(((name, ROOT_TYPE), *((t, name if t in groups else parent)
                                                         for t, parent in ts.types.parents)))
-    atoms = set(ts.init).union(*(g for _, g in ts.goals), *(negatives or {}).values())
     preds = []
     for p in ts.predicates:
         params = list(p.params)
