@@ -157,7 +157,7 @@ def grounds(ts: TaskSet, kinds: dict) -> frozenset[str]:
     """The supports that are the ground the furniture stands on (a floor), not a table: a surface
     that stands on nothing and, in the initial state, bears fixed things (tables, cabinets, a crib,
     a container that no goal moves), at least one of them a surface, and either three or more of
-    them, or two where an arm stands too (the robot on the floor between a bench and a sawhorse).
+    them, or two where an arm stands too (the robot on the floor between two benches).
     A surface standing on the ground is a table of its own, laid out where tables are, and that it
     stands there is a scene constant, observed as the initial state says. A table bearing one
     board (a chessboard, a pallet beside the crate that goes onto it), or two and no arm, keeps

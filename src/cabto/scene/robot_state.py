@@ -97,11 +97,11 @@ def _two_arms(ts: TaskSet, robot: str) -> tuple[TaskSet, list[str]]:
     split = {robot: [left, right]}
     scene = ts.scene_dict()
     scene[SPLIT] = split
-    return replace(ts, objects=tuple(objects), init=split_atoms(ts.init, split),
-                   goals=tuple((g, split_atoms(a, split)) for g, a in ts.goals), scene=scene).validate(), [left, right]
+    return replace(ts, objects=tuple(objects), init=atoms_of_each_arm(ts.init, split),
+                   goals=tuple((g, atoms_of_each_arm(a, split)) for g, a in ts.goals), scene=scene).validate(), [left, right]
 
 
-def split_atoms(atoms: frozenset[Atom], split: dict[str, list[str]]) -> frozenset[Atom]:
+def atoms_of_each_arm(atoms: frozenset[Atom], split: dict[str, list[str]]) -> frozenset[Atom]:
     """``atoms`` with each atom about a robot that :func:`_two_arms` split (``split``: robot -> its
     arms) said of each of its arms instead."""
     out: set[Atom] = set()

@@ -79,7 +79,7 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
     hint ``generated_meanings`` lists them); where no predicate says what a hand holds, cabto's own
     are added (:func:`cabto.scene.robot_state.with_robot_state`) unless ``robot_state`` is False."""
     from cabto.core import Platform
-    from cabto.scene.robot_state import SPLIT, negations_as_goals, split_atoms, with_empty_hands_stated, with_robot_state
+    from cabto.scene.robot_state import SPLIT, negations_as_goals, atoms_of_each_arm, with_empty_hands_stated, with_robot_state
 
     if not model.tasks:
         raise InputError("at least one problem file is needed to make a task set", file=file)
@@ -117,7 +117,7 @@ def taskset_from_pddl(model: PDDLModel, name: str | None = None, platform: str =
                                           for p in ts.predicates))
     ts = with_empty_hands_stated(with_robot_state(ts) if robot_state else ts)
     split = ts.scene_dict().get(SPLIT) or {}  # a robot made two arms: its negative goals too
-    negatives = {g: split_atoms(atoms, split) for g, atoms in model.negative_goals.items()}
+    negatives = {g: atoms_of_each_arm(atoms, split) for g, atoms in model.negative_goals.items()}
     ts = synonyms_stated(unobserved_restatements(ts, negatives))
     return negations_as_goals(ts, negatives)
 
