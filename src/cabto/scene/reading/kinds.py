@@ -276,14 +276,13 @@ def kind_fixed_chest(w, n, r):
     if any(x in r.arms or x in r.supports or x in r.moved or x in r.held for x in kin):
         return None  # a broad type (one for everything, tables and arms too) says nothing of chests
     peer = next((x for x in kin if x in r.opened), None)
-    if peer is not None:  # its own words say which chest (a safe with a door beside a drawer cabinet)
-        kind, _, why = _chest_by_words(w, n) or kind_chest(w, peer, r)
-        if kind == Kind.APPLIANCE:  # the peer is switched too; of this one nothing says so
-            kind, why = Kind.DOOR, "it opens and closes (a hinged door or lid)"
-        detail = why.removeprefix("it opens and closes").strip(" ,")  # "(a hinged door or lid)"
-        return kind, Confidence.LIKELY, f"{peer}, of its type ({o.type}), opens and closes, so it does too" + (
-            f" {detail}" if detail.startswith("(") else f", {detail}" if detail else "")
-    return None
+    if peer is None:
+        return None
+    # its own words say which chest (a safe with a door beside a drawer cabinet), else the peer's
+    # kind; a switched peer's button is nothing said of this one
+    kind = (_chest_by_words(w, n) or kind_chest(w, peer, r))[0]
+    kind = Kind.DOOR if kind == Kind.APPLIANCE else kind
+    return kind, Confidence.LIKELY, f"{peer}, of its type ({o.type}), opens and closes, so it does too ({kind.value})"
 
 
 KIND_RULES: tuple[Callable[..., Any], ...] = (kind_arm, kind_board, kind_fixed_chest, kind_movable, kind_chest,
